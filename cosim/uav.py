@@ -1,0 +1,259 @@
+"""UAV model: kinematics (1), input limits, the quantised control set (8), constraints (2)-(4).
+
+Everything here is a pure function on explicit arrays.  A ``UavState`` holds
+arrays of any (broadcast-compatible) shape, one element per UAV, branch or sample,
+so a tree search evaluates thousands of branches in one call:
+
+    x' = v cos(heading),  y' = v sin(heading),  heading' = omega,  z' = u
+
+with 0 <= v <= v_max (Delta1), |omega| <= omega_max (Delta2), |u| <= u_max (Delta3).
+Inputs are piecewise constant and the integration over a piece is exact (arcs).
+
+Constraints, checked *continuously* along a piece:
+  (2) z_min <= z <= z_max            -- z is linear in time: the piece's ends decide.
+  (3) |p_i - p_k| >= safe_distance   -- pairwise 3D distance, for every pair.
+  (4) z > p(x, y) + terrain_margin   -- terrain clearance, strictly.
+(3) and (4) are sampled every ``tau`` seconds with a Lipschitz margin: between two
+samples a distance moving at rate at most L can dip at most L*tau/2 below the
+smaller sampled value, so a piece passes only if every sample clears its bound by
+that much.  No violation between samples goes unseen; the check is conservative by
+at most ``tolerance`` metres, which sets tau (see ``substeps``).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .terrain import Terrain
+
+
+@dataclass(frozen=True)
+class UavLimits:
+    """Input limits: v_max = Delta1 [m/s], omega_max = Delta2 [rad/s], u_max = Delta3 [m/s]."""
+
+    v_max: float
+    omega_max: float
+    u_max: float
+
+
+@dataclass(frozen=True)
+class FlightConstraints:
+    """Constraints (2)-(4): altitude band [m], safe distance delta_s [m], terrain margin s_m [m].
+
+    ``tolerance`` [m] bounds how conservative the continuous checks of (3) and (4) are.
+    """
+
+    z_min: float
+    z_max: float
+    safe_distance: float
+    terrain_margin: float
+    tolerance: float = 0.05
+
+
+@dataclass(frozen=True)
+class QuantisationLevels:
+    """Levels of the control set (8): l_v, l_omega, l_u (each >= 1)."""
+
+    lv: int = 1
+    lw: int = 1
+    lu: int = 1
+
+
+@dataclass(frozen=True, eq=False)
+class UavState:
+    """Positions [m] and heading [rad, counter-clockwise from east] of UAVs, as arrays."""
+
+    x: np.ndarray
+    y: np.ndarray
+    z: np.ndarray
+    heading: np.ndarray
+
+    def __getitem__(self, index) -> "UavState":
+        return UavState(self.x[index], self.y[index], self.z[index], self.heading[index])
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return np.broadcast_shapes(np.shape(self.x), np.shape(self.y), np.shape(self.z),
+                                   np.shape(self.heading))
+
+    def position(self) -> np.ndarray:
+        """Positions stacked on a last axis of length 3 [m]."""
+        return np.stack(np.broadcast_arrays(self.x, self.y, self.z), axis=-1)
+
+    @staticmethod
+    def of(x, y, z, heading) -> "UavState":
+        arrays = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (x, y, z, heading)))
+        return UavState(*(np.array(a) for a in arrays))
+
+
+@dataclass(frozen=True, eq=False)
+class Control:
+    """Piecewise-constant inputs: speed v [m/s], turn rate omega [rad/s], climb rate u [m/s]."""
+
+    v: np.ndarray
+    omega: np.ndarray
+    u: np.ndarray
+
+    def __getitem__(self, index) -> "Control":
+        return Control(self.v[index], self.omega[index], self.u[index])
+
+    @staticmethod
+    def of(v, omega, u) -> "Control":
+        arrays = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (v, omega, u)))
+        return Control(*(np.array(a) for a in arrays))
+
+    def effort(self) -> np.ndarray:
+        """|v| + |omega| + |u|, the integrand of the energy term of (7)."""
+        return np.abs(self.v) + np.abs(self.omega) + np.abs(self.u)
+
+
+HOVER = Control(np.array(0.0), np.array(0.0), np.array(0.0))
+
+
+def step(state: UavState, control: Control, dt) -> UavState:
+    """Exact solution of (1) after ``dt`` [s] under constant inputs (broadcasts)."""
+    dt = np.asarray(dt, dtype=float)
+    v, w = control.v, control.omega
+    h1 = state.heading + w * dt
+    turning = np.abs(w) > 1e-12
+    safe_w = np.where(turning, w, 1.0)
+    arc_x = v / safe_w * (np.sin(h1) - np.sin(state.heading))
+    arc_y = v / safe_w * (np.cos(state.heading) - np.cos(h1))
+    line_x = v * dt * np.cos(state.heading)
+    line_y = v * dt * np.sin(state.heading)
+    return UavState(state.x + np.where(turning, arc_x, line_x),
+                    state.y + np.where(turning, arc_y, line_y),
+                    state.z + control.u * dt,
+                    h1)
+
+
+def control_set(limits: UavLimits, levels: QuantisationLevels) -> Control:
+    """The quantised inputs (8), as 1-D arrays of length (2lw+1)(lv+1)(2lu+1).
+
+    Order (used for deterministic tie-breaking): v ascending, then omega ascending,
+    then u ascending; so index 0 is (v=0, omega=-Delta2, u=-Delta3) and hovering
+    (0, 0, 0) comes early.
+    """
+    vs = [j * limits.v_max / levels.lv for j in range(0, levels.lv + 1)]
+    ws = [j * limits.omega_max / levels.lw for j in range(-levels.lw, levels.lw + 1)]
+    us = [j * limits.u_max / levels.lu for j in range(-levels.lu, levels.lu + 1)]
+    rows = np.array(list(itertools.product(vs, ws, us)), dtype=float)
+    return Control(rows[:, 0].copy(), rows[:, 1].copy(), rows[:, 2].copy())
+
+
+def hover_index(controls: Control) -> int:
+    """Index of (0, 0, 0) in a control set."""
+    idx = np.flatnonzero((controls.v == 0) & (controls.omega == 0) & (controls.u == 0))
+    if len(idx) == 0:
+        raise ValueError("control set has no hover input")
+    return int(idx[0])
+
+
+def clip_control(control: Control, limits: UavLimits) -> Control:
+    """Project inputs onto the admissible box."""
+    return Control(np.clip(control.v, 0.0, limits.v_max),
+                   np.clip(control.omega, -limits.omega_max, limits.omega_max),
+                   np.clip(control.u, -limits.u_max, limits.u_max))
+
+
+# --------------------------------------------------------------------- constraints
+def substeps(dt: float, limits: UavLimits, constraints: FlightConstraints, terrain: Terrain) -> int:
+    """Number of samples per piece of length ``dt`` [s] for the continuous checks.
+
+    Chosen so that the Lipschitz margin L*tau/2 is at most ``constraints.tolerance``
+    for the fastest admissible motion, for both (3) (relative speed of two UAVs) and
+    (4) (climb rate plus terrain slope times speed), and so that a UAV moves at most
+    half a DEM cell between samples.
+    """
+    rate_terrain = limits.u_max + terrain.max_slope * limits.v_max
+    rate_pair = 2.0 * math.hypot(limits.v_max, limits.u_max)
+    rate = max(rate_terrain, rate_pair, 1e-9)
+    tau = min(2.0 * constraints.tolerance / rate, 0.5 * terrain.cell_size / max(limits.v_max, 1e-9))
+    return max(1, math.ceil(dt / tau - 1e-9))
+
+
+def sample_piece(state: UavState, control: Control, dt: float, n: int) -> UavState:
+    """States at n+1 equally spaced times of a piece, on a new last axis."""
+    times = np.linspace(0.0, dt, n + 1)
+    expand = lambda a: np.asarray(a, dtype=float)[..., None]  # noqa: E731
+    s = UavState(expand(state.x), expand(state.y), expand(state.z), expand(state.heading))
+    c = Control(expand(control.v), expand(control.omega), expand(control.u))
+    return step(s, c, times)
+
+
+def altitude_ok(end: UavState, constraints: FlightConstraints) -> np.ndarray:
+    """(2) at the end of a piece (z is linear in time, so ends decide) [bool]."""
+    eps = 1e-9
+    return (end.z >= constraints.z_min - eps) & (end.z <= constraints.z_max + eps)
+
+
+def terrain_ok(samples: UavState, control: Control, dt: float, terrain: Terrain,
+               constraints: FlightConstraints) -> np.ndarray:
+    """(4) along a piece, from ``sample_piece`` output (last axis = samples) [bool].
+
+    Outside the DEM the terrain is unknown and the check fails.
+    """
+    n = samples.x.shape[-1] - 1
+    tau = dt / max(n, 1)
+    rate = np.abs(control.u) + terrain.max_slope * np.abs(control.v)
+    margin = np.asarray(rate * tau / 2)[..., None]
+    clearance = samples.z - terrain.height(samples.x, samples.y) - constraints.terrain_margin
+    ok = clearance > margin
+    return ok.all(axis=-1)
+
+
+def separation_ok(samples_a: UavState, control_a: Control, samples_b: UavState, control_b: Control,
+                  dt: float, constraints: FlightConstraints) -> np.ndarray:
+    """(3) along a piece for two UAVs (arrays broadcast against each other) [bool]."""
+    n = samples_a.x.shape[-1] - 1
+    tau = dt / max(n, 1)
+    rate = np.hypot(np.abs(control_a.v) + np.abs(control_b.v), np.abs(control_a.u) + np.abs(control_b.u))
+    margin = np.asarray(rate * tau / 2)[..., None]
+    d = np.sqrt((samples_a.x - samples_b.x) ** 2 + (samples_a.y - samples_b.y) ** 2
+                + (samples_a.z - samples_b.z) ** 2)
+    return (d >= constraints.safe_distance + margin).all(axis=-1)
+
+
+@dataclass(frozen=True)
+class Violation:
+    """A broken constraint at a state: which UAV(s), which constraint, by how much [m]."""
+
+    uavs: tuple[int, ...]
+    constraint: str
+    margin: float
+
+    def __str__(self) -> str:
+        who = "UAV " + " and ".join(str(i) for i in self.uavs)
+        return f"{who} breaks {self.constraint} (margin {self.margin:.3f} m)"
+
+
+def state_violations(state: UavState, terrain: Terrain, constraints: FlightConstraints) -> list[Violation]:
+    """Constraints (2)-(4) at one team state (1-D arrays over UAVs)."""
+    out: list[Violation] = []
+    for i in range(len(state.x)):
+        lo = state.z[i] - constraints.z_min
+        hi = constraints.z_max - state.z[i]
+        if lo < -1e-9 or hi < -1e-9:
+            out.append(Violation((i,), "(2) altitude band", float(min(lo, hi))))
+        ground = float(terrain.height(state.x[i], state.y[i]))
+        clearance = state.z[i] - ground - constraints.terrain_margin
+        if not clearance > 0:  # NaN (outside the DEM) counts as broken
+            out.append(Violation((i,), "(4) terrain clearance", float(clearance)))
+    for i, k in itertools.combinations(range(len(state.x)), 2):
+        d = math.dist(state.position()[i], state.position()[k])
+        if d < constraints.safe_distance:
+            out.append(Violation((i, k), "(3) safe distance", d - constraints.safe_distance))
+    return out
+
+
+def min_separation(state: UavState) -> float:
+    """Smallest pairwise 3D distance of a team state [m] (inf for one UAV)."""
+    p = state.position()
+    if len(p) < 2:
+        return math.inf
+    d = np.linalg.norm(p[:, None, :] - p[None, :, :], axis=-1)
+    return float(d[np.triu_indices(len(p), 1)].min())
