@@ -287,15 +287,15 @@ def _distance_to_polylines(x: np.ndarray, y: np.ndarray, polylines) -> np.ndarra
 def generate_hills(seed: int, bounds: tuple[float, float, float, float], cell: float = 2.0,
                    n_hills: int = 40, hill_height: tuple[float, float] = (18.0, 45.0),
                    hill_radius: tuple[float, float] = (12.0, 30.0),
-                   valleys=(), valley_floor: float = 10.0, valley_shoulder: float = 22.0,
+                   valleys=(), valley_floor: float = 10.0, valley_slope: float = 1.0,
                    undulation: float = 1.5) -> Terrain:
     """A seeded mountain-like terrain: Gaussian hills on gently undulating ground.
 
     Hills have peak heights drawn from ``hill_height`` [m] and radii (standard
     deviations) from ``hill_radius`` [m].  Along ``valleys`` (polylines of (x, y)
     [m], typically the roads) the hills are faded out: fully removed within
-    ``valley_floor`` [m] of a valley line, at full height beyond
-    ``valley_shoulder`` [m], with a smooth step between.  With the paper's Zmin = 10 m
+    ``valley_floor`` [m] of a valley line, and beyond it capped by flanks that
+    rise at ``valley_slope`` [m/m], so the valleys have no cliffs.  With the paper's Zmin = 10 m
     and Zmax = 30 m, hills taller than Zmax - s_m cannot be overflown and block sight
     lines between neighbouring valleys, which forces UAVs around them.
     """
@@ -319,8 +319,7 @@ def generate_hills(seed: int, bounds: tuple[float, float, float, float], cell: f
         hills = np.maximum(hills, height * np.exp(-((X - cx) ** 2 + (Y - cy) ** 2) / (2 * radius ** 2)))
     if valleys:
         d = _distance_to_polylines(X, Y, valleys)
-        s = np.clip((d - valley_floor) / (valley_shoulder - valley_floor), 0.0, 1.0)
-        hills *= s * s * (3 - 2 * s)
+        hills = np.minimum(hills, valley_slope * np.maximum(d - valley_floor, 0.0))
     description = (f"generate_hills(seed={seed}, cell={cell}, n_hills={n_hills}, "
                    f"hill_height={hill_height}, hill_radius={hill_radius})")
     return Terrain(ground + hills, float(xmin), float(ymin), cell, cell, source=description)

@@ -1,0 +1,102 @@
+"""Rebuild a committed scenario's terrain, road network and demand.
+
+Usage (from the repository root):
+
+    python networks/build.py hills       # terrain/hills.tif + networks/hills/*
+    python networks/build.py jacksboro   # networks/jacksboro/* on terrain/jacksboro.tif
+                                         # (run terrain/convert_jacksboro.py first)
+
+Both are deterministic (fixed seeds).  The scenario files (``scenario.toml``) are
+written by hand and are not touched.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import tempfile
+from pathlib import Path
+
+import cosim  # noqa: F401  (pins PROJ to rasterio's database)
+from cosim import roads
+from cosim.terrain import generate_hills, load_dem, save_geotiff
+
+ROOT = Path(__file__).resolve().parent.parent
+
+VTYPE = """<additional>
+    <!-- {comment} -->
+    <vType id="car" vClass="passenger" maxSpeed="{speed}" accel="{accel}" decel="{decel}" sigma="0.5" length="4.5"/>
+</additional>
+"""
+
+SUMOCFG = """<configuration>
+    <input>
+        <net-file value="{name}.net.xml"/>
+        <route-files value="{name}.rou.xml"/>
+    </input>
+    <time>
+        <step-length value="0.1"/>
+    </time>
+</configuration>
+"""
+
+
+def strip_generated_comments(path: Path) -> None:
+    """Drop SUMO's "generated on ..." header comments (timestamps, temporary paths)."""
+    text = re.sub(r"<!-- generated on .*?-->\s*", "", path.read_text(), flags=re.S)
+    path.write_text(text)
+
+
+def write_demand(out: Path, name: str, seed: int, count: int, speed: float, accel: float,
+                 decel: float, min_distance: float, comment: str) -> None:
+    vtypes = out / "vtypes.add.xml"
+    vtypes.write_text(VTYPE.format(speed=speed, accel=accel, decel=decel, comment=comment))
+    roads.random_trips(out / f"{name}.net.xml", out / f"{name}.rou.xml", seed=seed, count=count,
+                       vtype_file=vtypes, vtype="car", min_distance=min_distance)
+    (out / f"{name}.sumocfg").write_text(SUMOCFG.format(name=name))
+    for path in (out / f"{name}.net.xml", out / f"{name}.rou.xml"):
+        strip_generated_comments(path)
+
+
+def build_hills() -> None:
+    """3x3 grid of roads 120 m apart in valleys between Gaussian hills up to 45 m."""
+    out = ROOT / "networks" / "hills"
+    out.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        flat = Path(tmp) / "flat.net.xml"
+        roads.generate_grid(flat, nx=3, ny=3, spacing=120.0, speed=8.0)
+        valleys = [shape[:, :2] for shape in roads.lane_shapes(flat)]
+        terrain = generate_hills(seed=7, bounds=(-80.0, -80.0, 320.0, 320.0), cell=2.0, n_hills=60,
+                                 hill_height=(18.0, 45.0), hill_radius=(16.0, 30.0), valleys=valleys,
+                                 valley_floor=8.0, valley_slope=1.0)
+        save_geotiff(terrain, ROOT / "terrain" / "hills.tif")
+        roads.drape_network(flat, terrain, out / "hills.net.xml", max_spacing=2.0)
+    write_demand(out, "hills", seed=3, count=5, speed=3.0, accel=0.8, decel=2.0, min_distance=200.0,
+                 comment="slow vehicles: the paper's UAVs fly at most 5 m/s")
+    print(f"built {out} and terrain/hills.tif")
+
+
+def build_jacksboro() -> None:
+    """5x5 grid of roads 650 m apart on the lowland south-east of the Jacksboro fault ridge."""
+    out = ROOT / "networks" / "jacksboro"
+    out.mkdir(parents=True, exist_ok=True)
+    terrain = load_dem(ROOT / "terrain" / "jacksboro.tif")
+    with tempfile.TemporaryDirectory() as tmp:
+        flat = Path(tmp) / "flat.net.xml"
+        roads.generate_grid(flat, nx=5, ny=5, spacing=650.0, speed=15.0)
+        roads.drape_network(flat, terrain, out / "jacksboro.net.xml", max_spacing=terrain.cell_size,
+                            offset=(6400.0, -8400.0))
+    write_demand(out, "jacksboro", seed=5, count=5, speed=12.0, accel=2.0, decel=4.5, min_distance=2000.0,
+                 comment="rural traffic at up to 12 m/s; UAVs fly at up to 25 m/s")
+    print(f"built {out}")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("scenario", choices=["hills", "jacksboro"])
+    args = parser.parse_args()
+    {"hills": build_hills, "jacksboro": build_jacksboro}[args.scenario]()
+
+
+if __name__ == "__main__":
+    main()
