@@ -1,0 +1,96 @@
+"""Planners behind one protocol: ``result = planner.plan(observation)``.
+
+A planner sees an ``Observation`` (time, UAV team state, what is known of the
+vehicles) and returns a ``PlanResult`` whose ``first`` input the loop applies for
+one period h (MPC2).  Planners never import SUMO or Rerun.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from ..scenario import Scenario
+from ..terrain import Terrain
+from ..uav import Control, UavState
+
+
+@dataclass(frozen=True, eq=False)
+class VehicleEstimate:
+    """What the planner knows of one vehicle: position [m], speed [m/s], heading [rad]."""
+
+    id: str
+    x: float
+    y: float
+    z: float
+    speed: float
+    heading: float
+    edge: str = ""
+    lane: str = ""
+    lane_position: float = 0.0
+
+
+@dataclass(frozen=True, eq=False)
+class Observation:
+    """Input of a planner at time [s]: the UAV team state and the known vehicles."""
+
+    time: float
+    uavs: UavState
+    vehicles: tuple[VehicleEstimate, ...]
+
+    def vehicle_positions(self) -> np.ndarray:
+        """(L, 3) positions [m] of the known vehicles."""
+        return np.array([[v.x, v.y, v.z] for v in self.vehicles], dtype=float).reshape(-1, 3)
+
+
+@dataclass(frozen=True)
+class SearchCounters:
+    """Work done by one plan: nodes expanded, branches pruned per constraint, wall time [s]."""
+
+    expanded: int = 0
+    pruned_altitude: int = 0
+    pruned_separation: int = 0
+    pruned_terrain: int = 0
+    wall_time: float = 0.0
+
+
+@dataclass(frozen=True, eq=False)
+class PlanResult:
+    """A plan: the input sequence per UAV (K, N), the predicted states (K, N+1), value.
+
+    ``objective`` and ``terms`` (min-coverage term, beta-weighted sum term, gamma-weighted
+    energy) are NaN for planners that do not evaluate objective (7).
+    """
+
+    sequence: Control
+    predicted: UavState
+    objective: float = float("nan")
+    terms: tuple[float, float, float] = (float("nan"), float("nan"), float("nan"))
+    counters: SearchCounters = field(default_factory=SearchCounters)
+
+    @property
+    def first(self) -> Control:
+        """The input applied now (MPC2), one per UAV."""
+        return self.sequence[:, 0]
+
+
+class Planner(Protocol):
+    name: str
+
+    def plan(self, observation: Observation) -> PlanResult: ...
+
+
+class PlannerError(RuntimeError):
+    """A planner was handed a state that breaks a constraint (a bug upstream)."""
+
+
+def make_planner(scenario: Scenario, terrain: Terrain) -> Planner:
+    """The planner a scenario names."""
+    name = scenario.planner.name
+    if name == "nearest":
+        from .nearest import NearestPlanner
+
+        return NearestPlanner(scenario, terrain)
+    raise ValueError(f"planner {name!r} is not available")

@@ -1,0 +1,245 @@
+"""Scenario files: TOML (stdlib ``tomllib``) into frozen dataclasses, with validation.
+
+Every error is an ``InputError`` whose message is one line naming the file, the
+key and the rule, e.g. ``scenario.toml: uav.z_min: must be < uav.z_max (30.0)``.
+The layout, with the paper's symbol for every parameter, is documented in the
+README and in the committed ``networks/*/scenario.toml`` files.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any, Callable
+
+from .errors import InputError
+from .terrain import Terrain
+from .traffic import SumoFiles, read_sumocfg
+from .uav import FlightConstraints, QuantisationLevels, UavLimits, UavState, state_violations
+
+PLANNERS = ("mpc", "voronoi", "standoff", "nearest")
+INFORMATION = ("full", "observed")
+
+
+@dataclass(frozen=True)
+class InitialUav:
+    """Initial state of one UAV: position [m] and heading [rad, counter-clockwise from east]."""
+
+    x: float
+    y: float
+    z: float
+    heading: float
+
+
+@dataclass(frozen=True)
+class ObjectiveWeights:
+    """Weights of objective (7): beta (pairwise QoS sum), gamma (energy), c (QoS of unseen = -c)."""
+
+    beta: float
+    gamma: float
+    c: float
+
+
+@dataclass(frozen=True)
+class PlannerSettings:
+    """Planner choice and the OS/MPC parameters: period h [s], horizon steps N, levels (8)."""
+
+    name: str
+    h: float
+    N: int
+    levels: QuantisationLevels
+    samples_per_step: int = 1
+
+    @property
+    def horizon(self) -> float:
+        """T = N h [s]."""
+        return self.N * self.h
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A fully resolved, validated scenario."""
+
+    name: str
+    path: Path
+    sumo: SumoFiles
+    terrain_path: Path
+    duration: float
+    step_length: float
+    seed: int
+    limits: UavLimits
+    constraints: FlightConstraints
+    cone_angle: float
+    initial: tuple[InitialUav, ...]
+    objective: ObjectiveWeights
+    planner: PlannerSettings
+    information: str = "full"
+    description: str = ""
+
+    @property
+    def uav_count(self) -> int:
+        return len(self.initial)
+
+    def initial_state(self) -> UavState:
+        return UavState.of([u.x for u in self.initial], [u.y for u in self.initial],
+                           [u.z for u in self.initial], [u.heading for u in self.initial])
+
+    def with_planner(self, name: str) -> "Scenario":
+        return replace(self, planner=replace(self.planner, name=name))
+
+
+# --------------------------------------------------------------------- reading
+_REQUIRED = object()
+
+
+class _Table:
+    """Typed access to one TOML table that remembers which keys were read."""
+
+    def __init__(self, source: Path, prefix: str, data: Any) -> None:
+        if not isinstance(data, dict):
+            raise InputError(source, prefix, "must be a table")
+        self.source, self.prefix, self.data, self.seen = source, prefix, data, set()
+
+    def key(self, name: str) -> str:
+        return f"{self.prefix}.{name}" if self.prefix else name
+
+    def get(self, name: str, kind: type, default: Any = _REQUIRED,
+            check: Callable[[Any], bool] | None = None, rule: str = "") -> Any:
+        self.seen.add(name)
+        if name not in self.data:
+            if default is _REQUIRED:
+                raise InputError(self.source, self.key(name), "is required")
+            return default
+        value = self.data[name]
+        if kind is float and isinstance(value, int) and not isinstance(value, bool):
+            value = float(value)
+        if not isinstance(value, kind) or (kind is int and isinstance(value, bool)):
+            raise InputError(self.source, self.key(name),
+                             f"must be {_KIND_NAMES[kind]}, got {type(value).__name__} {value!r}")
+        if kind is float and not math.isfinite(value):
+            raise InputError(self.source, self.key(name), "must be a finite number")
+        if check is not None and not check(value):
+            raise InputError(self.source, self.key(name), f"{rule}, got {value!r}")
+        return value
+
+    def table(self, name: str, required: bool = True) -> "_Table":
+        self.seen.add(name)
+        if name not in self.data:
+            if required:
+                raise InputError(self.source, self.key(name), "table is required")
+            return _Table(self.source, self.key(name), {})
+        return _Table(self.source, self.key(name), self.data[name])
+
+    def file(self, name: str) -> Path:
+        path = (self.source.parent / self.get(name, str)).resolve()
+        if not path.is_file():
+            raise InputError(self.source, self.key(name), f"file {path} does not exist")
+        return path
+
+    def done(self) -> None:
+        unknown = sorted(set(self.data) - self.seen)
+        if unknown:
+            raise InputError(self.source, self.key(unknown[0]), "unknown key")
+
+
+_KIND_NAMES = {float: "a number", int: "an integer", str: "a string", list: "an array", dict: "a table"}
+positive = (lambda v: v > 0, "must be > 0")
+non_negative = (lambda v: v >= 0, "must be >= 0")
+at_least_one = (lambda v: v >= 1, "must be >= 1")
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate a scenario file (everything but the checks against the DEM)."""
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(path, None, "scenario file does not exist")
+    try:
+        data = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(path, None, f"not valid TOML ({exc})") from None
+    except UnicodeDecodeError:
+        raise InputError(path, None, "not a UTF-8 text file") from None
+    top = _Table(path, "", data)
+    name = top.get("name", str)
+    description = top.get("description", str, "")
+    information = top.get("information", str, "full", lambda v: v in INFORMATION,
+                          f"must be one of {', '.join(INFORMATION)}")
+
+    files = top.table("files")
+    sumocfg = files.file("sumocfg")
+    terrain_path = files.file("terrain")
+    files.done()
+    sumo = read_sumocfg(sumocfg)
+
+    run = top.table("run")
+    duration = run.get("duration", float, check=positive[0], rule=positive[1])
+    step_length = run.get("step_length", float, 0.1, *positive)
+    seed = run.get("seed", int, 0, *non_negative)
+    run.done()
+
+    uav = top.table("uav")
+    limits = UavLimits(v_max=uav.get("v_max", float, check=positive[0], rule=positive[1]),
+                       omega_max=uav.get("omega_max", float, check=positive[0], rule=positive[1]),
+                       u_max=uav.get("u_max", float, check=positive[0], rule=positive[1]))
+    z_min = uav.get("z_min", float)
+    z_max = uav.get("z_max", float)
+    if not z_min < z_max:
+        raise InputError(path, "uav.z_min", f"must be < uav.z_max ({z_max}), got {z_min}")
+    constraints = FlightConstraints(
+        z_min=z_min, z_max=z_max,
+        safe_distance=uav.get("safe_distance", float, check=positive[0], rule=positive[1]),
+        terrain_margin=uav.get("terrain_margin", float, check=positive[0], rule=positive[1]),
+        tolerance=uav.get("constraint_tolerance", float, 0.05, *positive))
+    cone_angle = uav.get("cone_angle", float, check=lambda a: 0 < a < math.pi, rule="must be in (0, pi)")
+    count = uav.get("count", int, check=at_least_one[0], rule=at_least_one[1])
+    raw_initial = uav.get("initial", list)
+    if len(raw_initial) != count:
+        raise InputError(path, "uav.initial", f"must list uav.count = {count} states, got {len(raw_initial)}")
+    initial = []
+    for i, item in enumerate(raw_initial):
+        t = _Table(path, f"uav.initial[{i}]", item)
+        initial.append(InitialUav(t.get("x", float), t.get("y", float), t.get("z", float),
+                                  t.get("heading", float, 0.0)))
+        t.done()
+    uav.done()
+
+    obj = top.table("objective")
+    weights = ObjectiveWeights(beta=obj.get("beta", float, check=non_negative[0], rule=non_negative[1]),
+                               gamma=obj.get("gamma", float, check=non_negative[0], rule=non_negative[1]),
+                               c=obj.get("c", float, check=positive[0], rule=positive[1]))
+    obj.done()
+
+    plan = top.table("planner")
+    planner = PlannerSettings(
+        name=plan.get("name", str, "mpc", lambda v: v in PLANNERS, f"must be one of {', '.join(PLANNERS)}"),
+        h=plan.get("h", float, check=positive[0], rule=positive[1]),
+        N=plan.get("N", int, check=at_least_one[0], rule=at_least_one[1]),
+        levels=QuantisationLevels(lv=plan.get("lv", int, 1, *at_least_one), lw=plan.get("lw", int, 1, *at_least_one),
+                                  lu=plan.get("lu", int, 1, *at_least_one)),
+        samples_per_step=plan.get("samples_per_step", int, 1, *at_least_one))
+    plan.done()
+    ratio = planner.h / step_length
+    if abs(ratio - round(ratio)) > 1e-9:
+        raise InputError(path, "planner.h", f"must be a whole multiple of run.step_length ({step_length})")
+    top.done()
+    return Scenario(name=name, path=path.resolve(), sumo=sumo, terrain_path=terrain_path, duration=duration,
+                    step_length=step_length, seed=seed, limits=limits, constraints=constraints,
+                    cone_angle=cone_angle, initial=tuple(initial), objective=weights, planner=planner,
+                    information=information, description=description)
+
+
+def check_against_terrain(scenario: Scenario, terrain: Terrain) -> None:
+    """The DEM covers the network, and the initial UAV states satisfy (2)-(4)."""
+    from .roads import network_boundary
+
+    xmin, ymin, xmax, ymax = network_boundary(scenario.sumo.net)
+    txmin, tymin, txmax, tymax = terrain.bounds
+    if xmin < txmin or ymin < tymin or xmax > txmax or ymax > tymax:
+        raise InputError(scenario.path, "files.terrain",
+                         f"DEM {scenario.terrain_path.name} covers x {txmin:.1f}..{txmax:.1f}, "
+                         f"y {tymin:.1f}..{tymax:.1f} but the network spans x {xmin:.1f}..{xmax:.1f}, "
+                         f"y {ymin:.1f}..{ymax:.1f}")
+    for v in state_violations(scenario.initial_state(), terrain, scenario.constraints):
+        raise InputError(scenario.path, f"uav.initial[{v.uavs[0]}]", f"initial state breaks constraints: {v}")

@@ -1,0 +1,126 @@
+"""Run output: a self-describing run directory, written incrementally.
+
+    run.json         every resolved parameter, the DEM and SUMO files used, status
+    uavs.csv         t, uav, x, y, z, heading, v, omega, u          (one row per UAV and sample)
+    vehicles.csv     t, vehicle, x, y, z, speed, edge                (one row per vehicle and sample)
+    visibility.csv   t, uav, vehicle, in_cone, los_clear, distance   (one row per pair and sample)
+    plans.csv        t, uav, expanded, pruned_*, wall_time, objective (one row per UAV and period)
+
+Units: seconds, metres, radians, m/s, rad/s.  Rows are flushed as they are written,
+so an interrupted run keeps everything simulated so far; ``run.json`` says whether
+the run finished.  An existing, non-empty run directory is never overwritten
+unless asked.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import json
+import os
+import sys
+from pathlib import Path
+from typing import Any
+
+from . import __version__
+from .errors import InputError
+from .scenario import Scenario
+from .sim import RunOutcome, SampleRecord
+
+COLUMNS = {
+    "uavs.csv": ["t", "uav", "x", "y", "z", "heading", "v", "omega", "u"],
+    "vehicles.csv": ["t", "vehicle", "x", "y", "z", "speed", "edge"],
+    "visibility.csv": ["t", "uav", "vehicle", "in_cone", "los_clear", "distance"],
+    "plans.csv": ["t", "uav", "v", "omega", "u", "expanded", "pruned_altitude", "pruned_separation",
+                  "pruned_terrain", "wall_time", "objective"],
+}
+
+
+def prepare_run_dir(path: Path, overwrite: bool) -> Path:
+    """Create the run directory; refuse a non-empty existing one unless ``overwrite``."""
+    path = Path(path)
+    if path.exists() and not path.is_dir():
+        raise InputError(path, "--out", "exists and is not a directory")
+    if path.is_dir() and any(path.iterdir()):
+        if not overwrite:
+            raise InputError(path, "--out", "run directory exists and is not empty (use --overwrite)")
+        for name in (*COLUMNS, "run.json", "summary.json"):
+            (path / name).unlink(missing_ok=True)
+    path.mkdir(parents=True, exist_ok=True)
+    return path
+
+
+def _jsonable(value: Any) -> Any:
+    if dataclasses.is_dataclass(value):
+        return {f.name: _jsonable(getattr(value, f.name)) for f in dataclasses.fields(value)}
+    if isinstance(value, (list, tuple)):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _jsonable(v) for k, v in value.items()}
+    if isinstance(value, Path):
+        return str(value)
+    return value
+
+
+def _write_json(path: Path, data: dict) -> None:
+    tmp = path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(data, indent=2, sort_keys=False) + "\n")
+    os.replace(tmp, path)
+
+
+def _num(v: float) -> str:
+    return f"{v:.6f}"
+
+
+class TraceWriter:
+    """Observer writing the CSV files and ``run.json`` of one run."""
+
+    def __init__(self, run_dir: Path, scenario: Scenario, extra: dict | None = None) -> None:
+        self.run_dir = Path(run_dir)
+        self.info = {
+            "cosim_version": __version__,
+            "command": sys.argv,
+            "status": "running",
+            "scenario": _jsonable(scenario),
+            "files": {"scenario": str(scenario.path), "terrain": str(scenario.terrain_path),
+                      "sumocfg": str(scenario.sumo.config), "net": str(scenario.sumo.net),
+                      "routes": [str(p) for p in scenario.sumo.routes]},
+            **(extra or {}),
+        }
+        _write_json(self.run_dir / "run.json", self.info)
+        self._files = {name: open(self.run_dir / name, "w", newline="") for name in COLUMNS}
+        self._writers = {name: csv.writer(f) for name, f in self._files.items()}
+        for name, cols in COLUMNS.items():
+            self._writers[name].writerow(cols)
+
+    def sample(self, r: SampleRecord) -> None:
+        t = f"{r.time:.3f}"
+        u, c = r.uavs, r.controls
+        w = self._writers["uavs.csv"]
+        for i in range(len(u.x)):
+            w.writerow([t, i, _num(u.x[i]), _num(u.y[i]), _num(u.z[i]), _num(u.heading[i]),
+                        _num(c.v[i]), _num(c.omega[i]), _num(c.u[i])])
+        w = self._writers["vehicles.csv"]
+        for v in r.vehicles:
+            w.writerow([t, v.id, _num(v.x), _num(v.y), _num(v.z), _num(v.speed), v.edge])
+        w = self._writers["visibility.csv"]
+        for i in range(len(u.x)):
+            for j, v in enumerate(r.vehicles):
+                w.writerow([t, i, v.id, int(r.sight.in_cone[i, j]), int(r.sight.clear[i, j]),
+                            _num(r.sight.distance[i, j])])
+        if r.plan is not None:
+            w = self._writers["plans.csv"]
+            first, k = r.plan.first, r.plan.counters
+            for i in range(len(u.x)):
+                w.writerow([t, i, _num(first.v[i]), _num(first.omega[i]), _num(first.u[i]), k.expanded,
+                            k.pruned_altitude, k.pruned_separation, k.pruned_terrain, f"{k.wall_time:.6f}",
+                            f"{r.plan.objective:.9g}"])
+        for f in self._files.values():
+            f.flush()
+
+    def finish(self, outcome: RunOutcome) -> None:
+        for f in self._files.values():
+            f.close()
+        self.info.update(status=outcome.status, error=outcome.error, samples=outcome.samples,
+                         periods=outcome.periods, wall_time=dataclasses.asdict(outcome.times))
+        _write_json(self.run_dir / "run.json", self.info)

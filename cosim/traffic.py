@@ -1,0 +1,184 @@
+"""SUMO through libsumo: the only module that imports libsumo.
+
+One ``TrafficSession`` wraps one in-process SUMO simulation (libsumo allows one per
+process).  Each ``snapshot()`` is an immutable record of every vehicle's state plus
+the sets of vehicles that appeared and left since the previous snapshot, in the
+style of CARLA's SUMO bridge.  The session is always closed, also when a run fails.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import math
+import os
+import tempfile
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+from types import MappingProxyType
+from typing import Mapping
+
+from .errors import InputError
+
+with contextlib.redirect_stdout(io.StringIO()):  # libsumo prints a pyarrow version check
+    import libsumo
+
+
+@dataclass(frozen=True)
+class VehicleState:
+    """One vehicle at one instant.
+
+    x, y, z [m] (front bumper, on the draped road), speed [m/s], heading [rad,
+    counter-clockwise from east], edge / lane ids (internal junction lanes start
+    with ':'), lane_position [m] along the lane, route (edge ids) and route_index
+    (index of the current edge in it).
+    """
+
+    id: str
+    x: float
+    y: float
+    z: float
+    speed: float
+    heading: float
+    edge: str
+    lane: str
+    lane_position: float
+    route: tuple[str, ...]
+    route_index: int
+    vclass: str
+
+
+@dataclass(frozen=True)
+class TrafficSnapshot:
+    """Every vehicle in the network at ``time`` [s], sorted by id, and what changed."""
+
+    time: float
+    vehicles: tuple[VehicleState, ...]
+    appeared: frozenset[str]
+    left: frozenset[str]
+
+    @property
+    def by_id(self) -> Mapping[str, VehicleState]:
+        return MappingProxyType({v.id: v for v in self.vehicles})
+
+
+@dataclass(frozen=True)
+class SumoFiles:
+    """The files a ``.sumocfg`` points at (resolved paths)."""
+
+    config: Path
+    net: Path
+    routes: tuple[Path, ...]
+    additionals: tuple[Path, ...]
+
+
+def read_sumocfg(config: Path) -> SumoFiles:
+    """Resolve net, route and additional files of a SUMO configuration; check they exist."""
+    config = Path(config)
+    if not config.is_file():
+        raise InputError(config, None, "SUMO configuration file does not exist")
+    try:
+        root = ET.parse(config).getroot()
+    except ET.ParseError as exc:
+        raise InputError(config, None, f"not valid XML ({exc})") from None
+
+    def values(tag: str) -> list[Path]:
+        elem = root.find(f"input/{tag}")
+        if elem is None or not elem.get("value"):
+            return []
+        return [(config.parent / v.strip()).resolve() for v in elem.get("value").split(",") if v.strip()]
+
+    nets = values("net-file")
+    if len(nets) != 1:
+        raise InputError(config, "input/net-file", "must name exactly one network file")
+    files = SumoFiles(config.resolve(), nets[0], tuple(values("route-files")), tuple(values("additional-files")))
+    for path in (files.net, *files.routes, *files.additionals):
+        if not path.is_file():
+            raise InputError(config, "input", f"file {path} does not exist")
+    return files
+
+
+@contextlib.contextmanager
+def _captured_stderr():
+    """Capture what the C++ core writes to file descriptor 2 (SUMO's error reasons)."""
+    with tempfile.TemporaryFile(mode="w+b") as tmp:
+        saved = os.dup(2)
+        os.dup2(tmp.fileno(), 2)
+        text = io.StringIO()
+        try:
+            yield text
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            tmp.seek(0)
+            text.write(tmp.read().decode(errors="replace"))
+
+
+class TrafficSession:
+    """An in-process SUMO simulation.  Use as a context manager; always closed on exit."""
+
+    def __init__(self, files: SumoFiles, step_length: float, seed: int) -> None:
+        if libsumo.simulation.isLoaded():
+            raise RuntimeError("a libsumo simulation is already running in this process")
+        self.files = files
+        self.step_length = float(step_length)
+        args = ["sumo", "-c", str(files.config), "--step-length", repr(self.step_length), "--seed", str(int(seed)),
+                "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
+                "--begin", "0"]
+        with _captured_stderr() as err:
+            try:
+                libsumo.start(args)
+            except libsumo.TraCIException:
+                failed = True
+            else:
+                failed = False
+        if failed:
+            reason = " ".join(line.strip() for line in err.getvalue().splitlines() if line.strip())
+            reason = reason or "SUMO could not load the simulation"
+            raise InputError(files.config, None, f"SUMO refused it: {reason}")
+        self._known: frozenset[str] = frozenset()
+        self._closed = False
+
+    # ------------------------------------------------------------------ lifecycle
+    def close(self) -> None:
+        if not self._closed:
+            self._closed = True
+            with contextlib.suppress(Exception):
+                libsumo.close()
+
+    def __enter__(self) -> "TrafficSession":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # ------------------------------------------------------------------ stepping
+    @property
+    def time(self) -> float:
+        return libsumo.simulation.getTime()
+
+    def step(self) -> None:
+        """Advance SUMO by one step of ``step_length`` [s]."""
+        libsumo.simulationStep()
+
+    def snapshot(self) -> TrafficSnapshot:
+        """Immutable state of every vehicle now, plus appeared/left since the last snapshot."""
+        veh = libsumo.vehicle
+        states = []
+        for vid in sorted(veh.getIDList()):
+            x, y, z = veh.getPosition3D(vid)
+            states.append(VehicleState(
+                id=vid, x=x, y=y, z=z, speed=veh.getSpeed(vid),
+                heading=math.remainder(math.pi / 2 - math.radians(veh.getAngle(vid)), 2 * math.pi),
+                edge=veh.getRoadID(vid), lane=veh.getLaneID(vid), lane_position=veh.getLanePosition(vid),
+                route=tuple(veh.getRoute(vid)), route_index=veh.getRouteIndex(vid),
+                vclass=veh.getVehicleClass(vid)))
+        ids = frozenset(v.id for v in states)
+        snap = TrafficSnapshot(self.time, tuple(states), ids - self._known, self._known - ids)
+        self._known = ids
+        return snap
+
+    def pending_count(self) -> int:
+        """Vehicles still to depart or in the network (0 when the demand is exhausted)."""
+        return libsumo.simulation.getMinExpectedNumber()
