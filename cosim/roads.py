@@ -58,7 +58,9 @@ def run_sumo(program: str, args: list[str]) -> None:
         cmd = [str(home / "bin" / program)]
     proc = subprocess.run(cmd + [str(a) for a in args], env=sumo_env(), capture_output=True, text=True)
     if proc.returncode != 0:
-        detail = (proc.stderr or proc.stdout).strip().splitlines()
+        detail = [line.strip() for line in (proc.stderr or proc.stdout).splitlines() if line.strip()]
+        if not detail:
+            detail = [f"exited with code {proc.returncode} and no message"]
         raise SumoToolError(f"{program} failed: {' | '.join(detail[-5:])}")
 
 

@@ -1,7 +1,8 @@
 """SUMO through libsumo: the only module that imports libsumo.
 
 One ``TrafficSession`` wraps one in-process SUMO simulation (libsumo allows one per
-process).  Each ``snapshot()`` is an immutable record of every vehicle's state plus
+process).  Its clock is SUMO's step time: the first snapshot is the state after
+step 0 (time 0, vehicles departing at 0 already inserted), like SUMO's FCD output.  Each ``snapshot()`` is an immutable record of every vehicle's state plus
 the sets of vehicles that appeared and left since the previous snapshot, in the
 style of CARLA's SUMO bridge.  The session is always closed, also when a run fails.
 """
@@ -96,7 +97,27 @@ def read_sumocfg(config: Path) -> SumoFiles:
     for path in (files.net, *files.routes, *files.additionals):
         if not path.is_file():
             raise InputError(config, "input", f"file {path} does not exist")
+        try:
+            for _ in ET.iterparse(path):
+                pass
+        except ET.ParseError as exc:
+            raise InputError(path, None, f"not well-formed XML ({exc})") from None
     return files
+
+
+def preflight(args: list[str], config: Path) -> None:
+    """Load the simulation once in a separate ``sumo`` process (``--end 0``).
+
+    libsumo crashes the whole process on some broken inputs instead of raising;
+    a child process turns that into a clear error with SUMO's own reason.
+    """
+    from .roads import run_sumo, SumoToolError
+
+    try:
+        run_sumo("sumo", args[1:] + ["--end", "0"])
+    except SumoToolError as exc:
+        reason = str(exc).removeprefix("sumo failed: ").strip() or "sumo could not load it"
+        raise InputError(config, None, f"SUMO refused it: {reason}") from None
 
 
 @contextlib.contextmanager
@@ -126,6 +147,7 @@ class TrafficSession:
         args = ["sumo", "-c", str(files.config), "--step-length", repr(self.step_length), "--seed", str(int(seed)),
                 "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
                 "--begin", "0"]
+        preflight(args, files.config)
         with _captured_stderr() as err:
             try:
                 libsumo.start(args)
@@ -139,6 +161,7 @@ class TrafficSession:
             raise InputError(files.config, None, f"SUMO refused it: {reason}")
         self._known: frozenset[str] = frozenset()
         self._closed = False
+        libsumo.simulationStep()  # execute step 0: vehicles departing at t = 0 are inserted
 
     # ------------------------------------------------------------------ lifecycle
     def close(self) -> None:
@@ -156,7 +179,11 @@ class TrafficSession:
     # ------------------------------------------------------------------ stepping
     @property
     def time(self) -> float:
-        return libsumo.simulation.getTime()
+        """Time [s] of the state SUMO holds: the last executed step, as in SUMO's FCD output.
+
+        (libsumo's ``getTime()`` already names the next step to run.)
+        """
+        return round(libsumo.simulation.getTime() - self.step_length, 9)
 
     def step(self) -> None:
         """Advance SUMO by one step of ``step_length`` [s]."""

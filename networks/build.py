@@ -84,7 +84,7 @@ def build_jacksboro() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         flat = Path(tmp) / "flat.net.xml"
         roads.generate_grid(flat, nx=5, ny=5, spacing=650.0, speed=15.0)
-        roads.drape_network(flat, terrain, out / "jacksboro.net.xml", max_spacing=terrain.cell_size,
+        roads.drape_network(flat, terrain, out / "jacksboro.net.xml", max_spacing=10.0,
                             offset=(6400.0, -8400.0))
     write_demand(out, "jacksboro", seed=5, count=5, speed=12.0, accel=2.0, decel=4.5, min_distance=2000.0,
                  comment="rural traffic at up to 12 m/s; UAVs fly at up to 25 m/s")
