@@ -135,13 +135,13 @@ def drape_plain(prefix: Path, terrain: Terrain, out_prefix: Path, max_spacing: f
     edges.write(f"{out_prefix}.edg.xml")
 
 
-def build_from_plain(prefix: Path, out_net: Path) -> None:
+def build_from_plain(prefix: Path, out_net: Path, extra: tuple[str, ...] = ()) -> None:
     """netconvert plain XML (with z) into a ``.net.xml``, keeping coordinates."""
     args = ["--node-files", f"{prefix}.nod.xml", "--edge-files", f"{prefix}.edg.xml"]
     for kind, flag in (("con", "--connection-files"), ("tll", "--tllogic-files"), ("typ", "--type-files")):
         if Path(f"{prefix}.{kind}.xml").is_file():
             args += [flag, f"{prefix}.{kind}.xml"]
-    run_sumo("netconvert", args + ["--offset.disable-normalization", "--output-file", out_net])
+    run_sumo("netconvert", args + ["--offset.disable-normalization", *extra, "--output-file", out_net])
 
 
 def drape_network(net_in: Path, terrain: Terrain, net_out: Path, max_spacing: float | None = None,

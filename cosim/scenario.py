@@ -14,7 +14,11 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Callable
 
+import numpy as np
+
 from .errors import InputError
+from .objective import AGGREGATIONS
+from .predict import SPEED_MODELS, WEIGHTINGS, PredictionSettings
 from .terrain import Terrain
 from .traffic import SumoFiles, read_sumocfg
 from .uav import FlightConstraints, QuantisationLevels, UavLimits, UavState, state_violations
@@ -35,11 +39,13 @@ class InitialUav:
 
 @dataclass(frozen=True)
 class ObjectiveWeights:
-    """Weights of objective (7): beta (pairwise QoS sum), gamma (energy), c (QoS of unseen = -c)."""
+    """Weights of objective (7): beta (pairwise QoS sum), gamma (energy), c (QoS of unseen = -c),
+    and how a vehicle's route hypotheses are combined ("worst" or "mean")."""
 
     beta: float
     gamma: float
     c: float
+    aggregation: str = "worst"
 
 
 @dataclass(frozen=True)
@@ -56,6 +62,17 @@ class PlannerSettings:
     def horizon(self) -> float:
         """T = N h [s]."""
         return self.N * self.h
+
+    def sample_times(self):
+        """Objective sample times [s] after the plan time and their weights [s].
+
+        ``samples_per_step`` equally spaced samples in each of the N steps, each at the
+        end of its sub-interval, each weighing h / samples_per_step (the paper: one
+        sample at the end of each step, weight h).
+        """
+        k = np.arange(1, self.N * self.samples_per_step + 1)
+        step = self.h / self.samples_per_step
+        return k * step, np.full(len(k), step)
 
 
 @dataclass(frozen=True)
@@ -76,6 +93,7 @@ class Scenario:
     objective: ObjectiveWeights
     planner: PlannerSettings
     information: str = "full"
+    prediction: PredictionSettings = PredictionSettings()
     description: str = ""
 
     @property
@@ -208,8 +226,19 @@ def load_scenario(path: str | Path) -> Scenario:
     obj = top.table("objective")
     weights = ObjectiveWeights(beta=obj.get("beta", float, check=non_negative[0], rule=non_negative[1]),
                                gamma=obj.get("gamma", float, check=non_negative[0], rule=non_negative[1]),
-                               c=obj.get("c", float, check=positive[0], rule=positive[1]))
+                               c=obj.get("c", float, check=positive[0], rule=positive[1]),
+                               aggregation=obj.get("aggregation", str, "worst", lambda v: v in AGGREGATIONS,
+                                                   f"must be one of {', '.join(AGGREGATIONS)}"))
     obj.done()
+
+    pred = top.table("prediction", required=False)
+    prediction = PredictionSettings(
+        speed_model=pred.get("speed_model", str, "constant", lambda v: v in SPEED_MODELS,
+                             f"must be one of {', '.join(SPEED_MODELS)}"),
+        weights=pred.get("weights", str, "uniform", lambda v: v in WEIGHTINGS,
+                         f"must be one of {', '.join(WEIGHTINGS)}"),
+        max_hypotheses=pred.get("max_hypotheses", int, 64, *at_least_one))
+    pred.done()
 
     plan = top.table("planner")
     planner = PlannerSettings(
@@ -227,7 +256,7 @@ def load_scenario(path: str | Path) -> Scenario:
     return Scenario(name=name, path=path.resolve(), sumo=sumo, terrain_path=terrain_path, duration=duration,
                     step_length=step_length, seed=seed, limits=limits, constraints=constraints,
                     cone_angle=cone_angle, initial=tuple(initial), objective=weights, planner=planner,
-                    information=information, description=description)
+                    information=information, prediction=prediction, description=description)
 
 
 def check_against_terrain(scenario: Scenario, terrain: Terrain) -> None:

@@ -1,10 +1,11 @@
 """The co-simulation loop.
 
-Every planner period h:  traffic snapshot -> ``planner.plan(observation)`` -> the
-first input is applied (MPC2) -> UAVs integrated exactly to the next period, while
-SUMO advances in steps of ``step_length``.  At every SUMO step a ``SampleRecord``
-(UAV states and inputs, vehicle states, pairwise sight) goes to the observers
-(trace files, recordings, metrics); observers never reach into the planner.
+At every SUMO step (``step_length``): the UAVs' exact positions, the pairwise sight
+(cone and line of sight) and the information update (which vehicles the team
+knows).  Every planner period h: route prediction of the known vehicles ->
+``planner.plan(observation)`` -> its first input is applied (MPC2) until the next
+period.  Each step's ``SampleRecord`` goes to the observers (trace files,
+recordings, metrics); observers never reach into the planner.
 """
 
 from __future__ import annotations
@@ -15,7 +16,9 @@ from typing import Callable, Protocol, Sequence
 
 import numpy as np
 
-from .planners import Observation, Planner, PlanResult, VehicleEstimate
+from .information import InformationModel
+from .planners import Observation, Planner, PlanResult
+from .predict import RoutePredictor, VehiclePrediction
 from .scenario import Scenario
 from .terrain import Terrain
 from .traffic import TrafficSession, TrafficSnapshot, VehicleState
@@ -32,8 +35,10 @@ class SampleRecord:
     """Everything observed at one sample time [s] (every SUMO step).
 
     ``uavs`` and ``controls`` are arrays over UAVs; ``vehicles`` is the SUMO snapshot's
-    tuple; ``sight`` is (UAVs x vehicles); ``plan`` is set on samples where the
-    planner ran (period starts), else None.
+    tuple; ``sight`` is (UAVs x vehicles); ``observed`` (per vehicle) says whether some
+    UAV saw it at this sample and ``known`` whether the planner knows it (always in the
+    full information mode).  On samples where the planner ran (period starts) ``plan``
+    and ``predictions`` are set, else None and ().
     """
 
     index: int
@@ -42,7 +47,10 @@ class SampleRecord:
     controls: Control
     vehicles: tuple[VehicleState, ...]
     sight: Sight
-    plan: PlanResult | None
+    observed: np.ndarray
+    known: np.ndarray
+    plan: PlanResult | None = None
+    predictions: tuple[VehiclePrediction, ...] = ()
     appeared: frozenset[str] = frozenset()
     left: frozenset[str] = frozenset()
 
@@ -52,6 +60,7 @@ class TimeShares:
     """Wall time [s] spent per part of the loop."""
 
     sumo: float = 0.0
+    prediction: float = 0.0
     planner: float = 0.0
     visibility: float = 0.0
     observers: float = 0.0
@@ -73,14 +82,60 @@ class Observer(Protocol):
     def finish(self, outcome: RunOutcome) -> None: ...
 
 
-def observe(snapshot: TrafficSnapshot) -> tuple[VehicleEstimate, ...]:
-    """Full information: the planner gets every vehicle's true state."""
-    return tuple(VehicleEstimate(v.id, v.x, v.y, v.z, v.speed, v.heading, v.edge, v.lane, v.lane_position)
-                 for v in snapshot.vehicles)
-
-
 def vehicle_positions(vehicles: Sequence[VehicleState]) -> np.ndarray:
     return np.array([[v.x, v.y, v.z] for v in vehicles], dtype=float).reshape(-1, 3)
+
+
+def predict_known(predictor: RoutePredictor, information: InformationModel, now: float,
+                  times: np.ndarray) -> tuple[VehiclePrediction, ...]:
+    """Route hypotheses of every vehicle the planner knows, at ``times`` [s] after ``now``."""
+    out = []
+    for obs in information.known():
+        v = obs.state
+        out.append(predictor.predict(v.id, v.lane, v.lane_position, v.speed, v.vclass, times, obs.time,
+                                     age=round(now - obs.time, 9), route=v.route))
+    return tuple(out)
+
+
+class _Loop:
+    """One run's mutable bookkeeping (kept out of the pure parts)."""
+
+    def __init__(self, scenario: Scenario, terrain: Terrain, planner: Planner, observers: Sequence[Observer],
+                 shares: TimeShares) -> None:
+        self.scenario, self.terrain, self.planner, self.observers, self.shares = \
+            scenario, terrain, planner, observers, shares
+        self.information = InformationModel(scenario.information)
+        self.predictor = RoutePredictor(scenario.sumo.net, scenario.prediction)
+        self.times, self.weights = scenario.planner.sample_times()
+
+    def look(self, t: float, uavs: UavState, snapshot: TrafficSnapshot) -> tuple[Sight, np.ndarray, np.ndarray]:
+        """Constraint check, sight of every pair, and the information update at one sample."""
+        broken = state_violations(uavs, self.terrain, self.scenario.constraints)
+        if broken:
+            raise ConstraintViolation(f"t={t:.2f} s: {broken[0]}")
+        tick = time.perf_counter()
+        pairs = sight(uavs.position(), vehicle_positions(snapshot.vehicles), self.terrain,
+                      self.scenario.cone_angle)
+        self.shares.visibility += time.perf_counter() - tick
+        observed = pairs.seen.any(axis=0)
+        self.information.update(t, snapshot.vehicles, observed)
+        known = np.array([self.information.is_known(v.id) for v in snapshot.vehicles], dtype=bool)
+        return pairs, observed, known
+
+    def plan(self, t: float, uavs: UavState) -> tuple[PlanResult, tuple[VehiclePrediction, ...]]:
+        tick = time.perf_counter()
+        predictions = predict_known(self.predictor, self.information, t, np.concatenate([[0.0], self.times]))
+        self.shares.prediction += time.perf_counter() - tick
+        tick = time.perf_counter()
+        result = self.planner.plan(Observation(t, uavs, predictions, self.times, self.weights))
+        self.shares.planner += time.perf_counter() - tick
+        return result, predictions
+
+    def emit(self, record: SampleRecord) -> None:
+        tick = time.perf_counter()
+        for obs in self.observers:
+            obs.sample(record)
+        self.shares.observers += time.perf_counter() - tick
 
 
 def run(scenario: Scenario, terrain: Terrain, planner: Planner, observers: Sequence[Observer] = (),
@@ -89,44 +144,39 @@ def run(scenario: Scenario, terrain: Terrain, planner: Planner, observers: Seque
     outcome = RunOutcome()
     shares = outcome.times
     started = time.perf_counter()
-    h = scenario.planner.h
-    dt = scenario.step_length
+    h, dt = scenario.planner.h, scenario.step_length
     steps_per_period = int(round(h / dt))
-    periods = int(np.ceil(scenario.duration / h - 1e-9))
     total_steps = int(round(scenario.duration / dt))
     state = scenario.initial_state()
+    loop = _Loop(scenario, terrain, planner, observers, shares)
+    control = _hover(state)
     try:
         with TrafficSession(scenario.sumo, dt, scenario.seed) as traffic:
             snapshot = traffic.snapshot()
-            index = 0
-            for period in range(periods):
-                t0 = period * h
+            period_start = state
+            for index in range(total_steps + 1):
+                t = round(index * dt, 9)
+                offset = index % steps_per_period
+                uavs = step(period_start, control, offset * dt) if offset else period_start
+                pairs, observed, known = loop.look(t, uavs, snapshot)
+                plan, predictions = None, ()
+                if offset == 0 and index < total_steps:
+                    plan, predictions = loop.plan(t, uavs)
+                    control = plan.first
+                    outcome.periods += 1
+                loop.emit(SampleRecord(index, t, uavs, control, snapshot.vehicles, pairs, observed, known,
+                                       plan, predictions, snapshot.appeared, snapshot.left))
+                outcome.samples = index + 1
+                if index == total_steps:
+                    break
                 tick = time.perf_counter()
-                plan = planner.plan(Observation(t0, state, observe(snapshot)))
-                shares.planner += time.perf_counter() - tick
-                control = plan.first
-                for s in range(steps_per_period):
-                    if index > total_steps:
-                        break
-                    now = step(state, control, s * dt)
-                    _emit(index, t0 + s * dt, now, control, snapshot, plan if s == 0 else None,
-                          scenario, terrain, observers, shares)
-                    index += 1
-                    if index > total_steps:
-                        break
-                    tick = time.perf_counter()
-                    traffic.step()
-                    snapshot = traffic.snapshot()
-                    shares.sumo += time.perf_counter() - tick
-                state = step(state, control, h)
-                outcome.periods = period + 1
-                if progress is not None:
-                    progress((period + 1) * h, len(snapshot.vehicles))
-            if index <= total_steps:  # the final sample at t = duration
-                _emit(index, total_steps * dt, state, _hover(state), snapshot, None, scenario, terrain,
-                      observers, shares)
-                index += 1
-            outcome.samples = index
+                traffic.step()
+                snapshot = traffic.snapshot()
+                shares.sumo += time.perf_counter() - tick
+                if (index + 1) % steps_per_period == 0:
+                    period_start = step(period_start, control, h)
+                    if progress is not None:
+                        progress(round((index + 1) * dt, 9), len(snapshot.vehicles))
         outcome.status = "finished"
     except KeyboardInterrupt:
         outcome.status, outcome.error = "interrupted", "KeyboardInterrupt"
@@ -144,20 +194,3 @@ def run(scenario: Scenario, terrain: Terrain, planner: Planner, observers: Seque
 def _hover(state: UavState) -> Control:
     zeros = np.zeros(len(state.x))
     return Control(zeros, zeros.copy(), zeros.copy())
-
-
-def _emit(index: int, t: float, uavs: UavState, control: Control, snapshot: TrafficSnapshot,
-          plan: PlanResult | None, scenario: Scenario, terrain: Terrain, observers: Sequence[Observer],
-          shares: TimeShares) -> None:
-    broken = state_violations(uavs, terrain, scenario.constraints)
-    if broken:
-        raise ConstraintViolation(f"t={t:.2f} s: {broken[0]}")
-    tick = time.perf_counter()
-    pairs = sight(uavs.position(), vehicle_positions(snapshot.vehicles), terrain, scenario.cone_angle)
-    shares.visibility += time.perf_counter() - tick
-    record = SampleRecord(index, round(t, 9), uavs, control, snapshot.vehicles, pairs, plan,
-                          snapshot.appeared, snapshot.left)
-    tick = time.perf_counter()
-    for obs in observers:
-        obs.sample(record)
-    shares.observers += time.perf_counter() - tick

@@ -2,9 +2,10 @@
 
     run.json         every resolved parameter, the DEM and SUMO files used, status
     uavs.csv         t, uav, x, y, z, heading, v, omega, u          (one row per UAV and sample)
-    vehicles.csv     t, vehicle, x, y, z, speed, edge                (one row per vehicle and sample)
+    vehicles.csv     t, vehicle, x, y, z, speed, edge, observed, known (one row per vehicle and sample)
     visibility.csv   t, uav, vehicle, in_cone, los_clear, distance   (one row per pair and sample)
-    plans.csv        t, uav, expanded, pruned_*, wall_time, objective (one row per UAV and period)
+    plans.csv        t, uav, v, omega, u, expanded, pruned_*, wall_time, objective (per UAV and period)
+    predictions.csv  t, vehicle, observed_at, age, hypotheses, cut     (per known vehicle and period)
 
 Units: seconds, metres, radians, m/s, rad/s.  Rows are flushed as they are written,
 so an interrupted run keeps everything simulated so far; ``run.json`` says whether
@@ -29,10 +30,11 @@ from .sim import RunOutcome, SampleRecord
 
 COLUMNS = {
     "uavs.csv": ["t", "uav", "x", "y", "z", "heading", "v", "omega", "u"],
-    "vehicles.csv": ["t", "vehicle", "x", "y", "z", "speed", "edge"],
+    "vehicles.csv": ["t", "vehicle", "x", "y", "z", "speed", "edge", "observed", "known"],
     "visibility.csv": ["t", "uav", "vehicle", "in_cone", "los_clear", "distance"],
     "plans.csv": ["t", "uav", "v", "omega", "u", "expanded", "pruned_altitude", "pruned_separation",
                   "pruned_terrain", "wall_time", "objective"],
+    "predictions.csv": ["t", "vehicle", "observed_at", "age", "hypotheses", "cut"],
 }
 
 
@@ -101,8 +103,8 @@ class TraceWriter:
             w.writerow([t, i, _num(u.x[i]), _num(u.y[i]), _num(u.z[i]), _num(u.heading[i]),
                         _num(c.v[i]), _num(c.omega[i]), _num(c.u[i])])
         w = self._writers["vehicles.csv"]
-        for v in r.vehicles:
-            w.writerow([t, v.id, _num(v.x), _num(v.y), _num(v.z), _num(v.speed), v.edge])
+        for v, seen, known in zip(r.vehicles, r.observed, r.known):
+            w.writerow([t, v.id, _num(v.x), _num(v.y), _num(v.z), _num(v.speed), v.edge, int(seen), int(known)])
         w = self._writers["visibility.csv"]
         for i in range(len(u.x)):
             for j, v in enumerate(r.vehicles):
@@ -115,6 +117,9 @@ class TraceWriter:
                 w.writerow([t, i, _num(first.v[i]), _num(first.omega[i]), _num(first.u[i]), k.expanded,
                             k.pruned_altitude, k.pruned_separation, k.pruned_terrain, f"{k.wall_time:.6f}",
                             f"{r.plan.objective:.9g}"])
+        w = self._writers["predictions.csv"]
+        for p in r.predictions:
+            w.writerow([t, p.id, f"{p.observed_at:.3f}", f"{p.age:.3f}", p.count, p.cut])
         for f in self._files.values():
             f.flush()
 

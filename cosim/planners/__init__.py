@@ -12,37 +12,32 @@ from typing import Protocol
 
 import numpy as np
 
+from ..predict import VehiclePrediction
 from ..scenario import Scenario
 from ..terrain import Terrain
 from ..uav import Control, UavState
 
 
 @dataclass(frozen=True, eq=False)
-class VehicleEstimate:
-    """What the planner knows of one vehicle: position [m], speed [m/s], heading [rad]."""
-
-    id: str
-    x: float
-    y: float
-    z: float
-    speed: float
-    heading: float
-    edge: str = ""
-    lane: str = ""
-    lane_position: float = 0.0
-
-
-@dataclass(frozen=True, eq=False)
 class Observation:
-    """Input of a planner at time [s]: the UAV team state and the known vehicles."""
+    """Input of a planner at ``time`` [s]: the UAV team state and the known vehicles' predictions.
+
+    ``sample_times`` (S,) [s after ``time``] and ``sample_weights`` (S,) [s] are the
+    objective's samples; each prediction's ``positions`` has S + 1 samples, index 0
+    being the estimated position now.
+    """
 
     time: float
     uavs: UavState
-    vehicles: tuple[VehicleEstimate, ...]
+    predictions: tuple[VehiclePrediction, ...]
+    sample_times: np.ndarray
+    sample_weights: np.ndarray
 
     def vehicle_positions(self) -> np.ndarray:
-        """(L, 3) positions [m] of the known vehicles."""
-        return np.array([[v.x, v.y, v.z] for v in self.vehicles], dtype=float).reshape(-1, 3)
+        """(L, 3) estimated current positions [m] (weighted mean over hypotheses)."""
+        if not self.predictions:
+            return np.zeros((0, 3))
+        return np.array([(p.weights[:, None] * p.positions[:, 0]).sum(axis=0) for p in self.predictions])
 
 
 @dataclass(frozen=True)
