@@ -133,3 +133,19 @@ def test_sampled_points_lie_on_the_lane_shapes(tmp_path):
             d = np.min([np.linalg.norm(np.cross(b - a, q - a)) / max(np.linalg.norm(b - a), 1e-9)
                         + max(0.0, np.dot(q - b, a - b) < 0) for a, b in zip(pts[:-1], pts[1:])])
             assert d < 1e-6
+
+
+def test_hypotheses_cover_sumo_ground_truth_on_hills():
+    """The benchmark's check, on the default scenario: every vehicle-period's real lanes
+    lie on one hypothesis, and real positions are within the stated tolerance."""
+    import importlib.util
+
+    from .conftest import HILLS, ROOT
+
+    spec = importlib.util.spec_from_file_location("coverage", ROOT / "benchmarks" / "prediction_coverage.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    c = module.measure(HILLS, tolerance=0.5, relative=0.15)
+    assert c.scored > 100
+    assert c.on_route == c.scored
+    assert c.covered == c.scored
