@@ -139,11 +139,13 @@ def test_hypotheses_cover_sumo_ground_truth_on_hills():
     """The benchmark's check, on the default scenario: every vehicle-period's real lanes
     lie on one hypothesis, and real positions are within the stated tolerance."""
     import importlib.util
+    import sys
 
     from .conftest import HILLS, ROOT
 
     spec = importlib.util.spec_from_file_location("coverage", ROOT / "benchmarks" / "prediction_coverage.py")
     module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # dataclasses look their module up there
     spec.loader.exec_module(module)
     c = module.measure(HILLS, tolerance=0.5, relative=0.15)
     assert c.scored > 100
