@@ -42,12 +42,14 @@ class Observation:
 
 @dataclass(frozen=True)
 class SearchCounters:
-    """Work done by one plan: nodes expanded, branches pruned per constraint, wall time [s]."""
+    """Work done by one plan: nodes expanded, branches pruned per constraint (2), (3), (4)
+    and by the objective bound, wall time [s]."""
 
     expanded: int = 0
     pruned_altitude: int = 0
     pruned_separation: int = 0
     pruned_terrain: int = 0
+    pruned_bound: int = 0
     wall_time: float = 0.0
 
 
@@ -84,6 +86,10 @@ class PlannerError(RuntimeError):
 def make_planner(scenario: Scenario, terrain: Terrain) -> Planner:
     """The planner a scenario names."""
     name = scenario.planner.name
+    if name == "mpc":
+        from .mpc import MpcPlanner
+
+        return MpcPlanner(scenario, terrain)
     if name == "nearest":
         from .nearest import NearestPlanner
 

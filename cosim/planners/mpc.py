@@ -1,0 +1,301 @@
+"""The paper's planner: optimisation procedure OS inside the MPC loop MPC1-MPC3.
+
+OS searches all input sequences of the K UAVs from the quantised set (8),
+piecewise constant over N steps of length h, for the one maximising objective (7)
+subject to (2), (3), (4) checked continuously along every branch; MPC applies its
+first input and re-plans every h.
+
+How the search is organised (exact: it returns the maximum over all feasible
+sequences, as a plain exhaustive search would; the test suite checks this):
+
+1. *One tree per UAV.*  Constraints (2) and (4), the camera cone and the line of
+   sight depend on one UAV's own trajectory only, so each UAV's tree of b^N
+   sequences (b = |set (8)|) is expanded level by level, a node's children only if
+   the node's piece keeps (2) and (4) (the paper's Fig. 3 cuts), sharing prefixes:
+   b + b^2 + ... + b^N nodes, not b^(NK).  Each node's QoS Lc_ijr towards every
+   hypothesis r of every vehicle j is computed at the node's samples.
+2. *Joint branch and bound.*  UAVs are fixed one at a time.  For a partial
+   assignment, every term of (7) is bounded from above by replacing the free UAVs'
+   QoS with their elementwise maxima over their feasible sequences and their
+   effort with its minimum (each term is non-decreasing in every QoS value).  A
+   branch whose bound is below the best value found is cut; constraint (3) is
+   checked for every pair of UAVs before a branch is extended (and, for the last
+   UAV, in order of value until the first feasible one).
+3. *Ties* are broken deterministically: among sequences of equal value (within
+   1e-12 relative, which absorbs round-off) the one whose tuple of per-UAV sequence
+   indices is lexicographically smallest wins, a UAV's sequences being numbered
+   lexicographically by their inputs' indices in set (8) (``uav.control_set``).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..objective import aggregate_hypotheses, combine, qos
+from ..scenario import Scenario
+from ..terrain import Terrain
+from ..uav import (Control, UavState, altitude_ok, control_set, sample_piece, separation_ok, state_violations,
+                   step, substeps, terrain_ok)
+from ..visibility import in_cone
+from . import Observation, PlannerError, PlanResult, SearchCounters
+
+
+@dataclass(frozen=True, eq=False)
+class Targets:
+    """Vehicle hypotheses at the objective's samples: positions (S, L, R, 3) [m], weights (L, R).
+
+    Vehicles have different numbers of hypotheses; padding entries repeat a real one
+    and weigh 0 (ignored by the aggregation).
+    """
+
+    positions: np.ndarray
+    weights: np.ndarray
+
+    @staticmethod
+    def from_observation(obs: Observation) -> "Targets":
+        S = len(obs.sample_times)
+        L = len(obs.predictions)
+        R = max((p.count for p in obs.predictions), default=1)
+        pos = np.zeros((S, L, R, 3))
+        w = np.zeros((L, R))
+        for j, p in enumerate(obs.predictions):
+            pos[:, j, :p.count] = np.swapaxes(p.positions[:, 1:], 0, 1)
+            pos[:, j, p.count:] = pos[:, j, :1]
+            w[j, :p.count] = np.where(p.weights > 0, p.weights, 0.0)
+        return Targets(pos, w)
+
+
+@dataclass(frozen=True, eq=False)
+class UavTree:
+    """The feasible part of one UAV's tree after N levels.
+
+    Per leaf (a feasible sequence of N inputs): its control indices (n, N), its
+    QoS at every sample (n, S, L, R), its integrated effort [(m/s + rad/s) s] (n,),
+    and, per level, the index of its node at that level (N, n).  ``levels`` keeps per
+    level the node states at the piece ends and the sampled pieces used for (3).
+    """
+
+    leaf_controls: np.ndarray
+    leaf_qos: np.ndarray
+    leaf_effort: np.ndarray
+    leaf_nodes: np.ndarray
+    level_samples: list
+    level_controls: list
+    level_ends: list
+    expanded: int
+    pruned_altitude: int
+    pruned_terrain: int
+
+
+def node_qos(positions: np.ndarray, targets: np.ndarray, terrain: Terrain, cone_angle: float, c: float):
+    """Lc of observers (M, 3) towards targets (L, R, 3): (M, L, R)."""
+    L, R = targets.shape[:2]
+    flat = targets.reshape(-1, 3)
+    cone = in_cone(positions, flat, cone_angle)
+    distance = np.linalg.norm(positions[:, None, :] - flat[None, :, :], axis=-1)
+    seen = np.zeros_like(cone)
+    if cone.any():
+        ground = terrain.height(flat[:, 0], flat[:, 1])
+        lifted = flat.copy()
+        lifted[:, 2] = np.maximum(flat[:, 2], np.where(np.isnan(ground), flat[:, 2], ground))
+        i, j = np.nonzero(cone)
+        seen[i, j] = terrain.line_of_sight(positions[i], lifted[j])
+    return qos(seen, distance, c).reshape(len(positions), L, R)
+
+
+def build_tree(start: UavState, controls: Control, scenario: Scenario, terrain: Terrain, targets: Targets,
+               n_sub: int) -> UavTree:
+    """Expand one UAV's tree level by level, cutting nodes that break (2) or (4)."""
+    h, N, sps = scenario.planner.h, scenario.planner.N, scenario.planner.samples_per_step
+    b = len(controls.v)
+    offsets = h * np.arange(1, sps + 1) / sps
+    parents = UavState(*(np.atleast_1d(a).astype(float) for a in (start.x, start.y, start.z, start.heading)))
+    parent_qos = np.zeros((1, 0) + targets.weights.shape)
+    parent_effort = np.zeros(1)
+    parent_path = np.zeros((1, 0), dtype=np.intp)
+    parent_nodes = np.zeros((1, 0), dtype=np.intp)
+    level_samples, level_controls, level_ends = [], [], []
+    expanded = pruned_alt = pruned_ter = 0
+    for k in range(N):
+        m = len(parents.x)
+        rep = np.repeat(np.arange(m), b)
+        ctl_idx = np.tile(np.arange(b), m)
+        src = parents[rep]
+        ctl = controls[ctl_idx]
+        ends = step(src, ctl, h)
+        samples = sample_piece(src, ctl, h, n_sub)
+        alt = altitude_ok(ends, scenario.constraints)
+        ter = terrain_ok(samples, ctl, h, terrain, scenario.constraints)
+        expanded += len(rep)
+        pruned_alt += int((~alt).sum())
+        pruned_ter += int((alt & ~ter).sum())
+        keep = np.flatnonzero(alt & ter)
+        src, ctl, ends = src[keep], ctl[keep], ends[keep]
+        samples = samples[keep]
+        q = np.empty((len(keep), sps) + targets.weights.shape)
+        for s, off in enumerate(offsets):
+            pos = step(src, ctl, off).position() if s < sps - 1 else ends.position()
+            q[:, s] = node_qos(pos, targets.positions[k * sps + s], terrain, scenario.cone_angle,
+                               scenario.objective.c)
+        parent_qos = np.concatenate([parent_qos[rep[keep]], q], axis=1)
+        parent_effort = parent_effort[rep[keep]] + h * ctl.effort()
+        parent_path = np.concatenate([parent_path[rep[keep]], ctl_idx[keep, None]], axis=1)
+        parent_nodes = np.concatenate([parent_nodes[rep[keep]], np.arange(len(keep))[:, None]], axis=1)
+        level_samples.append(samples)
+        level_controls.append(ctl)
+        level_ends.append(ends)
+        parents = ends
+    return UavTree(parent_path, parent_qos, parent_effort, parent_nodes.T.copy(), level_samples, level_controls,
+                   level_ends, expanded, pruned_alt, pruned_ter)
+
+
+class _Search:
+    """Branch and bound over the UAVs' trees (see the module docstring)."""
+
+    def __init__(self, trees: list[UavTree], targets: Targets, weights: np.ndarray, scenario: Scenario,
+                 n_sub: int) -> None:
+        self.trees, self.targets, self.scenario, self.n_sub = trees, targets, scenario, n_sub
+        self.w = weights  # (S,) sample weights [s]
+        self.agg = scenario.objective.aggregation
+        self.beta, self.gamma = scenario.objective.beta, scenario.objective.gamma
+        # per UAV: elementwise maxima of QoS over its feasible sequences, and effort minimum
+        self.pairwise = [np.einsum("nsjr,s->njr", t.leaf_qos, self.w) for t in trees]  # b_i (n, L, R)
+        self.q_max = [t.leaf_qos.max(axis=0) for t in trees]
+        self.b_max = [p.max(axis=0) for p in self.pairwise]
+        self.e_min = [t.leaf_effort.min() for t in trees]
+        self.best_value = -np.inf
+        self.best: tuple[int, ...] | None = None
+        self.expanded = 0
+        self.pruned_separation = 0
+        self.pruned_bound = 0
+
+    def values(self, fixed: list[int], m: int, cands: np.ndarray) -> np.ndarray:
+        """Upper bounds (exact when m is the last UAV) of (7) for candidates of UAV m."""
+        trees, K = self.trees, len(self.trees)
+        S, L, R = trees[0].leaf_qos.shape[1:]
+        q_known = np.full((S, L, R), -np.inf)
+        b_known = np.zeros((L, R))
+        e_known = 0.0
+        for i, leaf in enumerate(fixed):
+            q_known = np.maximum(q_known, trees[i].leaf_qos[leaf])
+            b_known = b_known + self.pairwise[i][leaf]
+            e_known += trees[i].leaf_effort[leaf]
+        for i in range(m + 1, K):
+            q_known = np.maximum(q_known, self.q_max[i])
+            b_known = b_known + self.b_max[i]
+            e_known += self.e_min[i]
+        q = np.maximum(trees[m].leaf_qos[cands], q_known)                 # (M, S, L, R)
+        V = np.einsum("msjr,s->mjr", q, self.w)
+        B = self.pairwise[m][cands] + b_known
+        Vj, Bj = aggregate_hypotheses(V, B, self.targets.weights, self.agg)
+        return combine(Vj, Bj, trees[m].leaf_effort[cands] + e_known, self.beta, self.gamma).total
+
+    def separated(self, fixed: list[int], m: int, cands: np.ndarray) -> np.ndarray:
+        """(3) between candidates of UAV m and every fixed UAV, along all N pieces."""
+        ok = np.ones(len(cands), dtype=bool)
+        c = self.scenario.constraints
+        h = self.scenario.planner.h
+        tm = self.trees[m]
+        for i, leaf in enumerate(fixed):
+            ti = self.trees[i]
+            for k in range(len(tm.level_samples)):
+                idx = cands[ok]
+                if len(idx) == 0:
+                    return ok
+                nodes_m = tm.leaf_nodes[k, idx]
+                node_i = ti.leaf_nodes[k, leaf]
+                piece_ok = separation_ok(tm.level_samples[k][nodes_m], tm.level_controls[k][nodes_m],
+                                         ti.level_samples[k][node_i], ti.level_controls[k][node_i], h, c)
+                ok[np.flatnonzero(ok)] = piece_ok
+        return ok
+
+    def run(self, fixed: list[int]) -> None:
+        m = len(fixed)
+        K = len(self.trees)
+        cands = np.arange(len(self.trees[m].leaf_effort))
+        bounds = self.values(fixed, m, cands)
+        order = np.lexsort((cands, -bounds))  # best bound first, then lowest index
+        self.expanded += len(cands)
+        for pos, idx in enumerate(order):
+            bound = float(bounds[idx])
+            tie = abs(bound - self.best_value) <= self.eps(bound)
+            if (bound < self.best_value and not tie) or (tie and not self._smaller(fixed + [int(idx)])):
+                # every later candidate is no better, and no earlier in the tie order
+                self.pruned_bound += len(order) - pos
+                return
+            if m > 0 and not self.separated(fixed, m, np.array([idx]))[0]:
+                self.pruned_separation += 1
+                continue
+            if m == K - 1:  # the bound is the exact value here
+                self.best_value, self.best = bound, tuple(fixed + [int(idx)])
+                return  # candidates come best first: the first feasible one is this branch's best
+            self.run(fixed + [int(idx)])
+
+    def eps(self, value: float) -> float:
+        """Values closer than this are ties (absorbs round-off between bound and value)."""
+        return 1e-12 * (1.0 + abs(value)) if np.isfinite(value) else 0.0
+
+    def _smaller(self, prefix: list[int]) -> bool:
+        return self.best is None or tuple(prefix) < self.best[:len(prefix)]
+
+
+class MpcPlanner:
+    """OS + MPC (the paper's planner): the exact optimum of the quantised problem."""
+
+    name = "mpc"
+
+    def __init__(self, scenario: Scenario, terrain: Terrain) -> None:
+        self.scenario = scenario
+        self.terrain = terrain
+        self.controls = control_set(scenario.limits, scenario.planner.levels)
+        self.n_sub = substeps(scenario.planner.h, scenario.limits, scenario.constraints, terrain)
+
+    def plan(self, observation: Observation) -> PlanResult:
+        started = time.perf_counter()
+        sc = self.scenario
+        state = observation.uavs
+        broken = state_violations(state, self.terrain, sc.constraints)
+        if broken:
+            raise PlannerError(f"t={observation.time:.2f} s: current state infeasible: {broken[0]}")
+        targets = Targets.from_observation(observation)
+        trees = [build_tree(state[i], self.controls, sc, self.terrain, targets, self.n_sub)
+                 for i in range(len(state.x))]
+        for i, tree in enumerate(trees):
+            if len(tree.leaf_effort) == 0:  # cannot happen: hovering keeps a feasible state feasible
+                raise PlannerError(f"t={observation.time:.2f} s: UAV {i} has no feasible input sequence")
+        search = _Search(trees, targets, observation.sample_weights, sc, self.n_sub)
+        search.run([])
+        if search.best is None:
+            raise PlannerError(f"t={observation.time:.2f} s: no input sequence keeps (3) for all UAVs")
+        return self._result(trees, search, state, started)
+
+    def _result(self, trees, search: _Search, state: UavState, started: float) -> PlanResult:
+        sc = self.scenario
+        leaves = search.best
+        idx = np.array([trees[i].leaf_controls[leaf] for i, leaf in enumerate(leaves)])  # (K, N)
+        seq = self.controls[idx]
+        xs = [state]
+        for k in range(sc.planner.N):
+            xs.append(step(xs[-1], seq[:, k], sc.planner.h))
+        predicted = UavState(*(np.stack([getattr(s, f) for s in xs], axis=1) for f in ("x", "y", "z", "heading")))
+        terms = self._terms(trees, search, leaves)
+        counters = SearchCounters(
+            expanded=sum(t.expanded for t in trees) + search.expanded,
+            pruned_altitude=sum(t.pruned_altitude for t in trees),
+            pruned_separation=search.pruned_separation,
+            pruned_terrain=sum(t.pruned_terrain for t in trees),
+            pruned_bound=search.pruned_bound,
+            wall_time=time.perf_counter() - started)
+        return PlanResult(seq, predicted, objective=search.best_value, terms=terms, counters=counters)
+
+    def _terms(self, trees, search: _Search, leaves) -> tuple[float, float, float]:
+        q = np.max([trees[i].leaf_qos[leaf] for i, leaf in enumerate(leaves)], axis=0)
+        V = np.einsum("sjr,s->jr", q, search.w)
+        B = np.sum([search.pairwise[i][leaf] for i, leaf in enumerate(leaves)], axis=0)
+        Vj, Bj = aggregate_hypotheses(V, B, search.targets.weights, search.agg)
+        effort = sum(trees[i].leaf_effort[leaf] for i, leaf in enumerate(leaves))
+        t = combine(Vj, Bj, effort, search.beta, search.gamma)
+        return float(t.coverage), float(t.pairwise), float(t.energy)

@@ -1,0 +1,229 @@
+"""The MPC planner (OS) against a plain exhaustive search; feasibility; ties; loud failures."""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from cosim.planners import Observation, PlannerError
+from cosim.planners.mpc import MpcPlanner
+from cosim.predict import VehiclePrediction
+from cosim.scenario import load_scenario
+from cosim.terrain import Terrain
+from cosim.uav import (UavState, altitude_ok, control_set, sample_piece, separation_ok, state_violations, step,
+                       substeps, terrain_ok)
+from cosim.visibility import sight
+
+from .conftest import HILLS
+
+BASE = load_scenario(HILLS)
+
+
+def scenario(N=2, K=2, sps=1, aggregation="worst", gamma=0.01, beta=0.1, c=0.1):
+    sc = dataclasses.replace(BASE, planner=dataclasses.replace(BASE.planner, N=N, samples_per_step=sps),
+                             objective=dataclasses.replace(BASE.objective, aggregation=aggregation,
+                                                           gamma=gamma, beta=beta, c=c))
+    return dataclasses.replace(sc, initial=sc.initial[:1] * K)
+
+
+def hilly(rng, size=120.0, cell=3.0):
+    xs = np.arange(0.0, size + cell / 2, cell)
+    X, Y = np.meshgrid(xs, xs)
+    h = np.zeros_like(X)
+    for _ in range(6):
+        cx, cy = rng.uniform(0, size, 2)
+        h = np.maximum(h, rng.uniform(10, 40) * np.exp(-((X - cx) ** 2 + (Y - cy) ** 2) / (2 * rng.uniform(6, 15) ** 2)))
+    return Terrain(h, 0.0, 0.0, cell, cell)
+
+
+def random_instance(rng, sc, terrain, kind):
+    """UAV states (feasible) and vehicle hypotheses near them."""
+    K = sc.uav_count
+    c = sc.constraints
+    for _ in range(1000):
+        x = rng.uniform(35, 85, K)
+        y = rng.uniform(35, 85, K)
+        z = rng.uniform(c.z_min, c.z_max, K)
+        if kind == "ceiling":  # climbing breaks (2): a third of every tree is cut at once
+            z = np.full(K, c.z_max - 0.2)
+        if kind == "close" and K > 1:  # two UAVs just beyond delta_s, facing each other
+            x[1], y[1], z[1] = x[0] + c.safe_distance + 1.5, y[0], z[0]
+        heading = rng.uniform(-np.pi, np.pi, K)
+        if kind == "close" and K > 1:
+            heading[:2] = [0.0, np.pi]
+        state = UavState.of(x, y, z, heading)
+        if not state_violations(state, terrain, c):
+            break
+    else:
+        raise RuntimeError("no feasible state found")
+    S = sc.planner.N * sc.planner.samples_per_step
+    preds = []
+    for j in range(rng.integers(1, 4)):
+        n = int(rng.integers(1, 4))
+        # near a UAV, at the edge of what its cone can reach in the horizon: the optimum
+        # depends on where every UAV flies, and hills occlude some of the sight lines
+        owner = j % K
+        angle, radius = rng.uniform(-np.pi, np.pi), rng.uniform(5, 25)
+        base = np.array([x[owner] + radius * np.cos(angle), y[owner] + radius * np.sin(angle)])
+        pts = base + np.cumsum(rng.normal(0, 2.0, (n, S + 1, 2)), axis=1)
+        pts = np.clip(pts, 1, 119)
+        zs = terrain.height(pts[..., 0], pts[..., 1])
+        w = rng.uniform(0.2, 1.0, n)
+        preds.append(VehiclePrediction(f"v{j}", np.concatenate([pts, zs[..., None]], axis=-1), w / w.sum(),
+                                       tuple(("l",) for _ in range(n)), 0.0))
+    times, weights = sc.planner.sample_times()
+    return Observation(0.0, state, tuple(preds), times, weights)
+
+
+def brute_force(sc, terrain, obs):
+    """Every joint sequence of the quantised problem, evaluated plainly. Returns (values, sequences)."""
+    controls = control_set(sc.limits, sc.planner.levels)
+    b, N, K = len(controls.v), sc.planner.N, sc.uav_count
+    h, sps, c = sc.planner.h, sc.planner.samples_per_step, sc.constraints
+    n_sub = substeps(h, sc.limits, c, terrain)
+    seqs = np.array(list(itertools.product(range(b), repeat=N)))  # (b^N, N), lexicographic
+    per_uav = []
+    for i in range(K):
+        s0 = obs.uavs[i]
+        state = UavState(*(np.full(len(seqs), float(getattr(s0, f))) for f in ("x", "y", "z", "heading")))
+        feasible = np.ones(len(seqs), dtype=bool)
+        samples, ctrls, lcs = [], [], []
+        effort = np.zeros(len(seqs))
+        for k in range(N):
+            ctl = controls[seqs[:, k]]
+            piece = sample_piece(state, ctl, h, n_sub)
+            end = step(state, ctl, h)
+            feasible &= altitude_ok(end, c) & terrain_ok(piece, ctl, h, terrain, c)
+            for s in range(sps):
+                pos = step(state, ctl, h * (s + 1) / sps).position()
+                lc = []
+                for p in obs.predictions:
+                    tgt = p.positions[:, 1 + k * sps + s]
+                    sg = sight(pos, tgt, terrain, sc.cone_angle)
+                    lc.append(np.where(sg.seen, 1.0 / sg.distance, -sc.objective.c))  # (n_seq, n_j)
+                lcs.append(lc)
+            samples.append(piece)
+            ctrls.append(ctl)
+            effort += h * (np.abs(ctl.v) + np.abs(ctl.omega) + np.abs(ctl.u))
+            state = end
+        per_uav.append((feasible, samples, ctrls, lcs, effort))
+    grids = np.meshgrid(*[np.arange(len(seqs))] * K, indexing="ij")
+    combos = np.stack([g.ravel() for g in grids], axis=1)  # lexicographic joint order
+    ok = np.all([per_uav[i][0][combos[:, i]] for i in range(K)], axis=0)
+    for a, bb in itertools.combinations(range(K), 2):
+        for k in range(N):
+            pa, ca = per_uav[a][1][k][combos[:, a]], per_uav[a][2][k][combos[:, a]]
+            pb, cb = per_uav[bb][1][k][combos[:, bb]], per_uav[bb][2][k][combos[:, bb]]
+            ok &= separation_ok(pa, ca, pb, cb, h, c)
+    w = obs.sample_weights
+    coverage = np.full(len(combos), np.inf)
+    pairwise = np.zeros(len(combos))
+    for j, p in enumerate(obs.predictions):
+        V = np.zeros((len(combos), p.count))
+        B = np.zeros((len(combos), p.count))
+        for s in range(N * sps):
+            lc = np.stack([per_uav[i][3][s][j][combos[:, i]] for i in range(K)])  # (K, combos, n_j)
+            V += w[s] * lc.max(axis=0)
+            B += w[s] * lc.sum(axis=0)
+        if sc.objective.aggregation == "worst":
+            Vj, Bj = V.min(axis=1), B.min(axis=1)
+        else:
+            Vj, Bj = V @ p.weights, B @ p.weights
+        coverage = np.minimum(coverage, Vj)
+        pairwise += Bj
+    if not obs.predictions:
+        coverage = np.zeros(len(combos))
+    effort = np.sum([per_uav[i][4][combos[:, i]] for i in range(K)], axis=0)
+    value = coverage + sc.objective.beta * pairwise - sc.objective.gamma * effort
+    return np.where(ok, value, -np.inf), combos, seqs
+
+
+CASES = [(K, N, sps, agg, kind) for (K, N) in [(2, 2), (1, 3), (3, 1)] for sps in (1, 2)
+         for agg in ("worst", "mean") for kind in ("free", "ceiling", "close")]
+
+
+@pytest.mark.parametrize("K,N,sps,aggregation,kind", CASES)
+def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind):
+    rng = np.random.default_rng(hash((K, N, sps, aggregation, kind)) % 2**32)
+    terrain = hilly(rng)
+    sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
+    obs = random_instance(rng, sc, terrain, kind)
+    values, combos, seqs = brute_force(sc, terrain, obs)
+    result = MpcPlanner(sc, terrain).plan(obs)
+    best = values.max()
+    assert np.isfinite(best)
+    assert result.objective == pytest.approx(best, abs=1e-9)
+    # the chosen sequence is feasible and attains that value in the exhaustive table
+    controls = control_set(sc.limits, sc.planner.levels)
+    chosen = []
+    for i in range(K):
+        idx = [int(np.flatnonzero((controls.v == result.sequence.v[i, k]) & (controls.omega == result.sequence.omega[i, k])
+                                  & (controls.u == result.sequence.u[i, k]))[0]) for k in range(N)]
+        chosen.append(int(np.flatnonzero((seqs == idx).all(axis=1))[0]))
+    row = int(np.flatnonzero((combos == chosen).all(axis=1))[0])
+    assert values[row] == pytest.approx(best, abs=1e-9)
+    assert sum(result.terms[:2]) - result.terms[2] == pytest.approx(result.objective, abs=1e-9)
+    if kind == "ceiling":
+        assert result.counters.pruned_altitude > 0
+    if kind == "close" and K > 1:
+        assert result.counters.pruned_separation + result.counters.pruned_bound > 0
+
+
+@settings(max_examples=15, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_optimum_equals_exhaustive_search_property(seed):
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    sc = scenario(N=2, K=2, aggregation=str(rng.choice(["worst", "mean"])), gamma=float(rng.uniform(0, 0.05)))
+    obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling", "close"])))
+    values, _, _ = brute_force(sc, terrain, obs)
+    assert MpcPlanner(sc, terrain).plan(obs).objective == pytest.approx(values.max(), abs=1e-9)
+
+
+def test_ties_go_to_the_lexicographically_first_sequence():
+    """No vehicles and gamma = 0: every feasible sequence is worth 0; the first one wins."""
+    rng = np.random.default_rng(3)
+    terrain = hilly(rng)
+    sc = scenario(N=2, K=2, gamma=0.0)
+    obs = random_instance(rng, sc, terrain, "free")
+    obs = dataclasses.replace(obs, predictions=())
+    values, combos, seqs = brute_force(sc, terrain, obs)
+    first = combos[int(np.flatnonzero(np.isfinite(values))[0])]
+    result = MpcPlanner(sc, terrain).plan(obs)
+    controls = control_set(sc.limits, sc.planner.levels)
+    for i in range(2):
+        expect = controls[seqs[first[i]]]
+        assert np.array_equal(result.sequence.v[i], expect.v) and np.array_equal(result.sequence.u[i], expect.u)
+        assert np.array_equal(result.sequence.omega[i], expect.omega)
+    again = MpcPlanner(sc, terrain).plan(obs)
+    assert np.array_equal(again.sequence.v, result.sequence.v)
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_hover_keeps_the_tree_non_empty(seed):
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    sc = scenario(N=3, K=1)
+    obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling"])))
+    from cosim.planners.mpc import Targets, build_tree
+
+    controls = control_set(sc.limits, sc.planner.levels)
+    tree = build_tree(obs.uavs[0], controls, sc, terrain, Targets.from_observation(obs),
+                      substeps(sc.planner.h, sc.limits, sc.constraints, terrain))
+    hover = int(np.flatnonzero((controls.v == 0) & (controls.omega == 0) & (controls.u == 0))[0])
+    assert any((row == hover).all() for row in tree.leaf_controls)
+
+
+def test_infeasible_current_state_fails_loudly():
+    rng = np.random.default_rng(5)
+    terrain = hilly(rng)
+    sc = scenario(N=1, K=2)
+    obs = random_instance(rng, sc, terrain, "free")
+    bad = UavState.of(obs.uavs.x, obs.uavs.y, [sc.constraints.z_max + 1.0, obs.uavs.z[1]], obs.uavs.heading)
+    with pytest.raises(PlannerError, match=r"UAV 0 breaks \(2\) altitude band \(margin -1.000 m\)"):
+        MpcPlanner(sc, terrain).plan(dataclasses.replace(obs, uavs=bad))
