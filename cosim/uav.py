@@ -178,11 +178,7 @@ def substeps(dt: float, limits: UavLimits, constraints: FlightConstraints, terra
 
 def sample_piece(state: UavState, control: Control, dt: float, n: int) -> UavState:
     """States at n+1 equally spaced times of a piece, on a new last axis."""
-    times = np.linspace(0.0, dt, n + 1)
-    expand = lambda a: np.asarray(a, dtype=float)[..., None]  # noqa: E731
-    s = UavState(expand(state.x), expand(state.y), expand(state.z), expand(state.heading))
-    c = Control(expand(control.v), expand(control.omega), expand(control.u))
-    return step(s, c, times)
+    return step(_expand(state), _expand(control), np.linspace(0.0, dt, n + 1))
 
 
 def altitude_ok(end: UavState, constraints: FlightConstraints) -> np.ndarray:
@@ -216,6 +212,72 @@ def separation_ok(samples_a: UavState, control_a: Control, samples_b: UavState, 
     d = np.sqrt((samples_a.x - samples_b.x) ** 2 + (samples_a.y - samples_b.y) ** 2
                 + (samples_a.z - samples_b.z) ** 2)
     return (d >= constraints.safe_distance + margin).all(axis=-1)
+
+
+def _coarse_indices(n: int, stride: int) -> np.ndarray:
+    return np.unique(np.r_[np.arange(0, n + 1, stride), n])
+
+
+def terrain_ok_along(state: UavState, control: Control, dt: float, n: int, terrain: Terrain,
+                     constraints: FlightConstraints, stride: int = 8) -> np.ndarray:
+    """The decision of ``terrain_ok(sample_piece(state, control, dt, n), ...)``, computed faster.
+
+    Every ``stride``-th of the n+1 samples is looked at first.  A piece fails if one
+    of them breaks the margin; it passes if all clear it by a further rate*stride*tau/2
+    (then, by the Lipschitz bound, so does every sample between them); only the rest
+    are sampled in full.  Equal to the full check by construction (and tested so).
+    """
+    tau = dt / max(n, 1)
+    rate = np.abs(control.u) + terrain.max_slope * np.abs(control.v)
+    margin = rate * tau / 2
+    idx = _coarse_indices(n, stride)
+    coarse = step(_expand(state), _expand(control), dt * idx / max(n, 1))
+    clearance = coarse.z - terrain.height(coarse.x, coarse.y) - constraints.terrain_margin
+    fail = ~(clearance > margin[..., None]).all(axis=-1)
+    sure = (clearance > (margin + rate * stride * tau / 2)[..., None]).all(axis=-1)
+    ok = sure & ~fail
+    open_ = np.flatnonzero((~fail & ~sure).ravel())
+    if len(open_):
+        flat_state, flat_control = _flat(state, ok.shape), _flat(control, ok.shape)
+        sub_s, sub_c = flat_state[open_], flat_control[open_]
+        ok.ravel()[open_] = terrain_ok(sample_piece(sub_s, sub_c, dt, n), sub_c, dt, terrain, constraints)
+    return ok
+
+
+def separation_ok_along(state_a: UavState, control_a: Control, state_b: UavState, control_b: Control,
+                        dt: float, n: int, constraints: FlightConstraints, stride: int = 8) -> np.ndarray:
+    """The decision of ``separation_ok`` on ``sample_piece(..., n)`` of both UAVs, computed faster
+    (same coarse-then-fine scheme as ``terrain_ok_along``)."""
+    tau = dt / max(n, 1)
+    rate = np.hypot(np.abs(control_a.v) + np.abs(control_b.v), np.abs(control_a.u) + np.abs(control_b.u))
+    margin = rate * tau / 2
+    idx = _coarse_indices(n, stride)
+    times = dt * idx / max(n, 1)
+    pa = step(_expand(state_a), _expand(control_a), times)
+    pb = step(_expand(state_b), _expand(control_b), times)
+    d = np.sqrt((pa.x - pb.x) ** 2 + (pa.y - pb.y) ** 2 + (pa.z - pb.z) ** 2)
+    limit = constraints.safe_distance + margin
+    fail = ~(d >= np.asarray(limit)[..., None]).all(axis=-1)
+    sure = (d >= np.asarray(limit + rate * stride * tau / 2)[..., None]).all(axis=-1)
+    ok = sure & ~fail
+    open_ = np.flatnonzero((~fail & ~sure).ravel())
+    if len(open_):
+        shape = ok.shape
+        sa, ca = _flat(state_a, shape)[open_], _flat(control_a, shape)[open_]
+        sb, cb = _flat(state_b, shape)[open_], _flat(control_b, shape)[open_]
+        ok.ravel()[open_] = separation_ok(sample_piece(sa, ca, dt, n), ca, sample_piece(sb, cb, dt, n), cb, dt,
+                                          constraints)
+    return ok
+
+
+def _expand(a):
+    fields = [np.asarray(getattr(a, f), dtype=float)[..., None] for f in a.__dataclass_fields__]
+    return type(a)(*fields)
+
+
+def _flat(a, shape):
+    fields = [np.broadcast_to(np.asarray(getattr(a, f), dtype=float), shape).ravel() for f in a.__dataclass_fields__]
+    return type(a)(*fields)
 
 
 @dataclass(frozen=True)

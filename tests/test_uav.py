@@ -143,3 +143,27 @@ def test_state_violations_name_uav_constraint_and_margin():
     assert ((2,), "(2) altitude band") in names
     assert ((2,), "(4) terrain clearance") in names
     assert HOVER.effort() == 0
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 10**6), stride=st.sampled_from([2, 5, 8, 16]))
+def test_coarse_then_fine_checks_decide_exactly_like_the_full_checks(seed, stride):
+    """The fast checks are an optimisation: identical decisions on many branches, near-misses included."""
+    from cosim.uav import separation_ok_along, terrain_ok_along
+
+    rng = np.random.default_rng(seed)
+    xs = np.arange(0, 61, 3.0)
+    terr = Terrain(rng.uniform(0, 16, (len(xs), len(xs))), 0.0, 0.0, 3.0, 3.0)
+    cs = control_set(LIMITS, QuantisationLevels(1, 1, 1))
+    m = 200
+    k = rng.integers(len(cs.v), size=(2, m))
+    ca, cb = cs[k[0]], cs[k[1]]
+    a = UavState.of(rng.uniform(15, 45, m), rng.uniform(15, 45, m), rng.uniform(14, 22, m), rng.uniform(-3, 3, m))
+    b = UavState.of(a.x + rng.uniform(-14, 14, m), a.y + rng.uniform(-14, 14, m), a.z + rng.uniform(-3, 3, m),
+                    rng.uniform(-3, 3, m))
+    n = substeps(1.0, LIMITS, CONSTRAINTS, terr)
+    full_t = terrain_ok(sample_piece(a, ca, 1.0, n), ca, 1.0, terr, CONSTRAINTS)
+    full_s = separation_ok(sample_piece(a, ca, 1.0, n), ca, sample_piece(b, cb, 1.0, n), cb, 1.0, CONSTRAINTS)
+    assert np.array_equal(terrain_ok_along(a, ca, 1.0, n, terr, CONSTRAINTS, stride), full_t)
+    assert np.array_equal(separation_ok_along(a, ca, b, cb, 1.0, n, CONSTRAINTS, stride), full_s)
+    assert 0 < full_s.sum() < m and 0 < full_t.sum() < m  # both outcomes occur

@@ -37,8 +37,8 @@ import numpy as np
 from ..objective import aggregate_hypotheses, combine, qos
 from ..scenario import Scenario
 from ..terrain import Terrain
-from ..uav import (Control, UavState, altitude_ok, control_set, sample_piece, separation_ok, state_violations,
-                   step, substeps, terrain_ok)
+from ..uav import (Control, UavState, altitude_ok, control_set, hover_index, separation_ok_along, state_violations,
+                   step, substeps, terrain_ok_along)
 from ..visibility import in_cone
 from . import Observation, PlannerError, PlanResult, SearchCounters
 
@@ -74,17 +74,16 @@ class UavTree:
 
     Per leaf (a feasible sequence of N inputs): its control indices (n, N), its
     QoS at every sample (n, S, L, R), its integrated effort [(m/s + rad/s) s] (n,),
-    and, per level, the index of its node at that level (N, n).  ``levels`` keeps per
-    level the node states at the piece ends and the sampled pieces used for (3).
+    and, per level, the index of its node at that level (N, n).  Per level, the
+    nodes' piece start states and inputs are kept for the checks of (3).
     """
 
     leaf_controls: np.ndarray
     leaf_qos: np.ndarray
     leaf_effort: np.ndarray
     leaf_nodes: np.ndarray
-    level_samples: list
+    level_starts: list
     level_controls: list
-    level_ends: list
     expanded: int
     pruned_altitude: int
     pruned_terrain: int
@@ -117,7 +116,7 @@ def build_tree(start: UavState, controls: Control, scenario: Scenario, terrain: 
     parent_effort = np.zeros(1)
     parent_path = np.zeros((1, 0), dtype=np.intp)
     parent_nodes = np.zeros((1, 0), dtype=np.intp)
-    level_samples, level_controls, level_ends = [], [], []
+    level_starts, level_controls = [], []
     expanded = pruned_alt = pruned_ter = 0
     for k in range(N):
         m = len(parents.x)
@@ -126,15 +125,14 @@ def build_tree(start: UavState, controls: Control, scenario: Scenario, terrain: 
         src = parents[rep]
         ctl = controls[ctl_idx]
         ends = step(src, ctl, h)
-        samples = sample_piece(src, ctl, h, n_sub)
         alt = altitude_ok(ends, scenario.constraints)
-        ter = terrain_ok(samples, ctl, h, terrain, scenario.constraints)
+        ter = np.zeros_like(alt)
+        ter[alt] = terrain_ok_along(src[alt], ctl[alt], h, n_sub, terrain, scenario.constraints)
         expanded += len(rep)
         pruned_alt += int((~alt).sum())
         pruned_ter += int((alt & ~ter).sum())
         keep = np.flatnonzero(alt & ter)
         src, ctl, ends = src[keep], ctl[keep], ends[keep]
-        samples = samples[keep]
         q = np.empty((len(keep), sps) + targets.weights.shape)
         for s, off in enumerate(offsets):
             pos = step(src, ctl, off).position() if s < sps - 1 else ends.position()
@@ -144,20 +142,19 @@ def build_tree(start: UavState, controls: Control, scenario: Scenario, terrain: 
         parent_effort = parent_effort[rep[keep]] + h * ctl.effort()
         parent_path = np.concatenate([parent_path[rep[keep]], ctl_idx[keep, None]], axis=1)
         parent_nodes = np.concatenate([parent_nodes[rep[keep]], np.arange(len(keep))[:, None]], axis=1)
-        level_samples.append(samples)
+        level_starts.append(src)
         level_controls.append(ctl)
-        level_ends.append(ends)
         parents = ends
-    return UavTree(parent_path, parent_qos, parent_effort, parent_nodes.T.copy(), level_samples, level_controls,
-                   level_ends, expanded, pruned_alt, pruned_ter)
+    return UavTree(parent_path, parent_qos, parent_effort, parent_nodes.T.copy(), level_starts, level_controls,
+                   expanded, pruned_alt, pruned_ter)
 
 
 class _Search:
     """Branch and bound over the UAVs' trees (see the module docstring)."""
 
     def __init__(self, trees: list[UavTree], targets: Targets, weights: np.ndarray, scenario: Scenario,
-                 n_sub: int) -> None:
-        self.trees, self.targets, self.scenario, self.n_sub = trees, targets, scenario, n_sub
+                 hover: list[int], n_sub: int) -> None:
+        self.trees, self.targets, self.scenario, self.hover, self.n_sub = trees, targets, scenario, hover, n_sub
         self.w = weights  # (S,) sample weights [s]
         self.agg = scenario.objective.aggregation
         self.beta, self.gamma = scenario.objective.beta, scenario.objective.gamma
@@ -166,49 +163,104 @@ class _Search:
         self.q_max = [t.leaf_qos.max(axis=0) for t in trees]
         self.b_max = [p.max(axis=0) for p in self.pairwise]
         self.e_min = [t.leaf_effort.min() for t in trees]
+        # the best a free UAV's own separable part can add: max over its sequences of
+        # beta * sum_j max_r b_i[j, r] - gamma * effort_i
+        self.own_max = [float((self.beta * p.max(axis=-1).sum(axis=-1) - self.gamma * t.leaf_effort).max())
+                        for p, t in zip(self.pairwise, trees)]
         self.best_value = -np.inf
         self.best: tuple[int, ...] | None = None
         self.expanded = 0
         self.pruned_separation = 0
         self.pruned_bound = 0
 
-    def values(self, fixed: list[int], m: int, cands: np.ndarray) -> np.ndarray:
-        """Upper bounds (exact when m is the last UAV) of (7) for candidates of UAV m."""
-        trees, K = self.trees, len(self.trees)
+    def values(self, assignment: list, m: int, cands: np.ndarray) -> np.ndarray:
+        """Upper bounds of (7) for candidate leaves ``cands`` of UAV m, the other UAVs
+        fixed to ``assignment[i]`` or free where that is None (exact when none is free)."""
+        trees = self.trees
         S, L, R = trees[0].leaf_qos.shape[1:]
         q_known = np.full((S, L, R), -np.inf)
         b_known = np.zeros((L, R))
         e_known = 0.0
-        for i, leaf in enumerate(fixed):
-            q_known = np.maximum(q_known, trees[i].leaf_qos[leaf])
-            b_known = b_known + self.pairwise[i][leaf]
-            e_known += trees[i].leaf_effort[leaf]
-        for i in range(m + 1, K):
-            q_known = np.maximum(q_known, self.q_max[i])
-            b_known = b_known + self.b_max[i]
-            e_known += self.e_min[i]
+        for i, leaf in enumerate(assignment):
+            if i == m:
+                continue
+            if leaf is None:
+                q_known = np.maximum(q_known, self.q_max[i])
+                b_known = b_known + self.b_max[i]
+                e_known += self.e_min[i]
+            else:
+                q_known = np.maximum(q_known, trees[i].leaf_qos[leaf])
+                b_known = b_known + self.pairwise[i][leaf]
+                e_known += trees[i].leaf_effort[leaf]
         q = np.maximum(trees[m].leaf_qos[cands], q_known)                 # (M, S, L, R)
         V = np.einsum("msjr,s->mjr", q, self.w)
         B = self.pairwise[m][cands] + b_known
         Vj, Bj = aggregate_hypotheses(V, B, self.targets.weights, self.agg)
-        return combine(Vj, Bj, trees[m].leaf_effort[cands] + e_known, self.beta, self.gamma).total
+        value = combine(Vj, Bj, trees[m].leaf_effort[cands] + e_known, self.beta, self.gamma).total
+        free = [i for i, leaf in enumerate(assignment) if leaf is None and i != m]
+        if free:
+            # second bound: min_r (x_r + y_r) <= min_r x_r + max_r y_r, so the free UAVs'
+            # pairwise terms and efforts can be bounded jointly, per UAV (tighter when the
+            # vehicles' best views come from different sequences)
+            b_fixed = self.pairwise[m][cands] + sum((self.pairwise[i][leaf] for i, leaf in enumerate(assignment)
+                                                     if leaf is not None and i != m), np.zeros((L, R)))
+            e_fixed = trees[m].leaf_effort[cands] + sum(trees[i].leaf_effort[leaf] for i, leaf in
+                                                        enumerate(assignment) if leaf is not None and i != m)
+            _, Bj_fixed = aggregate_hypotheses(V, b_fixed, self.targets.weights, self.agg)
+            cover = Vj.min(axis=-1) if L else np.zeros(len(cands))
+            other = cover + self.beta * Bj_fixed.sum(axis=-1) - self.gamma * e_fixed + sum(self.own_max[i] for i in free)
+            value = np.minimum(value, other)
+        return value
+
+    def incumbent(self, rounds: int = 4) -> None:
+        """A good feasible solution to bound against: best responses from hovering.
+
+        Each UAV in turn takes its best sequence given the others' (feasible for (3)
+        against them); repeated until nothing changes.  Hovering for all is feasible,
+        so this always yields a solution.
+        """
+        K = len(self.trees)
+        current = [self.hover[i] for i in range(K)]
+        value = float(self.values(current, 0, np.array([current[0]]))[0])
+        for _ in range(rounds):
+            changed = False
+            for m in range(K):
+                cands = np.arange(len(self.trees[m].leaf_effort))
+                vals = self.values(current, m, cands)
+                self.expanded += len(cands)
+                for idx in np.lexsort((cands, -vals)):
+                    if vals[idx] <= value + self.eps(value):
+                        break
+                    others = [current[i] for i in range(K) if i != m]
+                    order = [i for i in range(K) if i != m]
+                    if self.separated_from(order, others, m, np.array([idx]))[0]:
+                        current[m], value, changed = int(idx), float(vals[idx]), True
+                        break
+            if not changed:
+                break
+        self.best_value, self.best = value, tuple(current)
 
     def separated(self, fixed: list[int], m: int, cands: np.ndarray) -> np.ndarray:
-        """(3) between candidates of UAV m and every fixed UAV, along all N pieces."""
+        """(3) between candidates of UAV m and the fixed UAVs 0..m-1."""
+        return self.separated_from(list(range(len(fixed))), fixed, m, cands)
+
+    def separated_from(self, uavs: list[int], leaves: list[int], m: int, cands: np.ndarray) -> np.ndarray:
+        """(3) between candidate leaves of UAV m and UAVs ``uavs`` at ``leaves``, along all N pieces."""
         ok = np.ones(len(cands), dtype=bool)
         c = self.scenario.constraints
         h = self.scenario.planner.h
         tm = self.trees[m]
-        for i, leaf in enumerate(fixed):
+        for i, leaf in zip(uavs, leaves):
             ti = self.trees[i]
-            for k in range(len(tm.level_samples)):
+            for k in range(len(tm.level_starts)):
                 idx = cands[ok]
                 if len(idx) == 0:
                     return ok
                 nodes_m = tm.leaf_nodes[k, idx]
                 node_i = ti.leaf_nodes[k, leaf]
-                piece_ok = separation_ok(tm.level_samples[k][nodes_m], tm.level_controls[k][nodes_m],
-                                         ti.level_samples[k][node_i], ti.level_controls[k][node_i], h, c)
+                piece_ok = separation_ok_along(tm.level_starts[k][nodes_m], tm.level_controls[k][nodes_m],
+                                               ti.level_starts[k][node_i], ti.level_controls[k][node_i], h,
+                                               self.n_sub, c)
                 ok[np.flatnonzero(ok)] = piece_ok
         return ok
 
@@ -216,7 +268,7 @@ class _Search:
         m = len(fixed)
         K = len(self.trees)
         cands = np.arange(len(self.trees[m].leaf_effort))
-        bounds = self.values(fixed, m, cands)
+        bounds = self.values(fixed + [None] * (K - m), m, cands)
         order = np.lexsort((cands, -bounds))  # best bound first, then lowest index
         self.expanded += len(cands)
         for pos, idx in enumerate(order):
@@ -266,11 +318,21 @@ class MpcPlanner:
         for i, tree in enumerate(trees):
             if len(tree.leaf_effort) == 0:  # cannot happen: hovering keeps a feasible state feasible
                 raise PlannerError(f"t={observation.time:.2f} s: UAV {i} has no feasible input sequence")
-        search = _Search(trees, targets, observation.sample_weights, sc, self.n_sub)
+        hover = [self._hover_leaf(t) for t in trees]
+        search = _Search(trees, targets, observation.sample_weights, sc, hover, self.n_sub)
+        search.incumbent()
         search.run([])
         if search.best is None:
             raise PlannerError(f"t={observation.time:.2f} s: no input sequence keeps (3) for all UAVs")
         return self._result(trees, search, state, started)
+
+    def _hover_leaf(self, tree: UavTree) -> int:
+        """The leaf that hovers for all N steps (feasible whenever the start is)."""
+        h = hover_index(self.controls)
+        rows = np.flatnonzero((tree.leaf_controls == h).all(axis=1))
+        if len(rows) == 0:
+            raise PlannerError("hovering is infeasible from a feasible state (a bug in the constraint checks)")
+        return int(rows[0])
 
     def _result(self, trees, search: _Search, state: UavState, started: float) -> PlanResult:
         sc = self.scenario

@@ -16,8 +16,8 @@ import numpy as np
 
 from ..scenario import Scenario
 from ..terrain import Terrain
-from ..uav import (Control, UavState, altitude_ok, control_set, sample_piece, separation_ok, state_violations,
-                   step, substeps, terrain_ok)
+from ..uav import (Control, UavState, altitude_ok, control_set, separation_ok_along, state_violations, step,
+                   substeps, terrain_ok_along)
 from . import Observation, PlannerError, PlanResult, SearchCounters
 
 
@@ -27,14 +27,12 @@ def feasible_inputs(index: int, state: UavState, candidates: Control, chosen: Co
     ``index`` that keep each constraint over one period, given the others' inputs."""
     c = scenario.constraints
     own = state[index]
-    samples = sample_piece(own, candidates, h, n_sub)
     alt = altitude_ok(step(own, candidates, h), c)
-    ter = terrain_ok(samples, candidates, h, terrain, c)
+    ter = terrain_ok_along(own, candidates, h, n_sub, terrain, c)
     sep = np.ones_like(alt)
     for k in range(len(state.x)):
         if k != index:
-            other = chosen[k]
-            sep &= separation_ok(samples, candidates, sample_piece(state[k], other, h, n_sub), other, h, c)
+            sep &= separation_ok_along(own, candidates, state[k], chosen[k], h, n_sub, c)
     return alt, sep, ter
 
 
