@@ -31,6 +31,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
+    from .metrics import MetricsObserver
     from .planners import make_planner
     from .scenario import check_against_terrain, load_scenario
     from .sim import run
@@ -57,11 +58,14 @@ def cmd_run(args: argparse.Namespace) -> int:
         if abs(t / 5 - round(t / 5)) < 1e-9 or t >= scenario.duration:
             say(f"  t = {t:6.1f} s   vehicles {vehicles:3d}")
 
-    outcome = run(scenario, terrain, planner, [trace], progress)
+    metrics = MetricsObserver(scenario, terrain, planner.name, run_dir)
+    outcome = run(scenario, terrain, planner, [trace, metrics], progress)
     shares = outcome.times
     say(f"cosim: finished {outcome.samples} samples in {shares.total:.2f} s wall "
         f"({scenario.duration / max(shares.total, 1e-9):.1f}x real time); "
-        f"SUMO {shares.sumo:.2f} s, planner {shares.planner:.2f} s; wrote {run_dir}")
+        f"SUMO {shares.sumo:.2f} s, prediction {shares.prediction:.2f} s, planner {shares.planner:.2f} s")
+    say(metrics.summary.table())
+    say(f"cosim: wrote {run_dir}")
     return 0
 
 

@@ -57,6 +57,26 @@ def aggregate_hypotheses(V: np.ndarray, B: np.ndarray, weights: np.ndarray, aggr
     raise ValueError(f"unknown aggregation {aggregation!r}")
 
 
+def aggregate_flat(V: np.ndarray, B: np.ndarray, starts: np.ndarray, weights: np.ndarray, aggregation: str):
+    """``aggregate_hypotheses`` on a flat layout: V, B (..., H) over all hypotheses of all
+    vehicles, each vehicle's hypotheses contiguous from ``starts[j]``; ``weights`` (H,)
+    (<= 0: ignored).  Returns V_j, B_j (..., L).  No padding, so less work when the
+    vehicles have unequal numbers of hypotheses."""
+    if len(starts) == 0:
+        shape = V.shape[:-1] + (0,)
+        return np.zeros(shape), np.zeros(shape)
+    valid = weights > 0
+    if aggregation == "worst":
+        big = np.finfo(float).max
+        return (np.minimum.reduceat(np.where(valid, V, big), starts, axis=-1),
+                np.minimum.reduceat(np.where(valid, B, big), starts, axis=-1))
+    if aggregation == "mean":
+        w = np.where(valid, weights, 0.0)
+        total = np.maximum(np.add.reduceat(w, starts), 1e-300)
+        return (np.add.reduceat(V * w, starts, axis=-1) / total, np.add.reduceat(B * w, starts, axis=-1) / total)
+    raise ValueError(f"unknown aggregation {aggregation!r}")
+
+
 def combine(Vj: np.ndarray, Bj: np.ndarray, effort, beta: float, gamma: float) -> ObjectiveTerms:
     """Objective (7) from per-vehicle terms (..., L) and the integrated effort (...)."""
     coverage = Vj.min(axis=-1) if Vj.shape[-1] else np.zeros(Vj.shape[:-1])

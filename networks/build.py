@@ -58,6 +58,36 @@ def write_demand(out: Path, name: str, seed: int, count: int, speed: float, acce
         strip_generated_comments(path)
 
 
+#: The hills demand: two groups (the paper's "groups of ground vehicles"), each
+#: departing together at t = 0 and splitting at the next junctions.
+#: (vehicle id, route edges, departure position on the first edge [m])
+HILLS_GROUPS = [
+    ("a0", "A1B1 B1C1 C1C2", 72.0), ("a1", "A1B1 B1C1 C1C0", 64.0), ("a2", "A1B1 B1B2 B2C2", 56.0),
+    ("b0", "B0B1 B1B2 B2A2", 60.0), ("b1", "B0B1 B1A1 A1A2", 52.0),
+]
+
+
+def write_groups(out: Path, name: str, vehicles, speed: float, accel: float, decel: float, comment: str) -> None:
+    """Hand-written routes, validated by duarouter (which also checks that they connect)."""
+    lines = ["<routes>", f"    <!-- {comment} -->",
+             f'    <vType id="car" vClass="passenger" maxSpeed="{speed}" accel="{accel}" decel="{decel}" '
+             'sigma="0.5" length="4.5"/>']
+    for vid, edges, pos in vehicles:
+        lines.append(f'    <vehicle id="{vid}" type="car" depart="0" departPos="{pos}" departSpeed="max">'
+                     f'<route edges="{edges}"/></vehicle>')
+    lines.append("</routes>")
+    with tempfile.TemporaryDirectory() as tmp:
+        raw = Path(tmp) / "groups.rou.xml"
+        raw.write_text("\n".join(lines) + "\n")
+        roads.run_sumo("duarouter", ["--net-file", out / f"{name}.net.xml", "--route-files", raw,
+                                     "--output-file", out / f"{name}.rou.xml", "--no-step-log", "true"])
+    (out / f"{name}.sumocfg").write_text(SUMOCFG.format(name=name))
+    for path in (out / f"{name}.net.xml", out / f"{name}.rou.xml"):
+        strip_generated_comments(path)
+    (out / "vtypes.add.xml").unlink(missing_ok=True)
+    (out / f"{name}.rou.alt.xml").unlink(missing_ok=True)
+
+
 def build_hills() -> None:
     """3x3 grid of roads 120 m apart in valleys between Gaussian hills up to 45 m."""
     out = ROOT / "networks" / "hills"
@@ -71,8 +101,8 @@ def build_hills() -> None:
                                  valley_floor=8.0, valley_slope=1.0)
         save_geotiff(terrain, ROOT / "terrain" / "hills.tif")
         roads.drape_network(flat, terrain, out / "hills.net.xml", max_spacing=2.0)
-    write_demand(out, "hills", seed=3, count=5, speed=3.0, accel=0.8, decel=2.0, min_distance=200.0,
-                 comment="slow vehicles: the paper's UAVs fly at most 5 m/s")
+    write_groups(out, "hills", HILLS_GROUPS, speed=3.0, accel=0.8, decel=2.0,
+                 comment="two groups of slow vehicles that split at the junctions; the paper's UAVs fly at most 5 m/s")
     print(f"built {out} and terrain/hills.tif")
 
 

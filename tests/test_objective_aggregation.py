@@ -59,3 +59,26 @@ def test_combine_and_qos():
     terms = combine(np.array([0.3, -0.2]), np.array([1.0, 2.0]), effort=10.0, beta=0.1, gamma=0.01)
     assert terms.coverage == -0.2 and terms.pairwise == pytest.approx(0.3) and terms.energy == pytest.approx(0.1)
     assert terms.total == pytest.approx(-0.2 + 0.3 - 0.1)
+
+
+@settings(max_examples=100, deadline=None)
+@given(seed=st.integers(0, 10**6), L=st.integers(0, 6), aggregation=st.sampled_from(["worst", "mean"]))
+def test_flat_layout_matches_padded_layout(seed, L, aggregation):
+    from cosim.objective import aggregate_flat
+
+    rng = np.random.default_rng(seed)
+    counts = rng.integers(1, 5, L)
+    R = int(counts.max(initial=1))
+    V, B = rng.normal(size=(3, L, R)), rng.normal(size=(3, L, R))
+    weights = rng.uniform(0.1, 1, (L, R)) * (rng.uniform(size=(L, R)) > 0.2)
+    weights[:, 0] = 0.5  # every vehicle keeps one valid hypothesis
+    for j, n in enumerate(counts):
+        weights[j, n:] = 0.0
+    flat = [(j, r) for j in range(L) for r in range(counts[j])]
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(int) if L else np.zeros(0, int)
+    fv = np.array([[V[k, j, r] for j, r in flat] for k in range(3)]).reshape(3, len(flat))
+    fb = np.array([[B[k, j, r] for j, r in flat] for k in range(3)]).reshape(3, len(flat))
+    fw = np.array([weights[j, r] for j, r in flat])
+    got = aggregate_flat(fv, fb, starts, fw, aggregation)
+    ref = aggregate_hypotheses(V, B, weights, aggregation)
+    assert np.allclose(got[0], ref[0]) and np.allclose(got[1], ref[1])

@@ -85,13 +85,13 @@ class PlannerError(RuntimeError):
 
 def make_planner(scenario: Scenario, terrain: Terrain) -> Planner:
     """The planner a scenario names."""
+    from .mpc import MpcPlanner
+    from .nearest import NearestPlanner
+    from .standoff import StandoffPlanner
+    from .voronoi import VoronoiPlanner
+
+    planners = {p.name: p for p in (MpcPlanner, VoronoiPlanner, StandoffPlanner, NearestPlanner)}
     name = scenario.planner.name
-    if name == "mpc":
-        from .mpc import MpcPlanner
-
-        return MpcPlanner(scenario, terrain)
-    if name == "nearest":
-        from .nearest import NearestPlanner
-
-        return NearestPlanner(scenario, terrain)
-    raise ValueError(f"planner {name!r} is not available")
+    if name not in planners:
+        raise ValueError(f"planner {name!r} is not available (choose from {', '.join(planners)})")
+    return planners[name](scenario, terrain)

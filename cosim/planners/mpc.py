@@ -34,7 +34,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..objective import aggregate_hypotheses, combine, qos
+from ..objective import aggregate_flat, combine, qos
 from ..scenario import Scenario
 from ..terrain import Terrain
 from ..uav import (Control, UavState, altitude_ok, control_set, hover_index, separation_ok_along, state_violations,
@@ -45,27 +45,29 @@ from . import Observation, PlannerError, PlanResult, SearchCounters
 
 @dataclass(frozen=True, eq=False)
 class Targets:
-    """Vehicle hypotheses at the objective's samples: positions (S, L, R, 3) [m], weights (L, R).
+    """All hypotheses of all vehicles at the objective's samples, flat.
 
-    Vehicles have different numbers of hypotheses; padding entries repeat a real one
-    and weigh 0 (ignored by the aggregation).
+    positions (S, H, 3) [m]; weights (H,); vehicle j's hypotheses are the contiguous
+    block starting at ``starts[j]`` (L vehicles, H hypotheses in all).
     """
 
     positions: np.ndarray
     weights: np.ndarray
+    starts: np.ndarray
+
+    @property
+    def count(self) -> int:
+        return len(self.weights)
 
     @staticmethod
     def from_observation(obs: Observation) -> "Targets":
         S = len(obs.sample_times)
-        L = len(obs.predictions)
-        R = max((p.count for p in obs.predictions), default=1)
-        pos = np.zeros((S, L, R, 3))
-        w = np.zeros((L, R))
-        for j, p in enumerate(obs.predictions):
-            pos[:, j, :p.count] = np.swapaxes(p.positions[:, 1:], 0, 1)
-            pos[:, j, p.count:] = pos[:, j, :1]
-            w[j, :p.count] = np.where(p.weights > 0, p.weights, 0.0)
-        return Targets(pos, w)
+        blocks = [np.swapaxes(p.positions[:, 1:], 0, 1) for p in obs.predictions]  # (S, n_j, 3)
+        positions = np.concatenate(blocks, axis=1) if blocks else np.zeros((S, 0, 3))
+        weights = np.concatenate([np.maximum(p.weights, 0.0) for p in obs.predictions]) if blocks else np.zeros(0)
+        counts = [p.count for p in obs.predictions]
+        starts = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.intp) if counts else np.zeros(0, np.intp)
+        return Targets(positions, weights, starts)
 
 
 @dataclass(frozen=True, eq=False)
@@ -73,9 +75,10 @@ class UavTree:
     """The feasible part of one UAV's tree after N levels.
 
     Per leaf (a feasible sequence of N inputs): its control indices (n, N), its
-    QoS at every sample (n, S, L, R), its integrated effort [(m/s + rad/s) s] (n,),
-    and, per level, the index of its node at that level (N, n).  Per level, the
-    nodes' piece start states and inputs are kept for the checks of (3).
+    QoS towards every hypothesis at every sample (n, S, H), its integrated effort
+    [(m/s + rad/s) s] (n,), and, per level, the index of its node at that level
+    (N, n).  Per level, the nodes' piece start states and inputs are kept for the
+    checks of (3).
     """
 
     leaf_controls: np.ndarray
@@ -90,19 +93,24 @@ class UavTree:
 
 
 def node_qos(positions: np.ndarray, targets: np.ndarray, terrain: Terrain, cone_angle: float, c: float):
-    """Lc of observers (M, 3) towards targets (L, R, 3): (M, L, R)."""
-    L, R = targets.shape[:2]
-    flat = targets.reshape(-1, 3)
-    cone = in_cone(positions, flat, cone_angle)
-    distance = np.linalg.norm(positions[:, None, :] - flat[None, :, :], axis=-1)
+    """Lc of observers (M, 3) towards targets (H, 3): (M, H).
+
+    Hypotheses often coincide (before their routes branch); each distinct target
+    position is evaluated once.
+    """
+    if len(targets) == 0:
+        return np.zeros((len(positions), 0))
+    unique, inverse = np.unique(targets, axis=0, return_inverse=True)
+    cone = in_cone(positions, unique, cone_angle)
+    distance = np.linalg.norm(positions[:, None, :] - unique[None, :, :], axis=-1)
     seen = np.zeros_like(cone)
     if cone.any():
-        ground = terrain.height(flat[:, 0], flat[:, 1])
-        lifted = flat.copy()
-        lifted[:, 2] = np.maximum(flat[:, 2], np.where(np.isnan(ground), flat[:, 2], ground))
+        ground = terrain.height(unique[:, 0], unique[:, 1])
+        lifted = unique.copy()
+        lifted[:, 2] = np.maximum(unique[:, 2], np.where(np.isnan(ground), unique[:, 2], ground))
         i, j = np.nonzero(cone)
         seen[i, j] = terrain.line_of_sight(positions[i], lifted[j])
-    return qos(seen, distance, c).reshape(len(positions), L, R)
+    return qos(seen, distance, c)[:, inverse.ravel()]
 
 
 def build_tree(start: UavState, controls: Control, scenario: Scenario, terrain: Terrain, targets: Targets,
@@ -112,7 +120,7 @@ def build_tree(start: UavState, controls: Control, scenario: Scenario, terrain: 
     b = len(controls.v)
     offsets = h * np.arange(1, sps + 1) / sps
     parents = UavState(*(np.atleast_1d(a).astype(float) for a in (start.x, start.y, start.z, start.heading)))
-    parent_qos = np.zeros((1, 0) + targets.weights.shape)
+    parent_qos = np.zeros((1, 0, targets.count))
     parent_effort = np.zeros(1)
     parent_path = np.zeros((1, 0), dtype=np.intp)
     parent_nodes = np.zeros((1, 0), dtype=np.intp)
@@ -133,7 +141,7 @@ def build_tree(start: UavState, controls: Control, scenario: Scenario, terrain: 
         pruned_ter += int((alt & ~ter).sum())
         keep = np.flatnonzero(alt & ter)
         src, ctl, ends = src[keep], ctl[keep], ends[keep]
-        q = np.empty((len(keep), sps) + targets.weights.shape)
+        q = np.empty((len(keep), sps, targets.count))
         for s, off in enumerate(offsets):
             pos = step(src, ctl, off).position() if s < sps - 1 else ends.position()
             q[:, s] = node_qos(pos, targets.positions[k * sps + s], terrain, scenario.cone_angle,
@@ -159,13 +167,13 @@ class _Search:
         self.agg = scenario.objective.aggregation
         self.beta, self.gamma = scenario.objective.beta, scenario.objective.gamma
         # per UAV: elementwise maxima of QoS over its feasible sequences, and effort minimum
-        self.pairwise = [np.einsum("nsjr,s->njr", t.leaf_qos, self.w) for t in trees]  # b_i (n, L, R)
+        self.pairwise = [np.einsum("nsh,s->nh", t.leaf_qos, self.w) for t in trees]  # b_i (n, H)
         self.q_max = [t.leaf_qos.max(axis=0) for t in trees]
         self.b_max = [p.max(axis=0) for p in self.pairwise]
         self.e_min = [t.leaf_effort.min() for t in trees]
         # the best a free UAV's own separable part can add: max over its sequences of
         # beta * sum_j max_r b_i[j, r] - gamma * effort_i
-        self.own_max = [float((self.beta * p.max(axis=-1).sum(axis=-1) - self.gamma * t.leaf_effort).max())
+        self.own_max = [float((self.beta * self.best_per_vehicle(p).sum(axis=-1) - self.gamma * t.leaf_effort).max())
                         for p, t in zip(self.pairwise, trees)]
         self.best_value = -np.inf
         self.best: tuple[int, ...] | None = None
@@ -173,13 +181,22 @@ class _Search:
         self.pruned_separation = 0
         self.pruned_bound = 0
 
+    def best_per_vehicle(self, b: np.ndarray) -> np.ndarray:
+        """max over each vehicle's hypotheses: (..., H) -> (..., L)."""
+        if len(self.targets.starts) == 0:
+            return np.zeros(b.shape[:-1] + (0,))
+        return np.maximum.reduceat(b, self.targets.starts, axis=-1)
+
+    def per_vehicle(self, V: np.ndarray, B: np.ndarray):
+        return aggregate_flat(V, B, self.targets.starts, self.targets.weights, self.agg)
+
     def values(self, assignment: list, m: int, cands: np.ndarray) -> np.ndarray:
         """Upper bounds of (7) for candidate leaves ``cands`` of UAV m, the other UAVs
         fixed to ``assignment[i]`` or free where that is None (exact when none is free)."""
         trees = self.trees
-        S, L, R = trees[0].leaf_qos.shape[1:]
-        q_known = np.full((S, L, R), -np.inf)
-        b_known = np.zeros((L, R))
+        S, H = trees[0].leaf_qos.shape[1:]
+        q_known = np.full((S, H), -np.inf)
+        b_known = np.zeros(H)
         e_known = 0.0
         for i, leaf in enumerate(assignment):
             if i == m:
@@ -192,10 +209,10 @@ class _Search:
                 q_known = np.maximum(q_known, trees[i].leaf_qos[leaf])
                 b_known = b_known + self.pairwise[i][leaf]
                 e_known += trees[i].leaf_effort[leaf]
-        q = np.maximum(trees[m].leaf_qos[cands], q_known)                 # (M, S, L, R)
-        V = np.einsum("msjr,s->mjr", q, self.w)
+        q = np.maximum(trees[m].leaf_qos[cands], q_known)                 # (M, S, H)
+        V = np.einsum("msh,s->mh", q, self.w)
         B = self.pairwise[m][cands] + b_known
-        Vj, Bj = aggregate_hypotheses(V, B, self.targets.weights, self.agg)
+        Vj, Bj = self.per_vehicle(V, B)
         value = combine(Vj, Bj, trees[m].leaf_effort[cands] + e_known, self.beta, self.gamma).total
         free = [i for i, leaf in enumerate(assignment) if leaf is None and i != m]
         if free:
@@ -203,11 +220,11 @@ class _Search:
             # pairwise terms and efforts can be bounded jointly, per UAV (tighter when the
             # vehicles' best views come from different sequences)
             b_fixed = self.pairwise[m][cands] + sum((self.pairwise[i][leaf] for i, leaf in enumerate(assignment)
-                                                     if leaf is not None and i != m), np.zeros((L, R)))
+                                                     if leaf is not None and i != m), np.zeros(H))
             e_fixed = trees[m].leaf_effort[cands] + sum(trees[i].leaf_effort[leaf] for i, leaf in
                                                         enumerate(assignment) if leaf is not None and i != m)
-            _, Bj_fixed = aggregate_hypotheses(V, b_fixed, self.targets.weights, self.agg)
-            cover = Vj.min(axis=-1) if L else np.zeros(len(cands))
+            _, Bj_fixed = self.per_vehicle(V, b_fixed)
+            cover = Vj.min(axis=-1) if Vj.shape[-1] else np.zeros(len(cands))
             other = cover + self.beta * Bj_fixed.sum(axis=-1) - self.gamma * e_fixed + sum(self.own_max[i] for i in free)
             value = np.minimum(value, other)
         return value
@@ -264,6 +281,13 @@ class _Search:
                 ok[np.flatnonzero(ok)] = piece_ok
         return ok
 
+    def beats(self, bound: float, prefix: list[int]) -> bool:
+        """Whether a branch with this bound may still hold a better solution (or an equal one
+        that wins the tie)."""
+        if abs(bound - self.best_value) <= self.eps(bound):
+            return self._smaller(prefix)
+        return bound > self.best_value
+
     def run(self, fixed: list[int]) -> None:
         m = len(fixed)
         K = len(self.trees)
@@ -271,20 +295,44 @@ class _Search:
         bounds = self.values(fixed + [None] * (K - m), m, cands)
         order = np.lexsort((cands, -bounds))  # best bound first, then lowest index
         self.expanded += len(cands)
+        if m == K - 1:  # bounds are exact values here: the first feasible candidate that beats the best wins
+            for start in range(0, len(order), 64):
+                chunk = order[start:start + 64]
+                live = np.array([self.beats(float(bounds[i]), fixed + [int(i)]) for i in chunk], dtype=bool)
+                stop = not live.all()
+                chunk = chunk[:int(np.argmin(live))] if stop else chunk
+                feasible = self.separated(fixed, m, chunk) if m > 0 else np.ones(len(chunk), dtype=bool)
+                if feasible.any():
+                    first = int(np.argmax(feasible))
+                    self.pruned_separation += first
+                    idx = int(chunk[first])
+                    self.best_value, self.best = float(bounds[idx]), tuple(fixed + [idx])
+                    self.pruned_bound += len(order) - start - first - 1
+                    return
+                self.pruned_separation += len(chunk)
+                if stop:
+                    self.pruned_bound += len(order) - start - len(chunk)
+                    return
+            return
         for pos, idx in enumerate(order):
-            bound = float(bounds[idx])
-            tie = abs(bound - self.best_value) <= self.eps(bound)
-            if (bound < self.best_value and not tie) or (tie and not self._smaller(fixed + [int(idx)])):
+            if not self.beats(float(bounds[idx]), fixed + [int(idx)]):
                 # every later candidate is no better, and no earlier in the tie order
                 self.pruned_bound += len(order) - pos
                 return
             if m > 0 and not self.separated(fixed, m, np.array([idx]))[0]:
                 self.pruned_separation += 1
                 continue
-            if m == K - 1:  # the bound is the exact value here
-                self.best_value, self.best = bound, tuple(fixed + [int(idx)])
-                return  # candidates come best first: the first feasible one is this branch's best
             self.run(fixed + [int(idx)])
+
+    def search_order(self) -> list[int]:
+        """UAVs sorted by how many of their sequences survive the root bound against the
+        incumbent when they are fixed first (fewest first; ties by UAV index)."""
+        K = len(self.trees)
+        counts = []
+        for i in range(K):
+            bounds = self.values([None] * K, i, np.arange(len(self.trees[i].leaf_effort)))
+            counts.append(int((bounds >= self.best_value - self.eps(self.best_value)).sum()))
+        return sorted(range(K), key=lambda i: (counts[i], i))
 
     def eps(self, value: float) -> float:
         """Values closer than this are ties (absorbs round-off between bound and value)."""
@@ -321,10 +369,18 @@ class MpcPlanner:
         hover = [self._hover_leaf(t) for t in trees]
         search = _Search(trees, targets, observation.sample_weights, sc, hover, self.n_sub)
         search.incumbent()
+        order = search.search_order()
+        if order != sorted(order):
+            permuted = _Search([trees[i] for i in order], targets, observation.sample_weights, sc,
+                               [hover[i] for i in order], self.n_sub)
+            permuted.best_value, permuted.best = search.best_value, tuple(search.best[i] for i in order)
+            permuted.expanded = search.expanded
+            search = permuted
         search.run([])
-        if search.best is None:
-            raise PlannerError(f"t={observation.time:.2f} s: no input sequence keeps (3) for all UAVs")
-        return self._result(trees, search, state, started)
+        leaves = [0] * len(order)
+        for pos, i in enumerate(order):
+            leaves[i] = search.best[pos]
+        return self._result(trees, search, tuple(leaves), state, started)
 
     def _hover_leaf(self, tree: UavTree) -> int:
         """The leaf that hovers for all N steps (feasible whenever the start is)."""
@@ -334,9 +390,9 @@ class MpcPlanner:
             raise PlannerError("hovering is infeasible from a feasible state (a bug in the constraint checks)")
         return int(rows[0])
 
-    def _result(self, trees, search: _Search, state: UavState, started: float) -> PlanResult:
+    def _result(self, trees, search: _Search, leaves: tuple[int, ...], state: UavState,
+                started: float) -> PlanResult:
         sc = self.scenario
-        leaves = search.best
         idx = np.array([trees[i].leaf_controls[leaf] for i, leaf in enumerate(leaves)])  # (K, N)
         seq = self.controls[idx]
         xs = [state]
@@ -355,9 +411,9 @@ class MpcPlanner:
 
     def _terms(self, trees, search: _Search, leaves) -> tuple[float, float, float]:
         q = np.max([trees[i].leaf_qos[leaf] for i, leaf in enumerate(leaves)], axis=0)
-        V = np.einsum("sjr,s->jr", q, search.w)
-        B = np.sum([search.pairwise[i][leaf] for i, leaf in enumerate(leaves)], axis=0)
-        Vj, Bj = aggregate_hypotheses(V, B, search.targets.weights, search.agg)
+        V = np.einsum("sh,s->h", q, search.w)
+        B = np.sum([np.einsum("sh,s->h", trees[i].leaf_qos[leaf], search.w) for i, leaf in enumerate(leaves)], axis=0)
+        Vj, Bj = search.per_vehicle(V, B)
         effort = sum(trees[i].leaf_effort[leaf] for i, leaf in enumerate(leaves))
         t = combine(Vj, Bj, effort, search.beta, search.gamma)
         return float(t.coverage), float(t.pairwise), float(t.energy)
