@@ -251,6 +251,26 @@ def separation_ok_along(state_a: UavState, control_a: Control, state_b: UavState
     tau = dt / max(n, 1)
     rate = np.hypot(np.abs(control_a.v) + np.abs(control_b.v), np.abs(control_a.u) + np.abs(control_b.u))
     margin = rate * tau / 2
+    limit = constraints.safe_distance + margin
+    # far apart: even closing at full rate for the whole piece keeps every sample clear
+    d0 = np.sqrt((state_a.x - state_b.x) ** 2 + (state_a.y - state_b.y) ** 2 + (state_a.z - state_b.z) ** 2)
+    far = d0 - rate * dt >= limit
+    shape = np.broadcast_shapes(np.shape(far), np.shape(control_a.v), np.shape(control_b.v))
+    ok = np.broadcast_to(far, shape).copy()
+    near = np.flatnonzero(~ok.ravel())
+    if len(near) == 0:
+        return ok
+    sa, ca = _flat(state_a, shape)[near], _flat(control_a, shape)[near]
+    sb, cb = _flat(state_b, shape)[near], _flat(control_b, shape)[near]
+    sub = _separation_coarse_fine(sa, ca, sb, cb, dt, n, constraints, stride)
+    ok.ravel()[near] = sub
+    return ok
+
+
+def _separation_coarse_fine(state_a, control_a, state_b, control_b, dt, n, constraints, stride):
+    tau = dt / max(n, 1)
+    rate = np.hypot(np.abs(control_a.v) + np.abs(control_b.v), np.abs(control_a.u) + np.abs(control_b.u))
+    margin = rate * tau / 2
     idx = _coarse_indices(n, stride)
     times = dt * idx / max(n, 1)
     pa = step(_expand(state_a), _expand(control_a), times)

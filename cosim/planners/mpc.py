@@ -41,6 +41,7 @@ from ..uav import (Control, UavState, altitude_ok, control_set, hover_index, sep
                    step, substeps, terrain_ok_along)
 from ..visibility import in_cone
 from . import Observation, PlannerError, PlanResult, SearchCounters
+from .kernels import exact_values
 
 
 @dataclass(frozen=True, eq=False)
@@ -173,10 +174,15 @@ class _Search:
         self.e_min = [t.leaf_effort.min() for t in trees]
         # the best a free UAV's own separable part can add: max over its sequences of
         # beta * sum_j max_r b_i[j, r] - gamma * effort_i
+        self.c = scenario.objective.c
+        # what each UAV alone achieves at best for each vehicle's coverage term (L,)
+        self.alone = [self.per_vehicle(p, p)[0].max(axis=0) if len(p) else np.zeros(0) for p in self.pairwise]
         self.own_max = [float((self.beta * self.best_per_vehicle(p).sum(axis=-1) - self.gamma * t.leaf_effort).max())
                         for p, t in zip(self.pairwise, trees)]
         self.best_value = -np.inf
         self.best: tuple[int, ...] | None = None
+        self._static: list[np.ndarray] | None = None
+        self._pairs: dict[tuple[int, int, int, int, int], int] = {}
         self.expanded = 0
         self.pruned_separation = 0
         self.pruned_bound = 0
@@ -192,42 +198,65 @@ class _Search:
 
     def values(self, assignment: list, m: int, cands: np.ndarray) -> np.ndarray:
         """Upper bounds of (7) for candidate leaves ``cands`` of UAV m, the other UAVs
-        fixed to ``assignment[i]`` or free where that is None (exact when none is free)."""
+        fixed to ``assignment[i]`` or free where that is None (exact when none is free).
+
+        Three valid bounds, the smallest is kept (each term of (7) is non-decreasing
+        in every QoS value, and the aggregations are monotone):
+        (a) the free UAVs' QoS replaced by their elementwise maxima, efforts by minima;
+        (b) with one free UAV f: max(a, b) <= b + (a + c)^+ for b >= -c, so each
+            vehicle's term is at most what f alone achieves for it plus what the fixed
+            UAVs add on top;
+        (c) min_r (x_r + y_r) <= min_r x_r + max_r y_r: the free UAVs' pairwise terms
+            and efforts bounded together, per UAV.
+        """
         trees = self.trees
         S, H = trees[0].leaf_qos.shape[1:]
-        q_known = np.full((S, H), -np.inf)
-        b_known = np.zeros(H)
-        e_known = 0.0
-        for i, leaf in enumerate(assignment):
-            if i == m:
-                continue
-            if leaf is None:
-                q_known = np.maximum(q_known, self.q_max[i])
-                b_known = b_known + self.b_max[i]
-                e_known += self.e_min[i]
-            else:
-                q_known = np.maximum(q_known, trees[i].leaf_qos[leaf])
-                b_known = b_known + self.pairwise[i][leaf]
-                e_known += trees[i].leaf_effort[leaf]
-        q = np.maximum(trees[m].leaf_qos[cands], q_known)                 # (M, S, H)
+        fixed = [(i, leaf) for i, leaf in enumerate(assignment) if i != m and leaf is not None]
+        free = [i for i, leaf in enumerate(assignment) if i != m and leaf is None]
+        if not free:
+            return self.exact(fixed, m, cands)
+        q_own = trees[m].leaf_qos[cands]                                   # (M, S, H)
+        b_own = self.pairwise[m][cands]
+        e_own = trees[m].leaf_effort[cands]
+        for i, leaf in fixed:
+            q_own = np.maximum(q_own, trees[i].leaf_qos[leaf])
+            b_own = b_own + self.pairwise[i][leaf]
+            e_own = e_own + trees[i].leaf_effort[leaf]
+        q = q_own
+        B = b_own
+        e = e_own
+        for i in free:
+            q = np.maximum(q, self.q_max[i])
+            B = B + self.b_max[i]
+            e = e + self.e_min[i]
         V = np.einsum("msh,s->mh", q, self.w)
-        B = self.pairwise[m][cands] + b_known
         Vj, Bj = self.per_vehicle(V, B)
-        value = combine(Vj, Bj, trees[m].leaf_effort[cands] + e_known, self.beta, self.gamma).total
-        free = [i for i, leaf in enumerate(assignment) if leaf is None and i != m]
-        if free:
-            # second bound: min_r (x_r + y_r) <= min_r x_r + max_r y_r, so the free UAVs'
-            # pairwise terms and efforts can be bounded jointly, per UAV (tighter when the
-            # vehicles' best views come from different sequences)
-            b_fixed = self.pairwise[m][cands] + sum((self.pairwise[i][leaf] for i, leaf in enumerate(assignment)
-                                                     if leaf is not None and i != m), np.zeros(H))
-            e_fixed = trees[m].leaf_effort[cands] + sum(trees[i].leaf_effort[leaf] for i, leaf in
-                                                        enumerate(assignment) if leaf is not None and i != m)
-            _, Bj_fixed = self.per_vehicle(V, b_fixed)
+        if len(free) == 1 and Vj.shape[-1]:                                # bound (b)
+            gain = np.einsum("msh,s->mh", np.maximum(q_own + self.c, 0.0), self.w)
+            extra = self.best_per_vehicle(gain) if self.agg == "worst" else self.per_vehicle(gain, gain)[0]
+            Vj = np.minimum(Vj, self.alone[free[0]] + extra)
+        value = combine(Vj, Bj, e, self.beta, self.gamma).total
+        if free:                                                           # bound (c)
+            _, Bj_own = self.per_vehicle(V, b_own)
             cover = Vj.min(axis=-1) if Vj.shape[-1] else np.zeros(len(cands))
-            other = cover + self.beta * Bj_fixed.sum(axis=-1) - self.gamma * e_fixed + sum(self.own_max[i] for i in free)
+            other = cover + self.beta * Bj_own.sum(axis=-1) - self.gamma * e_own + sum(self.own_max[i] for i in free)
             value = np.minimum(value, other)
         return value
+
+    def exact(self, fixed: list, m: int, cands: np.ndarray) -> np.ndarray:
+        """(7) for candidates of UAV m with every other UAV fixed (compiled kernel)."""
+        tm = self.trees[m]
+        S, H = tm.leaf_qos.shape[1:]
+        q_fix = np.full((S, H), -np.inf)
+        b_fix = np.zeros(H)
+        e_fix = 0.0
+        for i, leaf in fixed:
+            q_fix = np.maximum(q_fix, self.trees[i].leaf_qos[leaf])
+            b_fix = b_fix + self.pairwise[i][leaf]
+            e_fix += float(self.trees[i].leaf_effort[leaf])
+        return exact_values(q_fix, b_fix, e_fix, tm.leaf_qos, self.pairwise[m], tm.leaf_effort,
+                            np.asarray(cands, dtype=np.intp), np.asarray(self.w, dtype=float),
+                            self.targets.starts, self.targets.weights, self.agg == "worst", self.beta, self.gamma)
 
     def incumbent(self, rounds: int = 4) -> None:
         """A good feasible solution to bound against: best responses from hovering.
@@ -262,7 +291,11 @@ class _Search:
         return self.separated_from(list(range(len(fixed))), fixed, m, cands)
 
     def separated_from(self, uavs: list[int], leaves: list[int], m: int, cands: np.ndarray) -> np.ndarray:
-        """(3) between candidate leaves of UAV m and UAVs ``uavs`` at ``leaves``, along all N pieces."""
+        """(3) between candidate leaves of UAV m and UAVs ``uavs`` at ``leaves``, along all N pieces.
+
+        Results are remembered per pair of tree nodes (the same pieces recur across
+        the branches sharing a prefix).
+        """
         ok = np.ones(len(cands), dtype=bool)
         c = self.scenario.constraints
         h = self.scenario.planner.h
@@ -270,15 +303,21 @@ class _Search:
         for i, leaf in zip(uavs, leaves):
             ti = self.trees[i]
             for k in range(len(tm.level_starts)):
-                idx = cands[ok]
-                if len(idx) == 0:
+                alive = np.flatnonzero(ok)
+                if len(alive) == 0:
                     return ok
-                nodes_m = tm.leaf_nodes[k, idx]
-                node_i = ti.leaf_nodes[k, leaf]
-                piece_ok = separation_ok_along(tm.level_starts[k][nodes_m], tm.level_controls[k][nodes_m],
-                                               ti.level_starts[k][node_i], ti.level_controls[k][node_i], h,
-                                               self.n_sub, c)
-                ok[np.flatnonzero(ok)] = piece_ok
+                node_i = int(ti.leaf_nodes[k, leaf])
+                nodes_m = tm.leaf_nodes[k, cands[alive]]
+                known = np.array([self._pairs.get((m, i, k, int(n), node_i), -1) for n in nodes_m.tolist()])
+                todo = np.flatnonzero(known < 0)
+                if len(todo):
+                    fresh = separation_ok_along(tm.level_starts[k][nodes_m[todo]], tm.level_controls[k][nodes_m[todo]],
+                                                ti.level_starts[k][node_i], ti.level_controls[k][node_i], h,
+                                                self.n_sub, c)
+                    known[todo] = fresh
+                    for n, f in zip(nodes_m[todo].tolist(), fresh.tolist()):
+                        self._pairs[(m, i, k, n, node_i)] = int(f)
+                ok[alive] = known.astype(bool)
         return ok
 
     def beats(self, bound: float, prefix: list[int]) -> bool:
@@ -288,51 +327,73 @@ class _Search:
             return self._smaller(prefix)
         return bound > self.best_value
 
+    def static_bounds(self) -> list[np.ndarray]:
+        """Per UAV, the bound of each of its sequences with every other UAV free."""
+        if self._static is None:
+            K = len(self.trees)
+            self._static = [self.values([None] * K, i, np.arange(len(t.leaf_effort))) for i, t in enumerate(self.trees)]
+        return self._static
+
     def run(self, fixed: list[int]) -> None:
         m = len(fixed)
         K = len(self.trees)
-        cands = np.arange(len(self.trees[m].leaf_effort))
+        # a sequence whose bound with every other UAV free is below the best cannot improve it
+        static = self.static_bounds()[m]
+        floor = self.best_value - self.eps(self.best_value)
+        cands = np.flatnonzero(static >= floor)
         bounds = self.values(fixed + [None] * (K - m), m, cands)
-        order = np.lexsort((cands, -bounds))  # best bound first, then lowest index
         self.expanded += len(cands)
+        keep = bounds >= floor
+        self.pruned_bound += len(static) - int(keep.sum())
+        cands, bounds = cands[keep], bounds[keep]
+        order = np.lexsort((cands, -bounds))  # best bound first, then lowest index
+        cands, bounds = cands[order], bounds[order]
         if m == K - 1:  # bounds are exact values here: the first feasible candidate that beats the best wins
-            for start in range(0, len(order), 64):
-                chunk = order[start:start + 64]
-                live = np.array([self.beats(float(bounds[i]), fixed + [int(i)]) for i in chunk], dtype=bool)
+            start, size = 0, 1
+            while start < len(cands):  # growing chunks: the best candidate is usually feasible
+                chunk = cands[start:start + size]
+                live = self.beats_all(bounds[start:start + size], fixed, chunk)
                 stop = not live.all()
-                chunk = chunk[:int(np.argmin(live))] if stop else chunk
+                if stop:
+                    chunk = chunk[:int(np.argmin(live))]
                 feasible = self.separated(fixed, m, chunk) if m > 0 else np.ones(len(chunk), dtype=bool)
                 if feasible.any():
                     first = int(np.argmax(feasible))
                     self.pruned_separation += first
-                    idx = int(chunk[first])
-                    self.best_value, self.best = float(bounds[idx]), tuple(fixed + [idx])
-                    self.pruned_bound += len(order) - start - first - 1
+                    self.best_value, self.best = float(bounds[start + first]), tuple(fixed + [int(chunk[first])])
+                    self.pruned_bound += len(cands) - start - first - 1
                     return
                 self.pruned_separation += len(chunk)
                 if stop:
-                    self.pruned_bound += len(order) - start - len(chunk)
+                    self.pruned_bound += len(cands) - start - len(chunk)
                     return
+                start, size = start + size, min(4 * size, 256)
             return
-        for pos, idx in enumerate(order):
-            if not self.beats(float(bounds[idx]), fixed + [int(idx)]):
+        for pos, (idx, bound) in enumerate(zip(cands.tolist(), bounds.tolist())):
+            if not self.beats(bound, fixed + [idx]):
                 # every later candidate is no better, and no earlier in the tie order
-                self.pruned_bound += len(order) - pos
+                self.pruned_bound += len(cands) - pos
                 return
             if m > 0 and not self.separated(fixed, m, np.array([idx]))[0]:
                 self.pruned_separation += 1
                 continue
-            self.run(fixed + [int(idx)])
+            self.run(fixed + [idx])
+
+    def beats_all(self, bounds: np.ndarray, fixed: list[int], cands: np.ndarray) -> np.ndarray:
+        """``beats`` for many candidates of the next UAV at once."""
+        tie = np.abs(bounds - self.best_value) <= 1e-12 * (1.0 + np.abs(bounds))
+        out = bounds > self.best_value
+        out &= ~tie
+        for k in np.flatnonzero(tie):
+            out[k] = self._smaller(fixed + [int(cands[k])])
+        return out
 
     def search_order(self) -> list[int]:
         """UAVs sorted by how many of their sequences survive the root bound against the
         incumbent when they are fixed first (fewest first; ties by UAV index)."""
-        K = len(self.trees)
-        counts = []
-        for i in range(K):
-            bounds = self.values([None] * K, i, np.arange(len(self.trees[i].leaf_effort)))
-            counts.append(int((bounds >= self.best_value - self.eps(self.best_value)).sum()))
-        return sorted(range(K), key=lambda i: (counts[i], i))
+        floor = self.best_value - self.eps(self.best_value)
+        counts = [int((b >= floor).sum()) for b in self.static_bounds()]
+        return sorted(range(len(self.trees)), key=lambda i: (counts[i], i))
 
     def eps(self, value: float) -> float:
         """Values closer than this are ties (absorbs round-off between bound and value)."""
@@ -375,6 +436,7 @@ class MpcPlanner:
                                [hover[i] for i in order], self.n_sub)
             permuted.best_value, permuted.best = search.best_value, tuple(search.best[i] for i in order)
             permuted.expanded = search.expanded
+            permuted._static = [search.static_bounds()[i] for i in order]
             search = permuted
         search.run([])
         leaves = [0] * len(order)
