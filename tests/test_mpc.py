@@ -227,3 +227,26 @@ def test_infeasible_current_state_fails_loudly():
     bad = UavState.of(obs.uavs.x, obs.uavs.y, [sc.constraints.z_max + 1.0, obs.uavs.z[1]], obs.uavs.heading)
     with pytest.raises(PlannerError, match=r"UAV 0 breaks \(2\) altitude band \(margin -1.000 m\)"):
         MpcPlanner(sc, terrain).plan(dataclasses.replace(obs, uavs=bad))
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_compiled_separation_check_decides_like_the_plain_one(seed):
+    from cosim.planners.kernels import pieces_separated
+
+    rng = np.random.default_rng(seed)
+    sc = scenario()
+    cs = control_set(sc.limits, sc.planner.levels)
+    m = 300
+    ka = rng.integers(len(cs.v), size=m)
+    kb = int(rng.integers(len(cs.v)))
+    a = UavState.of(rng.uniform(-12, 12, m), rng.uniform(-12, 12, m), rng.uniform(14, 22, m), rng.uniform(-3, 3, m))
+    b = UavState.of(0.0, 0.0, 18.0, float(rng.uniform(-3, 3)))
+    n = int(rng.integers(5, 120))
+    plain = separation_ok(sample_piece(a, cs[ka], 1.0, n), cs[ka], sample_piece(b, cs[kb], 1.0, n), cs[kb], 1.0,
+                          sc.constraints)
+    fast = pieces_separated(np.column_stack([a.x, a.y, a.z, a.heading]), np.column_stack([cs.v, cs.omega, cs.u])[ka],
+                            np.array([0.0, 0.0, 18.0, float(b.heading)]),
+                            np.array([cs.v[kb], cs.omega[kb], cs.u[kb]]), 1.0, n, sc.constraints.safe_distance)
+    assert np.array_equal(plain, fast)
+    assert 0 < plain.sum() < m

@@ -69,3 +69,65 @@ def exact_values(q_fix, b_fix, e_fix, q, b, e, cands, w, starts, hyp_weights, wo
             coverage = 0.0
         out[k] = coverage + beta * pairwise - gamma * (e_fix + e[c])
     return out
+
+
+@njit(cache=True)
+def _position(x, y, z, heading, v, w, u, t):
+    # the same formulas, in the same order, as uav.step
+    h1 = heading + w * t
+    if abs(w) > 1e-12:
+        px = x + v / w * (np.sin(h1) - np.sin(heading))
+        py = y + v / w * (np.cos(heading) - np.cos(h1))
+    else:
+        px = x + v * t * np.cos(heading)
+        py = y + v * t * np.sin(heading)
+    return px, py, z + u * t
+
+
+@njit(cache=True)
+def pieces_separated(starts, controls, other_start, other_control, dt, n, safe_distance):
+    """(3) along one piece for many pieces of one UAV (starts (M, 4): x, y, z, heading;
+    controls (M, 3): v, omega, u) against one piece of another UAV.
+
+    The decision of ``uav.separation_ok`` on ``uav.sample_piece(..., n)``: every one of
+    the n+1 samples (at numpy.linspace(0, dt, n+1)) must be at least safe_distance plus
+    the Lipschitz margin rate*tau/2 apart.  Stops at the first sample that fails.
+    """
+    M = starts.shape[0]
+    out = np.ones(M, dtype=np.bool_)
+    xb, yb, zb, hb = other_start[0], other_start[1], other_start[2], other_start[3]
+    vb, wb, ub = other_control[0], other_control[1], other_control[2]
+    step_t = dt / n
+    for k in range(M):
+        xa, ya, za, ha = starts[k, 0], starts[k, 1], starts[k, 2], starts[k, 3]
+        va, wa, ua = controls[k, 0], controls[k, 1], controls[k, 2]
+        rate = np.hypot(abs(va) + abs(vb), abs(ua) + abs(ub))
+        limit = safe_distance + rate * (dt / n) / 2
+        d0 = np.sqrt((xa - xb) ** 2 + (ya - yb) ** 2 + (za - zb) ** 2)
+        if d0 - rate * dt >= limit:
+            continue  # too far apart to come close within the piece
+        for i in range(n + 1):
+            t = dt if i == n else i * step_t
+            pxa, pya, pza = _position(xa, ya, za, ha, va, wa, ua, t)
+            pxb, pyb, pzb = _position(xb, yb, zb, hb, vb, wb, ub, t)
+            if not np.sqrt((pxa - pxb) ** 2 + (pya - pyb) ** 2 + (pza - pzb) ** 2) >= limit:
+                out[k] = False
+                break
+    return out
+
+
+@njit(cache=True)
+def leaves_separated(starts, controls, cands, other_starts, other_controls, dt, n, safe_distance):
+    """(3) along all N pieces for candidate leaves of one UAV (starts (n_leaves, N, 4),
+    controls (n_leaves, N, 3)) against one leaf of another UAV (other_* (N, 4), (N, 3))."""
+    M = cands.shape[0]
+    N = starts.shape[1]
+    out = np.ones(M, dtype=np.bool_)
+    for k in range(N):
+        for c in range(M):
+            if out[c]:
+                leaf = cands[c]
+                ok = pieces_separated(starts[leaf, k:k + 1], controls[leaf, k:k + 1], other_starts[k],
+                                      other_controls[k], dt, n, safe_distance)
+                out[c] = ok[0]
+    return out

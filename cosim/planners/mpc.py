@@ -41,7 +41,7 @@ from ..uav import (Control, UavState, altitude_ok, control_set, hover_index, sep
                    step, substeps, terrain_ok_along)
 from ..visibility import in_cone
 from . import Observation, PlannerError, PlanResult, SearchCounters
-from .kernels import exact_values
+from .kernels import exact_values, leaves_separated
 
 
 @dataclass(frozen=True, eq=False)
@@ -78,16 +78,16 @@ class UavTree:
     Per leaf (a feasible sequence of N inputs): its control indices (n, N), its
     QoS towards every hypothesis at every sample (n, S, H), its integrated effort
     [(m/s + rad/s) s] (n,), and, per level, the index of its node at that level
-    (N, n).  Per level, the nodes' piece start states and inputs are kept for the
-    checks of (3).
+    (N, n).  For the checks of (3), each leaf's piece start states (n, N, 4: x, y, z,
+    heading) and inputs (n, N, 3: v, omega, u).
     """
 
     leaf_controls: np.ndarray
     leaf_qos: np.ndarray
     leaf_effort: np.ndarray
     leaf_nodes: np.ndarray
-    level_starts: list
-    level_controls: list
+    leaf_starts: np.ndarray
+    leaf_inputs: np.ndarray
     expanded: int
     pruned_altitude: int
     pruned_terrain: int
@@ -151,10 +151,13 @@ def build_tree(start: UavState, controls: Control, scenario: Scenario, terrain: 
         parent_effort = parent_effort[rep[keep]] + h * ctl.effort()
         parent_path = np.concatenate([parent_path[rep[keep]], ctl_idx[keep, None]], axis=1)
         parent_nodes = np.concatenate([parent_nodes[rep[keep]], np.arange(len(keep))[:, None]], axis=1)
-        level_starts.append(src)
-        level_controls.append(ctl)
+        level_starts.append(np.column_stack([src.x, src.y, src.z, src.heading]))
+        level_controls.append(np.column_stack([ctl.v, ctl.omega, ctl.u]))
         parents = ends
-    return UavTree(parent_path, parent_qos, parent_effort, parent_nodes.T.copy(), level_starts, level_controls,
+    nodes = parent_nodes.T
+    leaf_starts = np.stack([level_starts[k][nodes[k]] for k in range(N)], axis=1)
+    leaf_inputs = np.stack([level_controls[k][nodes[k]] for k in range(N)], axis=1)
+    return UavTree(parent_path, parent_qos, parent_effort, nodes.copy(), leaf_starts, leaf_inputs,
                    expanded, pruned_alt, pruned_ter)
 
 
@@ -182,7 +185,6 @@ class _Search:
         self.best_value = -np.inf
         self.best: tuple[int, ...] | None = None
         self._static: list[np.ndarray] | None = None
-        self._pairs: dict[tuple[int, int, int, int, int], int] = {}
         self.expanded = 0
         self.pruned_separation = 0
         self.pruned_bound = 0
@@ -291,33 +293,19 @@ class _Search:
         return self.separated_from(list(range(len(fixed))), fixed, m, cands)
 
     def separated_from(self, uavs: list[int], leaves: list[int], m: int, cands: np.ndarray) -> np.ndarray:
-        """(3) between candidate leaves of UAV m and UAVs ``uavs`` at ``leaves``, along all N pieces.
-
-        Results are remembered per pair of tree nodes (the same pieces recur across
-        the branches sharing a prefix).
-        """
+        """(3) between candidate leaves of UAV m and UAVs ``uavs`` at ``leaves``, along all N pieces
+        (compiled kernel, the same decision as ``uav.separation_ok``)."""
         ok = np.ones(len(cands), dtype=bool)
         c = self.scenario.constraints
-        h = self.scenario.planner.h
         tm = self.trees[m]
         for i, leaf in zip(uavs, leaves):
+            alive = np.flatnonzero(ok)
+            if len(alive) == 0:
+                break
             ti = self.trees[i]
-            for k in range(len(tm.level_starts)):
-                alive = np.flatnonzero(ok)
-                if len(alive) == 0:
-                    return ok
-                node_i = int(ti.leaf_nodes[k, leaf])
-                nodes_m = tm.leaf_nodes[k, cands[alive]]
-                known = np.array([self._pairs.get((m, i, k, int(n), node_i), -1) for n in nodes_m.tolist()])
-                todo = np.flatnonzero(known < 0)
-                if len(todo):
-                    fresh = separation_ok_along(tm.level_starts[k][nodes_m[todo]], tm.level_controls[k][nodes_m[todo]],
-                                                ti.level_starts[k][node_i], ti.level_controls[k][node_i], h,
-                                                self.n_sub, c)
-                    known[todo] = fresh
-                    for n, f in zip(nodes_m[todo].tolist(), fresh.tolist()):
-                        self._pairs[(m, i, k, n, node_i)] = int(f)
-                ok[alive] = known.astype(bool)
+            ok[alive] = leaves_separated(tm.leaf_starts, tm.leaf_inputs, np.asarray(cands[alive], dtype=np.intp),
+                                         ti.leaf_starts[leaf], ti.leaf_inputs[leaf], self.scenario.planner.h,
+                                         self.n_sub, c.safe_distance)
         return ok
 
     def beats(self, bound: float, prefix: list[int]) -> bool:
@@ -369,12 +357,18 @@ class _Search:
                     return
                 start, size = start + size, min(4 * size, 256)
             return
+        feasible = np.ones(len(cands), dtype=bool)
+        checked = 0 if m > 0 else len(cands)
         for pos, (idx, bound) in enumerate(zip(cands.tolist(), bounds.tolist())):
             if not self.beats(bound, fixed + [idx]):
                 # every later candidate is no better, and no earlier in the tie order
                 self.pruned_bound += len(cands) - pos
                 return
-            if m > 0 and not self.separated(fixed, m, np.array([idx]))[0]:
+            if pos >= checked:  # check (3) against the fixed UAVs for the next block at once
+                end = min(len(cands), checked + max(8, checked))
+                feasible[checked:end] = self.separated(fixed, m, cands[checked:end])
+                checked = end
+            if not feasible[pos]:
                 self.pruned_separation += 1
                 continue
             self.run(fixed + [idx])
