@@ -14,8 +14,9 @@ single-lane roads; the along-track error comes from speed changes: SUMO's driver
 imperfection (sigma = 0.5) and slowing for turns, which the constant-speed model
 of the paper ignores.  ``relative`` bounds that as a share of the distance driven.
 A second, timing-free criterion checks the route enumeration alone: the lanes SUMO
-puts the vehicle on at h, ..., T all belong to one hypothesis (enumerated twice as
-far, so a vehicle faster than predicted is still on it).
+puts the vehicle on at h, ..., T all belong to one hypothesis, enumerated to reach
+1.5 times as far as the vehicle really drove (so a vehicle that waited at a junction
+at speed 0 and then drove on still counts).
 """
 
 from __future__ import annotations
@@ -77,10 +78,8 @@ def measure(scenario_path: Path, tolerance: float, relative: float) -> Coverage:
                 for v in snap.vehicles:
                     p = predictor.predict(v.id, v.lane, v.lane_position, v.speed, v.vclass, lead, t)
                     predict_time += time.perf_counter() - tick
-                    # the same enumeration reaching twice as far, for the route-only criterion
-                    longer = predictor.predict(v.id, v.lane, v.lane_position, v.speed, v.vclass, 2 * lead, t)
+                    pending.append((t, v.id, v.speed, p, v))
                     tick = time.perf_counter()
-                    pending.append((t, v.id, v.speed, p, longer))
                     counts.append(p.count)
                 predict_time += time.perf_counter() - tick
                 periods += 1
@@ -88,7 +87,7 @@ def measure(scenario_path: Path, tolerance: float, relative: float) -> Coverage:
                 traffic.step()
     scored = covered = on_route = 0
     misses, along = [], []
-    for t, vid, speed, p, longer in pending:
+    for t, vid, speed, p, v in pending:
         keys = [(round(t + dt, 6), vid) for dt in lead]
         if not all(k in truth for k in keys):
             continue  # left the network (or the run ended) before T
@@ -99,6 +98,11 @@ def measure(scenario_path: Path, tolerance: float, relative: float) -> Coverage:
         best = int(np.argmin((err / allowed).max(axis=1)))
         covered += bool(np.all(err[best] <= allowed))
         misses.append(float(err[best].max()))
+        # route-only criterion: the same enumeration, reaching at least as far as the vehicle
+        # really drove (so speed errors, stops at junctions included, do not count)
+        driven = float(np.linalg.norm(np.diff(np.vstack([truth[(round(t, 6), vid)], real]), axis=0), axis=1).sum())
+        reach_speed = max(speed, 1.5 * driven / lead[-1], 0.1)
+        longer = predictor.predict(vid, v.lane, v.lane_position, reach_speed, v.vclass, lead, t)
         real_lanes = {lanes[k] for k in keys}
         on_route += any(real_lanes <= set(seq) for seq in longer.lanes)
         along.append(float(err[best][-1]))

@@ -27,45 +27,41 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--overwrite", action="store_true", help="replace the files of an existing run directory")
     run.add_argument("--planner", choices=PLANNERS, help="override the scenario's planner")
     run.add_argument("--quiet", action="store_true", help="no progress lines")
+    exp = sub.add_parser("experiments", help="the paper's Cases 1-3, headless: table and figures")
+    exp.add_argument("--out", type=Path, default=Path("runs") / "experiments", help="output directory")
+    exp.add_argument("--jobs", type=int, default=1, help="runs in parallel (one process each)")
+    exp.add_argument("--overwrite", action="store_true", help="replace an existing output directory's runs")
+    exp.add_argument("--quiet", action="store_true")
     return parser
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from .metrics import MetricsObserver
-    from .planners import make_planner
-    from .scenario import check_against_terrain, load_scenario
-    from .sim import run
-    from .terrain import load_dem
-    from .trace import TraceWriter, prepare_run_dir
+    from .runs import execute, prepare
 
-    scenario = load_scenario(args.scenario)
-    if args.planner:
-        scenario = scenario.with_planner(args.planner)
-    terrain = load_dem(scenario.terrain_path)
-    check_against_terrain(scenario, terrain)
-    try:
-        planner = make_planner(scenario, terrain)
-    except ValueError as exc:
-        raise InputError(scenario.path, "planner.name", str(exc)) from None
+    scenario, terrain = prepare(args.scenario, planner=args.planner)
     out = args.out or Path("runs") / f"{scenario.name}-{time.strftime('%Y%m%d-%H%M%S')}"
-    run_dir = prepare_run_dir(out, args.overwrite)
-    trace = TraceWriter(run_dir, scenario)
     say = (lambda *a: None) if args.quiet else print
-    say(f"cosim: {scenario.name}: {scenario.uav_count} UAVs, planner {planner.name}, "
-        f"{scenario.duration:g} s, terrain {scenario.terrain_path.name} -> {run_dir}")
+    say(f"cosim: {scenario.name}: {scenario.uav_count} UAVs, planner {scenario.planner.name}, "
+        f"{scenario.duration:g} s, terrain {scenario.terrain_path.name} -> {out}")
 
     def progress(t: float, vehicles: int) -> None:
         if abs(t / 5 - round(t / 5)) < 1e-9 or t >= scenario.duration:
             say(f"  t = {t:6.1f} s   vehicles {vehicles:3d}")
 
-    metrics = MetricsObserver(scenario, terrain, planner.name, run_dir)
-    outcome = run(scenario, terrain, planner, [trace, metrics], progress)
+    outcome, summary = execute(scenario, terrain, out, args.overwrite, progress)
     shares = outcome.times
     say(f"cosim: finished {outcome.samples} samples in {shares.total:.2f} s wall "
         f"({scenario.duration / max(shares.total, 1e-9):.1f}x real time); "
         f"SUMO {shares.sumo:.2f} s, prediction {shares.prediction:.2f} s, planner {shares.planner:.2f} s")
-    say(metrics.summary.table())
-    say(f"cosim: wrote {run_dir}")
+    say(summary.table())
+    say(f"cosim: wrote {out}")
+    return 0
+
+
+def cmd_experiments(args: argparse.Namespace) -> int:
+    from .experiments import run_experiments
+
+    run_experiments(args.out, jobs=args.jobs, overwrite=args.overwrite, quiet=args.quiet)
     return 0
 
 
@@ -74,6 +70,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "run":
             return cmd_run(args)
+        if args.command == "experiments":
+            return cmd_experiments(args)
     except InputError as exc:
         print(f"cosim: error: {exc}", file=sys.stderr)
         return 2

@@ -164,18 +164,6 @@ def drape_network(net_in: Path, terrain: Terrain, net_out: Path, max_spacing: fl
         build_from_plain(draped, Path(net_out))
 
 
-# ----------------------------------------------------------------------- demand
-def random_trips(net: Path, out_routes: Path, seed: int, count: int, vtype_file: Path, vtype: str,
-                 min_distance: float) -> None:
-    """``count`` routed vehicles departing one per second from t=0 (randomTrips + duarouter)."""
-    with tempfile.TemporaryDirectory(prefix="cosim-trips-") as tmp:
-        run_sumo("randomTrips.py", [
-            "--net-file", net, "--output-trip-file", Path(tmp) / "trips.xml", "--route-file", out_routes,
-            "--seed", seed, "--begin", 0, "--end", count, "--period", 1, "--random-departpos",
-            "--min-distance", min_distance, "--additional-files", vtype_file, "--validate",
-            "--trip-attributes", f'type="{vtype}" departSpeed="max"', "--fringe-factor", 1])
-
-
 # ----------------------------------------------------------------------- reading back
 def network_boundary(net: Path) -> tuple[float, float, float, float]:
     """(xmin, ymin, xmax, ymax) [m] of a network, from its ``<location convBoundary>``."""

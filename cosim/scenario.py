@@ -50,13 +50,19 @@ class ObjectiveWeights:
 
 @dataclass(frozen=True)
 class PlannerSettings:
-    """Planner choice and the OS/MPC parameters: period h [s], horizon steps N, levels (8)."""
+    """Planner choice and the OS/MPC parameters: period h [s], horizon steps N, levels (8).
+
+    ``max_expanded`` (0: no limit, the exact optimum) caps the MPC search's joint
+    nodes; when it binds, the best sequence found is used and its optimality gap
+    (the largest bound left unexplored minus its value) is reported.
+    """
 
     name: str
     h: float
     N: int
     levels: QuantisationLevels
     samples_per_step: int = 1
+    max_expanded: int = 0
 
     @property
     def horizon(self) -> float:
@@ -247,7 +253,8 @@ def load_scenario(path: str | Path) -> Scenario:
         N=plan.get("N", int, check=at_least_one[0], rule=at_least_one[1]),
         levels=QuantisationLevels(lv=plan.get("lv", int, 1, *at_least_one), lw=plan.get("lw", int, 1, *at_least_one),
                                   lu=plan.get("lu", int, 1, *at_least_one)),
-        samples_per_step=plan.get("samples_per_step", int, 1, *at_least_one))
+        samples_per_step=plan.get("samples_per_step", int, 1, *at_least_one),
+        max_expanded=plan.get("max_expanded", int, 0, *non_negative))
     plan.done()
     ratio = planner.h / step_length
     if abs(ratio - round(ratio)) > 1e-9:

@@ -23,12 +23,6 @@ from cosim.terrain import generate_hills, load_dem, save_geotiff
 
 ROOT = Path(__file__).resolve().parent.parent
 
-VTYPE = """<additional>
-    <!-- {comment} -->
-    <vType id="car" vClass="passenger" maxSpeed="{speed}" accel="{accel}" decel="{decel}" sigma="0.5" length="4.5"/>
-</additional>
-"""
-
 SUMOCFG = """<configuration>
     <input>
         <net-file value="{name}.net.xml"/>
@@ -47,23 +41,19 @@ def strip_generated_comments(path: Path) -> None:
     path.write_text(text)
 
 
-def write_demand(out: Path, name: str, seed: int, count: int, speed: float, accel: float,
-                 decel: float, min_distance: float, comment: str) -> None:
-    vtypes = out / "vtypes.add.xml"
-    vtypes.write_text(VTYPE.format(speed=speed, accel=accel, decel=decel, comment=comment))
-    roads.random_trips(out / f"{name}.net.xml", out / f"{name}.rou.xml", seed=seed, count=count,
-                       vtype_file=vtypes, vtype="car", min_distance=min_distance)
-    (out / f"{name}.sumocfg").write_text(SUMOCFG.format(name=name))
-    for path in (out / f"{name}.net.xml", out / f"{name}.rou.xml"):
-        strip_generated_comments(path)
-
-
 #: The hills demand: two groups (the paper's "groups of ground vehicles"), each
 #: departing together at t = 0 and splitting at the next junctions.
 #: (vehicle id, route edges, departure position on the first edge [m])
 HILLS_GROUPS = [
     ("a0", "A1B1 B1C1 C1C2", 72.0), ("a1", "A1B1 B1C1 C1C0", 64.0), ("a2", "A1B1 B1B2 B2C2", 56.0),
     ("b0", "B0B1 B1B2 B2A2", 60.0), ("b1", "B0B1 B1A1 A1A2", 52.0),
+]
+
+
+#: The jacksboro demand, in the same style: an eastbound group on row 2, a northbound one on column D.
+JACKSBORO_GROUPS = [
+    ("a0", "B2C2 C2D2 D2E2", 400.0), ("a1", "B2C2 C2C3 C3C4", 380.0), ("a2", "B2C2 C2C1 C1C0", 360.0),
+    ("b0", "D0D1 D1D2 D2D3", 300.0), ("b1", "D0D1 D1E1 E1E2", 280.0),
 ]
 
 
@@ -116,8 +106,8 @@ def build_jacksboro() -> None:
         roads.generate_grid(flat, nx=5, ny=5, spacing=650.0, speed=15.0)
         roads.drape_network(flat, terrain, out / "jacksboro.net.xml", max_spacing=10.0,
                             offset=(6400.0, -8400.0))
-    write_demand(out, "jacksboro", seed=5, count=5, speed=12.0, accel=2.0, decel=4.5, min_distance=2000.0,
-                 comment="rural traffic at up to 12 m/s; UAVs fly at up to 25 m/s")
+    write_groups(out, "jacksboro", JACKSBORO_GROUPS, speed=12.0, accel=2.0, decel=4.5,
+                 comment="two groups of rural traffic at up to 12 m/s that split at junctions; UAVs fly at up to 25 m/s")
     print(f"built {out}")
 
 

@@ -250,3 +250,52 @@ def test_compiled_separation_check_decides_like_the_plain_one(seed):
                             np.array([cs.v[kb], cs.omega[kb], cs.u[kb]]), 1.0, n, sc.constraints.safe_distance)
     assert np.array_equal(plain, fast)
     assert 0 < plain.sum() < m
+
+
+def test_node_budget_reports_a_true_optimality_gap():
+    """With a budget the search may stop early; the reported gap covers the true shortfall."""
+    rng = np.random.default_rng(11)
+    terrain = hilly(rng)
+    sc = scenario(N=2, K=3 - 1, aggregation="worst", gamma=0.001)
+    obs = random_instance(rng, sc, terrain, "free")
+    exact = MpcPlanner(sc, terrain).plan(obs)
+    assert exact.gap == 0.0
+    limited = dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, max_expanded=1))
+    result = MpcPlanner(limited, terrain).plan(obs)
+    assert result.objective <= exact.objective + 1e-12
+    assert exact.objective - result.objective <= result.gap + 1e-12
+
+
+@settings(max_examples=4, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_full_mpc_runs_never_break_the_constraints(seed, tmp_path_factory):
+    """Property: over random terrains and initial states, whole closed-loop MPC runs keep (2)-(4)."""
+    from cosim.metrics import MetricsObserver
+    from cosim.sim import run
+    from cosim.terrain import generate_hills, save_geotiff
+
+    from .test_information import straight_scenario
+
+    tmp = tmp_path_factory.mktemp("prop")
+    rng = np.random.default_rng(seed)
+    base = straight_scenario(tmp)
+    terrain = generate_hills(seed=seed, bounds=(-50.0, -100.0, 650.0, 100.0), cell=5.0, n_hills=25,
+                             valleys=[[(0.0, 0.0), (600.0, 0.0)]], valley_floor=6.0, valley_slope=1.0)
+    save_geotiff(terrain, tmp / "flat.tif")
+    K = 2
+    for _ in range(200):
+        x, y = rng.uniform(30, 90, K), rng.uniform(-20, 20, K)
+        z = rng.uniform(base.constraints.z_min, base.constraints.z_max, K)
+        state = UavState.of(x, y, z, rng.uniform(-np.pi, np.pi, K))
+        if not state_violations(state, terrain, base.constraints):
+            break
+    from cosim.scenario import InitialUav
+
+    sc = dataclasses.replace(base, duration=8.0, initial=tuple(InitialUav(*map(float, (x[i], y[i], z[i], state.heading[i])))
+                                                             for i in range(K)),
+                             planner=dataclasses.replace(base.planner, N=2))
+    metrics = MetricsObserver(sc, terrain, "mpc")
+    outcome = run(sc, terrain, MpcPlanner(sc, terrain), [metrics])  # raises on any violation
+    assert outcome.status == "finished" and outcome.samples == 81
+    assert metrics.summary.min_separation >= sc.constraints.safe_distance
+    assert metrics.summary.min_clearance > sc.constraints.terrain_margin

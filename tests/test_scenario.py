@@ -50,14 +50,14 @@ CASES = {
     "negative gamma": ([(r"^gamma = 0.001", "gamma = -0.1")], "objective.gamma: must be >= 0"),
     "N below 1": ([(r"^N = 3", "N = 0")], "planner.N: must be >= 1"),
     "N not an integer": ([(r"^N = 3", "N = 2.5")], "planner.N: must be an integer"),
-    "unknown planner": ([(r'^name = "nearest"', 'name = "magic"')], "planner.name: must be one of"),
+    "unknown planner": ([(r'^name = "mpc"', 'name = "magic"')], "planner.name: must be one of"),
     "missing terrain": ([(r"^terrain = .*$", 'terrain = "/nonexistent/dem.tif"')], "files.terrain: file"),
     "missing sumocfg": ([(r"^sumocfg = .*$", 'sumocfg = "/nonexistent/x.sumocfg"')], "files.sumocfg: file"),
     "missing required key": ([(r"^duration = 30.0.*$", "")], "run.duration: is required"),
     "count mismatch": ([(r"^count = 2", "count = 3")], "uav.initial: must list uav.count = 3 states"),
     "initial state breaks (2)": ([(r"^z = 20.0", "z = 5.0")], "uav.initial[0]: initial state breaks constraints: "
                                                              "UAV 0 breaks (2) altitude band"),
-    "initial state breaks (3)": ([(r"^x = 240.0\ny = 20.0", "x = 3.0\ny = 200.0")],
+    "initial state breaks (3)": ([(r"^x = 121.6\ny = 63.0", "x = 74.0\ny = 118.0")],
                                  "initial state breaks constraints: UAV 0 and 1 breaks (3) safe distance"),
     "not TOML": ([(r"^\[run\]", "[run")], "not valid TOML"),
     "h not a multiple of the SUMO step": ([(r"^h = 1.0", "h = 0.25")], "planner.h: must be a whole multiple"),
@@ -80,7 +80,7 @@ def test_bad_input_is_one_line_exit_2_nothing_written(case, tmp_path, capsys):
 def test_initial_state_below_terrain_margin_is_refused(tmp_path, capsys):
     x, y, top = hill_top()
     assert top > 30.0
-    path = variant(tmp_path, (r"^x = 0.0\ny = 200.0\nz = 20.0", f"x = {x}\ny = {y}\nz = 29.0"))
+    path = variant(tmp_path, (r"^x = 71.0\ny = 118.0\nz = 20.0", f"x = {x}\ny = {y}\nz = 29.0"))
     assert run_cli("run", str(path), "--out", str(tmp_path / "run")) == 2
     err = capsys.readouterr().err
     assert "uav.initial[0]" in err and "(4) terrain clearance" in err

@@ -18,8 +18,10 @@ def test_snapshots_are_immutable_and_track_appeared_and_left():
     seen_appear, seen_left, present = set(), set(), set()
     with TrafficSession(files, 0.1, seed=0) as traffic:
         first = traffic.snapshot()
-        assert first.time == 0.0 and [v.id for v in first.vehicles] == ["0"]  # departs at t = 0
-        present = {"0"}
+        # every vehicle departs at t = 0 and is in the first snapshot
+        assert first.time == 0.0 and [v.id for v in first.vehicles] == ["a0", "a1", "a2", "b0", "b1"]
+        present = {v.id for v in first.vehicles}
+        assert first.appeared == present
         seen_appear |= first.appeared
         for _ in range(300):
             traffic.step()
@@ -34,7 +36,7 @@ def test_snapshots_are_immutable_and_track_appeared_and_left():
             v.x = 0.0
         assert v.route[v.route_index] == v.edge or v.edge.startswith(":")
         assert -math.pi <= v.heading <= math.pi and v.vclass == "passenger"
-    assert seen_appear == {"0", "1", "2", "3", "4"}
+    assert seen_appear == {"a0", "a1", "a2", "b0", "b1"}
     # a new session can start after the previous one closed
     with TrafficSession(files, 0.1, seed=0) as traffic:
         traffic.step()

@@ -58,7 +58,8 @@ class PlanResult:
     """A plan: the input sequence per UAV (K, N), the predicted states (K, N+1), value.
 
     ``objective`` and ``terms`` (min-coverage term, beta-weighted sum term, gamma-weighted
-    energy) are NaN for planners that do not evaluate objective (7).
+    energy) are NaN for planners that do not evaluate objective (7).  ``gap`` bounds how
+    far ``objective`` may be below the optimum (0: exact).
     """
 
     sequence: Control
@@ -66,6 +67,7 @@ class PlanResult:
     objective: float = float("nan")
     terms: tuple[float, float, float] = (float("nan"), float("nan"), float("nan"))
     counters: SearchCounters = field(default_factory=SearchCounters)
+    gap: float = 0.0
 
     @property
     def first(self) -> Control:

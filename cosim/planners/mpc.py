@@ -180,11 +180,16 @@ class _Search:
         self.c = scenario.objective.c
         # what each UAV alone achieves at best for each vehicle's coverage term (L,)
         self.alone = [self.per_vehicle(p, p)[0].max(axis=0) if len(p) else np.zeros(0) for p in self.pairwise]
+        # the most each UAV can add to a vehicle's term on top of any other view (L,)
+        self.gain_max = [self.best_per_vehicle(np.einsum("nsh,s->nh", np.maximum(t.leaf_qos + self.c, 0.0),
+                                                         self.w)).max(axis=0) for t in trees]
         self.own_max = [float((self.beta * self.best_per_vehicle(p).sum(axis=-1) - self.gamma * t.leaf_effort).max())
                         for p, t in zip(self.pairwise, trees)]
         self.best_value = -np.inf
         self.best: tuple[int, ...] | None = None
         self._static: list[np.ndarray] | None = None
+        self.budget = scenario.planner.max_expanded
+        self.open_bound = -np.inf
         self.expanded = 0
         self.pruned_separation = 0
         self.pruned_bound = 0
@@ -205,9 +210,10 @@ class _Search:
         Three valid bounds, the smallest is kept (each term of (7) is non-decreasing
         in every QoS value, and the aggregations are monotone):
         (a) the free UAVs' QoS replaced by their elementwise maxima, efforts by minima;
-        (b) with one free UAV f: max(a, b) <= b + (a + c)^+ for b >= -c, so each
-            vehicle's term is at most what f alone achieves for it plus what the fixed
-            UAVs add on top;
+        (b) max(a, b) <= b + (a + c)^+ for b >= -c, so each vehicle's term is at most
+            what one free UAV f alone achieves for it, plus the most the other free
+            UAVs could add on top of any view (their largest sum of (q + c)^+), plus what
+            the fixed UAVs add;
         (c) min_r (x_r + y_r) <= min_r x_r + max_r y_r: the free UAVs' pairwise terms
             and efforts bounded together, per UAV.
         """
@@ -233,10 +239,13 @@ class _Search:
             e = e + self.e_min[i]
         V = np.einsum("msh,s->mh", q, self.w)
         Vj, Bj = self.per_vehicle(V, B)
-        if len(free) == 1 and Vj.shape[-1]:                                # bound (b)
+        if free and Vj.shape[-1]:                                          # bound (b)
             gain = np.einsum("msh,s->mh", np.maximum(q_own + self.c, 0.0), self.w)
             extra = self.best_per_vehicle(gain) if self.agg == "worst" else self.per_vehicle(gain, gain)[0]
-            Vj = np.minimum(Vj, self.alone[free[0]] + extra)
+            # one free UAV f alone, the others' most possible gains on top of it
+            gains = sum(self.gain_max[i] for i in free)
+            alone = np.min([self.alone[f] + gains - self.gain_max[f] for f in free], axis=0)
+            Vj = np.minimum(Vj, alone + extra)
         value = combine(Vj, Bj, e, self.beta, self.gamma).total
         if free:                                                           # bound (c)
             _, Bj_own = self.per_vehicle(V, b_own)
@@ -322,6 +331,13 @@ class _Search:
             self._static = [self.values([None] * K, i, np.arange(len(t.leaf_effort))) for i, t in enumerate(self.trees)]
         return self._static
 
+    def out_of_budget(self, bound: float) -> bool:
+        """Whether the node budget is spent; then ``bound`` stays open (for the gap)."""
+        if self.budget and self.expanded >= self.budget:
+            self.open_bound = max(self.open_bound, bound)
+            return True
+        return False
+
     def run(self, fixed: list[int]) -> None:
         m = len(fixed)
         K = len(self.trees)
@@ -371,6 +387,8 @@ class _Search:
             if not feasible[pos]:
                 self.pruned_separation += 1
                 continue
+            if self.out_of_budget(bound):
+                return
             self.run(fixed + [idx])
 
     def beats_all(self, bounds: np.ndarray, fixed: list[int], cands: np.ndarray) -> np.ndarray:
@@ -431,6 +449,7 @@ class MpcPlanner:
             permuted.best_value, permuted.best = search.best_value, tuple(search.best[i] for i in order)
             permuted.expanded = search.expanded
             permuted._static = [search.static_bounds()[i] for i in order]
+            permuted.open_bound = search.open_bound
             search = permuted
         search.run([])
         leaves = [0] * len(order)
@@ -463,7 +482,8 @@ class MpcPlanner:
             pruned_terrain=sum(t.pruned_terrain for t in trees),
             pruned_bound=search.pruned_bound,
             wall_time=time.perf_counter() - started)
-        return PlanResult(seq, predicted, objective=search.best_value, terms=terms, counters=counters)
+        gap = max(0.0, search.open_bound - search.best_value)
+        return PlanResult(seq, predicted, objective=search.best_value, terms=terms, counters=counters, gap=gap)
 
     def _terms(self, trees, search: _Search, leaves) -> tuple[float, float, float]:
         q = np.max([trees[i].leaf_qos[leaf] for i, leaf in enumerate(leaves)], axis=0)

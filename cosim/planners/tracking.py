@@ -7,12 +7,14 @@ proportional guidance law turns it into a continuous command:
     omega = clip(2 e, +-Delta2),   v = clip(0.5 distance, 0, Delta1) * max(cos e, 0),
     u = clip(z_goal - z, +-Delta3).
 
-The safety filter then keeps the constraints exactly as the MPC does: UAVs decide
-in index order; UAV i takes its command if it keeps (2) and (4) over the whole
-period and (3) against the inputs already chosen by UAVs before it and against
-hovering for those after it; otherwise the feasible input of set (8) nearest to
-the command (inputs scaled by their limits).  Hovering keeps a feasible team
-feasible, so a feasible input always exists.
+Like the MPC, the tracking planners fly inputs of the quantised set (8), so that
+a comparison measures the decision logic, not actuator resolution: each UAV takes
+the input of set (8) nearest to its command (inputs scaled by their limits) among
+those that keep the constraints exactly as the MPC checks them.  UAVs decide in
+index order; UAV i's input must keep (2) and (4) over the whole period and (3)
+against the inputs already chosen by UAVs before it and against hovering for
+those after it.  Hovering keeps a feasible team feasible, so a feasible input
+always exists.  ``SafetyFilter(continuous=True)`` also admits the command itself.
 """
 
 from __future__ import annotations
@@ -45,8 +47,8 @@ def guidance(state: UavState, goal_xy: np.ndarray, goal_z: np.ndarray, scenario:
 class SafetyFilter:
     """Turns commands into inputs that keep (2)-(4) over one period (see the module docstring)."""
 
-    def __init__(self, scenario: Scenario, terrain: Terrain) -> None:
-        self.scenario, self.terrain = scenario, terrain
+    def __init__(self, scenario: Scenario, terrain: Terrain, continuous: bool = False) -> None:
+        self.scenario, self.terrain, self.continuous = scenario, terrain, continuous
         self.candidates = control_set(scenario.limits, scenario.planner.levels)
         self.n_sub = substeps(scenario.planner.h, scenario.limits, scenario.constraints, terrain)
 
@@ -73,8 +75,9 @@ class SafetyFilter:
         pruned = np.zeros(3, dtype=int)
         for i in range(K):
             cmd = command[i]
-            inputs = Control(np.r_[cmd.v, self.candidates.v], np.r_[cmd.omega, self.candidates.omega],
-                             np.r_[cmd.u, self.candidates.u])
+            inputs = self.candidates
+            if self.continuous:
+                inputs = Control(np.r_[cmd.v, inputs.v], np.r_[cmd.omega, inputs.omega], np.r_[cmd.u, inputs.u])
             masks = self.masks(i, state, inputs, chosen)
             pruned += [int((~m).sum()) for m in masks]
             ok = masks[0] & masks[1] & masks[2]
@@ -82,7 +85,7 @@ class SafetyFilter:
                 raise PlannerError(f"t={time_now:.2f} s: UAV {i} has no feasible input")
             gap = (((inputs.v - cmd.v) / lim.v_max) ** 2 + ((inputs.omega - cmd.omega) / lim.omega_max) ** 2
                    + ((inputs.u - cmd.u) / lim.u_max) ** 2)
-            best = int(np.argmin(np.where(ok, gap, np.inf)))  # the command itself when feasible (gap 0)
+            best = int(np.argmin(np.where(ok, gap, np.inf)))  # ties: the first in set (8)
             chosen.v[i], chosen.omega[i], chosen.u[i] = inputs.v[best], inputs.omega[best], inputs.u[best]
         return chosen, pruned
 
@@ -116,7 +119,7 @@ class TrackingPlanner:
         state = observation.uavs
         goal_xy, goal_z = self.goals(observation)
         inputs, pruned = self.filter.apply(observation.time, state, guidance(state, goal_xy, goal_z, self.scenario))
-        evaluated = len(state.x) * (1 + len(self.filter.candidates.v))
+        evaluated = len(state.x) * (len(self.filter.candidates.v) + int(self.filter.continuous))
         return tracking_result(state, inputs, self.scenario.planner.h, pruned, evaluated, started)
 
     def cruise_altitude(self, k: int) -> np.ndarray:
