@@ -27,6 +27,10 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--overwrite", action="store_true", help="replace the files of an existing run directory")
     run.add_argument("--planner", choices=PLANNERS, help="override the scenario's planner")
     run.add_argument("--quiet", action="store_true", help="no progress lines")
+    run.add_argument("--no-record", action="store_true", help="do not write recording.rrd")
+    run.add_argument("--spawn", action="store_true", help="also stream the recording live to a Rerun viewer")
+    view = sub.add_parser("view", help="open a run's recording in the Rerun viewer")
+    view.add_argument("run_dir", type=Path)
     exp = sub.add_parser("experiments", help="the paper's Cases 1-3, headless: table and figures")
     exp.add_argument("--out", type=Path, default=Path("runs") / "experiments", help="output directory")
     exp.add_argument("--jobs", type=int, default=1, help="runs in parallel (one process each)")
@@ -48,14 +52,27 @@ def cmd_run(args: argparse.Namespace) -> int:
         if abs(t / 5 - round(t / 5)) < 1e-9 or t >= scenario.duration:
             say(f"  t = {t:6.1f} s   vehicles {vehicles:3d}")
 
-    outcome, summary = execute(scenario, terrain, out, args.overwrite, progress)
+    outcome, summary = execute(scenario, terrain, out, args.overwrite, progress, record=not args.no_record,
+                               spawn=args.spawn)
     shares = outcome.times
     say(f"cosim: finished {outcome.samples} samples in {shares.total:.2f} s wall "
-        f"({scenario.duration / max(shares.total, 1e-9):.1f}x real time); "
-        f"SUMO {shares.sumo:.2f} s, prediction {shares.prediction:.2f} s, planner {shares.planner:.2f} s")
+        f"({scenario.duration / max(shares.total, 1e-9):.1f}x real time); SUMO {shares.sumo:.2f} s, "
+        f"prediction {shares.prediction:.2f} s, planner {shares.planner:.2f} s, "
+        f"observers (trace, metrics, recording) {shares.observers:.2f} s")
     say(summary.table())
     say(f"cosim: wrote {out}")
     return 0
+
+
+def cmd_view(args: argparse.Namespace) -> int:
+    import shutil
+    import subprocess
+
+    rrd = args.run_dir / "recording.rrd"
+    if not rrd.is_file():
+        raise InputError(args.run_dir, None, "has no recording.rrd (was it run with --no-record?)")
+    exe = shutil.which("rerun") or str(Path(sys.executable).with_name("rerun"))
+    return subprocess.call([exe, str(rrd)])
 
 
 def cmd_experiments(args: argparse.Namespace) -> int:
@@ -72,6 +89,8 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_run(args)
         if args.command == "experiments":
             return cmd_experiments(args)
+        if args.command == "view":
+            return cmd_view(args)
     except InputError as exc:
         print(f"cosim: error: {exc}", file=sys.stderr)
         return 2

@@ -28,9 +28,10 @@ def prepare(path: Path, planner: str | None = None, gamma: float | None = None) 
 
 
 def execute(scenario: Scenario, terrain: Terrain, run_dir: Path | None, overwrite: bool = False,
-            progress: Callable[[float, int], None] | None = None,
-            observers: tuple = ()) -> tuple[RunOutcome, RunSummary]:
-    """Run to the end; write the run directory when one is given."""
+            progress: Callable[[float, int], None] | None = None, observers: tuple = (),
+            record: bool = False, spawn: bool = False) -> tuple[RunOutcome, RunSummary]:
+    """Run to the end; write the run directory when one is given (with ``recording.rrd``
+    when ``record``; ``spawn`` also streams to a live viewer)."""
     try:
         planner = make_planner(scenario, terrain)
     except ValueError as exc:
@@ -39,6 +40,10 @@ def execute(scenario: Scenario, terrain: Terrain, run_dir: Path | None, overwrit
     if run_dir is not None:
         run_dir = prepare_run_dir(run_dir, overwrite)
         observers.insert(0, TraceWriter(run_dir, scenario))
+        if record or spawn:
+            from .record import Recorder
+
+            observers.append(Recorder(run_dir / "recording.rrd", scenario, terrain, spawn=spawn))
     metrics = MetricsObserver(scenario, terrain, planner.name, run_dir)
     outcome = run(scenario, terrain, planner, [*observers, metrics], progress)
     return outcome, metrics.summary

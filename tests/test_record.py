@@ -1,0 +1,109 @@
+"""Rerun recordings, checked headless by reading the saved .rrd back."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections import defaultdict
+
+import numpy as np
+import pytest
+import rerun as rr
+from rerun.chunk import RrdReader
+
+from cosim.runs import execute, prepare
+
+from .conftest import HILLS, NETWORKS, read_csv
+
+GREEN, RED = [40, 200, 70], [230, 40, 40]
+
+
+@pytest.fixture(scope="module")
+def recorded(tmp_path_factory):
+    rr.set_strict_mode(True)  # a bad log call raises instead of warning
+    scenario, terrain = prepare(HILLS)
+    scenario = dataclasses.replace(scenario, duration=6.0)
+    out = tmp_path_factory.mktemp("rec") / "run"
+    outcome, summary = execute(scenario, terrain, out, record=True)
+    assert outcome.status == "finished"
+    return out, summary
+
+
+def rows(path, entity, static=False):
+    chunks = RrdReader(str(path)).stream().filter(content=entity, is_static=static).to_chunks()
+    batches = [c.to_record_batch() for c in chunks]
+    out = defaultdict(list)
+    for b in batches:
+        for name in b.schema.names:
+            if name not in ("log_time", "sim_time"):  # timestamps: not needed here
+                out[name] += b.column(name).to_pylist()
+    return sum(c.num_rows for c in chunks), out
+
+
+def test_static_terrain_roads_and_parameters(recorded):
+    out, _ = recorded
+    rrd = out / "recording.rrd"
+    n, mesh = rows(rrd, "/world/terrain", static=True)
+    assert n == 1 and len(mesh["Mesh3D:vertex_positions"][0]) > 10_000
+    n, roads = rows(rrd, "/world/roads", static=True)
+    assert n == 1 and len(roads["LineStrips3D:strips"][0]) == 100  # every lane of the hills network
+    n, text = rows(rrd, "/scenario", static=True)
+    assert n == 1 and "safe_distance" in text["TextDocument:text"][0][0]
+
+
+def test_one_row_per_sample(recorded):
+    out, _ = recorded
+    samples = len({r["t"] for r in read_csv(out / "uavs.csv")})
+    for entity in ("/world/vehicles", "/world/uavs", "/world/uavs/body", "/world/sight"):
+        n, data = rows(out / "recording.rrd", entity)
+        assert n == samples, entity
+        assert sorted(data["step"]) == list(range(samples))
+
+
+def test_sight_lines_match_the_trace(recorded):
+    out, _ = recorded
+    vis = read_csv(out / "visibility.csv")
+    per_step = defaultdict(list)
+    for r in vis:
+        if r["in_cone"] == "1":
+            per_step[round(float(r["t"]) * 10)].append(int(r["los_clear"]))
+    _, data = rows(out / "recording.rrd", "/world/sight")
+    assert sum(len(v) for v in per_step.values()) > 0
+    for step, strips, colours in zip(data["step"], data["LineStrips3D:strips"], data["LineStrips3D:colors"]):
+        flags = per_step.get(step, [])
+        assert len(strips or []) == len(flags)
+        rgb = [[(c >> 24) & 255, (c >> 16) & 255, (c >> 8) & 255] for c in (colours or [])]
+        assert rgb == [GREEN if f else RED for f in flags]
+
+
+def test_metrics_series_match_the_summary(recorded):
+    out, summary = recorded
+    rrd = out / "recording.rrd"
+    _, sep = rows(rrd, "/metrics/separation")
+    assert min(v[0] for v in sep["Scalars:scalars"]) == pytest.approx(summary.min_separation)
+    _, clear = rows(rrd, "/metrics/clearance")
+    assert min(v[0] for v in clear["Scalars:scalars"]) == pytest.approx(summary.min_clearance)
+    _, planner = rows(rrd, "/metrics/planner_time")
+    assert max(v[0] for v in planner["Scalars:scalars"]) == pytest.approx(summary.planner_time_max)
+    assert len(planner["Scalars:scalars"]) == summary.periods
+    n, total = rows(rrd, "/metrics/objective/total")
+    assert n == summary.periods
+    plans = {round(float(r["t"]), 3): float(r["objective"]) for r in read_csv(out / "plans.csv")}
+    assert sorted(v[0] for v in total["Scalars:scalars"]) == pytest.approx(sorted(plans.values()))
+
+
+def test_observed_mode_shows_predicted_vehicles(tmp_path):
+    scenario, terrain = prepare(NETWORKS / "hills" / "observed.toml", planner="nearest")
+    scenario = dataclasses.replace(scenario, duration=4.0)
+    outcome, _ = execute(scenario, terrain, tmp_path / "obs", record=True)
+    n, data = rows(tmp_path / "obs" / "recording.rrd", "/world/vehicles/predicted")
+    assert n == outcome.periods
+    n, _ = rows(tmp_path / "obs" / "recording.rrd", "/world/predictions")
+    assert n == outcome.periods
+
+
+def test_no_record_writes_no_recording(tmp_path):
+    from cosim.cli import main
+
+    assert main(["run", str(HILLS), "--out", str(tmp_path / "r"), "--no-record", "--quiet", "--planner",
+                 "voronoi"]) == 0
+    assert not (tmp_path / "r" / "recording.rrd").exists() and (tmp_path / "r" / "uavs.csv").exists()
