@@ -29,6 +29,13 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--quiet", action="store_true", help="no progress lines")
     run.add_argument("--no-record", action="store_true", help="do not write recording.rrd")
     run.add_argument("--spawn", action="store_true", help="also stream the recording live to a Rerun viewer")
+    chk = sub.add_parser("check", help="run scenarios headless and check their [expect] tables")
+    chk.add_argument("paths", nargs="*", type=Path, default=[Path("networks")],
+                     help="scenario files or directories (searched for *.toml; default: networks)")
+    chk.add_argument("--jobs", type=int, default=1, help="runs in parallel, one process each")
+    chk.add_argument("--junit", type=Path, help="write a JUnit XML report")
+    chk.add_argument("--json", type=Path, help="write a JSON report")
+    chk.add_argument("--record", action="store_true", help="keep Rerun recordings of the runs")
     view = sub.add_parser("view", help="open a run's recording in the Rerun viewer")
     view.add_argument("run_dir", type=Path)
     exp = sub.add_parser("experiments", help="the paper's Cases 1-3, headless: table and figures")
@@ -91,6 +98,10 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_experiments(args)
         if args.command == "view":
             return cmd_view(args)
+        if args.command == "check":
+            from .check import run_check
+
+            return run_check(args.paths, jobs=args.jobs, junit=args.junit, json_path=args.json, record=args.record)
     except InputError as exc:
         print(f"cosim: error: {exc}", file=sys.stderr)
         return 2

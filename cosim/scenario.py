@@ -16,6 +16,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from .check import Expectations, parse_expectations
 from .errors import InputError
 from .objective import AGGREGATIONS
 from .predict import SPEED_MODELS, WEIGHTINGS, PredictionSettings
@@ -101,6 +102,7 @@ class Scenario:
     information: str = "full"
     prediction: PredictionSettings = PredictionSettings()
     description: str = ""
+    expect: Expectations = Expectations()
 
     @property
     def uav_count(self) -> int:
@@ -256,6 +258,8 @@ def load_scenario(path: str | Path) -> Scenario:
         samples_per_step=plan.get("samples_per_step", int, 1, *at_least_one),
         max_expanded=plan.get("max_expanded", int, 0, *non_negative))
     plan.done()
+    top.seen.add("expect")
+    expect = parse_expectations(path, data.get("expect"))
     ratio = planner.h / step_length
     if abs(ratio - round(ratio)) > 1e-9:
         raise InputError(path, "planner.h", f"must be a whole multiple of run.step_length ({step_length})")
@@ -263,7 +267,7 @@ def load_scenario(path: str | Path) -> Scenario:
     return Scenario(name=name, path=path.resolve(), sumo=sumo, terrain_path=terrain_path, duration=duration,
                     step_length=step_length, seed=seed, limits=limits, constraints=constraints,
                     cone_angle=cone_angle, initial=tuple(initial), objective=weights, planner=planner,
-                    information=information, prediction=prediction, description=description)
+                    information=information, prediction=prediction, description=description, expect=expect)
 
 
 def check_against_terrain(scenario: Scenario, terrain: Terrain) -> None:
