@@ -9,6 +9,7 @@ from cosim import roads
 from cosim.errors import InputError
 from cosim.terrain import load_dem
 
+from . import tiny_networks
 from .conftest import NETWORKS, ROOT, tilted_plane
 
 # Lane shape z against the bilinear DEM [m].  SUMO junctions are flat at their node's
@@ -32,27 +33,12 @@ def test_committed_lane_shapes_lie_on_the_dem(name):
     assert z.max() - z.min() > 1.0  # the roads are really 3D
 
 
-def write_plain(prefix, nodes, edges):
-    with open(f"{prefix}.nod.xml", "w") as f:
-        f.write("<nodes>\n")
-        for nid, x, y in nodes:
-            f.write(f'  <node id="{nid}" x="{x}" y="{y}" type="priority"/>\n')
-        f.write("</nodes>\n")
-    with open(f"{prefix}.edg.xml", "w") as f:
-        f.write("<edges>\n")
-        for eid, a, b in edges:
-            f.write(f'  <edge id="{eid}" from="{a}" to="{b}" numLanes="1" speed="10"/>\n')
-        f.write("</edges>\n")
-
-
 def test_drape_network_built_in_code_on_a_tilted_plane(tmp_path):
     """A T junction written as plain XML, built flat, then draped: z follows the plane."""
     nodes = [("W", 0, 100), ("C", 100, 100), ("E", 200, 100), ("S", 100, 0)]
     edges = [("WC", "W", "C"), ("CW", "C", "W"), ("CE", "C", "E"), ("EC", "E", "C"), ("SC", "S", "C"),
              ("CS", "C", "S")]
-    write_plain(tmp_path / "t", nodes, edges)
-    flat = tmp_path / "flat.net.xml"
-    roads.build_from_plain(tmp_path / "t", flat)
+    flat = tiny_networks.build(tmp_path, "flat", nodes, edges)
     plane = tilted_plane()
     draped = tmp_path / "draped.net.xml"
     roads.drape_network(flat, plane, draped, max_spacing=5.0)
