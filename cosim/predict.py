@@ -118,14 +118,13 @@ class RoutePredictor:
             self._vclass_cache[key] = sorted(set(allowed))
         return self._vclass_cache[key]
 
-    def _travel(self, lane: str, length: float, speed: float) -> float:
+    def _travel(self, lane: str, length: float) -> float:
         """Time [s] (speed model "limits") or distance [m] ("constant") one lane piece costs."""
         if self.settings.speed_model == "limits":
             return length / max(self.lanes[lane].speed, 1e-6)
         return length
 
-    def enumerate_paths(self, lane_id: str, position: float, reach: float, vclass: str,
-                        speed: float = 0.0) -> list[_Path]:
+    def enumerate_paths(self, lane_id: str, position: float, reach: float, vclass: str) -> list[_Path]:
         """Every lane sequence from (lane, position) that covers ``reach``.
 
         ``reach`` is a distance [m] for the constant-speed model and a time [s] for
@@ -135,7 +134,7 @@ class RoutePredictor:
             raise KeyError(f"lane {lane_id!r} is not in the network")
         position = min(max(position, 0.0), self.lanes[lane_id].length)
         paths: list[_Path] = []
-        first = self._travel(lane_id, self.lanes[lane_id].length - position, speed)
+        first = self._travel(lane_id, self.lanes[lane_id].length - position)
         stack = [((lane_id,), first, 1.0)]
         while stack:
             lanes, covered, prob = stack.pop()
@@ -144,7 +143,7 @@ class RoutePredictor:
                 paths.append(_Path(lanes, position, prob))
                 continue
             for succ in reversed(nxt):  # reversed so the stack pops them in sorted order
-                stack.append((lanes + (succ,), covered + self._travel(succ, self.lanes[succ].length, speed),
+                stack.append((lanes + (succ,), covered + self._travel(succ, self.lanes[succ].length),
                               prob / len(nxt)))
         return paths
 
@@ -193,7 +192,7 @@ class RoutePredictor:
         t_max = float(times.max(initial=0.0))
         speed = max(float(speed), 0.0)
         reach = t_max if self.settings.speed_model == "limits" else speed * t_max
-        paths = self.enumerate_paths(lane, position, reach, vclass, speed)
+        paths = self.enumerate_paths(lane, position, reach, vclass)
         cut = 0
         if len(paths) > self.settings.max_hypotheses:
             order = sorted(range(len(paths)), key=lambda i: (-paths[i].probability, paths[i].lanes))

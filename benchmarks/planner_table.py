@@ -1,0 +1,124 @@
+"""The MPC planner against the paper's Table I (seconds per MPC step, K = 2, 5 vehicles).
+
+    python benchmarks/planner_table.py [--steps 10] [--lines 1,2,4] [--extra]
+
+Problem instances are real states of a ``hills`` run: the UAV team state and the
+route hypotheses of the 5 vehicles at consecutive planner periods (recorded once
+by running the Voronoi planner, so the instances do not depend on the planner
+under test).  Each Table I line re-plans those instances with its quantisation
+levels and horizon and reports the median and worst wall time per step (one
+core), the paper's time, the ratio paper / ours, nodes expanded and pruned, and
+the peak resident memory of the process.  ``--extra`` adds K = 3 and K = 4 (N = 3,
+l = 1) and K = 2 with N = 6.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import resource
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from cosim.planners.mpc import MpcPlanner  # noqa: E402
+from cosim.planners.voronoi import VoronoiPlanner  # noqa: E402
+from cosim.runs import prepare  # noqa: E402
+from cosim.scenario import InitialUav  # noqa: E402
+from cosim.sim import run  # noqa: E402
+from cosim.uav import QuantisationLevels  # noqa: E402
+
+#: line: (lu, lv, lw, N, paper seconds per step)
+TABLE_I = {1: (1, 1, 1, 3, 0.0072), 2: (1, 1, 1, 4, 0.44), 3: (1, 1, 1, 5, 3.08), 4: (2, 1, 1, 3, 0.15),
+           5: (3, 1, 1, 3, 1.07), 6: (1, 1, 2, 3, 0.14), 7: (1, 1, 3, 3, 1.12), 8: (1, 2, 1, 3, 0.036),
+           9: (1, 3, 1, 3, 0.45)}
+EXTRA = {"K=3": (3, 1, 1, 1, 3), "K=4": (4, 1, 1, 1, 3), "N=6": (2, 1, 1, 1, 6)}  # K, lu, lv, lw, N
+
+
+class Recorder(VoronoiPlanner):
+    """Voronoi planner that keeps every observation it was given."""
+
+    def __init__(self, scenario, terrain):
+        super().__init__(scenario, terrain)
+        self.seen = []
+
+    def plan(self, observation):
+        self.seen.append(observation)
+        return super().plan(observation)
+
+
+def instances(scenario, terrain, count: int, start: int = 5):
+    rec = Recorder(scenario, terrain)
+    run(dataclasses.replace(scenario, duration=float(start + count)), terrain, rec)
+    return rec.seen[start:start + count]
+
+
+def with_samples(observation, scenario):
+    """The same state and vehicles, with prediction samples for this scenario's horizon."""
+    times, weights = scenario.planner.sample_times()
+    S = len(times)
+    preds = []
+    for p in observation.predictions:
+        positions = p.positions
+        if positions.shape[1] < S + 1:  # extend by holding the last sample (constant speed beyond)
+            pad = np.repeat(positions[:, -1:], S + 1 - positions.shape[1], axis=1)
+            positions = np.concatenate([positions, pad], axis=1)
+        preds.append(dataclasses.replace(p, positions=positions[:, :S + 1]))
+    return dataclasses.replace(observation, predictions=tuple(preds), sample_times=times, sample_weights=weights)
+
+
+def measure(label, scenario, terrain, observations, paper=None) -> str:
+    planner = MpcPlanner(scenario, terrain)
+    planner.plan(with_samples(observations[0], scenario))  # compile the kernels outside the timing
+    times, expanded, pruned = [], [], []
+    for obs in observations:
+        obs = with_samples(obs, scenario)
+        if len(obs.uavs.x) != scenario.uav_count:
+            continue
+        t = time.perf_counter()
+        r = planner.plan(obs)
+        times.append(time.perf_counter() - t)
+        c = r.counters
+        expanded.append(c.expanded)
+        pruned.append(c.pruned_altitude + c.pruned_separation + c.pruned_terrain + c.pruned_bound)
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    lv, lw, lu = scenario.planner.levels.lv, scenario.planner.levels.lw, scenario.planner.levels.lu
+    med, worst = float(np.median(times)), float(np.max(times))
+    ratio = f"{paper / med:.2f}" if paper else "-"
+    target = ("met" if paper / med >= 10 else "missed") if paper else "-"
+    return (f"| {label} | K={scenario.uav_count} lu={lu} lv={lv} lw={lw} N={scenario.planner.N} | {med:.4f} | "
+            f"{worst:.4f} | {paper if paper else '-'} | {ratio} | {target} | {int(np.median(expanded))} | "
+            f"{int(np.median(pruned))} | {peak:.0f} |")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--steps", type=int, default=10, help="MPC steps per line")
+    parser.add_argument("--lines", default="1,2,3,4,5,6,7,8,9", help="Table I lines to run")
+    parser.add_argument("--extra", action="store_true", help="also K = 3, K = 4 and N = 6")
+    args = parser.parse_args()
+    base, terrain = prepare(ROOT / "networks" / "hills" / "scenario.toml")
+    observations = instances(base, terrain, args.steps)
+    print("| line | settings | median s/step | worst s/step | paper s/step | paper / ours | 10x target "
+          "| nodes expanded | pruned | peak RSS [MB] |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for line in [int(x) for x in args.lines.split(",") if x]:
+        lu, lv, lw, N, paper = TABLE_I[line]
+        sc = dataclasses.replace(base, planner=dataclasses.replace(base.planner, N=N,
+                                                                   levels=QuantisationLevels(lv=lv, lw=lw, lu=lu)))
+        print(measure(str(line), sc, terrain, observations, paper), flush=True)
+    if args.extra:
+        for label, (K, lu, lv, lw, N) in EXTRA.items():
+            initial = base.initial + tuple(InitialUav(121.0 + 30.0 * k, 121.0, 20.0, 0.0) for k in range(K - 2))
+            sc = dataclasses.replace(base, initial=initial[:K], planner=dataclasses.replace(
+                base.planner, N=N, levels=QuantisationLevels(lv=lv, lw=lw, lu=lu)))
+            print(measure(label, sc, terrain, instances(sc, terrain, args.steps)), flush=True)
+
+
+if __name__ == "__main__":
+    main()
