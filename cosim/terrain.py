@@ -118,7 +118,7 @@ class Terrain:
         return np.where(self.contains(x, y), z, np.nan)
 
     # ------------------------------------------------------------------ line of sight
-    def min_clearance(self, a, b, chunk: int = 8192) -> np.ndarray:
+    def min_clearance(self, a, b) -> np.ndarray:
         """Exact minimum of (segment z - terrain z) along each segment a->b [m].
 
         ``a`` and ``b`` are arrays of shape (M, 3).  The segment is split where it
@@ -127,6 +127,15 @@ class Terrain:
         the clearance on each piece is found in closed form (ends and vertex).
         Points outside the covered area count as infinitely deep (clearance -inf).
         """
+        from .los_kernel import min_clearance_segments
+
+        a = np.ascontiguousarray(np.asarray(a, dtype=float).reshape(-1, 3))
+        b = np.ascontiguousarray(np.asarray(b, dtype=float).reshape(-1, 3))
+        return min_clearance_segments(self.heights, float(self.x0), float(self.y0), float(self.dx), float(self.dy),
+                                      a, b)
+
+    def min_clearance_reference(self, a, b, chunk: int = 8192) -> np.ndarray:
+        """``min_clearance`` in plain numpy (the reference the compiled kernel is tested against)."""
         a = np.asarray(a, dtype=float).reshape(-1, 3)
         b = np.asarray(b, dtype=float).reshape(-1, 3)
         out = np.empty(len(a))

@@ -179,3 +179,19 @@ def test_generated_hills_are_seeded_and_tall():
     along = (np.linspace(0, 200, 50), np.full(50, 100.0))
     assert np.allclose(tv.height(*along), ground.height(*along))  # no hill on the valley floor
     assert tv.heights.max() > 30.0
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_compiled_line_of_sight_equals_the_numpy_reference(seed):
+    rng = np.random.default_rng(seed)
+    terr = Terrain(rng.normal(0, 6, (rng.integers(2, 30), rng.integers(2, 30))), -3.0, 2.0, 1.7, 2.3)
+    xmin, ymin, xmax, ymax = terr.bounds
+    m = 200
+    lo, hi = np.array([xmin - 2, ymin - 2, -10]), np.array([xmax + 2, ymax + 2, 15])
+    a, b = rng.uniform(lo, hi, (m, 3)), rng.uniform(lo, hi, (m, 3))
+    b[:20, 0] = a[:20, 0]  # axis-parallel segments
+    b[20:30] = a[20:30]    # zero-length ones
+    fast, ref = terr.min_clearance(a, b), terr.min_clearance_reference(a, b)
+    assert np.array_equal(np.isinf(fast), np.isinf(ref))
+    assert np.allclose(fast[np.isfinite(ref)], ref[np.isfinite(ref)], rtol=0, atol=1e-9)

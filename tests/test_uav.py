@@ -158,7 +158,10 @@ def test_coarse_then_fine_checks_decide_exactly_like_the_full_checks(seed, strid
     m = 200
     k = rng.integers(len(cs.v), size=(2, m))
     ca, cb = cs[k[0]], cs[k[1]]
-    a = UavState.of(rng.uniform(15, 45, m), rng.uniform(15, 45, m), rng.uniform(14, 22, m), rng.uniform(-3, 3, m))
+    x, y = rng.uniform(15, 45, m), rng.uniform(15, 45, m)
+    z = rng.uniform(14, 22, m)
+    z[:40] = terr.height(x[:40], y[:40]) + CONSTRAINTS.terrain_margin + 0.05  # near misses of (4)
+    a = UavState.of(x, y, z, rng.uniform(-3, 3, m))
     b = UavState.of(a.x + rng.uniform(-14, 14, m), a.y + rng.uniform(-14, 14, m), a.z + rng.uniform(-3, 3, m),
                     rng.uniform(-3, 3, m))
     n = substeps(1.0, LIMITS, CONSTRAINTS, terr)
