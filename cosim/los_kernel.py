@@ -17,56 +17,59 @@ from numba import njit
 
 
 @njit(cache=True)
-def min_clearance_segments(heights, x0, y0, dx, dy, a, b):
-    """Minimum clearance [m] of segments a -> b (M, 3) over the grid; -inf outside it."""
+def segment_min_clearance(heights, x0, y0, dx, dy, ax, ay, az, bx, by, bz):
+    """Minimum clearance [m] of one segment over the grid; -inf if an end is outside it."""
     ny, nx = heights.shape
     xmax = x0 + (nx - 1) * dx
     ymax = y0 + (ny - 1) * dy
-    M = a.shape[0]
-    out = np.empty(M)
-    for m in range(M):
-        ax, ay, az = a[m, 0], a[m, 1], a[m, 2]
-        bx, by, bz = b[m, 0], b[m, 1], b[m, 2]
-        if not (x0 <= ax <= xmax and y0 <= ay <= ymax and x0 <= bx <= xmax and y0 <= by <= ymax):
-            out[m] = -np.inf
-            continue
-        gax, gay = (ax - x0) / dx, (ay - y0) / dy
-        gbx, gby = (bx - x0) / dx, (by - y0) / dy
-        qx, qy = gbx - gax, gby - gay
-        nxc = int(abs(math.floor(gbx) - math.floor(gax)))
-        nyc = int(abs(math.floor(gby) - math.floor(gay)))
-        cuts = np.empty(nxc + nyc + 2)
-        cuts[0], cuts[1] = 0.0, 1.0
-        n = 2
-        for ga, gb, count, q in ((gax, gbx, nxc, qx), (gay, gby, nyc, qy)):
-            for k in range(1, count + 1):
-                line = math.floor(ga) + k if gb > ga else math.ceil(ga) - k
-                t = (line - ga) / q
-                if 0.0 < t < 1.0:
-                    cuts[n] = t
-                    n += 1
-        ts = np.sort(cuts[:n])
-        best = np.inf
-        dz = bz - az
-        for p in range(n - 1):
-            t0, t1 = ts[p], ts[p + 1]
-            tm = 0.5 * (t0 + t1)
-            i = min(max(int(math.floor(gax + qx * tm)), 0), nx - 2)
-            j = min(max(int(math.floor(gay + qy * tm)), 0), ny - 2)
-            A = heights[j, i]
-            B = heights[j, i + 1] - A
-            C = heights[j + 1, i] - A
-            D = heights[j + 1, i + 1] - heights[j, i + 1] - heights[j + 1, i] + A
-            px, py = gax - i, gay - j
-            c0 = az - (A + B * px + C * py + D * px * py)
-            c1 = dz - (B * qx + C * qy + D * (px * qy + py * qx))
-            c2 = -D * qx * qy
-            f = min(c0 + c1 * t0 + c2 * t0 * t0, c0 + c1 * t1 + c2 * t1 * t1)
-            if c2 > 0:
-                tv = -c1 / (2 * c2)
-                if t0 < tv < t1:
-                    f = min(f, c0 + c1 * tv + c2 * tv * tv)
-            if f < best:
-                best = f
-        out[m] = best
+    if not (x0 <= ax <= xmax and y0 <= ay <= ymax and x0 <= bx <= xmax and y0 <= by <= ymax):
+        return -np.inf
+    gax, gay = (ax - x0) / dx, (ay - y0) / dy
+    gbx, gby = (bx - x0) / dx, (by - y0) / dy
+    qx, qy = gbx - gax, gby - gay
+    nxc = int(abs(math.floor(gbx) - math.floor(gax)))
+    nyc = int(abs(math.floor(gby) - math.floor(gay)))
+    cuts = np.empty(nxc + nyc + 2)
+    cuts[0], cuts[1] = 0.0, 1.0
+    n = 2
+    for axis in range(2):
+        ga, gb, count, q = (gax, gbx, nxc, qx) if axis == 0 else (gay, gby, nyc, qy)
+        for k in range(1, count + 1):
+            line = math.floor(ga) + k if gb > ga else math.ceil(ga) - k
+            t = (line - ga) / q
+            if 0.0 < t < 1.0:
+                cuts[n] = t
+                n += 1
+    ts = np.sort(cuts[:n])
+    best = np.inf
+    dz = bz - az
+    for p in range(n - 1):
+        t0, t1 = ts[p], ts[p + 1]
+        tm = 0.5 * (t0 + t1)
+        i = min(max(int(math.floor(gax + qx * tm)), 0), nx - 2)
+        j = min(max(int(math.floor(gay + qy * tm)), 0), ny - 2)
+        A = heights[j, i]
+        B = heights[j, i + 1] - A
+        C = heights[j + 1, i] - A
+        D = heights[j + 1, i + 1] - heights[j, i + 1] - heights[j + 1, i] + A
+        px, py = gax - i, gay - j
+        c0 = az - (A + B * px + C * py + D * px * py)
+        c1 = dz - (B * qx + C * qy + D * (px * qy + py * qx))
+        c2 = -D * qx * qy
+        f = min(c0 + c1 * t0 + c2 * t0 * t0, c0 + c1 * t1 + c2 * t1 * t1)
+        if c2 > 0:
+            tv = -c1 / (2 * c2)
+            if t0 < tv < t1:
+                f = min(f, c0 + c1 * tv + c2 * tv * tv)
+        if f < best:
+            best = f
+    return best
+
+
+@njit(cache=True)
+def min_clearance_segments(heights, x0, y0, dx, dy, a, b):
+    """Minimum clearance [m] of segments a -> b (M, 3) over the grid; -inf outside it."""
+    out = np.empty(a.shape[0])
+    for m in range(a.shape[0]):
+        out[m] = segment_min_clearance(heights, x0, y0, dx, dy, a[m, 0], a[m, 1], a[m, 2], b[m, 0], b[m, 1], b[m, 2])
     return out

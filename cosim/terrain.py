@@ -20,6 +20,9 @@ import numpy as np
 
 from .errors import InputError
 
+#: Depth [m] below the surface a sight line may reach before it counts as occluded (round-off only).
+LOS_TOLERANCE = 1e-6
+
 #: Mean Earth radius [m] used to map geographic rasters to a local metric frame.
 EARTH_RADIUS = 6_371_008.8
 
@@ -192,7 +195,7 @@ class Terrain:
         inside = self.contains(a[:, 0], a[:, 1]) & self.contains(b[:, 0], b[:, 1])
         return np.where(inside, result, -np.inf)
 
-    def line_of_sight(self, a, b, tolerance: float = 1e-6) -> np.ndarray:
+    def line_of_sight(self, a, b, tolerance: float = LOS_TOLERANCE) -> np.ndarray:
         """True where the segment a->b [m] (arrays (M, 3)) is not occluded.
 
         A segment is occluded when any point of it lies more than ``tolerance`` [m]
