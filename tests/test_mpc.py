@@ -299,3 +299,27 @@ def test_full_mpc_runs_never_break_the_constraints(seed, tmp_path_factory):
     assert outcome.status == "finished" and outcome.samples == 81
     assert metrics.summary.min_separation >= sc.constraints.safe_distance
     assert metrics.summary.min_clearance > sc.constraints.terrain_margin
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_compiled_terrain_check_decides_like_the_plain_one(seed):
+    from cosim.planners.kernels import pieces_clear_of_terrain
+
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    sc = scenario()
+    cs = control_set(sc.limits, sc.planner.levels)
+    m = 300
+    k = rng.integers(len(cs.v), size=m)
+    x, y = rng.uniform(5, 115, m), rng.uniform(5, 115, m)
+    z = terrain.height(x, y) + sc.constraints.terrain_margin + rng.uniform(0.01, 6.0, m)  # many near misses
+    a = UavState.of(x, y, z, rng.uniform(-3, 3, m))
+    n = substeps(1.0, sc.limits, sc.constraints, terrain)
+    plain = terrain_ok(sample_piece(a, cs[k], 1.0, n), cs[k], 1.0, terrain, sc.constraints)
+    fast = pieces_clear_of_terrain(np.column_stack([a.x, a.y, a.z, a.heading]),
+                                   np.column_stack([cs.v, cs.omega, cs.u])[k], 1.0, n, terrain.heights,
+                                   terrain.x0, terrain.y0, terrain.dx, terrain.dy, terrain.max_slope,
+                                   sc.constraints.terrain_margin)
+    assert np.array_equal(plain, fast)
+    assert 0 < plain.sum() < m

@@ -131,3 +131,68 @@ def leaves_separated(starts, controls, cands, other_starts, other_controls, dt, 
                                       other_controls[k], dt, n, safe_distance)
                 out[c] = ok[0]
     return out
+
+
+@njit(cache=True)
+def _height(heights, x0, y0, dx, dy, x, y):
+    # the same formula, in the same order, as Terrain.height; NaN outside the grid
+    ny, nx = heights.shape
+    if not (x0 <= x <= x0 + (nx - 1) * dx and y0 <= y <= y0 + (ny - 1) * dy):
+        return np.nan
+    gx = (x - x0) / dx
+    gy = (y - y0) / dy
+    i = min(max(int(np.floor(gx)), 0), nx - 2)
+    j = min(max(int(np.floor(gy)), 0), ny - 2)
+    fx = gx - i
+    fy = gy - j
+    return (heights[j, i] * (1 - fx) * (1 - fy) + heights[j, i + 1] * fx * (1 - fy)
+            + heights[j + 1, i] * (1 - fx) * fy + heights[j + 1, i + 1] * fx * fy)
+
+
+@njit(cache=True)
+def pieces_clear_of_terrain(starts, controls, dt, n, heights, x0, y0, dx, dy, max_slope, terrain_margin):
+    """(4) along one piece for many pieces (starts (M, 4), controls (M, 3)).
+
+    The decision of ``uav.terrain_ok`` on ``uav.sample_piece(..., n)``: at each of the
+    n+1 samples the clearance above terrain_margin must exceed the Lipschitz margin
+    (|u| + max_slope |v|) tau / 2; outside the DEM fails.  Stops at the first failure.
+    """
+    M = starts.shape[0]
+    out = np.ones(M, dtype=np.bool_)
+    step_t = dt / n
+    stride = 8
+    for k in range(M):
+        x, y, z, h = starts[k, 0], starts[k, 1], starts[k, 2], starts[k, 3]
+        v, w, u = controls[k, 0], controls[k, 1], controls[k, 2]
+        rate = abs(u) + max_slope * abs(v)
+        margin = rate * (dt / n) / 2
+        # every stride-th sample first: a failure there fails the piece; clearing the
+        # margin by a further rate * stride * tau / 2 at all of them passes it (Lipschitz)
+        sure = True
+        failed = False
+        i = 0
+        while True:
+            t = dt if i == n else i * step_t
+            px, py, pz = _position(x, y, z, h, v, w, u, t)
+            clearance = pz - _height(heights, x0, y0, dx, dy, px, py) - terrain_margin
+            if not clearance > margin:
+                failed = True
+                break
+            if not clearance > margin + rate * stride * (dt / n) / 2:
+                sure = False
+            if i == n:
+                break
+            i = min(i + stride, n)
+        if failed:
+            out[k] = False
+            continue
+        if sure:
+            continue
+        for i in range(n + 1):
+            t = dt if i == n else i * step_t
+            px, py, pz = _position(x, y, z, h, v, w, u, t)
+            clearance = pz - _height(heights, x0, y0, dx, dy, px, py) - terrain_margin
+            if not clearance > margin:
+                out[k] = False
+                break
+    return out

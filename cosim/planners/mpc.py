@@ -37,11 +37,11 @@ import numpy as np
 from ..objective import aggregate_flat, combine, qos
 from ..scenario import Scenario
 from ..terrain import Terrain
-from ..uav import (Control, UavState, altitude_ok, control_set, hover_index, separation_ok_along, state_violations,
-                   step, substeps, terrain_ok_along)
+from ..uav import (Control, UavState, altitude_ok, control_set, hover_index, state_violations, step,
+                   substeps)
 from ..visibility import in_cone
 from . import Observation, PlannerError, PlanResult, SearchCounters
-from .kernels import exact_values, leaves_separated
+from .kernels import exact_values, leaves_separated, pieces_clear_of_terrain
 
 
 @dataclass(frozen=True, eq=False)
@@ -136,7 +136,12 @@ def build_tree(start: UavState, controls: Control, scenario: Scenario, terrain: 
         ends = step(src, ctl, h)
         alt = altitude_ok(ends, scenario.constraints)
         ter = np.zeros_like(alt)
-        ter[alt] = terrain_ok_along(src[alt], ctl[alt], h, n_sub, terrain, scenario.constraints)
+        idx = np.flatnonzero(alt)
+        ter[idx] = pieces_clear_of_terrain(
+            np.column_stack([src.x[idx], src.y[idx], src.z[idx], src.heading[idx]]),
+            np.column_stack([ctl.v[idx], ctl.omega[idx], ctl.u[idx]]), h, n_sub, terrain.heights,
+            float(terrain.x0), float(terrain.y0), float(terrain.dx), float(terrain.dy), terrain.max_slope,
+            scenario.constraints.terrain_margin)
         expanded += len(rep)
         pruned_alt += int((~alt).sum())
         pruned_ter += int((alt & ~ter).sum())
