@@ -323,3 +323,14 @@ def test_compiled_terrain_check_decides_like_the_plain_one(seed):
                                    sc.constraints.terrain_margin)
     assert np.array_equal(plain, fast)
     assert 0 < plain.sum() < m
+
+
+def test_unique_rows_matches_numpy_unique():
+    from cosim.planners.mpc import unique_rows
+
+    rng = np.random.default_rng(0)
+    a = rng.integers(0, 4, (500, 3)).astype(float) * 0.5
+    rows_, inverse = unique_rows(a)
+    ref, ref_inverse = np.unique(a, axis=0, return_inverse=True)
+    assert np.array_equal(rows_, ref) and np.array_equal(inverse, ref_inverse.ravel())
+    assert np.array_equal(rows_[inverse], a)

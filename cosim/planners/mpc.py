@@ -96,12 +96,31 @@ class UavTree:
 def node_qos(positions: np.ndarray, targets: np.ndarray, terrain: Terrain, cone_angle: float, c: float):
     """Lc of observers (M, 3) towards targets (H, 3): (M, H).
 
-    Hypotheses often coincide (before their routes branch); each distinct target
-    position is evaluated once.
+    Each distinct pair of positions is evaluated once: hypotheses coincide until
+    their routes branch, and tree nodes coincide when their climb inputs differ
+    only in order (same x, y and the same sum of climbs).
     """
     if len(targets) == 0:
         return np.zeros((len(positions), 0))
-    unique, inverse = np.unique(targets, axis=0, return_inverse=True)
+    observers, back = unique_rows(positions)
+    return _qos_unique(observers, targets, terrain, cone_angle, c)[back]
+
+
+def unique_rows(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Distinct rows of a 2D array and, for each row, the index of its distinct row
+    (np.unique(axis=0) without its slow structured sort)."""
+    order = np.lexsort(a.T[::-1])
+    ranked = a[order]
+    new = np.ones(len(a), dtype=bool)
+    new[1:] = np.any(ranked[1:] != ranked[:-1], axis=1)
+    group = np.cumsum(new) - 1
+    inverse = np.empty(len(a), dtype=np.intp)
+    inverse[order] = group
+    return ranked[new], inverse
+
+
+def _qos_unique(positions: np.ndarray, targets: np.ndarray, terrain: Terrain, cone_angle: float, c: float):
+    unique, inverse = unique_rows(targets)
     cone = in_cone(positions, unique, cone_angle)
     distance = np.linalg.norm(positions[:, None, :] - unique[None, :, :], axis=-1)
     seen = np.zeros_like(cone)
@@ -111,7 +130,7 @@ def node_qos(positions: np.ndarray, targets: np.ndarray, terrain: Terrain, cone_
         lifted[:, 2] = np.maximum(unique[:, 2], np.where(np.isnan(ground), unique[:, 2], ground))
         i, j = np.nonzero(cone)
         seen[i, j] = terrain.line_of_sight(positions[i], lifted[j])
-    return qos(seen, distance, c)[:, inverse.ravel()]
+    return qos(seen, distance, c)[:, inverse]
 
 
 def build_tree(start: UavState, controls: Control, scenario: Scenario, terrain: Terrain, targets: Targets,
