@@ -64,11 +64,10 @@ def run_experiments(out: Path, jobs: int = 1, overwrite: bool = False, quiet: bo
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     todo = plan_jobs(out)
-    workers = jobs
     say = (lambda *a: None) if quiet else print
     rows: list[dict] = []
-    if workers > 1:
-        with ProcessPoolExecutor(max_workers=workers) as pool:
+    if jobs > 1:
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
             futures = [pool.submit(run_job, job, overwrite) for job in todo]
             for job, fut in zip(todo, futures):
                 rows.append(fut.result())

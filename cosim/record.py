@@ -44,7 +44,7 @@ from .roads import lane_shapes
 from .scenario import Scenario
 from .sim import RunOutcome, SampleRecord
 from .terrain import Terrain
-from .trace import _jsonable
+from .trace import jsonable
 from .uav import min_separation
 
 GREEN, RED, GREY, AMBER = (40, 200, 70), (230, 40, 40), (150, 150, 150), (250, 170, 30)
@@ -106,7 +106,7 @@ class Recorder:
             rr.spawn(connect=False)
             sinks.insert(0, rr.GrpcSink())
         self.rec.set_sinks(*sinks, default_blueprint=blueprint())
-        self.rec.log("scenario", rr.TextDocument("```json\n" + json.dumps(_jsonable(scenario), indent=2) + "\n```",
+        self.rec.log("scenario", rr.TextDocument("```json\n" + json.dumps(jsonable(scenario), indent=2) + "\n```",
                                                  media_type=rr.MediaType.MARKDOWN), static=True)
         self.rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         self.rec.log("world/terrain", terrain_mesh(terrain), static=True)

@@ -52,13 +52,13 @@ def prepare_run_dir(path: Path, overwrite: bool) -> Path:
     return path
 
 
-def _jsonable(value: Any) -> Any:
+def jsonable(value: Any) -> Any:
     if dataclasses.is_dataclass(value):
-        return {f.name: _jsonable(getattr(value, f.name)) for f in dataclasses.fields(value)}
+        return {f.name: jsonable(getattr(value, f.name)) for f in dataclasses.fields(value)}
     if isinstance(value, (list, tuple)):
-        return [_jsonable(v) for v in value]
+        return [jsonable(v) for v in value]
     if isinstance(value, dict):
-        return {k: _jsonable(v) for k, v in value.items()}
+        return {k: jsonable(v) for k, v in value.items()}
     if isinstance(value, Path):
         return str(value)
     return value
@@ -83,7 +83,7 @@ class TraceWriter:
             "cosim_version": __version__,
             "command": sys.argv,
             "status": "running",
-            "scenario": _jsonable(scenario),
+            "scenario": jsonable(scenario),
             "files": {"scenario": str(scenario.path), "terrain": str(scenario.terrain_path),
                       "sumocfg": str(scenario.sumo.config), "net": str(scenario.sumo.net),
                       "routes": [str(p) for p in scenario.sumo.routes]},

@@ -205,7 +205,3 @@ class TrafficSession:
         snap = TrafficSnapshot(self.time, tuple(states), ids - self._known, self._known - ids)
         self._known = ids
         return snap
-
-    def pending_count(self) -> int:
-        """Vehicles still to depart or in the network (0 when the demand is exhausted)."""
-        return libsumo.simulation.getMinExpectedNumber()

@@ -153,13 +153,6 @@ def hover_index(controls: Control) -> int:
     return int(idx[0])
 
 
-def clip_control(control: Control, limits: UavLimits) -> Control:
-    """Project inputs onto the admissible box."""
-    return Control(np.clip(control.v, 0.0, limits.v_max),
-                   np.clip(control.omega, -limits.omega_max, limits.omega_max),
-                   np.clip(control.u, -limits.u_max, limits.u_max))
-
-
 # --------------------------------------------------------------------- constraints
 def substeps(dt: float, limits: UavLimits, constraints: FlightConstraints, terrain: Terrain) -> int:
     """Number of samples per piece of length ``dt`` [s] for the continuous checks.

@@ -42,6 +42,15 @@ def in_cone(observers: np.ndarray, targets: np.ndarray, cone_angle: float) -> np
     return horizontal <= (o[..., 2] - t[:, 2]) * np.tan(cone_angle / 2)
 
 
+def lift_to_surface(targets: np.ndarray, terrain: Terrain) -> np.ndarray:
+    """Targets (M, 3) with z raised to the DEM surface where they lie below it (the end
+    points of their sight lines); unchanged outside the DEM."""
+    ground = terrain.height(targets[:, 0], targets[:, 1])
+    lifted = targets.copy()
+    lifted[:, 2] = np.maximum(targets[:, 2], np.where(np.isnan(ground), targets[:, 2], ground))
+    return lifted
+
+
 def sight(observers: np.ndarray, targets: np.ndarray, terrain: Terrain, cone_angle: float) -> Sight:
     """Cone, line of sight and distance for every (observer, target) pair.
 
@@ -54,9 +63,7 @@ def sight(observers: np.ndarray, targets: np.ndarray, terrain: Terrain, cone_ang
     distance = np.linalg.norm(o[:, None, :] - t[None, :, :], axis=-1)
     clear = np.zeros_like(cone)
     if cone.any():
-        ground = np.where(np.isnan(terrain.height(t[:, 0], t[:, 1])), t[:, 2], terrain.height(t[:, 0], t[:, 1]))
-        lifted = t.copy()
-        lifted[:, 2] = np.maximum(t[:, 2], ground)
+        lifted = lift_to_surface(t, terrain)
         i, j = np.nonzero(cone)
         clear[i, j] = terrain.line_of_sight(o[i], lifted[j])
     return Sight(cone, clear, distance)

@@ -8,7 +8,6 @@ from collections import defaultdict
 import numpy as np
 import pytest
 
-from cosim import roads
 from cosim.information import InformationModel
 from cosim.planners import PlanResult
 from cosim.scenario import load_scenario

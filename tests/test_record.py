@@ -5,7 +5,6 @@ from __future__ import annotations
 import dataclasses
 from collections import defaultdict
 
-import numpy as np
 import pytest
 import rerun as rr
 from rerun.chunk import RrdReader

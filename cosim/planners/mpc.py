@@ -39,7 +39,7 @@ from ..scenario import Scenario
 from ..terrain import Terrain
 from ..uav import (Control, UavState, altitude_ok, control_set, hover_index, state_violations, step,
                    substeps)
-from ..visibility import in_cone
+from ..visibility import in_cone, lift_to_surface
 from . import Observation, PlannerError, PlanResult, SearchCounters
 from .kernels import exact_values, leaves_separated, pieces_clear_of_terrain
 
@@ -125,9 +125,7 @@ def _qos_unique(positions: np.ndarray, targets: np.ndarray, terrain: Terrain, co
     distance = np.linalg.norm(positions[:, None, :] - unique[None, :, :], axis=-1)
     seen = np.zeros_like(cone)
     if cone.any():
-        ground = terrain.height(unique[:, 0], unique[:, 1])
-        lifted = unique.copy()
-        lifted[:, 2] = np.maximum(unique[:, 2], np.where(np.isnan(ground), unique[:, 2], ground))
+        lifted = lift_to_surface(unique, terrain)
         i, j = np.nonzero(cone)
         seen[i, j] = terrain.line_of_sight(positions[i], lifted[j])
     return qos(seen, distance, c)[:, inverse]

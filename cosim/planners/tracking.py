@@ -54,7 +54,7 @@ class SafetyFilter:
 
     def masks(self, index: int, state: UavState, inputs: Control, chosen: Control):
         """Masks of ``inputs`` of UAV ``index`` keeping (2), (3), (4) over one period."""
-        sc, h, c = self.scenario, self.scenario.planner.h, self.scenario.constraints
+        h, c = self.scenario.planner.h, self.scenario.constraints
         own = state[index]
         alt = altitude_ok(step(own, inputs, h), c)
         ter = terrain_ok_along(own, inputs, h, self.n_sub, self.terrain, c)
