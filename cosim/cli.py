@@ -1,4 +1,4 @@
-"""Command line: ``cosim run [SCENARIO] [--out DIR] [--planner NAME]``.
+"""Command line: ``cosim run|check|sweep|experiments|view`` (``cosim -h``).
 
 Bad input (scenario, files, options) is one line on stderr and exit code 2,
 with nothing written.
@@ -38,6 +38,14 @@ def _parser() -> argparse.ArgumentParser:
     chk.add_argument("--record", action="store_true", help="keep Rerun recordings of the runs")
     view = sub.add_parser("view", help="open a run's recording in the Rerun viewer")
     view.add_argument("run_dir", type=Path)
+    swp = sub.add_parser("sweep", help="run a sweep file's runs on Dask: results.csv, summary.md, figures")
+    swp.add_argument("sweep", type=Path, help="sweep TOML (a base scenario plus axes)")
+    swp.add_argument("--out", type=Path, required=True, help="output directory")
+    swp.add_argument("--scheduler", help="address of a running Dask scheduler (default: a LocalCluster)")
+    swp.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core); "
+                     "with --scheduler, wait for this many workers")
+    swp.add_argument("--resume", action="store_true", help="continue an interrupted sweep in --out")
+    swp.add_argument("--record", action="store_true", help="keep a Rerun recording of every run")
     exp = sub.add_parser("experiments", help="the paper's Cases 1-3, headless: table and figures")
     exp.add_argument("--out", type=Path, default=Path("runs") / "experiments", help="output directory")
     exp.add_argument("--jobs", type=int, default=1, help="runs in parallel (one process each)")
@@ -89,6 +97,28 @@ def cmd_experiments(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from .sweep import load_sweep
+    from .sweep_report import draw_figures, write_summary
+    from .sweep_runner import run_sweep
+
+    sweep = load_sweep(args.sweep)
+    print(f"cosim sweep: {sweep.name}: {len(sweep.runs)} runs -> {args.out}", file=sys.stderr)
+    try:
+        rows = run_sweep(sweep, args.out, scheduler=args.scheduler, workers=args.workers, resume=args.resume,
+                         record=args.record)
+    except KeyboardInterrupt:
+        print(f"\ncosim sweep: interrupted; finished runs are kept in {args.out / 'results.csv'} "
+              "(continue with --resume)", file=sys.stderr)
+        return 130
+    summary = write_summary(sweep, args.out, command=" ".join(["cosim", *sys.argv[1:]]))
+    figures = draw_figures(sweep, args.out)
+    failed = [r for r in rows if r["status"] != "ok"]
+    print(f"cosim sweep: wrote {args.out / 'results.csv'}, {summary} and {len(figures)} figures; "
+          f"{len(rows) - len(failed)} runs ok, {len(failed)} failed", file=sys.stderr)
+    return 1 if failed else 0
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
@@ -96,6 +126,8 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_run(args)
         if args.command == "experiments":
             return cmd_experiments(args)
+        if args.command == "sweep":
+            return cmd_sweep(args)
         if args.command == "view":
             return cmd_view(args)
         if args.command == "check":

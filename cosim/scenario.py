@@ -103,14 +103,31 @@ class Scenario:
     prediction: PredictionSettings = PredictionSettings()
     description: str = ""
     expect: Expectations = Expectations()
+    depart_offset: float = 0.0
+    initial_jitter: float = 0.0
 
     @property
     def uav_count(self) -> int:
         return len(self.initial)
 
     def initial_state(self) -> UavState:
-        return UavState.of([u.x for u in self.initial], [u.y for u in self.initial],
-                           [u.z for u in self.initial], [u.heading for u in self.initial])
+        """The UAVs' state at t = 0: ``uav.initial``, each horizontal position moved by a
+        seeded offset drawn uniformly from the disc of radius ``initial_jitter`` [m]
+        (a pure function of the listed states, the jitter and ``seed``)."""
+        x = np.array([u.x for u in self.initial])
+        y = np.array([u.y for u in self.initial])
+        if self.initial_jitter > 0:
+            rng = np.random.default_rng([self.seed, 0x5EED])
+            radius = self.initial_jitter * np.sqrt(rng.uniform(size=len(x)))
+            angle = rng.uniform(0.0, 2.0 * np.pi, size=len(x))
+            x, y = x + radius * np.cos(angle), y + radius * np.sin(angle)
+        return UavState.of(x, y, [u.z for u in self.initial], [u.heading for u in self.initial])
+
+    def with_uav_count(self, count: int) -> "Scenario":
+        """The first ``count`` UAVs of ``uav.initial`` (K in a sweep)."""
+        if not 1 <= count <= len(self.initial):
+            raise ValueError(f"must be between 1 and the {len(self.initial)} states listed in uav.initial")
+        return replace(self, initial=self.initial[:count])
 
     def with_planner(self, name: str) -> "Scenario":
         return replace(self, planner=replace(self.planner, name=name))
@@ -203,6 +220,8 @@ def load_scenario(path: str | Path) -> Scenario:
     duration = run.get("duration", float, check=positive[0], rule=positive[1])
     step_length = run.get("step_length", float, 0.1, *positive)
     seed = run.get("seed", int, 0, *non_negative)
+    depart_offset = run.get("depart_offset", float, 0.0, *non_negative)
+    initial_jitter = run.get("initial_jitter", float, 0.0, *non_negative)
     run.done()
 
     uav = top.table("uav")
@@ -267,7 +286,8 @@ def load_scenario(path: str | Path) -> Scenario:
     return Scenario(name=name, path=path.resolve(), sumo=sumo, terrain_path=terrain_path, duration=duration,
                     step_length=step_length, seed=seed, limits=limits, constraints=constraints,
                     cone_angle=cone_angle, initial=tuple(initial), objective=weights, planner=planner,
-                    information=information, prediction=prediction, description=description, expect=expect)
+                    information=information, prediction=prediction, description=description, expect=expect,
+                    depart_offset=depart_offset, initial_jitter=initial_jitter)
 
 
 def check_against_terrain(scenario: Scenario, terrain: Terrain) -> None:

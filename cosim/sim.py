@@ -151,7 +151,7 @@ def run(scenario: Scenario, terrain: Terrain, planner: Planner, observers: Seque
     loop = _Loop(scenario, terrain, planner, observers, shares)
     control = _hover(state)
     try:
-        with TrafficSession(scenario.sumo, dt, scenario.seed) as traffic:
+        with TrafficSession(scenario.sumo, dt, scenario.seed, scenario.depart_offset) as traffic:
             snapshot = traffic.snapshot()
             period_start = state
             for index in range(total_steps + 1):

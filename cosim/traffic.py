@@ -139,7 +139,9 @@ def _captured_stderr():
 class TrafficSession:
     """An in-process SUMO simulation.  Use as a context manager; always closed on exit."""
 
-    def __init__(self, files: SumoFiles, step_length: float, seed: int) -> None:
+    def __init__(self, files: SumoFiles, step_length: float, seed: int, depart_offset: float = 0.0) -> None:
+        """``depart_offset`` [s]: SUMO's ``--random-depart-offset`` (every vehicle departs
+        up to that much later, drawn from SUMO's RNG with ``seed``)."""
         if libsumo.simulation.isLoaded():
             raise RuntimeError("a libsumo simulation is already running in this process")
         self.files = files
@@ -147,6 +149,8 @@ class TrafficSession:
         args = ["sumo", "-c", str(files.config), "--step-length", repr(self.step_length), "--seed", str(int(seed)),
                 "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
                 "--begin", "0"]
+        if depart_offset > 0:
+            args += ["--random-depart-offset", repr(float(depart_offset))]
         preflight(args, files.config)
         with _captured_stderr() as err:
             try:
