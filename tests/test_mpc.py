@@ -326,7 +326,7 @@ def test_compiled_terrain_check_decides_like_the_plain_one(seed):
 
 
 def test_unique_rows_matches_numpy_unique():
-    from cosim.planners.mpc import unique_rows
+    from cosim.planners.tree import unique_rows
 
     rng = np.random.default_rng(0)
     a = rng.integers(0, 4, (500, 3)).astype(float) * 0.5
@@ -334,3 +334,28 @@ def test_unique_rows_matches_numpy_unique():
     ref, ref_inverse = np.unique(a, axis=0, return_inverse=True)
     assert np.array_equal(rows_, ref) and np.array_equal(inverse, ref_inverse.ravel())
     assert np.array_equal(rows_[inverse], a)
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 10**6), K=st.integers(2, 4), aggregation=st.sampled_from(["worst", "mean"]))
+def test_compiled_bounds_equal_the_plain_ones(seed, K, aggregation):
+    """The bound kernel computes the numpy definition for every fixed/free pattern."""
+    from cosim.planners.mpc import Targets, JointSearch, build_tree
+
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    sc = scenario(N=2, K=K, aggregation=aggregation)
+    obs = random_instance(rng, sc, terrain, "open")
+    planner = MpcPlanner(sc, terrain)
+    targets = Targets.from_observation(obs)
+    trees = [build_tree(obs.uavs[i], planner.controls, sc, terrain, targets, planner.n_sub) for i in range(K)]
+    search = JointSearch(trees, targets, obs.sample_weights, sc, [planner._hover_leaf(t) for t in trees], planner.n_sub)
+    for _ in range(6):
+        m = int(rng.integers(K))
+        assignment = [None if rng.uniform() < 0.5 else int(rng.integers(len(t.leaf_effort))) for t in trees]
+        if all(a is not None for i, a in enumerate(assignment) if i != m):
+            assignment[(m + 1) % K] = None  # at least one free UAV: the kernel's case
+        cands = rng.choice(len(trees[m].leaf_effort), size=min(50, len(trees[m].leaf_effort)), replace=False)
+        fast = search.values(assignment, m, cands)
+        plain = search.values_reference(assignment, m, cands)
+        np.testing.assert_allclose(fast, plain, rtol=1e-12, atol=1e-12)

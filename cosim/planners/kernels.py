@@ -196,3 +196,91 @@ def pieces_clear_of_terrain(starts, controls, dt, n, heights, x0, y0, dx, dy, ma
                 out[k] = False
                 break
     return out
+
+
+@njit(cache=True)
+def bound_values(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, q, b, e, cands, w, starts,
+                 hyp_weights, worst, beta, gamma, c):
+    """Upper bounds (a), (b), (c) of (7) for candidates ``cands`` of one UAV with some
+    other UAVs free: what ``_Search.values_reference`` computes, in one pass.
+
+    q_fix, b_fix, e_fix: the fixed UAVs' max QoS (S, H) (-inf if none), summed pairwise
+    terms (H,), summed effort; q_free (S, H), b_free (H,), e_free: the free UAVs'
+    elementwise QoS maxima, summed pairwise maxima, summed effort minima; alone (L,):
+    bound (b)'s per-vehicle term of the free UAVs; own_free: bound (c)'s sum of the free
+    UAVs' best separable parts; q (n, S, H), b (n, H), e (n,): the candidate UAV's leaves.
+    """
+    S, H = q_fix.shape
+    L = starts.shape[0]
+    out = np.empty(cands.shape[0])
+    V = np.empty(H)
+    G = np.empty(H)
+    for k in range(cands.shape[0]):
+        cd = cands[k]
+        for h in range(H):
+            acc = 0.0
+            gain = 0.0
+            for s in range(S):
+                own = q[cd, s, h]
+                if q_fix[s, h] > own:
+                    own = q_fix[s, h]
+                best = own if own > q_free[s, h] else q_free[s, h]
+                acc += w[s] * best
+                if own + c > 0.0:
+                    gain += w[s] * (own + c)
+            V[h] = acc
+            G[h] = gain
+        coverage = np.inf
+        pairwise = 0.0
+        pairwise_own = 0.0
+        for j in range(L):
+            lo = starts[j]
+            hi = starts[j + 1] if j + 1 < L else H
+            if worst:
+                vj = np.inf
+                bj = np.inf
+                oj = np.inf
+                extra = -np.inf
+                for h in range(lo, hi):
+                    if G[h] > extra:
+                        extra = G[h]
+                    if hyp_weights[h] > 0:
+                        own_b = b_fix[h] + b[cd, h]
+                        if V[h] < vj:
+                            vj = V[h]
+                        if own_b + b_free[h] < bj:
+                            bj = own_b + b_free[h]
+                        if own_b < oj:
+                            oj = own_b
+            else:
+                total = 0.0
+                vj = 0.0
+                bj = 0.0
+                oj = 0.0
+                extra = 0.0
+                for h in range(lo, hi):
+                    if hyp_weights[h] > 0:
+                        wt = hyp_weights[h]
+                        own_b = b_fix[h] + b[cd, h]
+                        total += wt
+                        vj += wt * V[h]
+                        bj += wt * (own_b + b_free[h])
+                        oj += wt * own_b
+                        extra += wt * G[h]
+                total = max(total, 1e-300)
+                vj /= total
+                bj /= total
+                oj /= total
+                extra /= total
+            if alone[j] + extra < vj:
+                vj = alone[j] + extra
+            if vj < coverage:
+                coverage = vj
+            pairwise += bj
+            pairwise_own += oj
+        if L == 0:
+            coverage = 0.0
+        value = coverage + beta * pairwise - gamma * (e_fix + e[cd] + e_free)
+        other = coverage + beta * pairwise_own - gamma * (e_fix + e[cd]) + own_free
+        out[k] = value if value < other else other
+    return out

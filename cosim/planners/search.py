@@ -1,0 +1,315 @@
+"""Joint branch and bound over the UAVs' trees (see ``mpc``'s module docstring)."""
+
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+
+from ..objective import aggregate_flat, combine
+from ..scenario import Scenario
+from .kernels import bound_values, exact_values, leaves_separated
+from .tree import Targets, UavTree
+
+
+class JointSearch:
+    """Branch and bound over the UAVs' trees (see the module docstring)."""
+
+    def __init__(self, trees: list[UavTree], targets: Targets, weights: np.ndarray, scenario: Scenario,
+                 hover: list[int], n_sub: int) -> None:
+        self.trees, self.targets, self.scenario, self.hover, self.n_sub = trees, targets, scenario, hover, n_sub
+        self.w = weights  # (S,) sample weights [s]
+        self.agg = scenario.objective.aggregation
+        self.beta, self.gamma = scenario.objective.beta, scenario.objective.gamma
+        # per UAV: elementwise maxima of QoS over its feasible sequences, and effort minimum
+        self.pairwise = [np.einsum("nsh,s->nh", t.leaf_qos, self.w) for t in trees]  # b_i (n, H)
+        self.q_max = [t.leaf_qos.max(axis=0) for t in trees]
+        self.b_max = [p.max(axis=0) for p in self.pairwise]
+        self.e_min = [t.leaf_effort.min() for t in trees]
+        # the best a free UAV's own separable part can add: max over its sequences of
+        # beta * sum_j max_r b_i[j, r] - gamma * effort_i
+        self.c = scenario.objective.c
+        # what each UAV alone achieves at best for each vehicle's coverage term (L,)
+        self.alone = [self.per_vehicle(p, p)[0].max(axis=0) if len(p) else np.zeros(0) for p in self.pairwise]
+        # the most each UAV can add to a vehicle's term on top of any other view (L,)
+        self.gain_max = [self.best_per_vehicle(np.einsum("nsh,s->nh", np.maximum(t.leaf_qos + self.c, 0.0),
+                                                         self.w)).max(axis=0) for t in trees]
+        self.own_max = [float((self.beta * self.best_per_vehicle(p).sum(axis=-1) - self.gamma * t.leaf_effort).max())
+                        for p, t in zip(self.pairwise, trees)]
+        self.best_value = -np.inf
+        self.best: tuple[int, ...] | None = None
+        self._static: list[np.ndarray] | None = None
+        self._free_cache: dict[tuple[int, ...], tuple] = {}
+        self.budget = scenario.planner.max_expanded
+        self.open_bound = -np.inf
+        self.expanded = 0
+        self.pruned_separation = 0
+        self.pruned_bound = 0
+
+    def best_per_vehicle(self, b: np.ndarray) -> np.ndarray:
+        """max over each vehicle's hypotheses: (..., H) -> (..., L)."""
+        if len(self.targets.starts) == 0:
+            return np.zeros(b.shape[:-1] + (0,))
+        return np.maximum.reduceat(b, self.targets.starts, axis=-1)
+
+    def per_vehicle(self, V: np.ndarray, B: np.ndarray):
+        return aggregate_flat(V, B, self.targets.starts, self.targets.weights, self.agg)
+
+    def values(self, assignment: list, m: int, cands: np.ndarray) -> np.ndarray:
+        """Upper bounds of (7) for candidate leaves ``cands`` of UAV m, the other UAVs
+        fixed to ``assignment[i]`` or free where that is None (exact when none is free):
+        ``values_reference`` computed by the compiled kernels."""
+        fixed = [(i, leaf) for i, leaf in enumerate(assignment) if i != m and leaf is not None]
+        free = [i for i, leaf in enumerate(assignment) if i != m and leaf is None]
+        if not free:
+            return self.exact(fixed, m, cands)
+        tm = self.trees[m]
+        S, H = tm.leaf_qos.shape[1:]
+        q_fix, b_fix, e_fix = np.full((S, H), -np.inf), np.zeros(H), 0.0
+        for i, leaf in fixed:
+            q_fix = np.maximum(q_fix, self.trees[i].leaf_qos[leaf])
+            b_fix = b_fix + self.pairwise[i][leaf]
+            e_fix += float(self.trees[i].leaf_effort[leaf])
+        q_free, b_free, e_free, alone, own_free = self._free_terms(tuple(free))
+        return bound_values(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, tm.leaf_qos, self.pairwise[m], tm.leaf_effort, np.asarray(cands, dtype=np.intp),
+                            np.asarray(self.w, dtype=float), self.targets.starts, self.targets.weights,
+                            self.agg == "worst", self.beta, self.gamma, self.c)
+
+    def _free_terms(self, free: tuple[int, ...]):
+        """What a set of free UAVs contributes to the bounds (cached: the search asks for
+        few distinct sets)."""
+        if free not in self._free_cache:
+            q_free = np.max([self.q_max[i] for i in free], axis=0)
+            b_free = np.sum([self.b_max[i] for i in free], axis=0)
+            e_free = float(sum(self.e_min[i] for i in free))
+            if len(self.targets.starts):
+                gains = sum(self.gain_max[i] for i in free)
+                alone = np.min([self.alone[f] + gains - self.gain_max[f] for f in free], axis=0)
+            else:
+                alone = np.zeros(0)
+            own_free = float(sum(self.own_max[i] for i in free))
+            self._free_cache[free] = (q_free, b_free, e_free, np.asarray(alone, dtype=float), own_free)
+        return self._free_cache[free]
+
+    def values_reference(self, assignment: list, m: int, cands: np.ndarray) -> np.ndarray:
+        """``values`` in plain numpy (the definition the kernels are tested against).
+
+        Three valid bounds, the smallest is kept (each term of (7) is non-decreasing
+        in every QoS value, and the aggregations are monotone):
+        (a) the free UAVs' QoS replaced by their elementwise maxima, efforts by minima;
+        (b) max(a, b) <= b + (a + c)^+ for b >= -c, so each vehicle's term is at most
+            what one free UAV f alone achieves for it, plus the most the other free
+            UAVs could add on top of any view (their largest sum of (q + c)^+), plus what
+            the fixed UAVs add;
+        (c) min_r (x_r + y_r) <= min_r x_r + max_r y_r: the free UAVs' pairwise terms
+            and efforts bounded together, per UAV.
+        """
+        trees = self.trees
+        S, H = trees[0].leaf_qos.shape[1:]
+        fixed = [(i, leaf) for i, leaf in enumerate(assignment) if i != m and leaf is not None]
+        free = [i for i, leaf in enumerate(assignment) if i != m and leaf is None]
+        if not free:
+            return self.exact(fixed, m, cands)
+        q_own = trees[m].leaf_qos[cands]                                   # (M, S, H)
+        b_own = self.pairwise[m][cands]
+        e_own = trees[m].leaf_effort[cands]
+        for i, leaf in fixed:
+            q_own = np.maximum(q_own, trees[i].leaf_qos[leaf])
+            b_own = b_own + self.pairwise[i][leaf]
+            e_own = e_own + trees[i].leaf_effort[leaf]
+        q = q_own
+        B = b_own
+        e = e_own
+        for i in free:
+            q = np.maximum(q, self.q_max[i])
+            B = B + self.b_max[i]
+            e = e + self.e_min[i]
+        V = np.einsum("msh,s->mh", q, self.w)
+        Vj, Bj = self.per_vehicle(V, B)
+        if free and Vj.shape[-1]:                                          # bound (b)
+            gain = np.einsum("msh,s->mh", np.maximum(q_own + self.c, 0.0), self.w)
+            extra = self.best_per_vehicle(gain) if self.agg == "worst" else self.per_vehicle(gain, gain)[0]
+            # one free UAV f alone, the others' most possible gains on top of it
+            gains = sum(self.gain_max[i] for i in free)
+            alone = np.min([self.alone[f] + gains - self.gain_max[f] for f in free], axis=0)
+            Vj = np.minimum(Vj, alone + extra)
+        value = combine(Vj, Bj, e, self.beta, self.gamma).total
+        if free:                                                           # bound (c)
+            _, Bj_own = self.per_vehicle(V, b_own)
+            cover = Vj.min(axis=-1) if Vj.shape[-1] else np.zeros(len(cands))
+            other = cover + self.beta * Bj_own.sum(axis=-1) - self.gamma * e_own + sum(self.own_max[i] for i in free)
+            value = np.minimum(value, other)
+        return value
+
+    def exact(self, fixed: list, m: int, cands: np.ndarray) -> np.ndarray:
+        """(7) for candidates of UAV m with every other UAV fixed (compiled kernel)."""
+        tm = self.trees[m]
+        S, H = tm.leaf_qos.shape[1:]
+        q_fix = np.full((S, H), -np.inf)
+        b_fix = np.zeros(H)
+        e_fix = 0.0
+        for i, leaf in fixed:
+            q_fix = np.maximum(q_fix, self.trees[i].leaf_qos[leaf])
+            b_fix = b_fix + self.pairwise[i][leaf]
+            e_fix += float(self.trees[i].leaf_effort[leaf])
+        return exact_values(q_fix, b_fix, e_fix, tm.leaf_qos, self.pairwise[m], tm.leaf_effort,
+                            np.asarray(cands, dtype=np.intp), np.asarray(self.w, dtype=float),
+                            self.targets.starts, self.targets.weights, self.agg == "worst", self.beta, self.gamma)
+
+    def incumbent(self, rounds: int = 4) -> None:
+        """A good feasible solution to bound against: best responses from hovering.
+
+        Each UAV in turn takes its best sequence given the others' (feasible for (3)
+        against them); repeated until nothing changes.  Hovering for all is feasible,
+        so this always yields a solution.
+        """
+        K = len(self.trees)
+        current = [self.hover[i] for i in range(K)]
+        value = float(self.values(current, 0, np.array([current[0]]))[0])
+        for _ in range(rounds):
+            changed = False
+            for m in range(K):
+                cands = np.arange(len(self.trees[m].leaf_effort))
+                vals = self.values(current, m, cands)
+                self.expanded += len(cands)
+                for idx in np.lexsort((cands, -vals)):
+                    if vals[idx] <= value + self.eps(value):
+                        break
+                    others = [current[i] for i in range(K) if i != m]
+                    order = [i for i in range(K) if i != m]
+                    if self.separated_from(order, others, m, np.array([idx]))[0]:
+                        current[m], value, changed = int(idx), float(vals[idx]), True
+                        break
+            if not changed:
+                break
+        self.best_value, self.best = value, tuple(current)
+
+    def separated(self, fixed: list[int], m: int, cands: np.ndarray) -> np.ndarray:
+        """(3) between candidates of UAV m and the fixed UAVs 0..m-1."""
+        return self.separated_from(list(range(len(fixed))), fixed, m, cands)
+
+    def separated_from(self, uavs: list[int], leaves: list[int], m: int, cands: np.ndarray) -> np.ndarray:
+        """(3) between candidate leaves of UAV m and UAVs ``uavs`` at ``leaves``, along all N pieces
+        (compiled kernel, the same decision as ``uav.separation_ok``)."""
+        ok = np.ones(len(cands), dtype=bool)
+        c = self.scenario.constraints
+        tm = self.trees[m]
+        for i, leaf in zip(uavs, leaves):
+            alive = np.flatnonzero(ok)
+            if len(alive) == 0:
+                break
+            ti = self.trees[i]
+            ok[alive] = leaves_separated(tm.leaf_starts, tm.leaf_inputs, np.asarray(cands[alive], dtype=np.intp),
+                                         ti.leaf_starts[leaf], ti.leaf_inputs[leaf], self.scenario.planner.h,
+                                         self.n_sub, c.safe_distance)
+        return ok
+
+    def beats(self, bound: float, prefix: list[int]) -> bool:
+        """Whether a branch with this bound may still hold a better solution (or an equal one
+        that wins the tie)."""
+        if abs(bound - self.best_value) <= self.eps(bound):
+            return self._smaller(prefix)
+        return bound > self.best_value
+
+    def permuted(self, order: list[int]) -> "JointSearch":
+        """The same search with the UAVs taken in ``order`` (per-UAV data reordered, the
+        incumbent and counters kept)."""
+        other = copy.copy(self)
+        for name in ("trees", "hover", "pairwise", "q_max", "b_max", "e_min", "alone", "gain_max", "own_max"):
+            setattr(other, name, [getattr(self, name)[i] for i in order])
+        other._static = [self.static_bounds()[i] for i in order]
+        other.best = tuple(self.best[i] for i in order)
+        other._free_cache = {}
+        return other
+
+    def static_bounds(self) -> list[np.ndarray]:
+        """Per UAV, the bound of each of its sequences with every other UAV free."""
+        if self._static is None:
+            K = len(self.trees)
+            self._static = [self.values([None] * K, i, np.arange(len(t.leaf_effort))) for i, t in enumerate(self.trees)]
+        return self._static
+
+    def out_of_budget(self, bound: float) -> bool:
+        """Whether the node budget is spent; then ``bound`` stays open (for the gap)."""
+        if self.budget and self.expanded >= self.budget:
+            self.open_bound = max(self.open_bound, bound)
+            return True
+        return False
+
+    def run(self, fixed: list[int]) -> None:
+        m = len(fixed)
+        K = len(self.trees)
+        # a sequence whose bound with every other UAV free is below the best cannot improve it
+        static = self.static_bounds()[m]
+        floor = self.best_value - self.eps(self.best_value)
+        cands = np.flatnonzero(static >= floor)
+        bounds = self.values(fixed + [None] * (K - m), m, cands)
+        self.expanded += len(cands)
+        keep = bounds >= floor
+        self.pruned_bound += len(static) - int(keep.sum())
+        cands, bounds = cands[keep], bounds[keep]
+        order = np.lexsort((cands, -bounds))  # best bound first, then lowest index
+        cands, bounds = cands[order], bounds[order]
+        if m == K - 1:  # bounds are exact values here: the first feasible candidate that beats the best wins
+            start, size = 0, 1
+            while start < len(cands):  # growing chunks: the best candidate is usually feasible
+                chunk = cands[start:start + size]
+                live = self.beats_all(bounds[start:start + size], fixed, chunk)
+                stop = not live.all()
+                if stop:
+                    chunk = chunk[:int(np.argmin(live))]
+                feasible = self.separated(fixed, m, chunk) if m > 0 else np.ones(len(chunk), dtype=bool)
+                if feasible.any():
+                    first = int(np.argmax(feasible))
+                    self.pruned_separation += first
+                    self.best_value, self.best = float(bounds[start + first]), tuple(fixed + [int(chunk[first])])
+                    self.pruned_bound += len(cands) - start - first - 1
+                    return
+                self.pruned_separation += len(chunk)
+                if stop:
+                    self.pruned_bound += len(cands) - start - len(chunk)
+                    return
+                start, size = start + size, min(4 * size, 256)
+            return
+        feasible = np.ones(len(cands), dtype=bool)
+        checked = 0 if m > 0 else len(cands)
+        for pos, (idx, bound) in enumerate(zip(cands.tolist(), bounds.tolist())):
+            if not self.beats(bound, fixed + [idx]):
+                # every later candidate is no better, and no earlier in the tie order
+                self.pruned_bound += len(cands) - pos
+                return
+            if pos >= checked:  # check (3) against the fixed UAVs for the next block at once
+                end = min(len(cands), checked + max(8, checked))
+                feasible[checked:end] = self.separated(fixed, m, cands[checked:end])
+                checked = end
+            if not feasible[pos]:
+                self.pruned_separation += 1
+                continue
+            if self.out_of_budget(bound):
+                return
+            self.run(fixed + [idx])
+
+    def beats_all(self, bounds: np.ndarray, fixed: list[int], cands: np.ndarray) -> np.ndarray:
+        """``beats`` for many candidates of the next UAV at once."""
+        tie = np.abs(bounds - self.best_value) <= 1e-12 * (1.0 + np.abs(bounds))
+        out = bounds > self.best_value
+        out &= ~tie
+        for k in np.flatnonzero(tie):
+            out[k] = self._smaller(fixed + [int(cands[k])])
+        return out
+
+    def search_order(self) -> list[int]:
+        """UAVs sorted by how many of their sequences survive the root bound against the
+        incumbent when they are fixed first (fewest first; ties by UAV index)."""
+        floor = self.best_value - self.eps(self.best_value)
+        counts = [int((b >= floor).sum()) for b in self.static_bounds()]
+        return sorted(range(len(self.trees)), key=lambda i: (counts[i], i))
+
+    def eps(self, value: float) -> float:
+        """Values closer than this are ties (absorbs round-off between bound and value)."""
+        return 1e-12 * (1.0 + abs(value)) if np.isfinite(value) else 0.0
+
+    def _smaller(self, prefix: list[int]) -> bool:
+        return self.best is None or tuple(prefix) < self.best[:len(prefix)]
+
+
