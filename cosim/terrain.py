@@ -13,6 +13,7 @@ geographic (lon/lat) rasters are mapped to a local metric frame (see ``load_dem`
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -74,7 +75,7 @@ class Terrain:
         """The smaller node spacing [m]."""
         return min(self.dx, self.dy)
 
-    @property
+    @functools.cached_property
     def max_slope(self) -> float:
         """An upper bound of |grad p| over the whole surface [m/m].
 

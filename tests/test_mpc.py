@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from cosim.planners import Observation, PlannerError
-from cosim.planners.mpc import MpcPlanner
+from cosim.planners.mpc import DEEPEN_FROM, MpcPlanner
 from cosim.predict import VehiclePrediction
 from cosim.scenario import load_scenario
 from cosim.terrain import Terrain
@@ -144,16 +144,20 @@ def brute_force(sc, terrain, obs):
 
 CASES = [(K, N, sps, agg, kind) for (K, N) in [(2, 2), (1, 3), (3, 1)] for sps in (1, 2)
          for agg in ("worst", "mean") for kind in ("free", "ceiling", "close")]
+#: the planner's default, and trees cut against the shorter horizon's solution from N = 2
+#: on (by default only from DEEPEN_FROM, beyond what an exhaustive search can check)
+DEEPEN = (DEEPEN_FROM, 2)
 
 
+@pytest.mark.parametrize("deepen", DEEPEN)
 @pytest.mark.parametrize("K,N,sps,aggregation,kind", CASES)
-def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind):
+def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind, deepen):
     rng = np.random.default_rng(hash((K, N, sps, aggregation, kind)) % 2**32)
     terrain = hilly(rng)
     sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
     obs = random_instance(rng, sc, terrain, kind)
     values, combos, seqs = brute_force(sc, terrain, obs)
-    result = MpcPlanner(sc, terrain).plan(obs)
+    result = MpcPlanner(sc, terrain, deepen_from=deepen).plan(obs)
     best = values.max()
     assert np.isfinite(best)
     assert result.objective == pytest.approx(best, abs=1e-9)
@@ -174,17 +178,18 @@ def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind):
 
 
 @settings(max_examples=15, deadline=None)
-@given(seed=st.integers(0, 10**6))
-def test_optimum_equals_exhaustive_search_property(seed):
+@given(seed=st.integers(0, 10**6), deepen=st.sampled_from(DEEPEN))
+def test_optimum_equals_exhaustive_search_property(seed, deepen):
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
     sc = scenario(N=2, K=2, aggregation=str(rng.choice(["worst", "mean"])), gamma=float(rng.uniform(0, 0.05)))
     obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling", "close"])))
     values, _, _ = brute_force(sc, terrain, obs)
-    assert MpcPlanner(sc, terrain).plan(obs).objective == pytest.approx(values.max(), abs=1e-9)
+    assert MpcPlanner(sc, terrain, deepen_from=deepen).plan(obs).objective == pytest.approx(values.max(), abs=1e-9)
 
 
-def test_ties_go_to_the_lexicographically_first_sequence():
+@pytest.mark.parametrize("deepen", DEEPEN)
+def test_ties_go_to_the_lexicographically_first_sequence(deepen):
     """No vehicles and gamma = 0: every feasible sequence is worth 0; the first one wins."""
     rng = np.random.default_rng(3)
     terrain = hilly(rng)
@@ -193,7 +198,7 @@ def test_ties_go_to_the_lexicographically_first_sequence():
     obs = dataclasses.replace(obs, predictions=())
     values, combos, seqs = brute_force(sc, terrain, obs)
     first = combos[int(np.flatnonzero(np.isfinite(values))[0])]
-    result = MpcPlanner(sc, terrain).plan(obs)
+    result = MpcPlanner(sc, terrain, deepen_from=deepen).plan(obs)
     controls = control_set(sc.limits, sc.planner.levels)
     for i in range(2):
         expect = controls[seqs[first[i]]]
@@ -359,3 +364,78 @@ def test_compiled_bounds_equal_the_plain_ones(seed, K, aggregation):
         fast = search.values(assignment, m, cands)
         plain = search.values_reference(assignment, m, cands)
         np.testing.assert_allclose(fast, plain, rtol=1e-12, atol=1e-12)
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_reachable_qos_bound_dominates_every_reachable_view(seed):
+    """Dense sampling: UAVs flying admissible inputs (constant extreme turns and climbs, and
+    random inputs changing every 0.1 s) never get a better Lc (1/d in the cone, line of sight
+    ignored; -c outside) than the bound, towards random targets and targets just below
+    points the UAVs reach (where the bound is tight)."""
+    from cosim.planners.tree import reachable_qos_bound
+    from cosim.uav import Control
+
+    rng = np.random.default_rng(seed)
+    lim, con = BASE.limits, BASE.constraints
+    M = 96
+    z0, heading = rng.uniform(con.z_min, con.z_max), rng.uniform(-np.pi, np.pi)
+    start = UavState.of(np.zeros(M), np.zeros(M), np.full(M, z0), np.full(M, heading))
+    delays = np.array([0.5, 1.0, 2.0, 3.5])
+    fixed = M // 2  # constant inputs: full speed, turn rates across the range, extreme climbs
+    constant = Control(np.full(fixed, lim.v_max), np.linspace(-lim.omega_max, lim.omega_max, fixed),
+                       np.where(np.arange(fixed) % 2, lim.u_max, -lim.u_max))
+    # and turning hard first, then straight: displacements at the widest angle from the heading
+    turn_for = np.linspace(0.0, delays[-1], fixed)
+    side = np.where(np.arange(fixed) % 2, 1.0, -1.0)
+
+    def constant_at(t):  # half of them turn on the spot (v = 0 is admissible), then fly straight
+        turning = t < turn_for
+        v = np.where(turning & (np.arange(fixed) % 4 < 2), 0.0, constant.v)
+        return Control(v, np.where(turning, side * lim.omega_max, 0.0), constant.u)
+
+    def admissible(s):  # a climb stops at the altitude limits (2)
+        return UavState(s.x, s.y, np.clip(s.z, con.z_min, con.z_max), s.heading)
+
+    def hard_turn(t_end):
+        s, t = start[:fixed], 0.0
+        while t < t_end - 1e-9:
+            dt = min(0.05, t_end - t)
+            s, t = admissible(step(s, constant_at(t), dt)), t + dt
+        return s
+
+    def steady(t_end):
+        return admissible(step(start[:fixed], Control(constant.v, constant.omega, np.zeros(fixed)), t_end))
+
+    probe = [steady(d).position() for d in delays] + [hard_turn(d).position() for d in delays]
+    targets = np.stack([np.concatenate([rng.uniform(-25, 25, (12, 2)), rng.uniform(-5, 12, (12, 1))], axis=1)
+                        for _ in delays])
+    below = np.stack([np.concatenate([probe[f][rng.choice(fixed, 6)], probe[f + len(delays)][rng.choice(fixed, 6)]])
+                      - [0.0, 0.0, 6.0] for f in range(len(delays))])
+    targets = np.concatenate([targets, below], axis=1)
+    bound = reachable_qos_bound(start[:1], delays, targets, lim.v_max, lim.omega_max, lim.u_max, con.z_min,
+                                con.z_max, BASE.cone_angle, BASE.objective.c)[0]
+    state, t = start, 0.0
+    for f, d in enumerate(delays):
+        for flown in (hard_turn(d).position(), steady(d).position()):
+            cone = in_cone_of(flown, targets[f], BASE.cone_angle)
+            dist = np.linalg.norm(flown[:, None] - targets[f][None], axis=-1)
+            assert np.all(np.where(cone, 1.0 / dist, -BASE.objective.c) <= bound[f][None] + 1e-9)
+        while t < d - 1e-9:
+            dt = min(0.1, d - t)
+            ctl = Control(np.concatenate([constant.v, rng.uniform(0, lim.v_max, M - fixed)]),
+                          np.concatenate([constant.omega, rng.uniform(-lim.omega_max, lim.omega_max, M - fixed)]),
+                          np.concatenate([constant.u, rng.uniform(-lim.u_max, lim.u_max, M - fixed)]))
+            state = admissible(step(state, ctl, dt))
+            t += dt
+        pos = state.position()
+        cone = in_cone_of(pos, targets[f], BASE.cone_angle)
+        dist = np.linalg.norm(pos[:, None] - targets[f][None], axis=-1)
+        actual = np.where(cone, 1.0 / dist, -BASE.objective.c)
+        assert np.all(actual <= bound[f][None] + 1e-9)
+
+
+def in_cone_of(observers, targets, cone_angle):
+    from cosim.visibility import in_cone
+
+    return in_cone(observers, targets, cone_angle)

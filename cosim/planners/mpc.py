@@ -30,6 +30,7 @@ sequences, as a plain exhaustive search would; the test suite checks this):
 
 from __future__ import annotations
 
+import dataclasses
 import time
 
 import numpy as np
@@ -39,10 +40,14 @@ from ..scenario import Scenario
 from ..terrain import Terrain
 from ..uav import UavState, control_set, hover_index, state_violations, step, substeps
 from . import Observation, PlannerError, PlanResult, SearchCounters
-from .search import JointSearch
-from .tree import Targets, UavTree, build_tree
+from .search import JointSearch, NodeBound, optimistic_frontier
+from .tree import Targets, TreeBuilder, UavTree, build_tree, node_qos
 
 __all__ = ["MpcPlanner", "JointSearch", "Targets", "UavTree", "build_tree"]
+
+#: the least horizon N at which the trees are cut against the N - 1 solution
+#: (measured, benchmarks/planner_table.py: below it the shorter plan costs more than it saves)
+DEEPEN_FROM = 4
 
 
 class MpcPlanner:
@@ -50,11 +55,15 @@ class MpcPlanner:
 
     name = "mpc"
 
-    def __init__(self, scenario: Scenario, terrain: Terrain) -> None:
+    def __init__(self, scenario: Scenario, terrain: Terrain, deepen_from: int = DEEPEN_FROM) -> None:
+        """``deepen_from``: the least N at which the trees are cut against the shorter
+        horizon's solution (the oracle tests lower it to cover that path on small cases)."""
+        self.deepen_from = max(2, deepen_from)
         self.scenario = scenario
         self.terrain = terrain
         self.controls = control_set(scenario.limits, scenario.planner.levels)
         self.n_sub = substeps(scenario.planner.h, scenario.limits, scenario.constraints, terrain)
+        self._shorter: MpcPlanner | None = None  # the same planner over N - 1 steps
 
     def plan(self, observation: Observation) -> PlanResult:
         started = time.perf_counter()
@@ -64,13 +73,15 @@ class MpcPlanner:
         if broken:
             raise PlannerError(f"t={observation.time:.2f} s: current state infeasible: {broken[0]}")
         targets = Targets.from_observation(observation)
-        trees = [build_tree(state[i], self.controls, sc, self.terrain, targets, self.n_sub)
-                 for i in range(len(state.x))]
-        for i, tree in enumerate(trees):
-            if len(tree.leaf_effort) == 0:  # cannot happen: hovering keeps a feasible state feasible
-                raise PlannerError(f"t={observation.time:.2f} s: UAV {i} has no feasible input sequence")
-        hover = [self._hover_leaf(t) for t in trees]
-        search = JointSearch(trees, targets, observation.sample_weights, sc, hover, self.n_sub)
+        K = len(state.x)
+        known, shorter = self._known_solution(observation, targets)
+        if known is None:
+            trees = [build_tree(state[i], self.controls, sc, self.terrain, targets, self.n_sub) for i in range(K)]
+            start = [self._hover_leaf(t) for t in trees]
+        else:
+            trees, paths = self._grow_against(state, targets, observation, *known)
+            start = [self._leaf_of(t, path) for t, path in zip(trees, paths)]
+        search = JointSearch(trees, targets, observation.sample_weights, sc, start, self.n_sub)
         search.incumbent()
         order = search.search_order()
         if order != sorted(order):
@@ -79,7 +90,109 @@ class MpcPlanner:
         leaves = [0] * len(order)
         for pos, i in enumerate(order):
             leaves[i] = search.best[pos]
-        return self._result(trees, search, tuple(leaves), state, started)
+        return self._result(trees, search, tuple(leaves), state, started, shorter)
+
+    def _grow_against(self, state: UavState, targets: Targets, observation: Observation, paths: list, value: float):
+        """All UAVs' trees grown level by level, each new level cut by ``NodeBound``
+        against the best known solution (``paths``, ``value``), the other UAVs entering
+        through their current frontiers.  Before the last level the known solution is
+        improved to the best one that hovers in the last step (an exact joint search).  Returns the trees and
+        the paths of the best known solution."""
+        floor = value - 1e-12 * (1.0 + abs(value))
+        sc = self.scenario
+        K = len(state.x)
+        times = observation.sample_times
+        builders = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets, self.n_sub) for i in range(K)]
+        frontiers = JointSearch([optimistic_frontier(b, times) for b in builders], targets,
+                                observation.sample_weights, sc, [0] * K, self.n_sub)
+        N = sc.planner.N
+        hover = hover_index(self.controls)
+        for level in range(N):
+            if level == N - 1 and level > 0:  # raise the floor: the best solution hovering last
+                hovering = [self._hover_rest(b) for b in builders]
+                search = JointSearch(hovering, targets, observation.sample_weights, sc,
+                                     [self._leaf_of(t, np.append(p[:level], [hover] * (N - level)))
+                                      for t, p in zip(hovering, paths)], self.n_sub)
+                search.incumbent()
+                search.run([])
+                if search.best_value > value:
+                    value = search.best_value
+                    floor = value - 1e-12 * (1.0 + abs(value))
+                    paths = [t.leaf_controls[leaf] for t, leaf in zip(hovering, search.best)]
+            for i, builder in enumerate(builders):
+                builder.expand(NodeBound(frontiers, i, floor, times))
+                frontiers.replace_tree(i, optimistic_frontier(builder, times))
+        return [b.tree() for b in builders], paths
+
+    def _hover_rest(self, builder: TreeBuilder) -> UavTree:
+        """A tree grown to some levels, each node followed by hovering to the end: N-step
+        sequences that keep (2)-(4) (the state stays where the node left it).  (Raising
+        the floor so at earlier levels was measured to cost more than it saves.)"""
+        sc, tree = self.scenario, builder.tree()
+        N, sps = sc.planner.N, sc.planner.samples_per_step
+        n, rest = len(tree.leaf_effort), N - builder.level
+        position = builder.ends.position()
+        later = np.stack([node_qos(position, builder.targets.sample(s, self.terrain), self.terrain, sc.cone_angle,
+                                   sc.objective.c) for s in range(builder.level * sps, N * sps)], axis=1)
+        ends = np.column_stack([builder.ends.x, builder.ends.y, builder.ends.z, builder.ends.heading])
+        return UavTree(np.column_stack([tree.leaf_controls, np.full((n, rest), hover_index(self.controls))]),
+                       np.concatenate([tree.leaf_qos, later], axis=1), tree.leaf_effort,
+                       np.vstack([tree.leaf_nodes, np.tile(np.arange(n), (rest, 1))]),
+                       np.concatenate([tree.leaf_starts, np.repeat(ends[:, None], rest, axis=1)], axis=1),
+                       np.concatenate([tree.leaf_inputs, np.zeros((n, rest, 3))], axis=1), 0, 0, 0)
+
+    def _known_solution(self, observation: Observation, targets: Targets):
+        """A feasible joint solution and its value (7), to cut the trees against: the
+        optimum over N - 1 steps (this planner, recursively) followed by the best last
+        inputs (hovering last keeps (2)-(4), so one exists).  None below ``deepen_from``.
+        Also returns the shorter plan's result (for its counters)."""
+        sc = self.scenario
+        N, sps = sc.planner.N, sc.planner.samples_per_step
+        if N < self.deepen_from:
+            return None, None
+        if self._shorter is None:
+            self._shorter = MpcPlanner(dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, N=N - 1)),
+                                       self.terrain, self.deepen_from)
+        S = (N - 1) * sps
+        cut = dataclasses.replace(
+            observation, sample_times=observation.sample_times[:S], sample_weights=observation.sample_weights[:S],
+            predictions=tuple(dataclasses.replace(p, positions=p.positions[:, :S + 1]) for p in observation.predictions))
+        result = self._shorter.plan(cut)
+        prefixes = [self._indices(result.sequence[i]) for i in range(len(observation.uavs.x))]
+        return self._best_extension(observation, targets, prefixes), result
+
+    def _best_extension(self, observation: Observation, targets: Targets, prefixes: list[np.ndarray]):
+        """The best joint solution that follows the given N - 1 inputs per UAV and then
+        any last input (an exact search over those b^K sequences; hovering last is one of
+        them and feasible).  Returns the per-UAV input paths and the value (7)."""
+        sc = self.scenario
+        N = sc.planner.N
+
+        def on_prefix(prefix):
+            return lambda k, qos, effort, ends, path: (np.ones(len(effort), dtype=bool) if k == N - 1
+                                                        else path[:, k] == prefix[k])
+
+        trees = [build_tree(observation.uavs[i], self.controls, sc, self.terrain, targets, self.n_sub,
+                            on_prefix(prefix)) for i, prefix in enumerate(prefixes)]
+        hover = hover_index(self.controls)
+        start = [self._leaf_of(t, np.append(prefix, hover)) for t, prefix in zip(trees, prefixes)]
+        search = JointSearch(trees, targets, observation.sample_weights, sc, start, self.n_sub)
+        search.incumbent()
+        search.run([])
+        paths = [trees[i].leaf_controls[leaf] for i, leaf in enumerate(search.best)]
+        return paths, search.best_value
+
+    def _indices(self, sequence) -> np.ndarray:
+        """Indices in set (8) of one UAV's inputs (N,)."""
+        c = self.controls
+        return np.array([int(np.flatnonzero((c.v == v) & (c.omega == w) & (c.u == u))[0])
+                         for v, w, u in zip(sequence.v, sequence.omega, sequence.u)], dtype=np.intp)
+
+    def _leaf_of(self, tree: UavTree, path: np.ndarray) -> int:
+        rows = np.flatnonzero((tree.leaf_controls == path).all(axis=1))
+        if len(rows) == 0:
+            raise PlannerError("the known solution was cut from the tree (a bug in the node bound)")
+        return int(rows[0])
 
     def _hover_leaf(self, tree: UavTree) -> int:
         """The leaf that hovers for all N steps (feasible whenever the start is)."""
@@ -90,7 +203,7 @@ class MpcPlanner:
         return int(rows[0])
 
     def _result(self, trees, search: JointSearch, leaves: tuple[int, ...], state: UavState,
-                started: float) -> PlanResult:
+                started: float, shorter: PlanResult | None) -> PlanResult:
         sc = self.scenario
         idx = np.array([trees[i].leaf_controls[leaf] for i, leaf in enumerate(leaves)])  # (K, N)
         seq = self.controls[idx]
@@ -99,12 +212,13 @@ class MpcPlanner:
             xs.append(step(xs[-1], seq[:, k], sc.planner.h))
         predicted = UavState(*(np.stack([getattr(s, f) for s in xs], axis=1) for f in ("x", "y", "z", "heading")))
         terms = self._terms(trees, search, leaves)
+        before = shorter.counters if shorter is not None else SearchCounters()
         counters = SearchCounters(
-            expanded=sum(t.expanded for t in trees) + search.expanded,
-            pruned_altitude=sum(t.pruned_altitude for t in trees),
-            pruned_separation=search.pruned_separation,
-            pruned_terrain=sum(t.pruned_terrain for t in trees),
-            pruned_bound=search.pruned_bound,
+            expanded=sum(t.expanded for t in trees) + search.expanded + before.expanded,
+            pruned_altitude=sum(t.pruned_altitude for t in trees) + before.pruned_altitude,
+            pruned_separation=search.pruned_separation + before.pruned_separation,
+            pruned_terrain=sum(t.pruned_terrain for t in trees) + before.pruned_terrain,
+            pruned_bound=search.pruned_bound + sum(t.pruned_bound for t in trees) + before.pruned_bound,
             wall_time=time.perf_counter() - started)
         gap = max(0.0, search.open_bound - search.best_value)
         return PlanResult(seq, predicted, objective=search.best_value, terms=terms, counters=counters, gap=gap)

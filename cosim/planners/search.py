@@ -9,33 +9,22 @@ import numpy as np
 from ..objective import aggregate_flat, combine
 from ..scenario import Scenario
 from .kernels import bound_values, exact_values, leaves_separated
-from .tree import Targets, UavTree
+from .tree import Targets, TreeBuilder, UavState, UavTree, reachable_qos_bound
 
 
 class JointSearch:
     """Branch and bound over the UAVs' trees (see the module docstring)."""
 
     def __init__(self, trees: list[UavTree], targets: Targets, weights: np.ndarray, scenario: Scenario,
-                 hover: list[int], n_sub: int) -> None:
-        self.trees, self.targets, self.scenario, self.hover, self.n_sub = trees, targets, scenario, hover, n_sub
+                 start: list[int], n_sub: int) -> None:
+        """``start``: per UAV, the leaf of a feasible joint solution the incumbent starts from."""
+        self.trees, self.targets, self.scenario, self.start, self.n_sub = list(trees), targets, scenario, start, n_sub
         self.w = weights  # (S,) sample weights [s]
         self.agg = scenario.objective.aggregation
         self.beta, self.gamma = scenario.objective.beta, scenario.objective.gamma
-        # per UAV: elementwise maxima of QoS over its feasible sequences, and effort minimum
-        self.pairwise = [np.einsum("nsh,s->nh", t.leaf_qos, self.w) for t in trees]  # b_i (n, H)
-        self.q_max = [t.leaf_qos.max(axis=0) for t in trees]
-        self.b_max = [p.max(axis=0) for p in self.pairwise]
-        self.e_min = [t.leaf_effort.min() for t in trees]
-        # the best a free UAV's own separable part can add: max over its sequences of
-        # beta * sum_j max_r b_i[j, r] - gamma * effort_i
         self.c = scenario.objective.c
-        # what each UAV alone achieves at best for each vehicle's coverage term (L,)
-        self.alone = [self.per_vehicle(p, p)[0].max(axis=0) if len(p) else np.zeros(0) for p in self.pairwise]
-        # the most each UAV can add to a vehicle's term on top of any other view (L,)
-        self.gain_max = [self.best_per_vehicle(np.einsum("nsh,s->nh", np.maximum(t.leaf_qos + self.c, 0.0),
-                                                         self.w)).max(axis=0) for t in trees]
-        self.own_max = [float((self.beta * self.best_per_vehicle(p).sum(axis=-1) - self.gamma * t.leaf_effort).max())
-                        for p, t in zip(self.pairwise, trees)]
+        self.pairwise, self.q_max, self.b_max, self.e_min, self.alone, self.gain_max, self.own_max = (
+            [list(x) for x in zip(*[self._aggregate(t) for t in trees])] if trees else [[] for _ in range(7)])
         self.best_value = -np.inf
         self.best: tuple[int, ...] | None = None
         self._static: list[np.ndarray] | None = None
@@ -45,6 +34,27 @@ class JointSearch:
         self.expanded = 0
         self.pruned_separation = 0
         self.pruned_bound = 0
+
+    def _aggregate(self, t: UavTree) -> tuple:
+        """What the bounds need of one UAV's tree, over its leaves: pairwise terms b_i
+        (n, H); elementwise QoS maxima (S, H), pairwise maxima (H,), effort minimum; the
+        best it achieves alone for each vehicle's coverage term (L,); the most it can add
+        to a vehicle's term on top of any other view (L,); the best of its own separable
+        part, max over leaves of beta sum_j max_r b_i[j, r] - gamma effort_i."""
+        p = np.einsum("nsh,s->nh", t.leaf_qos, self.w)
+        alone = self.per_vehicle(p, p)[0].max(axis=0) if len(p) else np.zeros(0)
+        gain = self.best_per_vehicle(np.einsum("nsh,s->nh", np.maximum(t.leaf_qos + self.c, 0.0), self.w)).max(axis=0)
+        own = float((self.beta * self.best_per_vehicle(p).sum(axis=-1) - self.gamma * t.leaf_effort).max())
+        return p, t.leaf_qos.max(axis=0), p.max(axis=0), t.leaf_effort.min(), alone, gain, own
+
+    def replace_tree(self, i: int, tree: UavTree) -> None:
+        """UAV i's tree replaced (a grown frontier), its aggregates recomputed."""
+        self.trees[i] = tree
+        for name, value in zip(("pairwise", "q_max", "b_max", "e_min", "alone", "gain_max", "own_max"),
+                               self._aggregate(tree)):
+            getattr(self, name)[i] = value
+        self._free_cache = {}
+        self._static = None
 
     def best_per_vehicle(self, b: np.ndarray) -> np.ndarray:
         """max over each vehicle's hypotheses: (..., H) -> (..., L)."""
@@ -157,14 +167,15 @@ class JointSearch:
                             self.targets.starts, self.targets.weights, self.agg == "worst", self.beta, self.gamma)
 
     def incumbent(self, rounds: int = 4) -> None:
-        """A good feasible solution to bound against: best responses from hovering.
+        """A good feasible solution to bound against: best responses from ``start``.
 
         Each UAV in turn takes its best sequence given the others' (feasible for (3)
-        against them); repeated until nothing changes.  Hovering for all is feasible,
-        so this always yields a solution.
+        against them); repeated until nothing changes.  ``start`` is feasible (hovering
+        for all, or a shorter horizon's optimum followed by hovering), so this always
+        yields a solution.
         """
         K = len(self.trees)
-        current = [self.hover[i] for i in range(K)]
+        current = [self.start[i] for i in range(K)]
         value = float(self.values(current, 0, np.array([current[0]]))[0])
         for _ in range(rounds):
             changed = False
@@ -215,7 +226,7 @@ class JointSearch:
         """The same search with the UAVs taken in ``order`` (per-UAV data reordered, the
         incumbent and counters kept)."""
         other = copy.copy(self)
-        for name in ("trees", "hover", "pairwise", "q_max", "b_max", "e_min", "alone", "gain_max", "own_max"):
+        for name in ("trees", "start", "pairwise", "q_max", "b_max", "e_min", "alone", "gain_max", "own_max"):
             setattr(other, name, [getattr(self, name)[i] for i in order])
         other._static = [self.static_bounds()[i] for i in order]
         other.best = tuple(self.best[i] for i in order)
@@ -313,3 +324,65 @@ class JointSearch:
         return self.best is None or tuple(prefix) < self.best[:len(prefix)]
 
 
+
+
+class NodeBound:
+    """A ``build_tree`` node filter: keeps the nodes of UAV m that may lead to a joint
+    solution better than ``floor`` (the value of a known feasible solution minus the
+    tie tolerance).
+
+    A node's bound is the search's bound with every other UAV free (``values`` with
+    no UAV fixed) applied to an optimistic leaf: the node's exact QoS at the samples
+    so far, ``reachable_qos_bound`` from its end state at the later ones, its effort
+    so far.  The other UAVs enter through ``others``, a search over trees whose
+    leaves dominate theirs (their trees themselves, or the optimistic leaves of their
+    trees cut short).  Every term of (7) and every bound is non-decreasing in the QoS
+    values and non-increasing in effort, so a node's bound is at least that of every
+    leaf below it, which is at least the value of every joint solution through it.
+    """
+
+    def __init__(self, others: JointSearch, m: int, floor: float, sample_times: np.ndarray) -> None:
+        self.search, self.m, self.floor = others, m, floor
+        self.times = np.asarray(sample_times, dtype=float)
+        self.others = tuple(i for i in range(len(others.trees)) if i != m)
+
+    def __call__(self, k: int, qos: np.ndarray, effort: np.ndarray, ends: UavState, path=None) -> np.ndarray:
+        s = self.search
+        qos = optimistic_qos(qos, ends, self.times, s.targets, s.scenario)
+        pairwise = np.einsum("nsh,s->nh", qos, s.w)
+        cands = np.arange(len(effort), dtype=np.intp)
+        S, H = qos.shape[1:]
+        if not self.others:
+            bound = exact_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, qos, pairwise, effort, cands,
+                                 np.asarray(s.w, dtype=float), s.targets.starts, s.targets.weights,
+                                 s.agg == "worst", s.beta, s.gamma)
+        else:
+            bound = bound_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, *s._free_terms(self.others), qos,
+                                 pairwise, effort, cands, np.asarray(s.w, dtype=float), s.targets.starts,
+                                 s.targets.weights, s.agg == "worst", s.beta, s.gamma, s.c)
+        return bound >= self.floor
+
+
+def optimistic_qos(qos: np.ndarray, ends: UavState, times: np.ndarray, targets: Targets,
+                   scenario: Scenario) -> np.ndarray:
+    """Nodes' QoS at the samples so far (n, P, H), extended to all samples (n, S, H) by
+    ``reachable_qos_bound`` from their end states (at the time of sample P)."""
+    done = qos.shape[1]
+    if done == len(times):
+        return qos
+    sc = scenario
+    start = times[done - 1] if done else 0.0
+    later = reachable_qos_bound(ends, times[done:] - start, targets.positions[done:], sc.limits.v_max,
+                                sc.limits.omega_max, sc.limits.u_max, sc.constraints.z_min, sc.constraints.z_max,
+                                sc.cone_angle, sc.objective.c)
+    return np.concatenate([qos, later], axis=1)
+
+
+def optimistic_frontier(builder: TreeBuilder, times: np.ndarray) -> UavTree:
+    """A growing tree's frontier nodes as leaves that dominate every leaf below them:
+    QoS extended by ``optimistic_qos``, effort so far (effort only grows)."""
+    qos = optimistic_qos(builder.qos, builder.ends, times, builder.targets, builder.scenario)
+    n = len(builder.effort)
+    # only the QoS and effort enter the bounds; no separation check is run on a frontier
+    return UavTree(builder.path, qos, builder.effort, builder.nodes.T, np.zeros((n, 0, 4)), np.zeros((n, 0, 3)),
+                   0, 0, 0)

@@ -9,7 +9,8 @@ bounds the QoS a UAV can achieve at later samples from where it can fly by then.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import Callable
 
 import numpy as np
 
@@ -33,10 +34,18 @@ class Targets:
     positions: np.ndarray
     weights: np.ndarray
     starts: np.ndarray
+    _samples: dict = field(default_factory=dict, repr=False)
 
     @property
     def count(self) -> int:
         return len(self.weights)
+
+    def sample(self, s: int, terrain: Terrain) -> "TargetSample":
+        """The distinct targets of sample s and their sight-line end points (cached)."""
+        if s not in self._samples:
+            unique, inverse = unique_rows(self.positions[s])
+            self._samples[s] = TargetSample(unique, inverse, lift_to_surface(unique, terrain))
+        return self._samples[s]
 
     @staticmethod
     def from_observation(obs: Observation) -> "Targets":
@@ -47,6 +56,20 @@ class Targets:
         counts = [p.count for p in obs.predictions]
         starts = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.intp) if counts else np.zeros(0, np.intp)
         return Targets(positions, weights, starts)
+
+
+@dataclass(frozen=True, eq=False)
+class TargetSample:
+    """One sample's distinct target positions (U, 3) [m], the index of each hypothesis'
+    position among them (H,), and the positions lifted onto the DEM (U, 3) [m]."""
+
+    unique: np.ndarray
+    inverse: np.ndarray
+    lifted: np.ndarray
+
+    @property
+    def count(self) -> int:
+        return len(self.inverse)
 
 
 @dataclass(frozen=True, eq=False)
@@ -69,19 +92,55 @@ class UavTree:
     expanded: int
     pruned_altitude: int
     pruned_terrain: int
+    pruned_bound: int = 0
 
 
-def node_qos(positions: np.ndarray, targets: np.ndarray, terrain: Terrain, cone_angle: float, c: float):
-    """Lc of observers (M, 3) towards targets (H, 3): (M, H).
+def single_leaf(qos: np.ndarray, effort: float, path: np.ndarray) -> UavTree:
+    """A tree holding one sequence (its QoS (S, H), effort and input indices (N,)), for
+    evaluating a given joint sequence or a bound with the search's own arithmetic."""
+    N = len(path)
+    return UavTree(np.asarray(path, dtype=np.intp)[None], qos[None], np.array([float(effort)]),
+                   np.zeros((N, 1), dtype=np.intp), np.zeros((1, N, 4)), np.zeros((1, N, 3)), 0, 0, 0)
+
+
+def sequence_leaf(start: UavState, controls: Control, path: np.ndarray, scenario: Scenario, terrain: Terrain,
+                  targets: Targets) -> UavTree:
+    """The leaf of ``build_tree`` for one input sequence (indices into ``controls``),
+    computed the same way, without its siblings."""
+    h, sps = scenario.planner.h, scenario.planner.samples_per_step
+    offsets = h * np.arange(1, sps + 1) / sps
+    state = UavState(*(np.atleast_1d(a).astype(float) for a in (start.x, start.y, start.z, start.heading)))
+    q = np.empty((len(path) * sps, targets.count))
+    effort = np.zeros(1)
+    for k, index in enumerate(path):
+        ctl = controls[np.array([index])]
+        ends = step(state, ctl, h)
+        for s, off in enumerate(offsets):
+            pos = step(state, ctl, off).position() if s < sps - 1 else ends.position()
+            q[k * sps + s] = node_qos(pos, targets.sample(k * sps + s, terrain), terrain, scenario.cone_angle,
+                                      scenario.objective.c)[0]
+        effort = effort + h * ctl.effort()
+        state = ends
+    return single_leaf(q, float(effort[0]), np.asarray(path))
+
+
+def node_qos(positions: np.ndarray, sample: "TargetSample", terrain: Terrain, cone_angle: float, c: float):
+    """Lc of observers (M, 3) towards the targets of one sample: (M, H).
 
     Each distinct pair of positions is evaluated once: hypotheses coincide until
     their routes branch, and tree nodes coincide when their climb inputs differ
     only in order (same x, y and the same sum of climbs).
     """
-    if len(targets) == 0:
+    if sample.count == 0:
         return np.zeros((len(positions), 0))
     observers, back = unique_rows(positions)
-    return _qos_unique(observers, targets, terrain, cone_angle, c)[back]
+    cone = in_cone(observers, sample.unique, cone_angle)
+    distance = np.linalg.norm(observers[:, None, :] - sample.unique[None, :, :], axis=-1)
+    seen = np.zeros_like(cone)
+    if cone.any():
+        i, j = np.nonzero(cone)
+        seen[i, j] = terrain.line_of_sight(observers[i], sample.lifted[j])
+    return qos(seen, distance, c)[back][:, sample.inverse]
 
 
 def unique_rows(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -97,67 +156,140 @@ def unique_rows(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return ranked[new], inverse
 
 
-def _qos_unique(positions: np.ndarray, targets: np.ndarray, terrain: Terrain, cone_angle: float, c: float):
-    unique, inverse = unique_rows(targets)
-    cone = in_cone(positions, unique, cone_angle)
-    distance = np.linalg.norm(positions[:, None, :] - unique[None, :, :], axis=-1)
-    seen = np.zeros_like(cone)
-    if cone.any():
-        lifted = lift_to_surface(unique, terrain)
-        i, j = np.nonzero(cone)
-        seen[i, j] = terrain.line_of_sight(positions[i], lifted[j])
-    return qos(seen, distance, c)[:, inverse]
+NodeFilter = Callable[[int, np.ndarray, np.ndarray, UavState, np.ndarray], np.ndarray]
 
 
 def build_tree(start: UavState, controls: Control, scenario: Scenario, terrain: Terrain, targets: Targets,
-               n_sub: int) -> UavTree:
-    """Expand one UAV's tree level by level, cutting nodes that break (2) or (4)."""
-    h, N, sps = scenario.planner.h, scenario.planner.N, scenario.planner.samples_per_step
-    b = len(controls.v)
-    offsets = h * np.arange(1, sps + 1) / sps
-    parents = UavState(*(np.atleast_1d(a).astype(float) for a in (start.x, start.y, start.z, start.heading)))
-    parent_qos = np.zeros((1, 0, targets.count))
-    parent_effort = np.zeros(1)
-    parent_path = np.zeros((1, 0), dtype=np.intp)
-    parent_nodes = np.zeros((1, 0), dtype=np.intp)
-    level_starts, level_controls = [], []
-    expanded = pruned_alt = pruned_ter = 0
-    for k in range(N):
-        m = len(parents.x)
+               n_sub: int, node_filter: NodeFilter | None = None) -> UavTree:
+    """Expand one UAV's tree level by level, cutting nodes that break (2) or (4)
+    (and those ``node_filter`` drops, see ``TreeBuilder.expand``)."""
+    builder = TreeBuilder(start, controls, scenario, terrain, targets, n_sub)
+    while builder.level < scenario.planner.N:
+        builder.expand(node_filter)
+    return builder.tree()
+
+
+class TreeBuilder:
+    """One UAV's tree, grown one level at a time (``expand``), so that the trees of
+    all UAVs can be cut against each other's frontiers as they grow.
+
+    State: the frontier nodes (the ``level`` deepest, all feasible so far) with their
+    end states, QoS at the samples so far (n, level sps, H), effort so far (n,), input
+    indices (n, level) and, per level, each node's index at that level.
+    """
+
+    def __init__(self, start: UavState, controls: Control, scenario: Scenario, terrain: Terrain,
+                 targets: Targets, n_sub: int) -> None:
+        self.controls, self.scenario, self.terrain, self.targets, self.n_sub = controls, scenario, terrain, targets, n_sub
+        self.ends = UavState(*(np.atleast_1d(a).astype(float) for a in (start.x, start.y, start.z, start.heading)))
+        self.qos = np.zeros((1, 0, targets.count))
+        self.effort = np.zeros(1)
+        self.path = np.zeros((1, 0), dtype=np.intp)
+        self.nodes = np.zeros((1, 0), dtype=np.intp)
+        self.level_starts: list[np.ndarray] = []
+        self.level_controls: list[np.ndarray] = []
+        self.expanded = self.pruned_altitude = self.pruned_terrain = self.pruned_bound = 0
+
+    @property
+    def level(self) -> int:
+        return self.path.shape[1]
+
+    def expand(self, node_filter: NodeFilter | None = None) -> None:
+        """Add the next level: every input of set (8) from every frontier node, keeping
+        the children whose piece keeps (2) and (4) and, when given, that
+        ``node_filter(k, qos, effort, ends, path)`` keeps (k the new level's index; the
+        children's QoS at the samples so far, effort so far, end states, input indices)."""
+        sc, terrain, targets = self.scenario, self.terrain, self.targets
+        h, sps = sc.planner.h, sc.planner.samples_per_step
+        k = self.level
+        b = len(self.controls.v)
+        m = len(self.ends.x)
         rep = np.repeat(np.arange(m), b)
         ctl_idx = np.tile(np.arange(b), m)
-        src = parents[rep]
-        ctl = controls[ctl_idx]
+        src = self.ends[rep]
+        ctl = self.controls[ctl_idx]
         ends = step(src, ctl, h)
-        alt = altitude_ok(ends, scenario.constraints)
+        alt = altitude_ok(ends, sc.constraints)
         ter = np.zeros_like(alt)
         idx = np.flatnonzero(alt)
         ter[idx] = pieces_clear_of_terrain(
             np.column_stack([src.x[idx], src.y[idx], src.z[idx], src.heading[idx]]),
-            np.column_stack([ctl.v[idx], ctl.omega[idx], ctl.u[idx]]), h, n_sub, terrain.heights,
+            np.column_stack([ctl.v[idx], ctl.omega[idx], ctl.u[idx]]), h, self.n_sub, terrain.heights,
             float(terrain.x0), float(terrain.y0), float(terrain.dx), float(terrain.dy), terrain.max_slope,
-            scenario.constraints.terrain_margin)
-        expanded += len(rep)
-        pruned_alt += int((~alt).sum())
-        pruned_ter += int((alt & ~ter).sum())
+            sc.constraints.terrain_margin)
+        self.expanded += len(rep)
+        self.pruned_altitude += int((~alt).sum())
+        self.pruned_terrain += int((alt & ~ter).sum())
         keep = np.flatnonzero(alt & ter)
         src, ctl, ends = src[keep], ctl[keep], ends[keep]
         q = np.empty((len(keep), sps, targets.count))
-        for s, off in enumerate(offsets):
+        for s, off in enumerate(h * np.arange(1, sps + 1) / sps):
             pos = step(src, ctl, off).position() if s < sps - 1 else ends.position()
-            q[:, s] = node_qos(pos, targets.positions[k * sps + s], terrain, scenario.cone_angle,
-                               scenario.objective.c)
-        parent_qos = np.concatenate([parent_qos[rep[keep]], q], axis=1)
-        parent_effort = parent_effort[rep[keep]] + h * ctl.effort()
-        parent_path = np.concatenate([parent_path[rep[keep]], ctl_idx[keep, None]], axis=1)
-        parent_nodes = np.concatenate([parent_nodes[rep[keep]], np.arange(len(keep))[:, None]], axis=1)
-        level_starts.append(np.column_stack([src.x, src.y, src.z, src.heading]))
-        level_controls.append(np.column_stack([ctl.v, ctl.omega, ctl.u]))
-        parents = ends
-    nodes = parent_nodes.T
-    leaf_starts = np.stack([level_starts[k][nodes[k]] for k in range(N)], axis=1)
-    leaf_inputs = np.stack([level_controls[k][nodes[k]] for k in range(N)], axis=1)
-    return UavTree(parent_path, parent_qos, parent_effort, nodes.copy(), leaf_starts, leaf_inputs,
-                   expanded, pruned_alt, pruned_ter)
+            q[:, s] = node_qos(pos, targets.sample(k * sps + s, terrain), terrain, sc.cone_angle, sc.objective.c)
+        rows = rep[keep]
+        qos = np.concatenate([self.qos[rows], q], axis=1)
+        effort = self.effort[rows] + h * ctl.effort()
+        path = np.concatenate([self.path[rows], ctl_idx[keep, None]], axis=1)
+        if node_filter is not None and len(keep):
+            alive = np.flatnonzero(node_filter(k, qos, effort, ends, path))
+            self.pruned_bound += len(keep) - len(alive)
+            src, ctl, ends, rows = src[alive], ctl[alive], ends[alive], rows[alive]
+            qos, effort, path = qos[alive], effort[alive], path[alive]
+        self.nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
+        self.level_starts.append(np.column_stack([src.x, src.y, src.z, src.heading]))
+        self.level_controls.append(np.column_stack([ctl.v, ctl.omega, ctl.u]))
+        self.ends, self.qos, self.effort, self.path = ends, qos, effort, path
+
+    def tree(self) -> UavTree:
+        """The frontier as leaves (after N levels: the UAV's feasible sequences)."""
+        nodes = self.nodes.T
+        levels = range(self.level)
+        leaf_starts = np.stack([self.level_starts[k][nodes[k]] for k in levels], axis=1) if self.level \
+            else np.zeros((len(self.effort), 0, 4))
+        leaf_inputs = np.stack([self.level_controls[k][nodes[k]] for k in levels], axis=1) if self.level \
+            else np.zeros((len(self.effort), 0, 3))
+        return UavTree(self.path, self.qos, self.effort, nodes.copy(), leaf_starts, leaf_inputs, self.expanded,
+                       self.pruned_altitude, self.pruned_terrain, self.pruned_bound)
 
 
+def reachable_qos_bound(states: UavState, delays: np.ndarray, targets: np.ndarray, v_max: float,
+                        omega_max: float, u_max: float, z_min: float, z_max: float, cone_angle: float,
+                        c: float) -> np.ndarray:
+    """Upper bound of Lc over every point a UAV in ``states`` (M) can reach ``delays``
+    (F,) [s] later, towards ``targets`` (F, H, 3): (M, F, H).
+
+    In a time d the UAV's displacement is a positive combination of headings within
+    omega_max d of its heading, at most v_max d long: it lies in the circular sector
+    of that radius and half-angle (the disc once the half-angle reaches pi/2), and its
+    altitude in [max(z_min, z - u_max d), min(z_max, z + u_max d)].  A target that no
+    such point has in its cone (5) gets -c (unseen, exactly); any other gets 1/d_min,
+    d_min being the least distance from that set to the target (no sight line can be
+    closer), with the floor 1e-9 of ``objective.qos``.
+    """
+    d = np.asarray(delays, dtype=float)[None, :, None]                  # (1, F, 1)
+    x, y, z = (a[:, None, None] for a in (states.x, states.y, states.z))
+    heading = states.heading[:, None, None]
+    tx, ty, tz = targets[None, ..., 0], targets[None, ..., 1], targets[None, ..., 2]
+    radius = v_max * d
+    half = omega_max * d
+    dx, dy = tx - x, ty - y
+    rho = np.hypot(dx, dy)
+    off = np.abs(np.angle(np.exp(1j * (np.arctan2(dy, dx) - heading))))  # angle from the heading, [0, pi]
+    inside = (off <= half) | (half >= np.pi / 2)
+    near = np.where(inside, np.maximum(rho - radius, 0.0), 0.0)
+    if not inside.all():  # distance to the nearer edge of the sector (a segment from the UAV)
+        edge = np.minimum(_segment_distance(dx, dy, heading + half, radius),
+                          _segment_distance(dx, dy, heading - half, radius))
+        near = np.where(inside, near, edge)
+    z_hi = np.minimum(z_max, z + u_max * d)
+    z_lo = np.maximum(z_min, z - u_max * d)
+    possible = near <= (z_hi - tz) * np.tan(cone_angle / 2)
+    d_min = np.hypot(near, np.maximum(z_lo - tz, 0.0))
+    return np.where(possible, 1.0 / np.maximum(d_min, 1e-9), -c)
+
+
+def _segment_distance(px, py, angle, length):
+    """Distance from points (px, py) to the segment from the origin along ``angle``."""
+    ux, uy = np.cos(angle), np.sin(angle)
+    along = np.clip(px * ux + py * uy, 0.0, length)
+    return np.hypot(px - along * ux, py - along * uy)
