@@ -439,3 +439,23 @@ def in_cone_of(observers, targets, cone_angle):
     from cosim.visibility import in_cone
 
     return in_cone(observers, targets, cone_angle)
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_compiled_reachable_bound_equals_the_plain_one(seed):
+    from cosim.planners.kernels import reachable_qos
+    from cosim.planners.tree import reachable_qos_bound
+
+    rng = np.random.default_rng(seed)
+    lim, con = BASE.limits, BASE.constraints
+    M = 20
+    states = UavState.of(rng.uniform(-20, 20, M), rng.uniform(-20, 20, M), rng.uniform(con.z_min, con.z_max, M),
+                         rng.uniform(-4, 4, M))
+    delays = np.sort(rng.uniform(0.1, 5.0, 4))
+    targets = np.concatenate([rng.uniform(-40, 40, (4, 9, 2)), rng.uniform(-5, 25, (4, 9, 1))], axis=-1)
+    plain = reachable_qos_bound(states, delays, targets, lim.v_max, lim.omega_max, lim.u_max, con.z_min, con.z_max,
+                                BASE.cone_angle, BASE.objective.c)
+    fast = reachable_qos(states.x, states.y, states.z, states.heading, delays, targets, lim.v_max, lim.omega_max,
+                         lim.u_max, con.z_min, con.z_max, np.tan(BASE.cone_angle / 2), BASE.objective.c)
+    np.testing.assert_allclose(fast, plain, rtol=1e-9, atol=1e-12)

@@ -284,3 +284,45 @@ def bound_values(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, q
         other = coverage + beta * pairwise_own - gamma * (e_fix + e[cd]) + own_free
         out[k] = value if value < other else other
     return out
+
+
+@njit(cache=True)
+def reachable_qos(x, y, z, heading, delays, targets, v_max, omega_max, u_max, z_min, z_max, tan_half, c):
+    """``tree.reachable_qos_bound`` (its numpy definition) for states (M,) in one pass:
+    (M, F, H)."""
+    M = x.shape[0]
+    F, H = targets.shape[0], targets.shape[1]
+    out = np.empty((M, F, H))
+    for f in range(F):
+        d = delays[f]
+        radius = v_max * d
+        half = omega_max * d
+        wide = half >= np.pi / 2
+        for m in range(M):
+            z_hi = min(z_max, z[m] + u_max * d)
+            z_lo = max(z_min, z[m] - u_max * d)
+            for h in range(H):
+                dx = targets[f, h, 0] - x[m]
+                dy = targets[f, h, 1] - y[m]
+                rho = np.hypot(dx, dy)
+                off = abs(np.arctan2(dy, dx) - heading[m]) % (2 * np.pi)
+                if off > np.pi:
+                    off = 2 * np.pi - off
+                if wide or off <= half:
+                    near = max(rho - radius, 0.0)
+                else:
+                    near = np.inf
+                    for sign in (1.0, -1.0):
+                        ux = np.cos(heading[m] + sign * half)
+                        uy = np.sin(heading[m] + sign * half)
+                        along = min(max(dx * ux + dy * uy, 0.0), radius)
+                        e = np.hypot(dx - along * ux, dy - along * uy)
+                        if e < near:
+                            near = e
+                tz = targets[f, h, 2]
+                if near <= (z_hi - tz) * tan_half:
+                    dmin = np.hypot(near, max(z_lo - tz, 0.0))
+                    out[m, f, h] = 1.0 / max(dmin, 1e-9)
+                else:
+                    out[m, f, h] = -c
+    return out

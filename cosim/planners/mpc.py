@@ -47,7 +47,10 @@ __all__ = ["MpcPlanner", "JointSearch", "Targets", "UavTree", "build_tree"]
 
 #: the least horizon N at which the trees are cut against the N - 1 solution
 #: (measured, benchmarks/planner_table.py: below it the shorter plan costs more than it saves)
-DEEPEN_FROM = 4
+DEEPEN_FROM = 3
+#: the known solution is improved to the best one hovering from there on before each of
+#: the last RAISE_LEVELS levels (measured: before earlier levels it costs more than it saves)
+RAISE_LEVELS = 2
 
 
 class MpcPlanner:
@@ -95,8 +98,9 @@ class MpcPlanner:
     def _grow_against(self, state: UavState, targets: Targets, observation: Observation, paths: list, value: float):
         """All UAVs' trees grown level by level, each new level cut by ``NodeBound``
         against the best known solution (``paths``, ``value``), the other UAVs entering
-        through their current frontiers.  Before the last level the known solution is
-        improved to the best one that hovers in the last step (an exact joint search).  Returns the trees and
+        through their current frontiers.  Before each of the last levels the known
+        solution is improved to the best one that hovers from there on (an exact joint
+        search over the frontiers).  Returns the trees and
         the paths of the best known solution."""
         floor = value - 1e-12 * (1.0 + abs(value))
         sc = self.scenario
@@ -108,7 +112,7 @@ class MpcPlanner:
         N = sc.planner.N
         hover = hover_index(self.controls)
         for level in range(N):
-            if level == N - 1 and level > 0:  # raise the floor: the best solution hovering last
+            if level >= N - RAISE_LEVELS and level > 0:  # raise the floor: the best solution hovering
                 hovering = [self._hover_rest(b) for b in builders]
                 search = JointSearch(hovering, targets, observation.sample_weights, sc,
                                      [self._leaf_of(t, np.append(p[:level], [hover] * (N - level)))
@@ -126,8 +130,7 @@ class MpcPlanner:
 
     def _hover_rest(self, builder: TreeBuilder) -> UavTree:
         """A tree grown to some levels, each node followed by hovering to the end: N-step
-        sequences that keep (2)-(4) (the state stays where the node left it).  (Raising
-        the floor so at earlier levels was measured to cost more than it saves.)"""
+        sequences that keep (2)-(4) (the state stays where the node left it)."""
         sc, tree = self.scenario, builder.tree()
         N, sps = sc.planner.N, sc.planner.samples_per_step
         n, rest = len(tree.leaf_effort), N - builder.level

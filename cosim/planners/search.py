@@ -8,8 +8,8 @@ import numpy as np
 
 from ..objective import aggregate_flat, combine
 from ..scenario import Scenario
-from .kernels import bound_values, exact_values, leaves_separated
-from .tree import Targets, TreeBuilder, UavState, UavTree, reachable_qos_bound
+from .kernels import bound_values, exact_values, leaves_separated, reachable_qos
+from .tree import Targets, TreeBuilder, UavState, UavTree
 
 
 class JointSearch:
@@ -366,15 +366,16 @@ class NodeBound:
 def optimistic_qos(qos: np.ndarray, ends: UavState, times: np.ndarray, targets: Targets,
                    scenario: Scenario) -> np.ndarray:
     """Nodes' QoS at the samples so far (n, P, H), extended to all samples (n, S, H) by
-    ``reachable_qos_bound`` from their end states (at the time of sample P)."""
+    ``tree.reachable_qos_bound`` (compiled) from their end states (at the time of sample P)."""
     done = qos.shape[1]
     if done == len(times):
         return qos
     sc = scenario
     start = times[done - 1] if done else 0.0
-    later = reachable_qos_bound(ends, times[done:] - start, targets.positions[done:], sc.limits.v_max,
-                                sc.limits.omega_max, sc.limits.u_max, sc.constraints.z_min, sc.constraints.z_max,
-                                sc.cone_angle, sc.objective.c)
+    later = reachable_qos(ends.x, ends.y, ends.z, ends.heading, np.ascontiguousarray(times[done:] - start),
+                          np.ascontiguousarray(targets.positions[done:]), sc.limits.v_max, sc.limits.omega_max,
+                          sc.limits.u_max, sc.constraints.z_min, sc.constraints.z_max, float(np.tan(sc.cone_angle / 2)),
+                          sc.objective.c)
     return np.concatenate([qos, later], axis=1)
 
 

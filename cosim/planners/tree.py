@@ -198,7 +198,9 @@ class TreeBuilder:
         """Add the next level: every input of set (8) from every frontier node, keeping
         the children whose piece keeps (2) and (4) and, when given, that
         ``node_filter(k, qos, effort, ends, path)`` keeps (k the new level's index; the
-        children's QoS at the samples so far, effort so far, end states, input indices)."""
+        children's QoS at the samples so far, effort so far, end states, input indices).
+        With a filter, (4) is checked on the children it keeps only (``pruned_terrain``
+        then counts those)."""
         sc, terrain, targets = self.scenario, self.terrain, self.targets
         h, sps = sc.planner.h, sc.planner.samples_per_step
         k = self.level
@@ -210,17 +212,11 @@ class TreeBuilder:
         ctl = self.controls[ctl_idx]
         ends = step(src, ctl, h)
         alt = altitude_ok(ends, sc.constraints)
-        ter = np.zeros_like(alt)
-        idx = np.flatnonzero(alt)
-        ter[idx] = pieces_clear_of_terrain(
-            np.column_stack([src.x[idx], src.y[idx], src.z[idx], src.heading[idx]]),
-            np.column_stack([ctl.v[idx], ctl.omega[idx], ctl.u[idx]]), h, self.n_sub, terrain.heights,
-            float(terrain.x0), float(terrain.y0), float(terrain.dx), float(terrain.dy), terrain.max_slope,
-            sc.constraints.terrain_margin)
         self.expanded += len(rep)
         self.pruned_altitude += int((~alt).sum())
-        self.pruned_terrain += int((alt & ~ter).sum())
-        keep = np.flatnonzero(alt & ter)
+        keep = np.flatnonzero(alt)
+        if node_filter is None:  # (4) first: every survivor's QoS is needed
+            keep = keep[self._clear_of_terrain(src[keep], ctl[keep])]
         src, ctl, ends = src[keep], ctl[keep], ends[keep]
         q = np.empty((len(keep), sps, targets.count))
         for s, off in enumerate(h * np.arange(1, sps + 1) / sps):
@@ -231,14 +227,26 @@ class TreeBuilder:
         effort = self.effort[rows] + h * ctl.effort()
         path = np.concatenate([self.path[rows], ctl_idx[keep, None]], axis=1)
         if node_filter is not None and len(keep):
+            # the bound first, (4) on the nodes it keeps: the same survivors, fewer checks
             alive = np.flatnonzero(node_filter(k, qos, effort, ends, path))
             self.pruned_bound += len(keep) - len(alive)
+            alive = alive[self._clear_of_terrain(src[alive], ctl[alive])]
             src, ctl, ends, rows = src[alive], ctl[alive], ends[alive], rows[alive]
             qos, effort, path = qos[alive], effort[alive], path[alive]
         self.nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
         self.level_starts.append(np.column_stack([src.x, src.y, src.z, src.heading]))
         self.level_controls.append(np.column_stack([ctl.v, ctl.omega, ctl.u]))
         self.ends, self.qos, self.effort, self.path = ends, qos, effort, path
+
+    def _clear_of_terrain(self, src: UavState, ctl: Control) -> np.ndarray:
+        """(4) along each piece (compiled continuous check); counts the cut ones."""
+        terrain, sc = self.terrain, self.scenario
+        ok = pieces_clear_of_terrain(
+            np.column_stack([src.x, src.y, src.z, src.heading]), np.column_stack([ctl.v, ctl.omega, ctl.u]),
+            sc.planner.h, self.n_sub, terrain.heights, float(terrain.x0), float(terrain.y0), float(terrain.dx),
+            float(terrain.dy), terrain.max_slope, sc.constraints.terrain_margin)
+        self.pruned_terrain += int((~ok).sum())
+        return ok
 
     def tree(self) -> UavTree:
         """The frontier as leaves (after N levels: the UAV's feasible sequences)."""
