@@ -156,6 +156,9 @@ def unique_rows(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return ranked[new], inverse
 
 
+#: children evaluated at once when a level grows (bounds the memory of the widest level)
+CHILDREN_PER_CHUNK = 200_000
+
 NodeFilter = Callable[[int, np.ndarray, np.ndarray, UavState, np.ndarray], np.ndarray]
 
 
@@ -201,13 +204,28 @@ class TreeBuilder:
         children's QoS at the samples so far, effort so far, end states, input indices).
         With a filter, (4) is checked on the children it keeps only (``pruned_terrain``
         then counts those)."""
+        b = len(self.controls.v)
+        per_chunk = max(1, CHILDREN_PER_CHUNK // b)  # bounded memory: children in chunks of parents
+        parts = [self._children(np.arange(lo, min(lo + per_chunk, len(self.ends.x))), node_filter)
+                 for lo in range(0, len(self.ends.x), per_chunk)]
+        src, ends = (UavState(*(np.concatenate([getattr(part[i], f) for part in parts])
+                                for f in ("x", "y", "z", "heading"))) for i in (0, 2))
+        ctl = Control(*(np.concatenate([getattr(part[1], f) for part in parts]) for f in ("v", "omega", "u")))
+        rows, qos, effort, path = (np.concatenate([part[i] for part in parts]) for i in range(3, 7))
+        self.nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
+        self.level_starts.append(np.column_stack([src.x, src.y, src.z, src.heading]))
+        self.level_controls.append(np.column_stack([ctl.v, ctl.omega, ctl.u]))
+        self.ends, self.qos, self.effort, self.path = ends, qos, effort, path
+
+    def _children(self, parents: np.ndarray, node_filter: NodeFilter | None):
+        """The surviving children of some frontier nodes: their piece start states,
+        inputs, end states, parent rows, QoS so far, effort so far, input indices."""
         sc, terrain, targets = self.scenario, self.terrain, self.targets
         h, sps = sc.planner.h, sc.planner.samples_per_step
         k = self.level
         b = len(self.controls.v)
-        m = len(self.ends.x)
-        rep = np.repeat(np.arange(m), b)
-        ctl_idx = np.tile(np.arange(b), m)
+        rep = np.repeat(parents, b)
+        ctl_idx = np.tile(np.arange(b), len(parents))
         src = self.ends[rep]
         ctl = self.controls[ctl_idx]
         ends = step(src, ctl, h)
@@ -233,10 +251,7 @@ class TreeBuilder:
             alive = alive[self._clear_of_terrain(src[alive], ctl[alive])]
             src, ctl, ends, rows = src[alive], ctl[alive], ends[alive], rows[alive]
             qos, effort, path = qos[alive], effort[alive], path[alive]
-        self.nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
-        self.level_starts.append(np.column_stack([src.x, src.y, src.z, src.heading]))
-        self.level_controls.append(np.column_stack([ctl.v, ctl.omega, ctl.u]))
-        self.ends, self.qos, self.effort, self.path = ends, qos, effort, path
+        return src, ctl, ends, rows, qos, effort, path
 
     def _clear_of_terrain(self, src: UavState, ctl: Control) -> np.ndarray:
         """(4) along each piece (compiled continuous check); counts the cut ones."""
