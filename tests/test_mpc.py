@@ -459,3 +459,23 @@ def test_compiled_reachable_bound_equals_the_plain_one(seed):
     fast = reachable_qos(states.x, states.y, states.z, states.heading, delays, targets, lim.v_max, lim.omega_max,
                          lim.u_max, con.z_min, con.z_max, np.tan(BASE.cone_angle / 2), BASE.objective.c)
     np.testing.assert_allclose(fast, plain, rtol=1e-9, atol=1e-12)
+
+
+@pytest.mark.parametrize("K,N,sps,aggregation,kind", [c for c in CASES if c[0] > 1])
+def test_branch_and_bound_alone_finds_the_optimum(K, N, sps, aggregation, kind):
+    """The joint search from no incumbent at all (so every bound and cut of the search,
+    not a good start, decides the answer) against the exhaustive search."""
+    from cosim.planners.mpc import JointSearch, Targets, build_tree
+
+    rng = np.random.default_rng(hash((K, N, sps, aggregation, kind, "bnb")) % 2**32)
+    terrain = hilly(rng)
+    sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
+    obs = random_instance(rng, sc, terrain, kind)
+    values, _, _ = brute_force(sc, terrain, obs)
+    planner = MpcPlanner(sc, terrain)
+    targets = Targets.from_observation(obs)
+    trees = [build_tree(obs.uavs[i], planner.controls, sc, terrain, targets, planner.n_sub) for i in range(K)]
+    search = JointSearch(trees, targets, obs.sample_weights, sc, [planner._hover_leaf(t) for t in trees],
+                         planner.n_sub)
+    search.run([])
+    assert search.best_value == pytest.approx(values.max(), abs=1e-9)

@@ -29,6 +29,7 @@ class JointSearch:
         self.best: tuple[int, ...] | None = None
         self._static: list[np.ndarray] | None = None
         self._free_cache: dict[tuple[int, ...], tuple] = {}
+        self._groups: dict[int, tuple] = {}
         self.budget = scenario.planner.max_expanded
         self.open_bound = -np.inf
         self.expanded = 0
@@ -54,6 +55,7 @@ class JointSearch:
                                self._aggregate(tree)):
             getattr(self, name)[i] = value
         self._free_cache = {}
+        self._groups = {}
         self._static = None
 
     def best_per_vehicle(self, b: np.ndarray) -> np.ndarray:
@@ -231,6 +233,7 @@ class JointSearch:
         other._static = [self.static_bounds()[i] for i in order]
         other.best = tuple(self.best[i] for i in order)
         other._free_cache = {}
+        other._groups = {}
         return other
 
     def static_bounds(self) -> list[np.ndarray]:
@@ -247,20 +250,71 @@ class JointSearch:
             return True
         return False
 
-    def run(self, fixed: list[int]) -> None:
+    def groups(self, i: int) -> tuple[np.ndarray, list[tuple]]:
+        """UAV i's leaves grouped by their first input (group index per leaf), and each
+        group's terms for the bounds as the only free UAV (cached)."""
+        if i not in self._groups:
+            tree = self.trees[i]
+            first = tree.leaf_nodes[0] if len(tree.leaf_nodes) else np.zeros(len(tree.leaf_effort), dtype=np.intp)
+            terms = []
+            for g in range(int(first.max()) + 1 if len(first) else 0):
+                rows = np.flatnonzero(first == g)
+                if len(rows) == 0:
+                    terms.append(None)
+                    continue
+                sub = UavTree(tree.leaf_controls[rows], tree.leaf_qos[rows], tree.leaf_effort[rows],
+                              tree.leaf_nodes[:, rows], tree.leaf_starts[rows], tree.leaf_inputs[rows], 0, 0, 0)
+                _, q_max, b_max, e_min, alone, _, own = self._aggregate(sub)
+                terms.append((q_max, b_max, float(e_min), np.asarray(alone, dtype=float), own))
+            self._groups[i] = (first, terms)
+        return self._groups[i]
+
+    def group_bounds(self, fixed: list[int], m: int, cands: np.ndarray) -> np.ndarray:
+        """For candidates of UAV m = K - 2 with UAVs 0..m-1 fixed: the bound with the last
+        UAV restricted to each group of its leaves (G, n) (-inf for empty groups)."""
+        K = len(self.trees)
+        first, terms = self.groups(K - 1)
+        tm = self.trees[m]
+        S, H = tm.leaf_qos.shape[1:]
+        q_fix, b_fix, e_fix = np.full((S, H), -np.inf), np.zeros(H), 0.0
+        for i, leaf in enumerate(fixed):
+            q_fix = np.maximum(q_fix, self.trees[i].leaf_qos[leaf])
+            b_fix = b_fix + self.pairwise[i][leaf]
+            e_fix += float(self.trees[i].leaf_effort[leaf])
+        out = np.full((len(terms), len(cands)), -np.inf)
+        for g, t in enumerate(terms):
+            if t is not None:
+                out[g] = bound_values(q_fix, b_fix, e_fix, *t, tm.leaf_qos, self.pairwise[m], tm.leaf_effort,
+                                      np.asarray(cands, dtype=np.intp), np.asarray(self.w, dtype=float),
+                                      self.targets.starts, self.targets.weights, self.agg == "worst", self.beta,
+                                      self.gamma, self.c)
+        return out
+
+    def run(self, fixed: list[int], allowed: np.ndarray | None = None) -> None:
+        """Extend the partial assignment ``fixed`` (UAVs 0..m-1) by UAV m; ``allowed``
+        (for the last UAV): the groups of its leaves still worth evaluating."""
         m = len(fixed)
         K = len(self.trees)
         # a sequence whose bound with every other UAV free is below the best cannot improve it
         static = self.static_bounds()[m]
         floor = self.best_value - self.eps(self.best_value)
-        cands = np.flatnonzero(static >= floor)
+        live = static >= floor
+        if allowed is not None:
+            live &= allowed[self.groups(m)[0]]
+        cands = np.flatnonzero(live)
         bounds = self.values(fixed + [None] * (K - m), m, cands)
         self.expanded += len(cands)
+        grouped = None
+        if m == K - 2 and len(cands):  # tighter: the last UAV taken group by group
+            grouped = self.group_bounds(fixed, m, cands)
+            bounds = np.minimum(bounds, grouped.max(axis=0))
         keep = bounds >= floor
         self.pruned_bound += len(static) - int(keep.sum())
         cands, bounds = cands[keep], bounds[keep]
         order = np.lexsort((cands, -bounds))  # best bound first, then lowest index
         cands, bounds = cands[order], bounds[order]
+        if grouped is not None:
+            grouped = grouped[:, keep][:, order]
         if m == K - 1:  # bounds are exact values here: the first feasible candidate that beats the best wins
             start, size = 0, 1
             while start < len(cands):  # growing chunks: the best candidate is usually feasible
@@ -298,7 +352,10 @@ class JointSearch:
                 continue
             if self.out_of_budget(bound):
                 return
-            self.run(fixed + [idx])
+            if grouped is not None:
+                self.run(fixed + [idx], grouped[:, pos] >= self.best_value - self.eps(self.best_value))
+            else:
+                self.run(fixed + [idx])
 
     def beats_all(self, bounds: np.ndarray, fixed: list[int], cands: np.ndarray) -> np.ndarray:
         """``beats`` for many candidates of the next UAV at once."""
