@@ -11,6 +11,7 @@ from hypothesis import given, settings, strategies as st
 
 from cosim.planners import Observation, PlannerError
 from cosim.planners.mpc import DEEPEN_FROM, MpcPlanner
+from cosim.planners.search import GROUPED_FROM
 from cosim.predict import VehiclePrediction
 from cosim.scenario import load_scenario
 from cosim.terrain import Terrain
@@ -144,20 +145,19 @@ def brute_force(sc, terrain, obs):
 
 CASES = [(K, N, sps, agg, kind) for (K, N) in [(2, 2), (1, 3), (3, 1)] for sps in (1, 2)
          for agg in ("worst", "mean") for kind in ("free", "ceiling", "close")]
-#: the planner's default, and trees cut against the shorter horizon's solution from N = 2
-#: on (by default only from DEEPEN_FROM, beyond what an exhaustive search can check)
-DEEPEN = (DEEPEN_FROM, 2)
+#: (deepen_from, grouped_from): the defaults, then every optional path taken on small cases
+PATHS = ((DEEPEN_FROM, GROUPED_FROM), (2, 0))
 
 
-@pytest.mark.parametrize("deepen", DEEPEN)
+@pytest.mark.parametrize("paths", PATHS)
 @pytest.mark.parametrize("K,N,sps,aggregation,kind", CASES)
-def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind, deepen):
+def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind, paths):
     rng = np.random.default_rng(hash((K, N, sps, aggregation, kind)) % 2**32)
     terrain = hilly(rng)
     sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
     obs = random_instance(rng, sc, terrain, kind)
     values, combos, seqs = brute_force(sc, terrain, obs)
-    result = MpcPlanner(sc, terrain, deepen_from=deepen).plan(obs)
+    result = MpcPlanner(sc, terrain, *paths).plan(obs)
     best = values.max()
     assert np.isfinite(best)
     assert result.objective == pytest.approx(best, abs=1e-9)
@@ -178,18 +178,18 @@ def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind, deepen):
 
 
 @settings(max_examples=15, deadline=None)
-@given(seed=st.integers(0, 10**6), deepen=st.sampled_from(DEEPEN))
-def test_optimum_equals_exhaustive_search_property(seed, deepen):
+@given(seed=st.integers(0, 10**6), paths=st.sampled_from(PATHS))
+def test_optimum_equals_exhaustive_search_property(seed, paths):
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
     sc = scenario(N=2, K=2, aggregation=str(rng.choice(["worst", "mean"])), gamma=float(rng.uniform(0, 0.05)))
     obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling", "close"])))
     values, _, _ = brute_force(sc, terrain, obs)
-    assert MpcPlanner(sc, terrain, deepen_from=deepen).plan(obs).objective == pytest.approx(values.max(), abs=1e-9)
+    assert MpcPlanner(sc, terrain, *paths).plan(obs).objective == pytest.approx(values.max(), abs=1e-9)
 
 
-@pytest.mark.parametrize("deepen", DEEPEN)
-def test_ties_go_to_the_lexicographically_first_sequence(deepen):
+@pytest.mark.parametrize("paths", PATHS)
+def test_ties_go_to_the_lexicographically_first_sequence(paths):
     """No vehicles and gamma = 0: every feasible sequence is worth 0; the first one wins."""
     rng = np.random.default_rng(3)
     terrain = hilly(rng)
@@ -198,7 +198,7 @@ def test_ties_go_to_the_lexicographically_first_sequence(deepen):
     obs = dataclasses.replace(obs, predictions=())
     values, combos, seqs = brute_force(sc, terrain, obs)
     first = combos[int(np.flatnonzero(np.isfinite(values))[0])]
-    result = MpcPlanner(sc, terrain, deepen_from=deepen).plan(obs)
+    result = MpcPlanner(sc, terrain, *paths).plan(obs)
     controls = control_set(sc.limits, sc.planner.levels)
     for i in range(2):
         expect = controls[seqs[first[i]]]
@@ -461,8 +461,9 @@ def test_compiled_reachable_bound_equals_the_plain_one(seed):
     np.testing.assert_allclose(fast, plain, rtol=1e-9, atol=1e-12)
 
 
+@pytest.mark.parametrize("grouped_from", (GROUPED_FROM, 0))
 @pytest.mark.parametrize("K,N,sps,aggregation,kind", [c for c in CASES if c[0] > 1])
-def test_branch_and_bound_alone_finds_the_optimum(K, N, sps, aggregation, kind):
+def test_branch_and_bound_alone_finds_the_optimum(K, N, sps, aggregation, kind, grouped_from):
     """The joint search from no incumbent at all (so every bound and cut of the search,
     not a good start, decides the answer) against the exhaustive search."""
     from cosim.planners.mpc import JointSearch, Targets, build_tree
@@ -476,6 +477,6 @@ def test_branch_and_bound_alone_finds_the_optimum(K, N, sps, aggregation, kind):
     targets = Targets.from_observation(obs)
     trees = [build_tree(obs.uavs[i], planner.controls, sc, terrain, targets, planner.n_sub) for i in range(K)]
     search = JointSearch(trees, targets, obs.sample_weights, sc, [planner._hover_leaf(t) for t in trees],
-                         planner.n_sub)
+                         planner.n_sub, grouped_from)
     search.run([])
     assert search.best_value == pytest.approx(values.max(), abs=1e-9)

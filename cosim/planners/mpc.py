@@ -53,7 +53,7 @@ from ..scenario import Scenario
 from ..terrain import Terrain
 from ..uav import UavState, control_set, hover_index, state_violations, step, substeps
 from . import Observation, PlannerError, PlanResult, SearchCounters
-from .search import JointSearch, NodeBound, optimistic_frontier
+from .search import GROUPED_FROM, JointSearch, NodeBound, optimistic_frontier
 from .tree import Targets, TreeBuilder, UavTree, build_tree, node_qos
 
 __all__ = ["MpcPlanner", "JointSearch", "Targets", "UavTree", "build_tree"]
@@ -71,10 +71,13 @@ class MpcPlanner:
 
     name = "mpc"
 
-    def __init__(self, scenario: Scenario, terrain: Terrain, deepen_from: int = DEEPEN_FROM) -> None:
+    def __init__(self, scenario: Scenario, terrain: Terrain, deepen_from: int = DEEPEN_FROM,
+                 grouped_from: int = GROUPED_FROM) -> None:
         """``deepen_from``: the least N at which the trees are cut against the shorter
-        horizon's solution (the oracle tests lower it to cover that path on small cases)."""
+        horizon's solution; ``grouped_from``: see ``JointSearch.last_is_large`` (the oracle
+        tests lower both to cover those paths on small cases)."""
         self.deepen_from = max(2, deepen_from)
+        self.grouped_from = grouped_from
         self.scenario = scenario
         self.terrain = terrain
         self.controls = control_set(scenario.limits, scenario.planner.levels)
@@ -97,7 +100,7 @@ class MpcPlanner:
         else:
             trees, paths = self._grow_against(state, targets, observation, *known)
             start = [self._leaf_of(t, path) for t, path in zip(trees, paths)]
-        search = JointSearch(trees, targets, observation.sample_weights, sc, start, self.n_sub)
+        search = JointSearch(trees, targets, observation.sample_weights, sc, start, self.n_sub, self.grouped_from)
         search.incumbent()
         order = search.search_order()
         if order != sorted(order):
@@ -168,7 +171,7 @@ class MpcPlanner:
             return None, None
         if self._shorter is None:
             self._shorter = MpcPlanner(dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, N=N - 1)),
-                                       self.terrain, self.deepen_from)
+                                       self.terrain, self.deepen_from, self.grouped_from)
         S = (N - 1) * sps
         cut = dataclasses.replace(
             observation, sample_times=observation.sample_times[:S], sample_weights=observation.sample_weights[:S],

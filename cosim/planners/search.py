@@ -12,12 +12,19 @@ from .kernels import bound_values, exact_values, leaves_separated, reachable_qos
 from .tree import Targets, TreeBuilder, UavState, UavTree
 
 
+#: the least number of the last UAV's sequences (surviving the root bound) from which its
+#: leaves are bounded group by group (measured: below it the extra passes cost more)
+GROUPED_FROM = 20_000
+
+
 class JointSearch:
     """Branch and bound over the UAVs' trees (see the module docstring)."""
 
     def __init__(self, trees: list[UavTree], targets: Targets, weights: np.ndarray, scenario: Scenario,
-                 start: list[int], n_sub: int) -> None:
-        """``start``: per UAV, the leaf of a feasible joint solution the incumbent starts from."""
+                 start: list[int], n_sub: int, grouped_from: int = GROUPED_FROM) -> None:
+        """``start``: per UAV, the leaf of a feasible joint solution the incumbent starts from;
+        ``grouped_from``: see ``last_is_large`` (the tests lower it to cover that path)."""
+        self.grouped_from = grouped_from
         self.trees, self.targets, self.scenario, self.start, self.n_sub = list(trees), targets, scenario, start, n_sub
         self.w = weights  # (S,) sample weights [s]
         self.agg = scenario.objective.aggregation
@@ -30,6 +37,7 @@ class JointSearch:
         self._static: list[np.ndarray] | None = None
         self._free_cache: dict[tuple[int, ...], tuple] = {}
         self._groups: dict[int, tuple] = {}
+        self._large: bool | None = None
         self.budget = scenario.planner.max_expanded
         self.open_bound = -np.inf
         self.expanded = 0
@@ -234,6 +242,7 @@ class JointSearch:
         other.best = tuple(self.best[i] for i in order)
         other._free_cache = {}
         other._groups = {}
+        other._large = None
         return other
 
     def static_bounds(self) -> list[np.ndarray]:
@@ -249,6 +258,14 @@ class JointSearch:
             self.open_bound = max(self.open_bound, bound)
             return True
         return False
+
+    def last_is_large(self) -> bool:
+        """Whether the last UAV has so many sequences still worth evaluating that bounding
+        it group by group (18 or so kernel passes per candidate before it) pays off."""
+        if self._large is None:
+            floor = self.best_value - self.eps(self.best_value)
+            self._large = int((self.static_bounds()[-1] >= floor).sum()) >= self.grouped_from
+        return self._large
 
     def groups(self, i: int) -> tuple[np.ndarray, list[tuple]]:
         """UAV i's leaves grouped by their first input (group index per leaf), and each
@@ -305,7 +322,7 @@ class JointSearch:
         bounds = self.values(fixed + [None] * (K - m), m, cands)
         self.expanded += len(cands)
         grouped = None
-        if m == K - 2 and len(cands):  # tighter: the last UAV taken group by group
+        if m == K - 2 and len(cands) and self.last_is_large():  # tighter: the last UAV group by group
             grouped = self.group_bounds(fixed, m, cands)
             bounds = np.minimum(bounds, grouped.max(axis=0))
         keep = bounds >= floor
