@@ -1,6 +1,6 @@
 """The MPC planner against the paper's Table I (seconds per MPC step, K = 2, 5 vehicles).
 
-    python benchmarks/planner_table.py [--steps 10] [--lines 1,2,4] [--extra]
+    python benchmarks/planner_table.py [--steps 10] [--lines 1,2,4] [--extra] [--profile]
 
 Problem instances are real states of a ``hills`` run: the UAV team state and the
 route hypotheses of the 5 vehicles at consecutive planner periods (recorded once
@@ -9,13 +9,17 @@ under test).  Each Table I line re-plans those instances with its quantisation
 levels and horizon and reports the median and worst wall time per step (one
 core), the paper's time, the ratio paper / ours, nodes expanded and pruned, and
 the peak resident memory of the process.  ``--extra`` adds K = 3 and K = 4 (N = 3,
-l = 1) and K = 2 with N = 6.
+l = 1) and K = 2 with N = 6; ``--profile`` adds where the time goes (cProfile).
+The vehicles' predictions are recorded for the longest horizon (N = 6) and cut to each
+line's.
 """
 
 from __future__ import annotations
 
 import argparse
+import cProfile
 import dataclasses
+import pstats
 import resource
 import sys
 import time
@@ -65,24 +69,37 @@ def with_samples(observation, scenario):
     preds = []
     for p in observation.predictions:
         positions = p.positions
-        if positions.shape[1] < S + 1:  # extend by holding the last sample (constant speed beyond)
+        if positions.shape[1] < S + 1:  # (not needed: instances are recorded for the longest horizon)
             pad = np.repeat(positions[:, -1:], S + 1 - positions.shape[1], axis=1)
             positions = np.concatenate([positions, pad], axis=1)
         preds.append(dataclasses.replace(p, positions=positions[:, :S + 1]))
     return dataclasses.replace(observation, predictions=tuple(preds), sample_times=times, sample_weights=weights)
 
 
-def measure(label, scenario, terrain, observations, paper=None) -> str:
+#: where the time goes, by function (cumulative, so nested shares overlap: the N - 1
+#: solution contains its own tree growth and search)
+PARTS = {"N-1 solution": ("mpc.py", "_known_solution"), "tree growth": ("mpc.py", "_grow_against"),
+         "  QoS and sight": ("tree.py", "node_qos"), "  node bounds": ("search.py", "__call__"),
+         "  terrain (4)": ("tree.py", "_clear_of_terrain"), "joint search": ("search.py", "run"),
+         "incumbent": ("search.py", "incumbent")}
+
+
+def measure(label, scenario, terrain, observations, paper=None, profile=False) -> str:
     planner = MpcPlanner(scenario, terrain)
     planner.plan(with_samples(observations[0], scenario))  # compile the kernels outside the timing
     times, expanded, pruned = [], [], []
+    prof = cProfile.Profile() if profile else None
     for obs in observations:
         obs = with_samples(obs, scenario)
         if len(obs.uavs.x) != scenario.uav_count:
             continue
+        if prof:
+            prof.enable()
         t = time.perf_counter()
         r = planner.plan(obs)
         times.append(time.perf_counter() - t)
+        if prof:
+            prof.disable()
         c = r.counters
         expanded.append(c.expanded)
         pruned.append(c.pruned_altitude + c.pruned_separation + c.pruned_terrain + c.pruned_bound)
@@ -91,9 +108,18 @@ def measure(label, scenario, terrain, observations, paper=None) -> str:
     med, worst = float(np.median(times)), float(np.max(times))
     ratio = f"{paper / med:.2f}" if paper else "-"
     target = ("met" if paper / med >= 10 else "missed") if paper else "-"
-    return (f"| {label} | K={scenario.uav_count} lu={lu} lv={lv} lw={lw} N={scenario.planner.N} | {med:.4f} | "
-            f"{worst:.4f} | {paper if paper else '-'} | {ratio} | {target} | {int(np.median(expanded))} | "
-            f"{int(np.median(pruned))} | {peak:.0f} |")
+    row = (f"| {label} | K={scenario.uav_count} lu={lu} lv={lv} lw={lw} N={scenario.planner.N} | {med:.4f} | "
+           f"{worst:.4f} | {paper if paper else '-'} | {ratio} | {target} | {int(np.median(expanded))} | "
+           f"{int(np.median(pruned))} | {peak:.0f} |")
+    if prof:
+        stats = pstats.Stats(prof).stats
+        total = sum(times)
+        shares = []
+        for name, (file, func) in PARTS.items():
+            cum = sum(v[3] for (f, _, fn), v in stats.items() if f.endswith(file) and fn == func)
+            shares.append(f"{name.strip()} {100 * cum / total:.0f}%")
+        row += "\n  profile: " + ", ".join(shares)
+    return row
 
 
 def main() -> None:
@@ -101,9 +127,12 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=10, help="MPC steps per line")
     parser.add_argument("--lines", default="1,2,3,4,5,6,7,8,9", help="Table I lines to run")
     parser.add_argument("--extra", action="store_true", help="also K = 3, K = 4 and N = 6")
+    parser.add_argument("--profile", action="store_true", help="also where the time goes (cProfile)")
     args = parser.parse_args()
     base, terrain = prepare(ROOT / "networks" / "hills" / "scenario.toml")
-    observations = instances(base, terrain, args.steps)
+    longest = max([N for _, _, _, N, _ in TABLE_I.values()] + [N for *_, N in EXTRA.values()])
+    observations = instances(dataclasses.replace(base, planner=dataclasses.replace(base.planner, N=longest)),
+                             terrain, args.steps)
     print("| line | settings | median s/step | worst s/step | paper s/step | paper / ours | 10x target "
           "| nodes expanded | pruned | peak RSS [MB] |")
     print("|---|---|---|---|---|---|---|---|---|---|")
@@ -111,13 +140,13 @@ def main() -> None:
         lu, lv, lw, N, paper = TABLE_I[line]
         sc = dataclasses.replace(base, planner=dataclasses.replace(base.planner, N=N,
                                                                    levels=QuantisationLevels(lv=lv, lw=lw, lu=lu)))
-        print(measure(str(line), sc, terrain, observations, paper), flush=True)
+        print(measure(str(line), sc, terrain, observations, paper, args.profile), flush=True)
     if args.extra:
         for label, (K, lu, lv, lw, N) in EXTRA.items():
             initial = base.initial + tuple(InitialUav(121.0 + 30.0 * k, 121.0, 20.0, 0.0) for k in range(K - 2))
             sc = dataclasses.replace(base, initial=initial[:K], planner=dataclasses.replace(
                 base.planner, N=N, levels=QuantisationLevels(lv=lv, lw=lw, lu=lu)))
-            print(measure(label, sc, terrain, instances(sc, terrain, args.steps)), flush=True)
+            print(measure(label, sc, terrain, instances(sc, terrain, args.steps), None, args.profile), flush=True)
 
 
 if __name__ == "__main__":

@@ -37,7 +37,9 @@ sequences, as a plain exhaustive search would; the test suite checks this):
 4. *Ties* are broken deterministically: among sequences of equal value (within
    1e-12 relative, which absorbs round-off) the one whose tuple of per-UAV sequence
    indices is lexicographically smallest wins, a UAV's sequences being numbered
-   lexicographically by their inputs' indices in set (8) (``uav.control_set``).
+   lexicographically by their inputs' indices in set (8) (``uav.control_set``) and the
+   tuple taken in the search's UAV order (``JointSearch.search_order``, which depends
+   on the instance: same scenario and seed, same choice).
 """
 
 
