@@ -137,7 +137,7 @@ class Scenario:
 _REQUIRED = object()
 
 
-class _Table:
+class Table:
     """Typed access to one TOML table that remembers which keys were read."""
 
     def __init__(self, source: Path, prefix: str, data: Any) -> None:
@@ -167,13 +167,13 @@ class _Table:
             raise InputError(self.source, self.key(name), f"{rule}, got {value!r}")
         return value
 
-    def table(self, name: str, required: bool = True) -> "_Table":
+    def table(self, name: str, required: bool = True) -> "Table":
         self.seen.add(name)
         if name not in self.data:
             if required:
                 raise InputError(self.source, self.key(name), "table is required")
-            return _Table(self.source, self.key(name), {})
-        return _Table(self.source, self.key(name), self.data[name])
+            return Table(self.source, self.key(name), {})
+        return Table(self.source, self.key(name), self.data[name])
 
     def file(self, name: str) -> Path:
         path = (self.source.parent / self.get(name, str)).resolve()
@@ -193,18 +193,24 @@ non_negative = (lambda v: v >= 0, "must be >= 0")
 at_least_one = (lambda v: v >= 1, "must be >= 1")
 
 
-def load_scenario(path: str | Path) -> Scenario:
-    """Read and validate a scenario file (everything but the checks against the DEM)."""
+def read_toml(path: str | Path, what: str) -> tuple[Path, dict]:
+    """A TOML file's tables; one-line InputErrors for a missing, undecodable or invalid file
+    (``what``: "scenario", "sweep", for the message)."""
     path = Path(path)
     if not path.is_file():
-        raise InputError(path, None, "scenario file does not exist")
+        raise InputError(path, None, f"{what} file does not exist")
     try:
-        data = tomllib.loads(path.read_text())
+        return path, tomllib.loads(path.read_text())
     except tomllib.TOMLDecodeError as exc:
         raise InputError(path, None, f"not valid TOML ({exc})") from None
     except UnicodeDecodeError:
         raise InputError(path, None, "not a UTF-8 text file") from None
-    top = _Table(path, "", data)
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate a scenario file (everything but the checks against the DEM)."""
+    path, data = read_toml(path, "scenario")
+    top = Table(path, "", data)
     name = top.get("name", str)
     description = top.get("description", str, "")
     information = top.get("information", str, "full", lambda v: v in INFORMATION,
@@ -244,7 +250,7 @@ def load_scenario(path: str | Path) -> Scenario:
         raise InputError(path, "uav.initial", f"must list uav.count = {count} states, got {len(raw_initial)}")
     initial = []
     for i, item in enumerate(raw_initial):
-        t = _Table(path, f"uav.initial[{i}]", item)
+        t = Table(path, f"uav.initial[{i}]", item)
         initial.append(InitialUav(t.get("x", float), t.get("y", float), t.get("z", float),
                                   t.get("heading", float, 0.0)))
         t.done()

@@ -23,14 +23,14 @@ import dataclasses
 import itertools
 import math
 import re
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
 
 from .errors import InputError
 from .objective import AGGREGATIONS
-from .scenario import INFORMATION, PLANNERS, Scenario, _Table, load_scenario
+from .scenario import (INFORMATION, PLANNERS, Scenario, Table, at_least_one, load_scenario, non_negative,
+                       positive, read_toml)
 
 
 @dataclass(frozen=True)
@@ -62,8 +62,7 @@ def _top(field: str):
     return lambda s, v: dataclasses.replace(s, **{field: v})
 
 
-_NON_NEG, _POS, _ONE = (lambda v: v >= 0, "must be >= 0"), (lambda v: v > 0, "must be > 0"), \
-    (lambda v: v >= 1, "must be >= 1")
+_NON_NEG, _POS, _ONE = non_negative, positive, at_least_one
 AXES = {a.name: a for a in (
     Axis("seed", int, *_NON_NEG, _top("seed"), "run.seed (SUMO's seed, depart offsets, initial jitter)"),
     Axis("planner", str, lambda v: v in PLANNERS, f"must be one of {', '.join(PLANNERS)}",
@@ -189,7 +188,7 @@ _KIND = {int: "integers", float: "numbers", str: "strings"}
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
 
-def _group(source: Path, prefix: str, table: _Table, default_name: str | None) -> list[RunSpec]:
+def _group(source: Path, prefix: str, table: Table, default_name: str | None) -> list[RunSpec]:
     name = table.get("name", str, default_name) if default_name is not None else table.get("name", str)
     if not _NAME.match(name):
         raise InputError(source, table.key("name"), f"must be letters, digits, '_', '.', '-', got {name!r}")
@@ -220,16 +219,8 @@ def _group(source: Path, prefix: str, table: _Table, default_name: str | None) -
 
 def load_sweep(path: str | Path) -> Sweep:
     """Read and validate a sweep file (each base scenario is loaded and validated too)."""
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(path, None, "sweep file does not exist")
-    try:
-        data = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(path, None, f"not valid TOML ({exc})") from None
-    except UnicodeDecodeError:
-        raise InputError(path, None, "not a UTF-8 text file") from None
-    top = _Table(path, "", data)
+    path, data = read_toml(path, "sweep")
+    top = Table(path, "", data)
     name = top.get("name", str)
     description = top.get("description", str, "")
     runs: list[RunSpec] = []
@@ -238,13 +229,13 @@ def load_sweep(path: str | Path) -> Sweep:
         if not groups:
             raise InputError(path, "group", "must list at least one group")
         for i, raw in enumerate(groups):
-            runs += _group(path, f"group[{i}]", _Table(path, f"group[{i}]", raw), None)
+            runs += _group(path, f"group[{i}]", Table(path, f"group[{i}]", raw), None)
         for key in ("scenario", "axes"):
             if key in data:
                 raise InputError(path, key, "give either [[group]] tables or a top-level scenario, not both")
     else:
         single = {k: v for k, v in data.items() if k in ("scenario", "axes")}
-        runs += _group(path, "", _Table(path, "", single), name)
+        runs += _group(path, "", Table(path, "", single), name)
         top.seen.update(single)
     top.done()
     keys = [r.key for r in runs]

@@ -200,6 +200,7 @@ def run_sweep(sweep: Sweep, out: Path, scheduler: str | None = None, workers: in
         return [rows[r.key] for r in sweep.runs]
     client, cluster = _client(scheduler, workers)
     token = uuid.uuid4().hex[:8]
+    order = {spec.key: i for i, spec in enumerate(todo)}  # rows finished together: in sweep order
     futures = {}
     try:
         for spec in todo:
@@ -213,7 +214,7 @@ def run_sweep(sweep: Sweep, out: Path, scheduler: str | None = None, workers: in
             if not finished:
                 time.sleep(0.25)
             pending -= finished
-            for fut in sorted(finished, key=lambda f: todo.index(futures[f])):
+            for fut in sorted(finished, key=lambda f: order[futures[f].key]):
                 row = _row_of(fut, futures[fut])
                 results.add(row)
                 rows[row["run"]] = row
