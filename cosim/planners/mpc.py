@@ -55,7 +55,7 @@ from ..scenario import Scenario
 from ..terrain import Terrain
 from ..uav import UavState, control_set, hover_index, state_violations, step, substeps
 from . import Observation, PlannerError, PlanResult, SearchCounters
-from .search import GROUPED_FROM, JointSearch, NodeBound, optimistic_frontier
+from .search import GROUPED_FROM, JointSearch, NodeBound, optimistic_frontier, tie_tolerance
 from .tree import Targets, TreeBuilder, UavTree, build_tree, node_qos
 
 __all__ = ["MpcPlanner", "JointSearch", "Targets", "UavTree", "build_tree"]
@@ -118,9 +118,9 @@ class MpcPlanner:
         against the best known solution (``paths``, ``value``), the other UAVs entering
         through their current frontiers.  Before each of the last levels the known
         solution is improved to the best one that hovers from there on (an exact joint
-        search over the frontiers).  Returns the trees and
-        the paths of the best known solution."""
-        floor = value - 1e-12 * (1.0 + abs(value))
+        search over the frontiers).  Returns the trees and the paths of the best known
+        solution."""
+        floor = value - tie_tolerance(value)
         sc = self.scenario
         K = len(state.x)
         times = observation.sample_times
@@ -139,7 +139,7 @@ class MpcPlanner:
                 search.run([])
                 if search.best_value > value:
                     value = search.best_value
-                    floor = value - 1e-12 * (1.0 + abs(value))
+                    floor = value - tie_tolerance(value)
                     paths = [t.leaf_controls[leaf] for t, leaf in zip(hovering, search.best)]
             for i, builder in enumerate(builders):
                 builder.expand(NodeBound(frontiers, i, floor, times))

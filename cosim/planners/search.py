@@ -12,6 +12,12 @@ from .kernels import bound_values, exact_values, leaves_separated, reachable_qos
 from .tree import Targets, TreeBuilder, UavState, UavTree
 
 
+def tie_tolerance(value):
+    """Values closer than this to ``value`` are ties (1e-12 relative: absorbs the round-off
+    between a bound and the value it bounds)."""
+    return 1e-12 * (1.0 + np.abs(value))
+
+
 #: the least number of the last UAV's sequences (surviving the root bound) from which its
 #: leaves are bounded group by group (measured: below it the extra passes cost more)
 GROUPED_FROM = 20_000
@@ -376,7 +382,7 @@ class JointSearch:
 
     def beats_all(self, bounds: np.ndarray, fixed: list[int], cands: np.ndarray) -> np.ndarray:
         """``beats`` for many candidates of the next UAV at once."""
-        tie = np.abs(bounds - self.best_value) <= 1e-12 * (1.0 + np.abs(bounds))
+        tie = np.abs(bounds - self.best_value) <= tie_tolerance(bounds)
         out = bounds > self.best_value
         out &= ~tie
         for k in np.flatnonzero(tie):
@@ -392,7 +398,7 @@ class JointSearch:
 
     def eps(self, value: float) -> float:
         """Values closer than this are ties (absorbs round-off between bound and value)."""
-        return 1e-12 * (1.0 + abs(value)) if np.isfinite(value) else 0.0
+        return float(tie_tolerance(value)) if np.isfinite(value) else 0.0
 
     def _smaller(self, prefix: list[int]) -> bool:
         return self.best is None or tuple(prefix) < self.best[:len(prefix)]

@@ -95,35 +95,6 @@ class UavTree:
     pruned_bound: int = 0
 
 
-def single_leaf(qos: np.ndarray, effort: float, path: np.ndarray) -> UavTree:
-    """A tree holding one sequence (its QoS (S, H), effort and input indices (N,)), for
-    evaluating a given joint sequence or a bound with the search's own arithmetic."""
-    N = len(path)
-    return UavTree(np.asarray(path, dtype=np.intp)[None], qos[None], np.array([float(effort)]),
-                   np.zeros((N, 1), dtype=np.intp), np.zeros((1, N, 4)), np.zeros((1, N, 3)), 0, 0, 0)
-
-
-def sequence_leaf(start: UavState, controls: Control, path: np.ndarray, scenario: Scenario, terrain: Terrain,
-                  targets: Targets) -> UavTree:
-    """The leaf of ``build_tree`` for one input sequence (indices into ``controls``),
-    computed the same way, without its siblings."""
-    h, sps = scenario.planner.h, scenario.planner.samples_per_step
-    offsets = h * np.arange(1, sps + 1) / sps
-    state = UavState(*(np.atleast_1d(a).astype(float) for a in (start.x, start.y, start.z, start.heading)))
-    q = np.empty((len(path) * sps, targets.count))
-    effort = np.zeros(1)
-    for k, index in enumerate(path):
-        ctl = controls[np.array([index])]
-        ends = step(state, ctl, h)
-        for s, off in enumerate(offsets):
-            pos = step(state, ctl, off).position() if s < sps - 1 else ends.position()
-            q[k * sps + s] = node_qos(pos, targets.sample(k * sps + s, terrain), terrain, scenario.cone_angle,
-                                      scenario.objective.c)[0]
-        effort = effort + h * ctl.effort()
-        state = ends
-    return single_leaf(q, float(effort[0]), np.asarray(path))
-
-
 def node_qos(positions: np.ndarray, sample: "TargetSample", terrain: Terrain, cone_angle: float, c: float):
     """Lc of observers (M, 3) towards the targets of one sample: (M, H).
 
