@@ -135,12 +135,15 @@ class Recorder:
         heading = np.column_stack([np.cos(r.uavs.heading), np.sin(r.uavs.heading), np.zeros(K)]) * 4.0
         rec.log("world/uavs/heading", rr.Arrows3D(origins=uavs, vectors=heading, colors=colours))
         ground = self.terrain.height(r.uavs.x, r.uavs.y)
+        # strips of equal length as one (n, m, 3) array and colours as uint8: Rerun converts
+        # those about twice as fast as lists
         rec.log("world/uavs/footprint", rr.LineStrips3D(
-            [_circle(x, y, max(z - g, 0.0) * self.tan, self.terrain) for x, y, z, g in
-             zip(r.uavs.x, r.uavs.y, r.uavs.z, ground)], colors=colours, radii=0.15))
+            np.array([_circle(x, y, max(z - g, 0.0) * self.tan, self.terrain) for x, y, z, g in
+                      zip(r.uavs.x, r.uavs.y, r.uavs.z, ground)]).reshape(K, -1, 3),
+            colors=np.array(colours, dtype=np.uint8), radii=0.15))
         i, j = np.nonzero(r.sight.in_cone)
-        rec.log("world/sight", rr.LineStrips3D([np.stack([uavs[a], cars[b]]) for a, b in zip(i, j)],
-                                               colors=[GREEN if r.sight.clear[a, b] else RED for a, b in zip(i, j)],
+        rec.log("world/sight", rr.LineStrips3D(np.stack([uavs[i], cars[j]], axis=1).reshape(-1, 2, 3),
+                                               colors=np.where(r.sight.clear[i, j, None], GREEN, RED).astype(np.uint8),
                                                radii=0.1))
         if sc.information == "observed" and r.plan is not None:
             self._predicted(r)
