@@ -44,6 +44,12 @@ def columns(sweep: Sweep) -> list[str]:
     return ["run", "group", *axes, "planner", "status", "error", *METRICS, "wall_time", "worker"]
 
 
+def identity(spec: RunSpec) -> dict[str, Any]:
+    """The columns of a run's row that its spec decides: key, group, planner, axis values."""
+    return {"run": spec.key, "group": spec.group, "planner": spec.planner,
+            **{n: format_value(v) for n, v in spec.params}}
+
+
 def run_task(spec: RunSpec, out: str, record: bool) -> dict[str, Any]:
     """Execute one run (in a worker process) and return its results row.
 
@@ -55,8 +61,8 @@ def run_task(spec: RunSpec, out: str, record: bool) -> dict[str, Any]:
     from .scenario import check_against_terrain
     from .terrain import load_dem
 
-    row: dict[str, Any] = {"run": spec.key, "group": spec.group, "planner": spec.planner, "worker": _worker_name()}
-    row.update({n: format_value(v) for n, v in spec.params})
+    row = identity(spec)
+    row["worker"] = _worker_name()
     final = Path(out) / "runs" / spec.slug
     tmp = final.parent / f".{final.name}.{uuid.uuid4().hex[:8]}.tmp"
     with _SUMO_PROCESS:
@@ -243,7 +249,6 @@ def _row_of(fut, spec: RunSpec) -> dict:
         exc = fut.exception()
     except Exception as raised:  # cancelled
         exc = raised
-    row = {"run": spec.key, "group": spec.group, "planner": spec.planner, "status": "failed", "worker": "",
-           "error": " ".join(f"{type(exc).__name__}: {exc}".split())}
-    row.update({n: format_value(v) for n, v in spec.params})
+    row = identity(spec)
+    row.update(status="failed", worker="", error=" ".join(f"{type(exc).__name__}: {exc}".split()))
     return row

@@ -90,16 +90,21 @@ class JointSearch:
         if not free:
             return self.exact(fixed, m, cands)
         tm = self.trees[m]
-        S, H = tm.leaf_qos.shape[1:]
+        return bound_values(*self._fixed_terms(fixed), *self._free_terms(tuple(free)), tm.leaf_qos,
+                            self.pairwise[m], tm.leaf_effort, np.asarray(cands, dtype=np.intp),
+                            np.asarray(self.w, dtype=float), self.targets.starts, self.targets.weights,
+                            self.agg == "worst", self.beta, self.gamma, self.c)
+
+    def _fixed_terms(self, fixed) -> tuple[np.ndarray, np.ndarray, float]:
+        """What fixed UAVs ((uav, leaf) pairs) contribute: their max QoS (S, H) (-inf if
+        none), summed pairwise terms (H,), summed effort."""
+        S, H = self.trees[0].leaf_qos.shape[1:]
         q_fix, b_fix, e_fix = np.full((S, H), -np.inf), np.zeros(H), 0.0
         for i, leaf in fixed:
             q_fix = np.maximum(q_fix, self.trees[i].leaf_qos[leaf])
             b_fix = b_fix + self.pairwise[i][leaf]
             e_fix += float(self.trees[i].leaf_effort[leaf])
-        q_free, b_free, e_free, alone, own_free = self._free_terms(tuple(free))
-        return bound_values(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, tm.leaf_qos, self.pairwise[m], tm.leaf_effort, np.asarray(cands, dtype=np.intp),
-                            np.asarray(self.w, dtype=float), self.targets.starts, self.targets.weights,
-                            self.agg == "worst", self.beta, self.gamma, self.c)
+        return q_fix, b_fix, e_fix
 
     def _free_terms(self, free: tuple[int, ...]):
         """What a set of free UAVs contributes to the bounds (cached: the search asks for
@@ -170,15 +175,7 @@ class JointSearch:
     def exact(self, fixed: list, m: int, cands: np.ndarray) -> np.ndarray:
         """(7) for candidates of UAV m with every other UAV fixed (compiled kernel)."""
         tm = self.trees[m]
-        S, H = tm.leaf_qos.shape[1:]
-        q_fix = np.full((S, H), -np.inf)
-        b_fix = np.zeros(H)
-        e_fix = 0.0
-        for i, leaf in fixed:
-            q_fix = np.maximum(q_fix, self.trees[i].leaf_qos[leaf])
-            b_fix = b_fix + self.pairwise[i][leaf]
-            e_fix += float(self.trees[i].leaf_effort[leaf])
-        return exact_values(q_fix, b_fix, e_fix, tm.leaf_qos, self.pairwise[m], tm.leaf_effort,
+        return exact_values(*self._fixed_terms(fixed), tm.leaf_qos, self.pairwise[m], tm.leaf_effort,
                             np.asarray(cands, dtype=np.intp), np.asarray(self.w, dtype=float),
                             self.targets.starts, self.targets.weights, self.agg == "worst", self.beta, self.gamma)
 
@@ -298,12 +295,7 @@ class JointSearch:
         K = len(self.trees)
         first, terms = self.groups(K - 1)
         tm = self.trees[m]
-        S, H = tm.leaf_qos.shape[1:]
-        q_fix, b_fix, e_fix = np.full((S, H), -np.inf), np.zeros(H), 0.0
-        for i, leaf in enumerate(fixed):
-            q_fix = np.maximum(q_fix, self.trees[i].leaf_qos[leaf])
-            b_fix = b_fix + self.pairwise[i][leaf]
-            e_fix += float(self.trees[i].leaf_effort[leaf])
+        q_fix, b_fix, e_fix = self._fixed_terms(list(enumerate(fixed)))
         out = np.full((len(terms), len(cands)), -np.inf)
         for g, t in enumerate(terms):
             if t is not None:
