@@ -19,7 +19,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from cosim.runs import execute, prepare  # noqa: E402
+from cosim.app.run import execute, prepare  # noqa: E402
 
 
 def main() -> None:

@@ -31,11 +31,11 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from cosim.planners.mpc import MpcPlanner  # noqa: E402
-from cosim.planners.voronoi import VoronoiPlanner  # noqa: E402
-from cosim.runs import prepare  # noqa: E402
-from cosim.scenario import InitialUav  # noqa: E402
-from cosim.sim import run  # noqa: E402
-from cosim.uav import QuantisationLevels  # noqa: E402
+from cosim.planners.tracking import VoronoiPlanner  # noqa: E402
+from cosim.app.run import prepare  # noqa: E402
+from cosim.config.scenario import InitialUav  # noqa: E402
+from cosim.sim.loop import run  # noqa: E402
+from cosim.model.uav import QuantisationLevels  # noqa: E402
 
 #: line: (lu, lv, lw, N, paper seconds per step)
 TABLE_I = {1: (1, 1, 1, 3, 0.0072), 2: (1, 1, 1, 4, 0.44), 3: (1, 1, 1, 5, 3.08), 4: (2, 1, 1, 3, 0.15),
@@ -85,7 +85,7 @@ PARTS = {"N-1 solution": ("mpc.py", "_known_solution"), "tree growth": ("mpc.py"
 
 
 def measure(label, scenario, terrain, observations, paper=None, profile=False) -> str:
-    planner = MpcPlanner(scenario, terrain)
+    planner = MpcPlanner(scenario.problem, terrain)
     planner.plan(with_samples(observations[0], scenario))  # compile the kernels outside the timing
     times, expanded, pruned = [], [], []
     prof = cProfile.Profile() if profile else None

@@ -7,27 +7,47 @@ with nothing written.
 from __future__ import annotations
 
 import argparse
+import shutil
+import subprocess
 import sys
 import time
 from pathlib import Path
 
+from .app.check import run_check
+from .app.experiments import run_experiments
+from .app.run import execute, prepare
+from .app.sweep import run_sweep
+from .app.sweep_report import draw_figures, write_summary
+from .config.paths import default_scenario
+from .config.sweep import load_sweep
 from .errors import InputError
-from .scenario import PLANNERS
+from .planners import PLANNERS
 
-DEFAULT_SCENARIO = Path(__file__).resolve().parent.parent / "networks" / "hills" / "scenario.toml"
+
+class _Deprecated(argparse.Action):
+    """An old option spelling: still works, with one line saying the new one."""
+
+    def __init__(self, option_strings, dest, new: str, **kwargs) -> None:
+        super().__init__(option_strings, dest, **kwargs)
+        self.new = new
+
+    def __call__(self, parser, namespace, values, option_string=None) -> None:
+        print(f"cosim: {option_string} is deprecated, use {self.new}", file=sys.stderr)
+        setattr(namespace, self.dest, values)
 
 
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="cosim", description="Multi-UAV surveillance of SUMO traffic on terrain")
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run one scenario headless and write a run directory")
-    run.add_argument("scenario", nargs="?", type=Path, default=DEFAULT_SCENARIO,
-                     help="scenario TOML (default: the hills scenario)")
+    run.add_argument("scenario", nargs="?", type=Path,
+                     help="scenario TOML (default: networks/hills/scenario.toml)")
     run.add_argument("--out", type=Path, help="run directory (default: runs/<name>-<timestamp>)")
     run.add_argument("--overwrite", action="store_true", help="replace the files of an existing run directory")
     run.add_argument("--planner", choices=PLANNERS, help="override the scenario's planner")
     run.add_argument("--quiet", action="store_true", help="no progress lines")
-    run.add_argument("--no-record", action="store_true", help="do not write recording.rrd")
+    run.add_argument("--record", action=argparse.BooleanOptionalAction, default=True,
+                     help="write recording.rrd (default: yes)")
     run.add_argument("--spawn", action="store_true", help="also stream the recording live to a Rerun viewer")
     chk = sub.add_parser("check", help="run scenarios headless and check their [expect] tables")
     chk.add_argument("paths", nargs="*", type=Path, default=[Path("networks")],
@@ -35,17 +55,20 @@ def _parser() -> argparse.ArgumentParser:
     chk.add_argument("--jobs", type=int, default=1, help="runs in parallel, one process each")
     chk.add_argument("--junit", type=Path, help="write a JUnit XML report")
     chk.add_argument("--json", type=Path, help="write a JSON report")
-    chk.add_argument("--record", action="store_true", help="keep Rerun recordings of the runs")
+    chk.add_argument("--record", action=argparse.BooleanOptionalAction, default=False,
+                     help="keep Rerun recordings of the runs (default: no)")
     view = sub.add_parser("view", help="open a run's recording in the Rerun viewer")
     view.add_argument("run_dir", type=Path)
     swp = sub.add_parser("sweep", help="run a sweep file's runs on Dask: results.csv, summary.md, figures")
     swp.add_argument("sweep", type=Path, help="sweep TOML (a base scenario plus axes)")
     swp.add_argument("--out", type=Path, required=True, help="output directory")
     swp.add_argument("--scheduler", help="address of a running Dask scheduler (default: a LocalCluster)")
-    swp.add_argument("--workers", type=int, help="LocalCluster worker processes (default: one per core); "
+    swp.add_argument("--jobs", type=int, help="LocalCluster worker processes (default: one per core); "
                      "with --scheduler, wait for this many workers")
+    swp.add_argument("--workers", type=int, dest="jobs", action=_Deprecated, new="--jobs", help=argparse.SUPPRESS)
     swp.add_argument("--resume", action="store_true", help="continue an interrupted sweep in --out")
-    swp.add_argument("--record", action="store_true", help="keep a Rerun recording of every run")
+    swp.add_argument("--record", action=argparse.BooleanOptionalAction, default=False,
+                     help="keep a Rerun recording of every run (default: no)")
     exp = sub.add_parser("experiments", help="the paper's Cases 1-3, headless: table and figures")
     exp.add_argument("--out", type=Path, default=Path("runs") / "experiments", help="output directory")
     exp.add_argument("--jobs", type=int, default=1, help="runs in parallel (one process each)")
@@ -55,9 +78,7 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from .runs import execute, prepare
-
-    scenario, terrain = prepare(args.scenario, planner=args.planner)
+    scenario, terrain = prepare(args.scenario or default_scenario(), planner=args.planner)
     out = args.out or Path("runs") / f"{scenario.name}-{time.strftime('%Y%m%d-%H%M%S')}"
     say = (lambda *a: None) if args.quiet else print
     say(f"cosim: {scenario.name}: {scenario.uav_count} UAVs, planner {scenario.planner.name}, "
@@ -67,7 +88,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         if abs(t / 5 - round(t / 5)) < 1e-9 or t >= scenario.duration:
             say(f"  t = {t:6.1f} s   vehicles {vehicles:3d}")
 
-    outcome, summary = execute(scenario, terrain, out, args.overwrite, progress, record=not args.no_record,
+    outcome, summary = execute(scenario, terrain, out, args.overwrite, progress, record=args.record,
                                spawn=args.spawn)
     shares = outcome.times
     say(f"cosim: finished {outcome.samples} samples in {shares.total:.2f} s wall "
@@ -80,9 +101,6 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 
 def cmd_view(args: argparse.Namespace) -> int:
-    import shutil
-    import subprocess
-
     rrd = args.run_dir / "recording.rrd"
     if not rrd.is_file():
         raise InputError(args.run_dir, None, "has no recording.rrd (was it run with --no-record?)")
@@ -91,21 +109,15 @@ def cmd_view(args: argparse.Namespace) -> int:
 
 
 def cmd_experiments(args: argparse.Namespace) -> int:
-    from .experiments import run_experiments
-
     run_experiments(args.out, jobs=args.jobs, overwrite=args.overwrite, quiet=args.quiet)
     return 0
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from .sweep import load_sweep
-    from .sweep_report import draw_figures, write_summary
-    from .sweep_runner import run_sweep
-
     sweep = load_sweep(args.sweep)
     print(f"cosim sweep: {sweep.name}: {len(sweep.runs)} runs -> {args.out}", file=sys.stderr)
     try:
-        rows = run_sweep(sweep, args.out, scheduler=args.scheduler, workers=args.workers, resume=args.resume,
+        rows = run_sweep(sweep, args.out, scheduler=args.scheduler, workers=args.jobs, resume=args.resume,
                          record=args.record)
     except KeyboardInterrupt:
         print(f"\ncosim sweep: interrupted; finished runs are kept in {args.out / 'results.csv'} "
@@ -131,8 +143,6 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "view":
             return cmd_view(args)
         if args.command == "check":
-            from .check import run_check
-
             return run_check(args.paths, jobs=args.jobs, junit=args.junit, json_path=args.json, record=args.record)
     except InputError as exc:
         print(f"cosim: error: {exc}", file=sys.stderr)

@@ -43,7 +43,7 @@ def hills_run(tmp_path_factory) -> Path:
 
 
 def tilted_plane(bounds=(-100.0, -100.0, 400.0, 400.0), cell=5.0, gx=0.05, gy=0.02, base=100.0):
-    from cosim.terrain import Terrain
+    from cosim.model.terrain import Terrain
 
     xmin, ymin, xmax, ymax = bounds
     xs = np.arange(xmin, xmax + cell / 2, cell)

@@ -17,7 +17,7 @@ import csv
 
 import pytest
 
-from cosim.experiments import CASE1_GAMMAS, run_experiments
+from cosim.app.experiments import CASE1_GAMMAS, run_experiments
 
 
 @pytest.fixture(scope="module")

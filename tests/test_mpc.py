@@ -11,15 +11,16 @@ from hypothesis import given, settings, strategies as st
 
 from cosim.planners import Observation, PlannerError
 from cosim.planners.mpc import DEEPEN_FROM, MpcPlanner
-from cosim.planners.search import GROUPED_FROM
-from cosim.predict import VehiclePrediction
-from cosim.scenario import load_scenario
-from cosim.terrain import Terrain
-from cosim.uav import (UavState, altitude_ok, control_set, sample_piece, separation_ok, state_violations, step,
+from cosim.planners.mpc.search import GROUPED_FROM
+from cosim.traffic.predict import VehiclePrediction
+from cosim.config.scenario import load_scenario
+from cosim.model.terrain import Terrain
+from cosim.model.uav import (UavState, altitude_ok, control_set, sample_piece, separation_ok, state_violations, step,
                        substeps, terrain_ok)
-from cosim.visibility import sight
+from cosim.model.visibility import sight
 
 from .conftest import HILLS
+from .references import search_values_reference
 
 BASE = load_scenario(HILLS)
 
@@ -157,7 +158,7 @@ def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind, paths):
     sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
     obs = random_instance(rng, sc, terrain, kind)
     values, combos, seqs = brute_force(sc, terrain, obs)
-    result = MpcPlanner(sc, terrain, *paths).plan(obs)
+    result = MpcPlanner(sc.problem, terrain, *paths).plan(obs)
     best = values.max()
     assert np.isfinite(best)
     assert result.objective == pytest.approx(best, abs=1e-9)
@@ -185,7 +186,7 @@ def test_optimum_equals_exhaustive_search_property(seed, paths):
     sc = scenario(N=2, K=2, aggregation=str(rng.choice(["worst", "mean"])), gamma=float(rng.uniform(0, 0.05)))
     obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling", "close"])))
     values, _, _ = brute_force(sc, terrain, obs)
-    assert MpcPlanner(sc, terrain, *paths).plan(obs).objective == pytest.approx(values.max(), abs=1e-9)
+    assert MpcPlanner(sc.problem, terrain, *paths).plan(obs).objective == pytest.approx(values.max(), abs=1e-9)
 
 
 @pytest.mark.parametrize("paths", PATHS)
@@ -198,13 +199,13 @@ def test_ties_go_to_the_lexicographically_first_sequence(paths):
     obs = dataclasses.replace(obs, predictions=())
     values, combos, seqs = brute_force(sc, terrain, obs)
     first = combos[int(np.flatnonzero(np.isfinite(values))[0])]
-    result = MpcPlanner(sc, terrain, *paths).plan(obs)
+    result = MpcPlanner(sc.problem, terrain, *paths).plan(obs)
     controls = control_set(sc.limits, sc.planner.levels)
     for i in range(2):
         expect = controls[seqs[first[i]]]
         assert np.array_equal(result.sequence.v[i], expect.v) and np.array_equal(result.sequence.u[i], expect.u)
         assert np.array_equal(result.sequence.omega[i], expect.omega)
-    again = MpcPlanner(sc, terrain).plan(obs)
+    again = MpcPlanner(sc.problem, terrain).plan(obs)
     assert np.array_equal(again.sequence.v, result.sequence.v)
 
 
@@ -215,10 +216,10 @@ def test_hover_keeps_the_tree_non_empty(seed):
     terrain = hilly(rng)
     sc = scenario(N=3, K=1)
     obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling"])))
-    from cosim.planners.mpc import Targets, build_tree
+    from cosim.planners.mpc.tree import Targets, build_tree
 
     controls = control_set(sc.limits, sc.planner.levels)
-    tree = build_tree(obs.uavs[0], controls, sc, terrain, Targets.from_observation(obs),
+    tree = build_tree(obs.uavs[0], controls, sc.problem, terrain, Targets.from_observation(obs),
                       substeps(sc.planner.h, sc.limits, sc.constraints, terrain))
     hover = int(np.flatnonzero((controls.v == 0) & (controls.omega == 0) & (controls.u == 0))[0])
     assert any((row == hover).all() for row in tree.leaf_controls)
@@ -231,13 +232,13 @@ def test_infeasible_current_state_fails_loudly():
     obs = random_instance(rng, sc, terrain, "free")
     bad = UavState.of(obs.uavs.x, obs.uavs.y, [sc.constraints.z_max + 1.0, obs.uavs.z[1]], obs.uavs.heading)
     with pytest.raises(PlannerError, match=r"UAV 0 breaks \(2\) altitude band \(margin -1.000 m\)"):
-        MpcPlanner(sc, terrain).plan(dataclasses.replace(obs, uavs=bad))
+        MpcPlanner(sc.problem, terrain).plan(dataclasses.replace(obs, uavs=bad))
 
 
 @settings(max_examples=40, deadline=None)
 @given(seed=st.integers(0, 10**6))
 def test_compiled_separation_check_decides_like_the_plain_one(seed):
-    from cosim.planners.kernels import pieces_separated
+    from cosim.planners.mpc.kernels import pieces_separated
 
     rng = np.random.default_rng(seed)
     sc = scenario()
@@ -263,10 +264,10 @@ def test_node_budget_reports_a_true_optimality_gap():
     terrain = hilly(rng)
     sc = scenario(N=2, K=3 - 1, aggregation="worst", gamma=0.001)
     obs = random_instance(rng, sc, terrain, "free")
-    exact = MpcPlanner(sc, terrain).plan(obs)
+    exact = MpcPlanner(sc.problem, terrain).plan(obs)
     assert exact.gap == 0.0
     limited = dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, max_expanded=1))
-    result = MpcPlanner(limited, terrain).plan(obs)
+    result = MpcPlanner(limited.problem, terrain).plan(obs)
     assert result.objective <= exact.objective + 1e-12
     assert exact.objective - result.objective <= result.gap + 1e-12
 
@@ -275,9 +276,9 @@ def test_node_budget_reports_a_true_optimality_gap():
 @given(seed=st.integers(0, 10**6))
 def test_full_mpc_runs_never_break_the_constraints(seed, tmp_path_factory):
     """Property: over random terrains and initial states, whole closed-loop MPC runs keep (2)-(4)."""
-    from cosim.metrics import MetricsObserver
-    from cosim.sim import run
-    from cosim.terrain import generate_hills, save_geotiff
+    from cosim.observers.metrics import MetricsObserver
+    from cosim.sim.loop import run
+    from cosim.model.dem import generate_hills, save_geotiff
 
     from .test_information import straight_scenario
 
@@ -294,13 +295,13 @@ def test_full_mpc_runs_never_break_the_constraints(seed, tmp_path_factory):
         state = UavState.of(x, y, z, rng.uniform(-np.pi, np.pi, K))
         if not state_violations(state, terrain, base.constraints):
             break
-    from cosim.scenario import InitialUav
+    from cosim.config.scenario import InitialUav
 
     sc = dataclasses.replace(base, duration=8.0, initial=tuple(InitialUav(*map(float, (x[i], y[i], z[i], state.heading[i])))
                                                              for i in range(K)),
                              planner=dataclasses.replace(base.planner, N=2))
-    metrics = MetricsObserver(sc, terrain, "mpc")
-    outcome = run(sc, terrain, MpcPlanner(sc, terrain), [metrics])  # raises on any violation
+    metrics = MetricsObserver(sc, "mpc")
+    outcome = run(sc, terrain, MpcPlanner(sc.problem, terrain), [metrics])  # raises on any violation
     assert outcome.status == "finished" and outcome.samples == 81
     assert metrics.summary.min_separation >= sc.constraints.safe_distance
     assert metrics.summary.min_clearance > sc.constraints.terrain_margin
@@ -309,7 +310,7 @@ def test_full_mpc_runs_never_break_the_constraints(seed, tmp_path_factory):
 @settings(max_examples=40, deadline=None)
 @given(seed=st.integers(0, 10**6))
 def test_compiled_terrain_check_decides_like_the_plain_one(seed):
-    from cosim.planners.kernels import pieces_clear_of_terrain
+    from cosim.planners.mpc.kernels import pieces_clear_of_terrain
 
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
@@ -331,7 +332,7 @@ def test_compiled_terrain_check_decides_like_the_plain_one(seed):
 
 
 def test_unique_rows_matches_numpy_unique():
-    from cosim.planners.tree import unique_rows
+    from cosim.planners.mpc.tree import unique_rows
 
     rng = np.random.default_rng(0)
     a = rng.integers(0, 4, (500, 3)).astype(float) * 0.5
@@ -345,16 +346,17 @@ def test_unique_rows_matches_numpy_unique():
 @given(seed=st.integers(0, 10**6), K=st.integers(2, 4), aggregation=st.sampled_from(["worst", "mean"]))
 def test_compiled_bounds_equal_the_plain_ones(seed, K, aggregation):
     """The bound kernel computes the numpy definition for every fixed/free pattern."""
-    from cosim.planners.mpc import Targets, JointSearch, build_tree
+    from cosim.planners.mpc.search import JointSearch
+    from cosim.planners.mpc.tree import Targets, build_tree
 
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
     sc = scenario(N=2, K=K, aggregation=aggregation)
     obs = random_instance(rng, sc, terrain, "open")
-    planner = MpcPlanner(sc, terrain)
+    planner = MpcPlanner(sc.problem, terrain)
     targets = Targets.from_observation(obs)
-    trees = [build_tree(obs.uavs[i], planner.controls, sc, terrain, targets, planner.n_sub) for i in range(K)]
-    search = JointSearch(trees, targets, obs.sample_weights, sc, [planner._hover_leaf(t) for t in trees], planner.n_sub)
+    trees = [build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub) for i in range(K)]
+    search = JointSearch(trees, targets, obs.sample_weights, sc.problem, [planner._hover_leaf(t) for t in trees], planner.n_sub)
     for _ in range(6):
         m = int(rng.integers(K))
         assignment = [None if rng.uniform() < 0.5 else int(rng.integers(len(t.leaf_effort))) for t in trees]
@@ -362,7 +364,7 @@ def test_compiled_bounds_equal_the_plain_ones(seed, K, aggregation):
             assignment[(m + 1) % K] = None  # at least one free UAV: the kernel's case
         cands = rng.choice(len(trees[m].leaf_effort), size=min(50, len(trees[m].leaf_effort)), replace=False)
         fast = search.values(assignment, m, cands)
-        plain = search.values_reference(assignment, m, cands)
+        plain = search_values_reference(search, assignment, m, cands)
         np.testing.assert_allclose(fast, plain, rtol=1e-12, atol=1e-12)
 
 
@@ -373,8 +375,8 @@ def test_reachable_qos_bound_dominates_every_reachable_view(seed):
     random inputs changing every 0.1 s) never get a better Lc (1/d in the cone, line of sight
     ignored; -c outside) than the bound, towards random targets and targets just below
     points the UAVs reach (where the bound is tight)."""
-    from cosim.planners.tree import reachable_qos_bound
-    from cosim.uav import Control
+    from cosim.planners.mpc.tree import reachable_qos_bound
+    from cosim.model.uav import Control
 
     rng = np.random.default_rng(seed)
     lim, con = BASE.limits, BASE.constraints
@@ -436,7 +438,7 @@ def test_reachable_qos_bound_dominates_every_reachable_view(seed):
 
 
 def in_cone_of(observers, targets, cone_angle):
-    from cosim.visibility import in_cone
+    from cosim.model.visibility import in_cone
 
     return in_cone(observers, targets, cone_angle)
 
@@ -444,8 +446,8 @@ def in_cone_of(observers, targets, cone_angle):
 @settings(max_examples=30, deadline=None)
 @given(seed=st.integers(0, 10**6))
 def test_compiled_reachable_bound_equals_the_plain_one(seed):
-    from cosim.planners.kernels import reachable_qos
-    from cosim.planners.tree import reachable_qos_bound
+    from cosim.planners.mpc.kernels import reachable_qos
+    from cosim.planners.mpc.tree import reachable_qos_bound
 
     rng = np.random.default_rng(seed)
     lim, con = BASE.limits, BASE.constraints
@@ -466,17 +468,18 @@ def test_compiled_reachable_bound_equals_the_plain_one(seed):
 def test_branch_and_bound_alone_finds_the_optimum(K, N, sps, aggregation, kind, grouped_from):
     """The joint search from no incumbent at all (so every bound and cut of the search,
     not a good start, decides the answer) against the exhaustive search."""
-    from cosim.planners.mpc import JointSearch, Targets, build_tree
+    from cosim.planners.mpc.search import JointSearch
+    from cosim.planners.mpc.tree import Targets, build_tree
 
     rng = np.random.default_rng(hash((K, N, sps, aggregation, kind, "bnb")) % 2**32)
     terrain = hilly(rng)
     sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
     obs = random_instance(rng, sc, terrain, kind)
     values, _, _ = brute_force(sc, terrain, obs)
-    planner = MpcPlanner(sc, terrain)
+    planner = MpcPlanner(sc.problem, terrain)
     targets = Targets.from_observation(obs)
-    trees = [build_tree(obs.uavs[i], planner.controls, sc, terrain, targets, planner.n_sub) for i in range(K)]
-    search = JointSearch(trees, targets, obs.sample_weights, sc, [planner._hover_leaf(t) for t in trees],
+    trees = [build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub) for i in range(K)]
+    search = JointSearch(trees, targets, obs.sample_weights, sc.problem, [planner._hover_leaf(t) for t in trees],
                          planner.n_sub, grouped_from)
     search.run([])
     assert search.best_value == pytest.approx(values.max(), abs=1e-9)

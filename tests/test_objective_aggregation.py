@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from cosim.objective import aggregate_hypotheses, combine, qos
+from cosim.model.objective import aggregate_hypotheses, combine, qos
 
 
 def plain(V, B, weights, aggregation):
@@ -64,7 +64,7 @@ def test_combine_and_qos():
 @settings(max_examples=100, deadline=None)
 @given(seed=st.integers(0, 10**6), L=st.integers(0, 6), aggregation=st.sampled_from(["worst", "mean"]))
 def test_flat_layout_matches_padded_layout(seed, L, aggregation):
-    from cosim.objective import aggregate_flat
+    from cosim.model.objective import aggregate_flat
 
     rng = np.random.default_rng(seed)
     counts = rng.integers(1, 5, L)

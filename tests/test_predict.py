@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cosim.predict import PredictionSettings, RoutePredictor
+from cosim.traffic.predict import PredictionSettings, RoutePredictor
 
 from . import tiny_networks as nets
 

@@ -9,7 +9,7 @@ import pytest
 import rerun as rr
 from rerun.chunk import RrdReader
 
-from cosim.runs import execute, prepare
+from cosim.app.run import execute, prepare
 
 from .conftest import HILLS, NETWORKS, read_csv
 

@@ -9,12 +9,13 @@ from collections import defaultdict
 import numpy as np
 import pytest
 
-from cosim import roads
+from cosim.traffic import roads
 from cosim.planners import make_planner
-from cosim.scenario import load_scenario
-from cosim.sim import run
-from cosim.terrain import load_dem
-from cosim.trace import TraceWriter, prepare_run_dir
+from cosim.config.scenario import load_scenario
+from cosim.sim.loop import run
+from cosim.model.dem import load_dem
+from cosim.observers.rundir import prepare_run_dir
+from cosim.observers.trace import TraceWriter
 
 from .conftest import HILLS, JACKSBORO, read_csv, run_cli
 from .test_roads import TOLERANCE
@@ -136,7 +137,7 @@ def test_a_crash_keeps_everything_simulated_so_far(tmp_path):
     out = prepare_run_dir(tmp_path / "crashed", overwrite=False)
     trace = TraceWriter(out, scenario)
     with pytest.raises(RuntimeError, match="observer crashed"):
-        run(scenario, terrain, make_planner(scenario, terrain), [trace, Crash(at=57)])
+        run(scenario, terrain, make_planner(scenario.problem, terrain), [trace, Crash(at=57)])
     info = json.loads((out / "run.json").read_text())
     assert info["status"] == "failed" and "observer crashed" in info["error"]
     times = {r["t"] for r in read_csv(out / "uavs.csv")}

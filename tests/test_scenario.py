@@ -9,8 +9,9 @@ import sys
 import numpy as np
 import pytest
 
-from cosim.scenario import load_scenario
-from cosim.terrain import Terrain, load_dem, save_geotiff
+from cosim.config.scenario import load_scenario
+from cosim.model.dem import load_dem, save_geotiff
+from cosim.model.terrain import Terrain
 
 from .conftest import HILLS, NETWORKS, ROOT, run_cli
 

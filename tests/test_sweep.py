@@ -17,9 +17,9 @@ import pytest
 from scipy import stats
 
 from cosim.errors import InputError
-from cosim.sweep import load_sweep
-from cosim.sweep_report import Estimate, write_summary
-from cosim.sweep_runner import read_results, run_sweep, run_task
+from cosim.config.sweep import load_sweep
+from cosim.app.sweep_report import Estimate, write_summary
+from cosim.app.sweep import read_results, run_sweep, run_task
 
 from .conftest import NETWORKS, read_csv, run_cli
 
@@ -161,8 +161,8 @@ def test_sweep_reproducible_with_one_and_two_workers_resume_and_report(tmp_path,
     path = small(tmp_path, 'planner = ["voronoi", "mpc"]\nseed = "0..2"\nduration = 4.0\n'
                            'depart_offset = 2.0\ninitial_jitter = 3.0')
     one, two = tmp_path / "one", tmp_path / "two"
-    assert run_cli("sweep", str(path), "--out", str(one), "--workers", "1") == 0
-    assert run_cli("sweep", str(path), "--out", str(two), "--workers", "2") == 0
+    assert run_cli("sweep", str(path), "--out", str(one), "--jobs", "1") == 0
+    assert run_cli("sweep", str(path), "--out", str(two), "--jobs", "2") == 0
     rows1, rows2 = read_results(one / "results.csv"), read_results(two / "results.csv")
     assert len(rows1) == 6 and all(r["status"] == "ok" for r in rows1)
     key = lambda r: r["run"]  # noqa: E731  (rows arrive in completion order)
@@ -187,7 +187,7 @@ def test_sweep_reproducible_with_one_and_two_workers_resume_and_report(tmp_path,
     kept = lines[:4]  # header + 3 finished runs
     kept[3] = kept[3].replace(",ok,", ",failed,", 1)  # one failed run
     (one / "results.csv").write_text("\n".join(kept) + "\n" + lines[4][:30])  # and a line cut short
-    assert run_cli("sweep", str(path), "--out", str(one), "--workers", "1", "--resume") == 0
+    assert run_cli("sweep", str(path), "--out", str(one), "--jobs", "1", "--resume") == 0
     resumed = read_results(one / "results.csv")
     assert sorted(r["run"] for r in resumed) == sorted(s.key for s in load_sweep(path).runs)
     assert [r["wall_time"] for r in resumed[:2]] == [r.split(",")[-2] for r in kept[1:3]]  # not re-run

@@ -5,7 +5,10 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from cosim.errors import InputError
-from cosim.terrain import Terrain, generate_hills, load_dem, save_geotiff
+from cosim.model.dem import generate_hills, load_dem, save_geotiff
+from cosim.model.terrain import Terrain
+
+from .references import min_clearance_reference
 
 
 def random_terrain(rng, nx=12, ny=9, dx=3.0, dy=2.0, relief=20.0):
@@ -192,6 +195,6 @@ def test_compiled_line_of_sight_equals_the_numpy_reference(seed):
     a, b = rng.uniform(lo, hi, (m, 3)), rng.uniform(lo, hi, (m, 3))
     b[:20, 0] = a[:20, 0]  # axis-parallel segments
     b[20:30] = a[20:30]    # zero-length ones
-    fast, ref = terr.min_clearance(a, b), terr.min_clearance_reference(a, b)
+    fast, ref = terr.min_clearance(a, b), min_clearance_reference(terr, a, b)
     assert np.array_equal(np.isinf(fast), np.isinf(ref))
     assert np.allclose(fast[np.isfinite(ref)], ref[np.isfinite(ref)], rtol=0, atol=1e-9)

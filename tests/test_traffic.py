@@ -8,7 +8,8 @@ import math
 import pytest
 
 from cosim.errors import InputError
-from cosim.traffic import TrafficSession, read_sumocfg
+from cosim.traffic.session import TrafficSession
+from cosim.traffic.sumo_files import read_sumocfg
 
 from .conftest import NETWORKS
 

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from cosim.terrain import Terrain
-from cosim.uav import (HOVER, Control, FlightConstraints, QuantisationLevels, UavLimits, UavState,
+from cosim.model.terrain import Terrain
+from cosim.model.uav import (HOVER, Control, FlightConstraints, QuantisationLevels, UavLimits, UavState,
                        altitude_ok, control_set, hover_index, sample_piece, separation_ok, state_violations,
                        step, substeps, terrain_ok)
 
@@ -149,7 +149,7 @@ def test_state_violations_name_uav_constraint_and_margin():
 @given(seed=st.integers(0, 10**6), stride=st.sampled_from([2, 5, 8, 16]))
 def test_coarse_then_fine_checks_decide_exactly_like_the_full_checks(seed, stride):
     """The fast checks are an optimisation: identical decisions on many branches, near-misses included."""
-    from cosim.uav import separation_ok_along, terrain_ok_along
+    from cosim.model.uav import separation_ok_along, terrain_ok_along
 
     rng = np.random.default_rng(seed)
     xs = np.arange(0, 61, 3.0)

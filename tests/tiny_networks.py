@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from cosim import roads
+from cosim.traffic import roads
 
 
 def build(tmp: Path, name: str, nodes, edges, turnarounds: bool = False) -> Path:

@@ -1,0 +1,206 @@
+"""Scenario files: TOML (stdlib ``tomllib``) into frozen dataclasses, with validation.
+
+Every error is an ``InputError`` whose message is one line naming the file, the
+key and the rule, e.g. ``scenario.toml: uav.z_min: must be < uav.z_max (30.0)``.
+The layout, with the paper's symbol for every parameter, is documented in the
+README and in the committed ``networks/*/scenario.toml`` files.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import InputError
+from ..model.objective import AGGREGATIONS, ObjectiveWeights
+from ..model.terrain import Terrain
+from ..model.uav import (
+    FlightConstraints,
+    QuantisationLevels,
+    UavLimits,
+    UavState,
+    state_violations,
+)
+from ..planners import PLANNERS, PlannerSettings, PlanningProblem
+from ..traffic.predict import SPEED_MODELS, WEIGHTINGS, PredictionSettings
+from ..traffic.roads import network_boundary
+from ..traffic.sumo_files import SumoFiles, read_sumocfg
+from .expect import Expectations, parse_expectations
+from .toml import Table, at_least_one, non_negative, positive, read_toml, whole_multiple
+
+INFORMATION = ("full", "observed")
+
+
+@dataclass(frozen=True)
+class InitialUav:
+    """Initial state of one UAV: position [m] and heading [rad, counter-clockwise from east]."""
+
+    x: float
+    y: float
+    z: float
+    heading: float
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A fully resolved, validated scenario."""
+
+    name: str
+    path: Path
+    sumo: SumoFiles
+    terrain_path: Path
+    duration: float
+    step_length: float
+    seed: int
+    limits: UavLimits
+    constraints: FlightConstraints
+    cone_angle: float
+    initial: tuple[InitialUav, ...]
+    objective: ObjectiveWeights
+    planner: PlannerSettings
+    information: str = "full"
+    prediction: PredictionSettings = PredictionSettings()
+    description: str = ""
+    expect: Expectations = Expectations()
+    depart_offset: float = 0.0
+    initial_jitter: float = 0.0
+
+    @property
+    def uav_count(self) -> int:
+        return len(self.initial)
+
+    @property
+    def problem(self) -> PlanningProblem:
+        """What the planner reads of this scenario."""
+        return PlanningProblem(self.limits, self.constraints, self.cone_angle, self.objective, self.planner)
+
+    @property
+    def steps_per_period(self) -> int:
+        """SUMO steps per planner period h (h is a whole multiple of the step)."""
+        return int(round(self.planner.h / self.step_length))
+
+    def initial_state(self) -> UavState:
+        """The UAVs' state at t = 0: ``uav.initial``, each horizontal position moved by a
+        seeded offset drawn uniformly from the disc of radius ``initial_jitter`` [m]
+        (a pure function of the listed states, the jitter and ``seed``)."""
+        x = np.array([u.x for u in self.initial])
+        y = np.array([u.y for u in self.initial])
+        if self.initial_jitter > 0:
+            rng = np.random.default_rng([self.seed, 0x5EED])
+            radius = self.initial_jitter * np.sqrt(rng.uniform(size=len(x)))
+            angle = rng.uniform(0.0, 2.0 * np.pi, size=len(x))
+            x, y = x + radius * np.cos(angle), y + radius * np.sin(angle)
+        return UavState.of(x, y, [u.z for u in self.initial], [u.heading for u in self.initial])
+
+    def with_uav_count(self, count: int) -> "Scenario":
+        """The first ``count`` UAVs of ``uav.initial`` (K in a sweep)."""
+        if not 1 <= count <= len(self.initial):
+            raise ValueError(f"must be between 1 and the {len(self.initial)} states listed in uav.initial")
+        return replace(self, initial=self.initial[:count])
+
+    def with_planner(self, name: str) -> "Scenario":
+        return replace(self, planner=replace(self.planner, name=name))
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate a scenario file (everything but the checks against the DEM)."""
+    path, data = read_toml(path, "scenario")
+    top = Table(path, "", data)
+    name = top.get("name", str)
+    description = top.get("description", str, "")
+    information = top.get("information", str, "full", lambda v: v in INFORMATION,
+                          f"must be one of {', '.join(INFORMATION)}")
+
+    files = top.table("files")
+    sumocfg = files.file("sumocfg")
+    terrain_path = files.file("terrain")
+    files.done()
+    sumo = read_sumocfg(sumocfg)
+
+    run = top.table("run")
+    duration = run.get("duration", float, check=positive[0], rule=positive[1])
+    step_length = run.get("step_length", float, 0.1, *positive)
+    seed = run.get("seed", int, 0, *non_negative)
+    depart_offset = run.get("depart_offset", float, 0.0, *non_negative)
+    initial_jitter = run.get("initial_jitter", float, 0.0, *non_negative)
+    run.done()
+
+    uav = top.table("uav")
+    limits = UavLimits(v_max=uav.get("v_max", float, check=positive[0], rule=positive[1]),
+                       omega_max=uav.get("omega_max", float, check=positive[0], rule=positive[1]),
+                       u_max=uav.get("u_max", float, check=positive[0], rule=positive[1]))
+    z_min = uav.get("z_min", float)
+    z_max = uav.get("z_max", float)
+    if not z_min < z_max:
+        raise InputError(path, "uav.z_min", f"must be < uav.z_max ({z_max}), got {z_min}")
+    constraints = FlightConstraints(
+        z_min=z_min, z_max=z_max,
+        safe_distance=uav.get("safe_distance", float, check=positive[0], rule=positive[1]),
+        terrain_margin=uav.get("terrain_margin", float, check=positive[0], rule=positive[1]),
+        tolerance=uav.get("constraint_tolerance", float, 0.05, *positive))
+    cone_angle = uav.get("cone_angle", float, check=lambda a: 0 < a < math.pi, rule="must be in (0, pi)")
+    count = uav.get("count", int, check=at_least_one[0], rule=at_least_one[1])
+    raw_initial = uav.get("initial", list)
+    if len(raw_initial) != count:
+        raise InputError(path, "uav.initial", f"must list uav.count = {count} states, got {len(raw_initial)}")
+    initial = []
+    for i, item in enumerate(raw_initial):
+        t = Table(path, f"uav.initial[{i}]", item)
+        initial.append(InitialUav(t.get("x", float), t.get("y", float), t.get("z", float),
+                                  t.get("heading", float, 0.0)))
+        t.done()
+    uav.done()
+
+    obj = top.table("objective")
+    weights = ObjectiveWeights(beta=obj.get("beta", float, check=non_negative[0], rule=non_negative[1]),
+                               gamma=obj.get("gamma", float, check=non_negative[0], rule=non_negative[1]),
+                               c=obj.get("c", float, check=positive[0], rule=positive[1]),
+                               aggregation=obj.get("aggregation", str, "worst", lambda v: v in AGGREGATIONS,
+                                                   f"must be one of {', '.join(AGGREGATIONS)}"))
+    obj.done()
+
+    pred = top.table("prediction", required=False)
+    prediction = PredictionSettings(
+        speed_model=pred.get("speed_model", str, "constant", lambda v: v in SPEED_MODELS,
+                             f"must be one of {', '.join(SPEED_MODELS)}"),
+        weights=pred.get("weights", str, "uniform", lambda v: v in WEIGHTINGS,
+                         f"must be one of {', '.join(WEIGHTINGS)}"),
+        max_hypotheses=pred.get("max_hypotheses", int, 64, *at_least_one))
+    pred.done()
+
+    plan = top.table("planner")
+    planner = PlannerSettings(
+        name=plan.get("name", str, "mpc", lambda v: v in PLANNERS, f"must be one of {', '.join(PLANNERS)}"),
+        h=plan.get("h", float, check=positive[0], rule=positive[1]),
+        N=plan.get("N", int, check=at_least_one[0], rule=at_least_one[1]),
+        levels=QuantisationLevels(lv=plan.get("lv", int, 1, *at_least_one), lw=plan.get("lw", int, 1, *at_least_one),
+                                  lu=plan.get("lu", int, 1, *at_least_one)),
+        samples_per_step=plan.get("samples_per_step", int, 1, *at_least_one),
+        max_expanded=plan.get("max_expanded", int, 0, *non_negative))
+    plan.done()
+    top.seen.add("expect")
+    expect = parse_expectations(path, data.get("expect"))
+    if not whole_multiple(planner.h, step_length):
+        raise InputError(path, "planner.h", f"must be a whole multiple of run.step_length ({step_length})")
+    top.done()
+    return Scenario(name=name, path=path.resolve(), sumo=sumo, terrain_path=terrain_path, duration=duration,
+                    step_length=step_length, seed=seed, limits=limits, constraints=constraints,
+                    cone_angle=cone_angle, initial=tuple(initial), objective=weights, planner=planner,
+                    information=information, prediction=prediction, description=description, expect=expect,
+                    depart_offset=depart_offset, initial_jitter=initial_jitter)
+
+
+def check_against_terrain(scenario: Scenario, terrain: Terrain) -> None:
+    """The DEM covers the network, and the initial UAV states satisfy (2)-(4)."""
+    xmin, ymin, xmax, ymax = network_boundary(scenario.sumo.net)
+    txmin, tymin, txmax, tymax = terrain.bounds
+    if xmin < txmin or ymin < tymin or xmax > txmax or ymax > tymax:
+        raise InputError(scenario.path, "files.terrain",
+                         f"DEM {scenario.terrain_path.name} covers x {txmin:.1f}..{txmax:.1f}, "
+                         f"y {tymin:.1f}..{tymax:.1f} but the network spans x {xmin:.1f}..{xmax:.1f}, "
+                         f"y {ymin:.1f}..{ymax:.1f}")
+    for v in state_violations(scenario.initial_state(), terrain, scenario.constraints):
+        raise InputError(scenario.path, f"uav.initial[{v.uavs[0]}]", f"initial state breaks constraints: {v}")

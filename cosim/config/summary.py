@@ -1,0 +1,59 @@
+"""The run summary: the metrics one run reports, and the schema everything else reads.
+
+``RunSummary``'s fields marked as metrics are what ``summary.json`` holds, what an
+``[expect]`` table may bound, what ``cosim experiments`` tabulates and what a sweep's
+``results.csv`` and ``summary.md`` report: ``METRICS`` is derived from them, so a
+new metric is added in one place.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields
+
+
+def metric(default, label: str, reported: bool = False):
+    """A ``RunSummary`` field that is a metric (numeric, boundable in ``[expect]``), with its
+    label in tables and figures; ``reported``: one of the columns of a sweep's summary.md."""
+    return field(default=default, metadata={"metric": True, "label": label, "reported": reported})
+
+
+@dataclass
+class RunSummary:
+    """The metrics of one run (units: s, m; objective terms as in (7))."""
+
+    scenario: str
+    planner: str
+    duration: float
+    objective: float = metric(0.0, "objective (7), accumulated", reported=True)
+    coverage: float = metric(0.0, "min_j integral Lc_j")
+    pairwise: float = metric(0.0, "beta sum_ij integral Lc_ij")
+    energy_term: float = metric(0.0, "gamma * energy")
+    energy: float = metric(0.0, "energy [(m/s + rad/s) s]", reported=True)
+    worst_seen_fraction: float = metric(float("nan"), "worst vehicle's seen fraction", reported=True)
+    mean_seen_fraction: float = metric(float("nan"), "mean seen fraction")
+    mean_distance_seen: float = metric(float("nan"), "mean distance when seen [m]", reported=True)
+    min_separation: float = metric(float("inf"), "min separation [m]")
+    min_clearance: float = metric(float("inf"), "min terrain clearance [m]")
+    planner_time_mean: float = metric(0.0, "planner time per step [s]", reported=True)
+    planner_time_max: float = metric(0.0, "worst planner time per step [s]")
+    periods: int = metric(0, "planner periods")
+    seen_fraction: dict = field(default_factory=dict)
+
+    def table(self) -> str:
+        """A short human-readable summary."""
+        rows = [("objective (7), accumulated", f"{self.objective:.4f}"),
+                ("  coverage / pairwise / energy", f"{self.coverage:.4f} / {self.pairwise:.4f} / {self.energy_term:.4f}"),
+                ("worst / mean vehicle seen", f"{self.worst_seen_fraction:.3f} / {self.mean_seen_fraction:.3f}"),
+                ("mean distance while seen [m]", f"{self.mean_distance_seen:.2f}"),
+                ("energy, integral of |v|+|w|+|u|", f"{self.energy:.1f}"),
+                ("min separation / clearance [m]", f"{self.min_separation:.2f} / {self.min_clearance:.2f}"),
+                ("planner time per step [s]", f"{self.planner_time_mean:.4f} (max {self.planner_time_max:.4f})")]
+        return "\n".join(f"  {k:<34} {v}" for k, v in rows)
+
+
+#: The metrics' names, in ``RunSummary``'s order.
+METRICS = tuple(f.name for f in fields(RunSummary) if f.metadata.get("metric"))
+#: Each metric's label.
+LABELS = {f.name: f.metadata["label"] for f in fields(RunSummary) if f.metadata.get("metric")}
+#: The metrics a sweep's summary.md tabulates.
+REPORTED = tuple(f.name for f in fields(RunSummary) if f.metadata.get("reported"))

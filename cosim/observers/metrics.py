@@ -1,0 +1,132 @@
+"""Run metrics, computed by an observer from the sample records (never from the planner).
+
+The realised objective (7) is evaluated per planner period [t_k, t_k + h] on what
+really happened: the vehicles' true positions and the UAVs' flown trajectories,
+at every sample of the period after t_k (weight = the sample step), over the
+vehicles present through the whole period:
+
+    coverage_k = min_j sum_s dt Lc_j(s),  pairwise_k = beta sum_j sum_i sum_s dt Lc_ij(s),
+    energy_k = gamma h sum_i (|v_i| + |omega_i| + |u_i|),   objective_k = coverage_k + pairwise_k - energy_k,
+
+and the run's accumulated objective is the sum over periods.  Seen fractions count
+the samples at which a vehicle was in some UAV's cone with a clear line of sight,
+over the samples at which it was in the network.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from collections import defaultdict
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+
+from ..config.scenario import Scenario
+from ..config.summary import RunSummary
+from ..sim.records import RunOutcome, SampleRecord
+
+OBJECTIVE_COLUMNS = ["t", "coverage", "pairwise", "energy", "objective", "vehicles"]
+
+
+class MetricsObserver:
+    """Accumulates the run metrics; writes ``summary.json`` and ``objective.csv`` if given a directory."""
+
+    def __init__(self, scenario: Scenario, planner_name: str, run_dir: Path | None = None) -> None:
+        self.scenario, self.run_dir = scenario, run_dir
+        self.summary = RunSummary(scenario.name, planner_name, scenario.duration)
+        self.steps: list[dict] = []
+        self._present = defaultdict(int)
+        self._seen = defaultdict(int)
+        self._distance_sum = 0.0
+        self._distance_count = 0
+        self._period: list[SampleRecord] = []
+        self._plan_times: list[float] = []
+        self._control = None
+        self._start = 0.0
+        self._dt = scenario.step_length
+
+    def sample(self, r: SampleRecord) -> None:
+        s = self.summary
+        s.min_separation = min(s.min_separation, r.separation)
+        s.min_clearance = min(s.min_clearance, r.clearance)
+        seen = r.sight.seen
+        for j, v in enumerate(r.vehicles):
+            self._present[v.id] += 1
+            if seen[:, j].any():
+                self._seen[v.id] += 1
+                self._distance_sum += float(r.sight.distance[seen[:, j], j].min())
+                self._distance_count += 1
+        if self._control is not None:
+            self._period.append(r)  # a period's samples run from after its start to its end, inclusive
+        if r.plan is not None:
+            self._close_period()
+            self._plan_times.append(r.plan.counters.wall_time)
+            self._control, self._start, self._period = r.controls, r.time, []
+
+    def _close_period(self) -> None:
+        if self._control is None or not self._period:
+            return
+        sc = self.scenario
+        h = self._period[-1].time - self._start
+        ids = set.intersection(*[{v.id for v in r.vehicles} for r in self._period])
+        V = defaultdict(float)
+        B = 0.0
+        for r in self._period:
+            lc = r.qos  # (K, L)
+            for j, v in enumerate(r.vehicles):
+                if v.id in ids:
+                    V[v.id] += self._dt * float(lc[:, j].max())
+                    B += self._dt * float(lc[:, j].sum())
+        effort = float(self._control.effort().sum()) * h
+        coverage = min(V.values()) if V else 0.0
+        pairwise = sc.objective.beta * B
+        energy_term = sc.objective.gamma * effort
+        total = coverage + pairwise - energy_term
+        self.steps.append(dict(t=round(self._start, 6), coverage=coverage, pairwise=pairwise, energy=energy_term,
+                               objective=total, vehicles=len(ids)))
+        s = self.summary
+        s.coverage += coverage
+        s.pairwise += pairwise
+        s.energy_term += energy_term
+        s.energy += effort
+        s.objective += total
+        s.periods += 1
+        self._period = []
+        self._control = None
+
+    def finish(self, outcome: RunOutcome) -> None:
+        self._close_period()
+        s = self.summary
+        fractions = {vid: self._seen[vid] / n for vid, n in sorted(self._present.items()) if n > 0}
+        s.seen_fraction = fractions
+        if fractions:
+            s.worst_seen_fraction = min(fractions.values())
+            s.mean_seen_fraction = float(np.mean(list(fractions.values())))
+        if self._distance_count:
+            s.mean_distance_seen = self._distance_sum / self._distance_count
+        if self._plan_times:
+            s.planner_time_mean = float(np.mean(self._plan_times))
+            s.planner_time_max = float(np.max(self._plan_times))
+        if self.run_dir is not None and outcome.status == "finished":
+            write_summary(self.run_dir, s, self.steps)
+
+
+def _clean(value):
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _clean(v) for k, v in value.items()}
+    return value
+
+
+def write_summary(run_dir: Path, summary: RunSummary, steps: list[dict]) -> None:
+    data = {k: _clean(v) for k, v in asdict(summary).items()}
+    (run_dir / "summary.json").write_text(json.dumps(data, indent=2) + "\n")
+    with open(run_dir / "objective.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=OBJECTIVE_COLUMNS)
+        w.writeheader()
+        for row in steps:
+            w.writerow({k: (f"{v:.9g}" if isinstance(v, float) else v) for k, v in row.items()})

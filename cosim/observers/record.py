@@ -1,0 +1,206 @@
+"""Rerun recordings of runs: the only module that imports rerun.
+
+An observer that logs every sample record to an explicit ``RecordingStream``
+(never the global one), written to ``recording.rrd`` in the run directory and,
+with ``spawn=True``, streamed live to a viewer too.  Z up, metres.
+
+Entities (one per kind, many instances each; few entity paths keep the viewer fast):
+
+    scenario                  text: the scenario's parameters (static)
+    world/terrain             mesh coloured by height (static)
+    world/roads               every lane as a 3D line strip (static)
+    world/vehicles            points, labelled; green when some UAV sees them, grey when not
+    world/vehicles/predicted  (observed mode) unseen known vehicles at their predicted position
+    world/uavs                points, labelled;  world/uavs/body boxes turned to the heading
+    world/uavs/heading        arrows;  world/uavs/trail  flown paths (per planner period)
+    world/uavs/footprint      camera cone footprints draped on the terrain
+    world/sight               sight lines of the (UAV, vehicle) pairs in the cone:
+                              green when clear, red when the terrain occludes them
+    world/predictions         route hypotheses over the horizon (per planner period)
+    world/plans               planned UAV trajectories over the horizon (per planner period)
+    metrics/objective/*       planned objective (7) and its terms (per planner period)
+    metrics/best_qos/<id>     each vehicle's best QoS max_i Lc_ij
+    metrics/separation        min pairwise UAV distance and delta_s
+    metrics/clearance         min terrain clearance and s_m
+    metrics/planner_time      planner wall time per step [s]
+
+Timelines: ``sim_time`` (simulated seconds) and ``step`` (sample index).  Time
+series are buffered and sent as columns (``send_columns``) when the run ends.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+import rerun as rr
+import rerun.blueprint as rrb
+
+from ..config.scenario import Scenario
+from ..model.terrain import Terrain
+from ..sim.records import RunOutcome, SampleRecord
+from ..traffic.roads import lane_shapes
+from .rundir import jsonable
+
+GREEN, RED, GREY, AMBER = (40, 200, 70), (230, 40, 40), (150, 150, 150), (250, 170, 30)
+UAV_COLOURS = [(31, 119, 180), (255, 127, 14), (148, 103, 189), (23, 190, 207), (214, 39, 40), (140, 86, 75)]
+
+
+def terrain_mesh(terrain: Terrain, max_cells: int = 250) -> rr.Mesh3D:
+    """The DEM as a triangle mesh coloured by height (vectorised; subsampled above max_cells)."""
+    ny, nx = terrain.shape
+    stride = max(1, math.ceil(max(nx, ny) / max_cells))
+    xs, ys = terrain.grid_xy()
+    xs, ys, h = xs[::stride], ys[::stride], terrain.heights[::stride, ::stride]
+    X, Y = np.meshgrid(xs, ys)
+    vertices = np.column_stack([X.ravel(), Y.ravel(), h.ravel()])
+    rows, cols = h.shape
+    idx = np.arange(rows * cols).reshape(rows, cols)
+    a, b, c, d = idx[:-1, :-1].ravel(), idx[:-1, 1:].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:].ravel()
+    triangles = np.concatenate([np.column_stack([a, b, d]), np.column_stack([a, d, c])])
+    t = (h.ravel() - h.min()) / max(float(np.ptp(h)), 1e-9)
+    low, high = np.array([60, 120, 60]), np.array([230, 220, 200])
+    colours = (low + t[:, None] * (high - low)).astype(np.uint8)
+    return rr.Mesh3D(vertex_positions=vertices, triangle_indices=triangles, vertex_colors=colours)
+
+
+def blueprint() -> rrb.Blueprint:
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial3DView(origin="world", name="world"),
+            rrb.Vertical(
+                rrb.TimeSeriesView(origin="metrics/objective", name="objective (7), planned"),
+                rrb.TimeSeriesView(origin="metrics/best_qos", name="best QoS per vehicle"),
+                rrb.TimeSeriesView(origin="metrics/separation", name="min separation"),
+                rrb.TimeSeriesView(origin="metrics/clearance", name="min terrain clearance"),
+                rrb.TimeSeriesView(origin="metrics/planner_time", name="planner time"),
+            ),
+            column_shares=[3, 1],
+        ),
+        collapse_panels=True,
+    )
+
+
+def _circle(x: float, y: float, radius: float, terrain: Terrain, n: int = 36) -> np.ndarray:
+    a = np.linspace(0, 2 * np.pi, n)
+    px, py = x + radius * np.cos(a), y + radius * np.sin(a)
+    ground = terrain.height(px, py)
+    return np.column_stack([px, py, np.where(np.isnan(ground), 0.0, ground) + 0.3])
+
+
+class Recorder:
+    """Observer writing a Rerun recording of one run."""
+
+    def __init__(self, path: Path, scenario: Scenario, terrain: Terrain, spawn: bool = False,
+                 recording_id: str | None = None) -> None:
+        self.path = Path(path)
+        self.scenario, self.terrain = scenario, terrain
+        self.rec = rr.RecordingStream("cosim", recording_id=recording_id or f"{scenario.name}")
+        sinks = [rr.FileSink(str(self.path))]
+        if spawn:
+            rr.spawn(connect=False)
+            sinks.insert(0, rr.GrpcSink())
+        self.rec.set_sinks(*sinks, default_blueprint=blueprint())
+        self.rec.log("scenario", rr.TextDocument("```json\n" + json.dumps(jsonable(scenario), indent=2) + "\n```",
+                                                 media_type=rr.MediaType.MARKDOWN), static=True)
+        self.rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+        self.rec.log("world/terrain", terrain_mesh(terrain), static=True)
+        self.rec.log("world/roads", rr.LineStrips3D(lane_shapes(scenario.sumo.net), colors=(60, 60, 60), radii=0.3),
+                     static=True)
+        self.trails: list[list[np.ndarray]] = [[] for _ in scenario.initial]
+        self.series: dict[str, list[tuple[float, list[float]]]] = defaultdict(list)
+        self.tan = math.tan(scenario.cone_angle / 2)
+
+    # --------------------------------------------------------------- per sample
+    def sample(self, r: SampleRecord) -> None:
+        rec, sc = self.rec, self.scenario
+        rec.set_time("sim_time", duration=r.time)
+        rec.set_time("step", sequence=r.index)
+        cars = np.array([[v.x, v.y, v.z] for v in r.vehicles]).reshape(-1, 3)
+        seen = r.sight.seen
+        rec.log("world/vehicles", rr.Points3D(cars, labels=[v.id for v in r.vehicles], radii=1.2,
+                                              colors=[GREEN if s else GREY for s in seen.any(axis=0)]))
+        uavs = r.uavs.position()
+        K = len(uavs)
+        colours = [UAV_COLOURS[i % len(UAV_COLOURS)] for i in range(K)]
+        rec.log("world/uavs", rr.Points3D(uavs, labels=[f"UAV {i}" for i in range(K)], radii=0.6, colors=colours))
+        half = np.tile([1.5, 1.5, 0.3], (K, 1))
+        quats = [rr.Quaternion(xyzw=[0.0, 0.0, math.sin(h / 2), math.cos(h / 2)]) for h in r.uavs.heading]
+        rec.log("world/uavs/body", rr.Boxes3D(centers=uavs, half_sizes=half, quaternions=quats, colors=colours))
+        heading = np.column_stack([np.cos(r.uavs.heading), np.sin(r.uavs.heading), np.zeros(K)]) * 4.0
+        rec.log("world/uavs/heading", rr.Arrows3D(origins=uavs, vectors=heading, colors=colours))
+        ground = r.ground
+        # strips of equal length as one (n, m, 3) array and colours as uint8: Rerun converts
+        # those about twice as fast as lists
+        rec.log("world/uavs/footprint", rr.LineStrips3D(
+            np.array([_circle(x, y, max(z - g, 0.0) * self.tan, self.terrain) for x, y, z, g in
+                      zip(r.uavs.x, r.uavs.y, r.uavs.z, ground)]).reshape(K, -1, 3),
+            colors=np.array(colours, dtype=np.uint8), radii=0.15))
+        i, j = np.nonzero(r.sight.in_cone)
+        rec.log("world/sight", rr.LineStrips3D(np.stack([uavs[i], cars[j]], axis=1).reshape(-1, 2, 3),
+                                               colors=np.where(r.sight.clear[i, j, None], GREEN, RED).astype(np.uint8),
+                                               radii=0.1))
+        if sc.information == "observed" and r.plan is not None:
+            self._predicted(r)
+        for k in range(K):
+            self.trails[k].append(uavs[k])
+        if r.plan is not None:
+            self._period(r)
+        self._scalars(r)
+
+    def _predicted(self, r: SampleRecord) -> None:
+        unseen = {v.id for v, seen in zip(r.vehicles, r.observed) if not seen}
+        pts, labels = [], []
+        for p in r.predictions:
+            if p.id in unseen:
+                pts.append((p.weights[:, None] * p.positions[:, 0]).sum(axis=0))
+                labels.append(f"{p.id} (predicted, {p.age:.1f} s old)")
+        self.rec.log("world/vehicles/predicted", rr.Points3D(np.array(pts).reshape(-1, 3), labels=labels,
+                                                             colors=AMBER, radii=1.0))
+
+    def _period(self, r: SampleRecord) -> None:
+        rec = self.rec
+        rec.log("world/uavs/trail", rr.LineStrips3D([np.array(t) for t in self.trails],
+                                                    colors=[UAV_COLOURS[i % 6] for i in range(len(self.trails))],
+                                                    radii=0.2))
+        strips = [p.positions[k] for p in r.predictions for k in range(p.count)]
+        rec.log("world/predictions", rr.LineStrips3D(strips, colors=AMBER, radii=0.25))
+        pred = r.plan.predicted
+        plans = [np.column_stack([pred.x[i], pred.y[i], pred.z[i]]) for i in range(len(pred.x))]
+        rec.log("world/plans", rr.LineStrips3D(plans, colors=[UAV_COLOURS[i % 6] for i in range(len(plans))],
+                                               radii=0.15))
+        coverage, pairwise, energy = r.plan.terms
+        for name, value in (("coverage", coverage), ("pairwise", pairwise), ("energy", -energy),
+                            ("total", r.plan.objective)):
+            if np.isfinite(value):
+                self.series[f"metrics/objective/{name}"].append((r.time, [float(value)]))
+        self.series["metrics/planner_time"].append((r.time, [r.plan.counters.wall_time]))
+
+    def _scalars(self, r: SampleRecord) -> None:
+        c = self.scenario.constraints
+        lc = r.qos
+        for j, v in enumerate(r.vehicles):
+            self.series[f"metrics/best_qos/{v.id}"].append((r.time, [float(lc[:, j].max())]))
+        sep = r.separation
+        if np.isfinite(sep):
+            self.series["metrics/separation"].append((r.time, [sep, c.safe_distance]))
+        clearance = r.clearance
+        self.series["metrics/clearance"].append((r.time, [clearance, c.terrain_margin]))
+
+    # --------------------------------------------------------------- the end
+    def finish(self, outcome: RunOutcome) -> None:
+        names = {"metrics/separation": ["min separation [m]", "delta_s [m]"],
+                 "metrics/clearance": ["min clearance [m]", "s_m [m]"]}
+        for entity, rows in self.series.items():
+            if entity in names:
+                self.rec.log(entity, rr.SeriesLines(names=names[entity], colors=[(31, 119, 180), (214, 39, 40)]),
+                             static=True)
+            times = np.array([t for t, _ in rows])
+            values = np.array([v for _, v in rows])
+            columns = rr.Scalars.columns(scalars=values.ravel()).partition(lengths=[values.shape[1]] * len(rows))
+            self.rec.send_columns(entity, indexes=[rr.TimeColumn("sim_time", duration=times)], columns=columns)
+        self.rec.flush()
+        self.rec.disconnect()

@@ -1,0 +1,95 @@
+"""Run output: a self-describing run directory, written incrementally.
+
+    run.json         every resolved parameter, the DEM and SUMO files used, status
+    uavs.csv         t, uav, x, y, z, heading, v, omega, u          (one row per UAV and sample)
+    vehicles.csv     t, vehicle, x, y, z, speed, edge, observed, known (one row per vehicle and sample)
+    visibility.csv   t, uav, vehicle, in_cone, los_clear, distance   (one row per pair and sample)
+    plans.csv        t, uav, v, omega, u, expanded, pruned_*, wall_time, objective, gap (per UAV and period)
+    predictions.csv  t, vehicle, observed_at, age, hypotheses, cut     (per known vehicle and period)
+
+Units: seconds, metres, radians, m/s, rad/s.  Rows are flushed as they are written,
+so an interrupted run keeps everything simulated so far; ``run.json`` says whether
+the run finished.  The run directory's files are listed in ``rundir.MANIFEST``.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import sys
+from pathlib import Path
+
+from .. import __version__
+from ..config.scenario import Scenario
+from ..sim.records import RunOutcome, SampleRecord
+from .rundir import jsonable, write_json
+
+COLUMNS = {
+    "uavs.csv": ["t", "uav", "x", "y", "z", "heading", "v", "omega", "u"],
+    "vehicles.csv": ["t", "vehicle", "x", "y", "z", "speed", "edge", "observed", "known"],
+    "visibility.csv": ["t", "uav", "vehicle", "in_cone", "los_clear", "distance"],
+    "plans.csv": ["t", "uav", "v", "omega", "u", "expanded", "pruned_altitude", "pruned_separation",
+                  "pruned_terrain", "pruned_bound", "wall_time", "objective", "gap"],
+    "predictions.csv": ["t", "vehicle", "observed_at", "age", "hypotheses", "cut"],
+}
+
+
+def _num(v: float) -> str:
+    return f"{v:.6f}"
+
+
+class TraceWriter:
+    """Observer writing the CSV files and ``run.json`` of one run."""
+
+    def __init__(self, run_dir: Path, scenario: Scenario, extra: dict | None = None) -> None:
+        self.run_dir = Path(run_dir)
+        self.info = {
+            "cosim_version": __version__,
+            "command": sys.argv,
+            "status": "running",
+            "scenario": jsonable(scenario),
+            "files": {"scenario": str(scenario.path), "terrain": str(scenario.terrain_path),
+                      "sumocfg": str(scenario.sumo.config), "net": str(scenario.sumo.net),
+                      "routes": [str(p) for p in scenario.sumo.routes]},
+            **(extra or {}),
+        }
+        write_json(self.run_dir / "run.json", self.info)
+        self._files = {name: open(self.run_dir / name, "w", newline="") for name in COLUMNS}
+        self._writers = {name: csv.writer(f) for name, f in self._files.items()}
+        for name, cols in COLUMNS.items():
+            self._writers[name].writerow(cols)
+
+    def sample(self, r: SampleRecord) -> None:
+        t = f"{r.time:.3f}"
+        u, c = r.uavs, r.controls
+        w = self._writers["uavs.csv"]
+        for i in range(len(u.x)):
+            w.writerow([t, i, _num(u.x[i]), _num(u.y[i]), _num(u.z[i]), _num(u.heading[i]),
+                        _num(c.v[i]), _num(c.omega[i]), _num(c.u[i])])
+        w = self._writers["vehicles.csv"]
+        for v, seen, known in zip(r.vehicles, r.observed, r.known):
+            w.writerow([t, v.id, _num(v.x), _num(v.y), _num(v.z), _num(v.speed), v.edge, int(seen), int(known)])
+        w = self._writers["visibility.csv"]
+        for i in range(len(u.x)):
+            for j, v in enumerate(r.vehicles):
+                w.writerow([t, i, v.id, int(r.sight.in_cone[i, j]), int(r.sight.clear[i, j]),
+                            _num(r.sight.distance[i, j])])
+        if r.plan is not None:
+            w = self._writers["plans.csv"]
+            first, k = r.plan.first, r.plan.counters
+            for i in range(len(u.x)):
+                w.writerow([t, i, _num(first.v[i]), _num(first.omega[i]), _num(first.u[i]), k.expanded,
+                            k.pruned_altitude, k.pruned_separation, k.pruned_terrain, k.pruned_bound,
+                            f"{k.wall_time:.6f}", f"{r.plan.objective:.9g}", f"{r.plan.gap:.9g}"])
+        w = self._writers["predictions.csv"]
+        for p in r.predictions:
+            w.writerow([t, p.id, f"{p.observed_at:.3f}", f"{p.age:.3f}", p.count, p.cut])
+        for f in self._files.values():
+            f.flush()
+
+    def finish(self, outcome: RunOutcome) -> None:
+        for f in self._files.values():
+            f.close()
+        self.info.update(status=outcome.status, error=outcome.error, samples=outcome.samples,
+                         periods=outcome.periods, wall_time=dataclasses.asdict(outcome.times))
+        write_json(self.run_dir / "run.json", self.info)

@@ -1,0 +1,148 @@
+"""What every planner shares: its problem, its input, its result, its protocol.
+
+A planner is built from a ``PlanningProblem`` (exactly what planners read: input
+limits, constraints (2)-(4), the camera cone, the objective's weights and the
+planner settings) and a ``Terrain``.  Each period it sees an ``Observation`` (time,
+UAV team state, what is known of the vehicles) and returns a ``PlanResult`` whose
+``first`` input the loop applies for one period h (MPC2).  Planners never import
+SUMO or Rerun.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Protocol
+
+import numpy as np
+
+from ..model.objective import ObjectiveWeights
+from ..model.uav import (
+    Control,
+    FlightConstraints,
+    QuantisationLevels,
+    UavLimits,
+    UavState,
+)
+from ..traffic.predict import VehiclePrediction
+
+
+@dataclass(frozen=True)
+class PlannerSettings:
+    """Planner choice and the OS/MPC parameters: period h [s], horizon steps N, levels (8).
+
+    ``max_expanded`` (0: no limit, the exact optimum) caps the MPC search's joint
+    nodes; when it binds, the best sequence found is used and its optimality gap
+    (the largest bound left unexplored minus its value) is reported.
+    """
+
+    name: str
+    h: float
+    N: int
+    levels: QuantisationLevels
+    samples_per_step: int = 1
+    max_expanded: int = 0
+
+    @property
+    def horizon(self) -> float:
+        """T = N h [s]."""
+        return self.N * self.h
+
+    def sample_times(self):
+        """Objective sample times [s] after the plan time and their weights [s].
+
+        ``samples_per_step`` equally spaced samples in each of the N steps, each at the
+        end of its sub-interval, each weighing h / samples_per_step (the paper: one
+        sample at the end of each step, weight h).
+        """
+        k = np.arange(1, self.N * self.samples_per_step + 1)
+        step = self.h / self.samples_per_step
+        return k * step, np.full(len(k), step)
+
+
+@dataclass(frozen=True)
+class PlanningProblem:
+    """Exactly what a planner reads of a scenario (paper symbols in brackets).
+
+    ``limits`` (Δ1 [m/s], Δ2 [rad/s], Δ3 [m/s]), ``constraints`` (Zmin, Zmax [m],
+    δs [m], s_m [m], the continuous checks' tolerance [m]), ``cone_angle`` α [rad],
+    ``objective`` (β, γ, c, aggregation of route hypotheses) and ``planner`` (name,
+    h [s], N, levels (8), samples per step, node budget).
+    """
+
+    limits: UavLimits
+    constraints: FlightConstraints
+    cone_angle: float
+    objective: ObjectiveWeights
+    planner: PlannerSettings
+
+    def with_horizon(self, N: int) -> "PlanningProblem":
+        """The same problem over N steps."""
+        return replace(self, planner=replace(self.planner, N=N))
+
+
+@dataclass(frozen=True, eq=False)
+class Observation:
+    """Input of a planner at ``time`` [s]: the UAV team state and the known vehicles' predictions.
+
+    ``sample_times`` (S,) [s after ``time``] and ``sample_weights`` (S,) [s] are the
+    objective's samples; each prediction's ``positions`` has S + 1 samples, index 0
+    being the estimated position now.
+    """
+
+    time: float
+    uavs: UavState
+    predictions: tuple[VehiclePrediction, ...]
+    sample_times: np.ndarray
+    sample_weights: np.ndarray
+
+    def vehicle_positions(self) -> np.ndarray:
+        """(L, 3) estimated current positions [m] (weighted mean over hypotheses)."""
+        if not self.predictions:
+            return np.zeros((0, 3))
+        return np.array([(p.weights[:, None] * p.positions[:, 0]).sum(axis=0) for p in self.predictions])
+
+
+@dataclass(frozen=True)
+class SearchCounters:
+    """Work done by one plan: nodes expanded, branches pruned per constraint (2), (3), (4)
+    and by the objective bound, wall time [s]."""
+
+    expanded: int = 0
+    pruned_altitude: int = 0
+    pruned_separation: int = 0
+    pruned_terrain: int = 0
+    pruned_bound: int = 0
+    wall_time: float = 0.0
+
+
+@dataclass(frozen=True, eq=False)
+class PlanResult:
+    """A plan: the input sequence per UAV (K, N), the predicted states (K, N+1), value.
+
+    ``objective`` and ``terms`` (min-coverage term, beta-weighted sum term, gamma-weighted
+    energy) are NaN for planners that do not evaluate objective (7).  ``gap`` bounds how
+    far ``objective`` may be below the optimum (0: exact).
+    """
+
+    sequence: Control
+    predicted: UavState
+    objective: float = float("nan")
+    terms: tuple[float, float, float] = (float("nan"), float("nan"), float("nan"))
+    counters: SearchCounters = field(default_factory=SearchCounters)
+    gap: float = 0.0
+
+    @property
+    def first(self) -> Control:
+        """The input applied now (MPC2), one per UAV."""
+        return self.sequence[:, 0]
+
+
+class Planner(Protocol):
+    name: str
+
+    def plan(self, observation: Observation) -> PlanResult: ...
+
+
+class PlannerError(RuntimeError):
+    """A planner was handed a state that breaks a constraint (a bug upstream)."""
+

@@ -1,0 +1,272 @@
+"""The paper's planner: optimisation procedure OS inside the MPC loop MPC1-MPC3.
+
+OS searches all input sequences of the K UAVs from the quantised set (8),
+piecewise constant over N steps of length h, for the one maximising objective (7)
+subject to (2), (3), (4) checked continuously along every branch; MPC applies its
+first input and re-plans every h.
+
+How the search is organised (exact: it returns the maximum over all feasible
+sequences, as a plain exhaustive search would; the test suite checks this):
+
+1. *One tree per UAV.*  Constraints (2) and (4), the camera cone and the line of
+   sight depend on one UAV's own trajectory only, so each UAV's tree of b^N
+   sequences (b = |set (8)|) is expanded level by level, a node's children only if
+   the node's piece keeps (2) and (4) (the paper's Fig. 3 cuts), sharing prefixes:
+   b + b^2 + ... + b^N nodes, not b^(NK).  Each node's QoS Lc_ijr towards every
+   hypothesis r of every vehicle j is computed at the node's samples.
+2. *Cutting the trees while they grow* (from N = ``DEEPEN_FROM`` on).  A known
+   feasible solution comes first: this planner's optimum over N - 1 steps
+   (recursively) followed by the best joint last inputs (hovering last keeps
+   (2)-(4)).  The K trees then grow one level at a time, in turn, and a new node is
+   dropped when an upper bound of every joint solution through it is below the
+   known value: its exact QoS so far, at later samples the best QoS from anywhere it
+   can reach by then (``tree.reachable_qos_bound``: a sector of radius v_max t and
+   half-angle omega_max t, altitudes within u_max t and (2)), its effort so far, and
+   the other UAVs through their current frontiers bounded the same way.  Before each
+   of the last levels the known solution is raised to the best one that hovers from
+   there on (an exact joint search over the frontiers).  (4) is checked only on the
+   nodes the bound keeps.
+3. *Joint branch and bound* over the trees' leaves (``search.JointSearch``).  UAVs
+   are fixed one at a time.  For a partial assignment, every term of (7) is bounded
+   from above by replacing the free UAVs' QoS with their elementwise maxima over
+   their feasible sequences and their effort with its minimum (each term is
+   non-decreasing in every QoS value).  A branch whose bound is below the best
+   value found is cut; constraint (3) is checked for every pair of UAVs before a
+   branch is extended (and, for the last UAV, in order of value until the first
+   feasible one).
+4. *Ties* are broken deterministically: among sequences of equal value (within
+   1e-12 relative, which absorbs round-off) the one whose tuple of per-UAV sequence
+   indices is lexicographically smallest wins, a UAV's sequences being numbered
+   lexicographically by their inputs' indices in set (8) (``uav.control_set``) and the
+   tuple taken in the search's UAV order (``JointSearch.search_order``, which depends
+   on the instance: same scenario and seed, same choice).
+"""
+
+
+from __future__ import annotations
+
+import dataclasses
+import time
+
+import numpy as np
+
+from ...model.objective import combine
+from ...model.terrain import Terrain
+from ...model.uav import (
+    UavState,
+    control_set,
+    hover_index,
+    state_violations,
+    step,
+    substeps,
+)
+from ..base import (
+    Observation,
+    PlannerError,
+    PlanningProblem,
+    PlanResult,
+    SearchCounters,
+)
+from .search import (
+    GROUPED_FROM,
+    JointSearch,
+    NodeBound,
+    optimistic_frontier,
+    tie_tolerance,
+)
+from .tree import Targets, TreeBuilder, UavTree, build_tree, node_qos
+
+__all__ = ["MpcPlanner", "JointSearch", "Targets", "UavTree", "build_tree"]
+
+#: the least horizon N at which the trees are cut against the N - 1 solution
+#: (measured, benchmarks/planner_table.py: below it the shorter plan costs more than it saves)
+DEEPEN_FROM = 3
+#: the known solution is improved to the best one hovering from there on before each of
+#: the last RAISE_LEVELS levels (measured: before earlier levels it costs more than it saves)
+RAISE_LEVELS = 2
+
+
+class MpcPlanner:
+    """OS + MPC (the paper's planner): the exact optimum of the quantised problem."""
+
+    name = "mpc"
+
+    def __init__(self, problem: PlanningProblem, terrain: Terrain, deepen_from: int = DEEPEN_FROM,
+                 grouped_from: int = GROUPED_FROM) -> None:
+        """``deepen_from``: the least N at which the trees are cut against the shorter
+        horizon's solution; ``grouped_from``: see ``JointSearch.last_is_large`` (the oracle
+        tests lower both to cover those paths on small cases)."""
+        self.deepen_from = max(2, deepen_from)
+        self.grouped_from = grouped_from
+        self.problem = problem
+        self.terrain = terrain
+        self.controls = control_set(problem.limits, problem.planner.levels)
+        self.n_sub = substeps(problem.planner.h, problem.limits, problem.constraints, terrain)
+        self._shorter: MpcPlanner | None = None  # the same planner over N - 1 steps
+
+    def plan(self, observation: Observation) -> PlanResult:
+        started = time.perf_counter()
+        sc = self.problem
+        state = observation.uavs
+        broken = state_violations(state, self.terrain, sc.constraints)
+        if broken:
+            raise PlannerError(f"t={observation.time:.2f} s: current state infeasible: {broken[0]}")
+        targets = Targets.from_observation(observation)
+        K = len(state.x)
+        known, shorter = self._known_solution(observation, targets)
+        if known is None:
+            trees = [build_tree(state[i], self.controls, sc, self.terrain, targets, self.n_sub) for i in range(K)]
+            start = [self._hover_leaf(t) for t in trees]
+        else:
+            trees, paths = self._grow_against(state, targets, observation, *known)
+            start = [self._leaf_of(t, path) for t, path in zip(trees, paths)]
+        search = JointSearch(trees, targets, observation.sample_weights, sc, start, self.n_sub, self.grouped_from)
+        search.incumbent()
+        order = search.search_order()
+        if order != sorted(order):
+            search = search.permuted(order)
+        search.run([])
+        leaves = [0] * len(order)
+        for pos, i in enumerate(order):
+            leaves[i] = search.best[pos]
+        return self._result(trees, search, tuple(leaves), state, started, shorter)
+
+    def _grow_against(self, state: UavState, targets: Targets, observation: Observation, paths: list, value: float):
+        """All UAVs' trees grown level by level, each new level cut by ``NodeBound``
+        against the best known solution (``paths``, ``value``), the other UAVs entering
+        through their current frontiers.  Before each of the last levels the known
+        solution is improved to the best one that hovers from there on (an exact joint
+        search over the frontiers).  Returns the trees and the paths of the best known
+        solution."""
+        floor = value - tie_tolerance(value)
+        sc = self.problem
+        K = len(state.x)
+        times = observation.sample_times
+        builders = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets, self.n_sub) for i in range(K)]
+        frontiers = JointSearch([optimistic_frontier(b, times) for b in builders], targets,
+                                observation.sample_weights, sc, [0] * K, self.n_sub)
+        N = sc.planner.N
+        hover = hover_index(self.controls)
+        for level in range(N):
+            if level >= N - RAISE_LEVELS and level > 0:  # raise the floor: the best solution hovering
+                hovering = [self._hover_rest(b) for b in builders]
+                search = JointSearch(hovering, targets, observation.sample_weights, sc,
+                                     [self._leaf_of(t, np.append(p[:level], [hover] * (N - level)))
+                                      for t, p in zip(hovering, paths)], self.n_sub)
+                search.incumbent()
+                search.run([])
+                if search.best_value > value:
+                    value = search.best_value
+                    floor = value - tie_tolerance(value)
+                    paths = [t.leaf_controls[leaf] for t, leaf in zip(hovering, search.best)]
+            for i, builder in enumerate(builders):
+                builder.expand(NodeBound(frontiers, i, floor, times))
+                frontiers.replace_tree(i, optimistic_frontier(builder, times))
+        return [b.tree() for b in builders], paths
+
+    def _hover_rest(self, builder: TreeBuilder) -> UavTree:
+        """A tree grown to some levels, each node followed by hovering to the end: N-step
+        sequences that keep (2)-(4) (the state stays where the node left it)."""
+        sc, tree = self.problem, builder.tree()
+        N, sps = sc.planner.N, sc.planner.samples_per_step
+        n, rest = len(tree.leaf_effort), N - builder.level
+        position = builder.ends.position()
+        later = np.stack([node_qos(position, builder.targets.sample(s, self.terrain), self.terrain, sc.cone_angle,
+                                   sc.objective.c) for s in range(builder.level * sps, N * sps)], axis=1)
+        ends = np.column_stack([builder.ends.x, builder.ends.y, builder.ends.z, builder.ends.heading])
+        return UavTree(np.column_stack([tree.leaf_controls, np.full((n, rest), hover_index(self.controls))]),
+                       np.concatenate([tree.leaf_qos, later], axis=1), tree.leaf_effort,
+                       np.vstack([tree.leaf_nodes, np.tile(np.arange(n), (rest, 1))]),
+                       np.concatenate([tree.leaf_starts, np.repeat(ends[:, None], rest, axis=1)], axis=1),
+                       np.concatenate([tree.leaf_inputs, np.zeros((n, rest, 3))], axis=1), 0, 0, 0)
+
+    def _known_solution(self, observation: Observation, targets: Targets):
+        """A feasible joint solution and its value (7), to cut the trees against: the
+        optimum over N - 1 steps (this planner, recursively) followed by the best last
+        inputs (hovering last keeps (2)-(4), so one exists).  None below ``deepen_from``.
+        Also returns the shorter plan's result (for its counters)."""
+        sc = self.problem
+        N, sps = sc.planner.N, sc.planner.samples_per_step
+        if N < self.deepen_from:
+            return None, None
+        if self._shorter is None:
+            self._shorter = MpcPlanner(sc.with_horizon(N - 1),
+                                       self.terrain, self.deepen_from, self.grouped_from)
+        S = (N - 1) * sps
+        cut = dataclasses.replace(
+            observation, sample_times=observation.sample_times[:S], sample_weights=observation.sample_weights[:S],
+            predictions=tuple(dataclasses.replace(p, positions=p.positions[:, :S + 1]) for p in observation.predictions))
+        result = self._shorter.plan(cut)
+        prefixes = [self._indices(result.sequence[i]) for i in range(len(observation.uavs.x))]
+        return self._best_extension(observation, targets, prefixes), result
+
+    def _best_extension(self, observation: Observation, targets: Targets, prefixes: list[np.ndarray]):
+        """The best joint solution that follows the given N - 1 inputs per UAV and then
+        any last input (an exact search over those b^K sequences; hovering last is one of
+        them and feasible).  Returns the per-UAV input paths and the value (7)."""
+        sc = self.problem
+        N = sc.planner.N
+
+        def on_prefix(prefix):
+            return lambda k, qos, effort, ends, path: (np.ones(len(effort), dtype=bool) if k == N - 1
+                                                        else path[:, k] == prefix[k])
+
+        trees = [build_tree(observation.uavs[i], self.controls, sc, self.terrain, targets, self.n_sub,
+                            on_prefix(prefix)) for i, prefix in enumerate(prefixes)]
+        hover = hover_index(self.controls)
+        start = [self._leaf_of(t, np.append(prefix, hover)) for t, prefix in zip(trees, prefixes)]
+        search = JointSearch(trees, targets, observation.sample_weights, sc, start, self.n_sub)
+        search.incumbent()
+        search.run([])
+        paths = [trees[i].leaf_controls[leaf] for i, leaf in enumerate(search.best)]
+        return paths, search.best_value
+
+    def _indices(self, sequence) -> np.ndarray:
+        """Indices in set (8) of one UAV's inputs (N,)."""
+        c = self.controls
+        return np.array([int(np.flatnonzero((c.v == v) & (c.omega == w) & (c.u == u))[0])
+                         for v, w, u in zip(sequence.v, sequence.omega, sequence.u)], dtype=np.intp)
+
+    def _leaf_of(self, tree: UavTree, path: np.ndarray) -> int:
+        rows = np.flatnonzero((tree.leaf_controls == path).all(axis=1))
+        if len(rows) == 0:
+            raise PlannerError("the known solution was cut from the tree (a bug in the node bound)")
+        return int(rows[0])
+
+    def _hover_leaf(self, tree: UavTree) -> int:
+        """The leaf that hovers for all N steps (feasible whenever the start is)."""
+        h = hover_index(self.controls)
+        rows = np.flatnonzero((tree.leaf_controls == h).all(axis=1))
+        if len(rows) == 0:
+            raise PlannerError("hovering is infeasible from a feasible state (a bug in the constraint checks)")
+        return int(rows[0])
+
+    def _result(self, trees, search: JointSearch, leaves: tuple[int, ...], state: UavState,
+                started: float, shorter: PlanResult | None) -> PlanResult:
+        sc = self.problem
+        idx = np.array([trees[i].leaf_controls[leaf] for i, leaf in enumerate(leaves)])  # (K, N)
+        seq = self.controls[idx]
+        xs = [state]
+        for k in range(sc.planner.N):
+            xs.append(step(xs[-1], seq[:, k], sc.planner.h))
+        predicted = UavState(*(np.stack([getattr(s, f) for s in xs], axis=1) for f in ("x", "y", "z", "heading")))
+        terms = self._terms(trees, search, leaves)
+        before = shorter.counters if shorter is not None else SearchCounters()
+        counters = SearchCounters(
+            expanded=sum(t.expanded for t in trees) + search.expanded + before.expanded,
+            pruned_altitude=sum(t.pruned_altitude for t in trees) + before.pruned_altitude,
+            pruned_separation=search.pruned_separation + before.pruned_separation,
+            pruned_terrain=sum(t.pruned_terrain for t in trees) + before.pruned_terrain,
+            pruned_bound=search.pruned_bound + sum(t.pruned_bound for t in trees) + before.pruned_bound,
+            wall_time=time.perf_counter() - started)
+        gap = max(0.0, search.open_bound - search.best_value)
+        return PlanResult(seq, predicted, objective=search.best_value, terms=terms, counters=counters, gap=gap)
+
+    def _terms(self, trees, search: JointSearch, leaves) -> tuple[float, float, float]:
+        q = np.max([trees[i].leaf_qos[leaf] for i, leaf in enumerate(leaves)], axis=0)
+        V = np.einsum("sh,s->h", q, search.w)
+        B = np.sum([np.einsum("sh,s->h", trees[i].leaf_qos[leaf], search.w) for i, leaf in enumerate(leaves)], axis=0)
+        Vj, Bj = search.per_vehicle(V, B)
+        effort = sum(trees[i].leaf_effort[leaf] for i, leaf in enumerate(leaves))
+        t = combine(Vj, Bj, effort, search.beta, search.gamma)
+        return float(t.coverage), float(t.pairwise), float(t.energy)

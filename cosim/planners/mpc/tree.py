@@ -1,0 +1,288 @@
+"""One UAV's tree of input sequences for the MPC search, and the targets it looks at.
+
+``build_tree`` expands a UAV's sequences from set (8) level by level, cutting the
+nodes whose piece breaks (2) or (4) and, when given a ``NodeFilter``, the nodes
+whose every continuation is provably no better than a known solution; each node's
+QoS towards every hypothesis is computed at its samples.  ``reachable_qos_bound``
+bounds the QoS a UAV can achieve at later samples from where it can fly by then.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from ...model.objective import qos
+from ...model.terrain import Terrain
+from ...model.uav import Control, UavState, altitude_ok, step
+from ...model.visibility import in_cone, lift_to_surface
+from ..base import Observation, PlanningProblem
+from .kernels import pieces_clear_of_terrain
+
+
+@dataclass(frozen=True, eq=False)
+class Targets:
+    """All hypotheses of all vehicles at the objective's samples, flat.
+
+    positions (S, H, 3) [m]; weights (H,); vehicle j's hypotheses are the contiguous
+    block starting at ``starts[j]`` (L vehicles, H hypotheses in all).
+    """
+
+    positions: np.ndarray
+    weights: np.ndarray
+    starts: np.ndarray
+    _samples: dict = field(default_factory=dict, repr=False)
+
+    @property
+    def count(self) -> int:
+        return len(self.weights)
+
+    def sample(self, s: int, terrain: Terrain) -> "TargetSample":
+        """The distinct targets of sample s and their sight-line end points (cached)."""
+        if s not in self._samples:
+            unique, inverse = unique_rows(self.positions[s])
+            self._samples[s] = TargetSample(unique, inverse, lift_to_surface(unique, terrain))
+        return self._samples[s]
+
+    @staticmethod
+    def from_observation(obs: Observation) -> "Targets":
+        S = len(obs.sample_times)
+        blocks = [np.swapaxes(p.positions[:, 1:], 0, 1) for p in obs.predictions]  # (S, n_j, 3)
+        positions = np.concatenate(blocks, axis=1) if blocks else np.zeros((S, 0, 3))
+        weights = np.concatenate([np.maximum(p.weights, 0.0) for p in obs.predictions]) if blocks else np.zeros(0)
+        counts = [p.count for p in obs.predictions]
+        starts = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.intp) if counts else np.zeros(0, np.intp)
+        return Targets(positions, weights, starts)
+
+
+@dataclass(frozen=True, eq=False)
+class TargetSample:
+    """One sample's distinct target positions (U, 3) [m], the index of each hypothesis'
+    position among them (H,), and the positions lifted onto the DEM (U, 3) [m]."""
+
+    unique: np.ndarray
+    inverse: np.ndarray
+    lifted: np.ndarray
+
+    @property
+    def count(self) -> int:
+        return len(self.inverse)
+
+
+@dataclass(frozen=True, eq=False)
+class UavTree:
+    """The feasible part of one UAV's tree after N levels.
+
+    Per leaf (a feasible sequence of N inputs): its control indices (n, N), its
+    QoS towards every hypothesis at every sample (n, S, H), its integrated effort
+    [(m/s + rad/s) s] (n,), and, per level, the index of its node at that level
+    (N, n).  For the checks of (3), each leaf's piece start states (n, N, 4: x, y, z,
+    heading) and inputs (n, N, 3: v, omega, u).
+    """
+
+    leaf_controls: np.ndarray
+    leaf_qos: np.ndarray
+    leaf_effort: np.ndarray
+    leaf_nodes: np.ndarray
+    leaf_starts: np.ndarray
+    leaf_inputs: np.ndarray
+    expanded: int
+    pruned_altitude: int
+    pruned_terrain: int
+    pruned_bound: int = 0
+
+
+def node_qos(positions: np.ndarray, sample: "TargetSample", terrain: Terrain, cone_angle: float, c: float):
+    """Lc of observers (M, 3) towards the targets of one sample: (M, H).
+
+    Each distinct pair of positions is evaluated once: hypotheses coincide until
+    their routes branch, and tree nodes coincide when their climb inputs differ
+    only in order (same x, y and the same sum of climbs).
+    """
+    if sample.count == 0:
+        return np.zeros((len(positions), 0))
+    observers, back = unique_rows(positions)
+    cone = in_cone(observers, sample.unique, cone_angle)
+    distance = np.linalg.norm(observers[:, None, :] - sample.unique[None, :, :], axis=-1)
+    seen = np.zeros_like(cone)
+    if cone.any():
+        i, j = np.nonzero(cone)
+        seen[i, j] = terrain.line_of_sight(observers[i], sample.lifted[j])
+    return qos(seen, distance, c)[back][:, sample.inverse]
+
+
+def unique_rows(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Distinct rows of a 2D array and, for each row, the index of its distinct row
+    (np.unique(axis=0) without its slow structured sort)."""
+    order = np.lexsort(a.T[::-1])
+    ranked = a[order]
+    new = np.ones(len(a), dtype=bool)
+    new[1:] = np.any(ranked[1:] != ranked[:-1], axis=1)
+    group = np.cumsum(new) - 1
+    inverse = np.empty(len(a), dtype=np.intp)
+    inverse[order] = group
+    return ranked[new], inverse
+
+
+#: children evaluated at once when a level grows (bounds the memory of the widest level)
+CHILDREN_PER_CHUNK = 200_000
+
+NodeFilter = Callable[[int, np.ndarray, np.ndarray, UavState, np.ndarray], np.ndarray]
+
+
+def build_tree(start: UavState, controls: Control, problem: PlanningProblem, terrain: Terrain, targets: Targets,
+               n_sub: int, node_filter: NodeFilter | None = None) -> UavTree:
+    """Expand one UAV's tree level by level, cutting nodes that break (2) or (4)
+    (and those ``node_filter`` drops, see ``TreeBuilder.expand``)."""
+    builder = TreeBuilder(start, controls, problem, terrain, targets, n_sub)
+    while builder.level < problem.planner.N:
+        builder.expand(node_filter)
+    return builder.tree()
+
+
+class TreeBuilder:
+    """One UAV's tree, grown one level at a time (``expand``), so that the trees of
+    all UAVs can be cut against each other's frontiers as they grow.
+
+    State: the frontier nodes (the ``level`` deepest, all feasible so far) with their
+    end states, QoS at the samples so far (n, level sps, H), effort so far (n,), input
+    indices (n, level) and, per level, each node's index at that level.
+    """
+
+    def __init__(self, start: UavState, controls: Control, problem: PlanningProblem, terrain: Terrain,
+                 targets: Targets, n_sub: int) -> None:
+        self.controls, self.problem, self.terrain, self.targets, self.n_sub = controls, problem, terrain, targets, n_sub
+        self.ends = UavState(*(np.atleast_1d(a).astype(float) for a in (start.x, start.y, start.z, start.heading)))
+        self.qos = np.zeros((1, 0, targets.count))
+        self.effort = np.zeros(1)
+        self.path = np.zeros((1, 0), dtype=np.intp)
+        self.nodes = np.zeros((1, 0), dtype=np.intp)
+        self.level_starts: list[np.ndarray] = []
+        self.level_controls: list[np.ndarray] = []
+        self.expanded = self.pruned_altitude = self.pruned_terrain = self.pruned_bound = 0
+
+    @property
+    def level(self) -> int:
+        return self.path.shape[1]
+
+    def expand(self, node_filter: NodeFilter | None = None) -> None:
+        """Add the next level: every input of set (8) from every frontier node, keeping
+        the children whose piece keeps (2) and (4) and, when given, that
+        ``node_filter(k, qos, effort, ends, path)`` keeps (k the new level's index; the
+        children's QoS at the samples so far, effort so far, end states, input indices).
+        With a filter, (4) is checked on the children it keeps only (``pruned_terrain``
+        then counts those)."""
+        b = len(self.controls.v)
+        per_chunk = max(1, CHILDREN_PER_CHUNK // b)  # bounded memory: children in chunks of parents
+        parts = [self._children(np.arange(lo, min(lo + per_chunk, len(self.ends.x))), node_filter)
+                 for lo in range(0, len(self.ends.x), per_chunk)]
+        src, ends = (UavState(*(np.concatenate([getattr(part[i], f) for part in parts])
+                                for f in ("x", "y", "z", "heading"))) for i in (0, 2))
+        ctl = Control(*(np.concatenate([getattr(part[1], f) for part in parts]) for f in ("v", "omega", "u")))
+        rows, qos, effort, path = (np.concatenate([part[i] for part in parts]) for i in range(3, 7))
+        self.nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
+        self.level_starts.append(np.column_stack([src.x, src.y, src.z, src.heading]))
+        self.level_controls.append(np.column_stack([ctl.v, ctl.omega, ctl.u]))
+        self.ends, self.qos, self.effort, self.path = ends, qos, effort, path
+
+    def _children(self, parents: np.ndarray, node_filter: NodeFilter | None):
+        """The surviving children of some frontier nodes: their piece start states,
+        inputs, end states, parent rows, QoS so far, effort so far, input indices."""
+        sc, terrain, targets = self.problem, self.terrain, self.targets
+        h, sps = sc.planner.h, sc.planner.samples_per_step
+        k = self.level
+        b = len(self.controls.v)
+        rep = np.repeat(parents, b)
+        ctl_idx = np.tile(np.arange(b), len(parents))
+        src = self.ends[rep]
+        ctl = self.controls[ctl_idx]
+        ends = step(src, ctl, h)
+        alt = altitude_ok(ends, sc.constraints)
+        self.expanded += len(rep)
+        self.pruned_altitude += int((~alt).sum())
+        keep = np.flatnonzero(alt)
+        if node_filter is None:  # (4) first: every survivor's QoS is needed
+            keep = keep[self._clear_of_terrain(src[keep], ctl[keep])]
+        src, ctl, ends = src[keep], ctl[keep], ends[keep]
+        q = np.empty((len(keep), sps, targets.count))
+        for s, off in enumerate(h * np.arange(1, sps + 1) / sps):
+            pos = step(src, ctl, off).position() if s < sps - 1 else ends.position()
+            q[:, s] = node_qos(pos, targets.sample(k * sps + s, terrain), terrain, sc.cone_angle, sc.objective.c)
+        rows = rep[keep]
+        qos = np.concatenate([self.qos[rows], q], axis=1)
+        effort = self.effort[rows] + h * ctl.effort()
+        path = np.concatenate([self.path[rows], ctl_idx[keep, None]], axis=1)
+        if node_filter is not None and len(keep):
+            # the bound first, (4) on the nodes it keeps: the same survivors, fewer checks
+            alive = np.flatnonzero(node_filter(k, qos, effort, ends, path))
+            self.pruned_bound += len(keep) - len(alive)
+            alive = alive[self._clear_of_terrain(src[alive], ctl[alive])]
+            src, ctl, ends, rows = src[alive], ctl[alive], ends[alive], rows[alive]
+            qos, effort, path = qos[alive], effort[alive], path[alive]
+        return src, ctl, ends, rows, qos, effort, path
+
+    def _clear_of_terrain(self, src: UavState, ctl: Control) -> np.ndarray:
+        """(4) along each piece (compiled continuous check); counts the cut ones."""
+        terrain, sc = self.terrain, self.problem
+        ok = pieces_clear_of_terrain(
+            np.column_stack([src.x, src.y, src.z, src.heading]), np.column_stack([ctl.v, ctl.omega, ctl.u]),
+            sc.planner.h, self.n_sub, terrain.heights, float(terrain.x0), float(terrain.y0), float(terrain.dx),
+            float(terrain.dy), terrain.max_slope, sc.constraints.terrain_margin)
+        self.pruned_terrain += int((~ok).sum())
+        return ok
+
+    def tree(self) -> UavTree:
+        """The frontier as leaves (after N levels: the UAV's feasible sequences)."""
+        nodes = self.nodes.T
+        levels = range(self.level)
+        leaf_starts = np.stack([self.level_starts[k][nodes[k]] for k in levels], axis=1) if self.level \
+            else np.zeros((len(self.effort), 0, 4))
+        leaf_inputs = np.stack([self.level_controls[k][nodes[k]] for k in levels], axis=1) if self.level \
+            else np.zeros((len(self.effort), 0, 3))
+        return UavTree(self.path, self.qos, self.effort, nodes.copy(), leaf_starts, leaf_inputs, self.expanded,
+                       self.pruned_altitude, self.pruned_terrain, self.pruned_bound)
+
+
+def reachable_qos_bound(states: UavState, delays: np.ndarray, targets: np.ndarray, v_max: float,
+                        omega_max: float, u_max: float, z_min: float, z_max: float, cone_angle: float,
+                        c: float) -> np.ndarray:
+    """Upper bound of Lc over every point a UAV in ``states`` (M) can reach ``delays``
+    (F,) [s] later, towards ``targets`` (F, H, 3): (M, F, H).
+
+    In a time d the UAV's displacement is a positive combination of headings within
+    omega_max d of its heading, at most v_max d long: it lies in the circular sector
+    of that radius and half-angle (the disc once the half-angle reaches pi/2), and its
+    altitude in [max(z_min, z - u_max d), min(z_max, z + u_max d)].  A target that no
+    such point has in its cone (5) gets -c (unseen, exactly); any other gets 1/d_min,
+    d_min being the least distance from that set to the target (no sight line can be
+    closer), with the floor 1e-9 of ``objective.qos``.
+    """
+    d = np.asarray(delays, dtype=float)[None, :, None]                  # (1, F, 1)
+    x, y, z = (a[:, None, None] for a in (states.x, states.y, states.z))
+    heading = states.heading[:, None, None]
+    tx, ty, tz = targets[None, ..., 0], targets[None, ..., 1], targets[None, ..., 2]
+    radius = v_max * d
+    half = omega_max * d
+    dx, dy = tx - x, ty - y
+    rho = np.hypot(dx, dy)
+    off = np.abs(np.angle(np.exp(1j * (np.arctan2(dy, dx) - heading))))  # angle from the heading, [0, pi]
+    inside = (off <= half) | (half >= np.pi / 2)
+    near = np.where(inside, np.maximum(rho - radius, 0.0), 0.0)
+    if not inside.all():  # distance to the nearer edge of the sector (a segment from the UAV)
+        edge = np.minimum(_segment_distance(dx, dy, heading + half, radius),
+                          _segment_distance(dx, dy, heading - half, radius))
+        near = np.where(inside, near, edge)
+    z_hi = np.minimum(z_max, z + u_max * d)
+    z_lo = np.maximum(z_min, z - u_max * d)
+    possible = near <= (z_hi - tz) * np.tan(cone_angle / 2)
+    d_min = np.hypot(near, np.maximum(z_lo - tz, 0.0))
+    return np.where(possible, 1.0 / np.maximum(d_min, 1e-9), -c)
+
+
+def _segment_distance(px, py, angle, length):
+    """Distance from points (px, py) to the segment from the origin along ``angle``."""
+    ux, uy = np.cos(angle), np.sin(angle)
+    along = np.clip(px * ux + py * uy, 0.0, length)
+    return np.hypot(px - along * ux, py - along * uy)

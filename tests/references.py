@@ -1,0 +1,125 @@
+"""Plain reference implementations that compiled or optimised code is tested against.
+
+Each is the obviously correct version, written for reading, not speed; the tests
+compare the package's fast paths with them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cosim.model.objective import combine
+
+
+def min_clearance_reference(terrain, a, b, chunk: int = 8192) -> np.ndarray:
+    """``min_clearance`` in plain numpy (the reference the compiled kernel is tested against)."""
+    a = np.asarray(a, dtype=float).reshape(-1, 3)
+    b = np.asarray(b, dtype=float).reshape(-1, 3)
+    out = np.empty(len(a))
+    for s in range(0, len(a), chunk):
+        out[s:s + chunk] = _min_clearance_block(terrain, a[s:s + chunk], b[s:s + chunk])
+    return out
+
+
+
+def _min_clearance_block(terrain, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    ny, nx = terrain.heights.shape
+    gax = (a[:, 0] - terrain.x0) / terrain.dx
+    gay = (a[:, 1] - terrain.y0) / terrain.dy
+    gbx = (b[:, 0] - terrain.x0) / terrain.dx
+    gby = (b[:, 1] - terrain.y0) / terrain.dy
+    cuts = [np.zeros((len(a), 1)), np.ones((len(a), 1))]
+    for ga, gb in ((gax, gbx), (gay, gby)):
+        n = np.abs(np.floor(gb) - np.floor(ga)).astype(np.intp)
+        n_max = int(n.max(initial=0))
+        if n_max == 0:
+            continue
+        k = np.arange(1, n_max + 1)[None, :]
+        up = gb > ga
+        lines = np.where(up[:, None], np.floor(ga)[:, None] + k, np.ceil(ga)[:, None] - k)
+        span = gb - ga
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (lines - ga[:, None]) / span[:, None]
+        t = np.where((k <= n[:, None]) & (t > 0) & (t < 1), t, 1.0)
+        cuts.append(t)
+    t = np.sort(np.concatenate(cuts, axis=1), axis=1)
+    t0, t1 = t[:, :-1], t[:, 1:]
+    tm = 0.5 * (t0 + t1)
+    qx = (gbx - gax)[:, None]
+    qy = (gby - gay)[:, None]
+    i, j = terrain._cell(gax[:, None] + qx * tm, gay[:, None] + qy * tm)
+    h = terrain.heights
+    A = h[j, i]
+    B = h[j, i + 1] - A
+    C = h[j + 1, i] - A
+    D = h[j + 1, i + 1] - h[j, i + 1] - h[j + 1, i] + A
+    px = gax[:, None] - i
+    py = gay[:, None] - j
+    dz = (b[:, 2] - a[:, 2])[:, None]
+    c0 = a[:, 2][:, None] - (A + B * px + C * py + D * px * py)
+    c1 = dz - (B * qx + C * qy + D * (px * qy + py * qx))
+    c2 = -D * qx * qy
+    f0 = c0 + c1 * t0 + c2 * t0 * t0
+    f1 = c0 + c1 * t1 + c2 * t1 * t1
+    piece_min = np.minimum(f0, f1)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        tv = -c1 / (2 * c2)
+        interior = (c2 > 0) & (tv > t0) & (tv < t1)
+        fv = c0 + c1 * tv + c2 * tv * tv
+    piece_min = np.where(interior, np.minimum(piece_min, fv), piece_min)
+    result = piece_min.min(axis=1)
+    inside = terrain.contains(a[:, 0], a[:, 1]) & terrain.contains(b[:, 0], b[:, 1])
+    return np.where(inside, result, -np.inf)
+
+
+
+def search_values_reference(search, assignment: list, m: int, cands: np.ndarray) -> np.ndarray:
+    """``values`` in plain numpy (the definition the kernels are tested against).
+
+    Three valid bounds, the smallest is kept (each term of (7) is non-decreasing
+    in every QoS value, and the aggregations are monotone):
+    (a) the free UAVs' QoS replaced by their elementwise maxima, efforts by minima;
+    (b) max(a, b) <= b + (a + c)^+ for b >= -c, so each vehicle's term is at most
+        what one free UAV f alone achieves for it, plus the most the other free
+        UAVs could add on top of any view (their largest sum of (q + c)^+), plus what
+        the fixed UAVs add;
+    (c) min_r (x_r + y_r) <= min_r x_r + max_r y_r: the free UAVs' pairwise terms
+        and efforts bounded together, per UAV.
+    """
+    trees = search.trees
+    S, H = trees[0].leaf_qos.shape[1:]
+    fixed = [(i, leaf) for i, leaf in enumerate(assignment) if i != m and leaf is not None]
+    free = [i for i, leaf in enumerate(assignment) if i != m and leaf is None]
+    if not free:
+        return search.exact(fixed, m, cands)
+    q_own = trees[m].leaf_qos[cands]                                   # (M, S, H)
+    b_own = search.pairwise[m][cands]
+    e_own = trees[m].leaf_effort[cands]
+    for i, leaf in fixed:
+        q_own = np.maximum(q_own, trees[i].leaf_qos[leaf])
+        b_own = b_own + search.pairwise[i][leaf]
+        e_own = e_own + trees[i].leaf_effort[leaf]
+    q = q_own
+    B = b_own
+    e = e_own
+    for i in free:
+        q = np.maximum(q, search.q_max[i])
+        B = B + search.b_max[i]
+        e = e + search.e_min[i]
+    V = np.einsum("msh,s->mh", q, search.w)
+    Vj, Bj = search.per_vehicle(V, B)
+    if free and Vj.shape[-1]:                                          # bound (b)
+        gain = np.einsum("msh,s->mh", np.maximum(q_own + search.c, 0.0), search.w)
+        extra = search.best_per_vehicle(gain) if search.agg == "worst" else search.per_vehicle(gain, gain)[0]
+        # one free UAV f alone, the others' most possible gains on top of it
+        gains = sum(search.gain_max[i] for i in free)
+        alone = np.min([search.alone[f] + gains - search.gain_max[f] for f in free], axis=0)
+        Vj = np.minimum(Vj, alone + extra)
+    value = combine(Vj, Bj, e, search.beta, search.gamma).total
+    if free:                                                           # bound (c)
+        _, Bj_own = search.per_vehicle(V, b_own)
+        cover = Vj.min(axis=-1) if Vj.shape[-1] else np.zeros(len(cands))
+        other = cover + search.beta * Bj_own.sum(axis=-1) - search.gamma * e_own + sum(search.own_max[i] for i in free)
+        value = np.minimum(value, other)
+    return value
+
