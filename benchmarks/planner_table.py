@@ -30,12 +30,12 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from cosim.planners.mpc import MpcPlanner  # noqa: E402
-from cosim.planners.tracking import VoronoiPlanner  # noqa: E402
 from cosim.app.run import prepare  # noqa: E402
 from cosim.config.scenario import InitialUav  # noqa: E402
-from cosim.sim.loop import run  # noqa: E402
 from cosim.model.uav import QuantisationLevels  # noqa: E402
+from cosim.planners.mpc import MpcPlanner  # noqa: E402
+from cosim.planners.tracking import VoronoiPlanner  # noqa: E402
+from cosim.sim.loop import run  # noqa: E402
 
 #: line: (lu, lv, lw, N, paper seconds per step)
 TABLE_I = {1: (1, 1, 1, 3, 0.0072), 2: (1, 1, 1, 4, 0.44), 3: (1, 1, 1, 5, 3.08), 4: (2, 1, 1, 3, 0.15),

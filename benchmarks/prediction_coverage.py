@@ -32,8 +32,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from cosim.traffic.predict import RoutePredictor  # noqa: E402
 from cosim.config.scenario import load_scenario  # noqa: E402
+from cosim.traffic.predict import RoutePredictor  # noqa: E402
 from cosim.traffic.session import TrafficSession  # noqa: E402
 
 

@@ -21,8 +21,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from cosim.config.sweep import load_sweep  # noqa: E402
 from cosim.app.sweep import run_sweep  # noqa: E402
+from cosim.config.sweep import load_sweep  # noqa: E402
 
 TIMING = {"wall_time", "worker", "planner_time_mean", "planner_time_max"}
 

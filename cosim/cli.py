@@ -18,7 +18,7 @@ from .app.experiments import run_experiments
 from .app.run import execute, prepare
 from .app.sweep import run_sweep
 from .app.sweep_report import draw_figures, write_summary
-from .config.paths import default_scenario
+from .config.scenario import default_scenario
 from .config.sweep import load_sweep
 from .errors import InputError
 from .planners import PLANNERS

@@ -18,8 +18,8 @@ import tempfile
 from pathlib import Path
 
 import cosim  # noqa: F401  (pins PROJ to rasterio's database)
-from cosim.traffic import roads
 from cosim.model.dem import generate_hills, load_dem, save_geotiff
+from cosim.traffic import roads
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -8,16 +8,15 @@ from collections import defaultdict
 import numpy as np
 import pytest
 
-from cosim.traffic.information import InformationModel
-from cosim.planners import PlanResult
 from cosim.config.scenario import load_scenario
-from cosim.sim.loop import run
 from cosim.model.dem import load_dem, save_geotiff
 from cosim.model.terrain import Terrain
-from cosim.observers.rundir import prepare_run_dir
-from cosim.observers.trace import TraceWriter
-from cosim.traffic.sumo_files import VehicleState
 from cosim.model.uav import Control, UavState, step
+from cosim.observers.trace import TraceWriter, prepare_run_dir
+from cosim.planners import PlanResult
+from cosim.sim.loop import run
+from cosim.traffic.information import InformationModel
+from cosim.traffic.sumo_files import VehicleState
 
 from . import tiny_networks as nets
 from .conftest import NETWORKS, read_csv, run_cli

@@ -7,17 +7,27 @@ import itertools
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
+from cosim.config.scenario import load_scenario
+from cosim.model.terrain import Terrain
+from cosim.model.uav import (
+    UavState,
+    altitude_ok,
+    control_set,
+    sample_piece,
+    separation_ok,
+    state_violations,
+    step,
+    substeps,
+    terrain_ok,
+)
+from cosim.model.visibility import sight
 from cosim.planners import Observation, PlannerError
 from cosim.planners.mpc import DEEPEN_FROM, MpcPlanner
 from cosim.planners.mpc.search import GROUPED_FROM
 from cosim.traffic.predict import VehiclePrediction
-from cosim.config.scenario import load_scenario
-from cosim.model.terrain import Terrain
-from cosim.model.uav import (UavState, altitude_ok, control_set, sample_piece, separation_ok, state_violations, step,
-                       substeps, terrain_ok)
-from cosim.model.visibility import sight
 
 from .conftest import HILLS
 from .references import search_values_reference
@@ -276,9 +286,9 @@ def test_node_budget_reports_a_true_optimality_gap():
 @given(seed=st.integers(0, 10**6))
 def test_full_mpc_runs_never_break_the_constraints(seed, tmp_path_factory):
     """Property: over random terrains and initial states, whole closed-loop MPC runs keep (2)-(4)."""
+    from cosim.model.dem import generate_hills, save_geotiff
     from cosim.observers.metrics import MetricsObserver
     from cosim.sim.loop import run
-    from cosim.model.dem import generate_hills, save_geotiff
 
     from .test_information import straight_scenario
 
@@ -375,8 +385,8 @@ def test_reachable_qos_bound_dominates_every_reachable_view(seed):
     random inputs changing every 0.1 s) never get a better Lc (1/d in the cone, line of sight
     ignored; -c outside) than the bound, towards random targets and targets just below
     points the UAVs reach (where the bound is tight)."""
-    from cosim.planners.mpc.tree import reachable_qos_bound
     from cosim.model.uav import Control
+    from cosim.planners.mpc.tree import reachable_qos_bound
 
     rng = np.random.default_rng(seed)
     lim, con = BASE.limits, BASE.constraints

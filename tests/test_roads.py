@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cosim.traffic import roads
 from cosim.errors import InputError
 from cosim.model.dem import load_dem
+from cosim.traffic import roads
 
 from . import tiny_networks
 from .conftest import NETWORKS, ROOT, tilted_plane

@@ -9,13 +9,12 @@ from collections import defaultdict
 import numpy as np
 import pytest
 
-from cosim.traffic import roads
-from cosim.planners import make_planner
 from cosim.config.scenario import load_scenario
-from cosim.sim.loop import run
 from cosim.model.dem import load_dem
-from cosim.observers.rundir import prepare_run_dir
-from cosim.observers.trace import TraceWriter
+from cosim.observers.trace import TraceWriter, prepare_run_dir
+from cosim.planners import make_planner
+from cosim.sim.loop import run
+from cosim.traffic import roads
 
 from .conftest import HILLS, JACKSBORO, read_csv, run_cli
 from .test_roads import TOLERANCE
@@ -154,3 +153,35 @@ def test_jacksboro_runs(tmp_path):
     rows = read_csv(out / "uavs.csv")
     xyz = np.array([[float(r["x"]), float(r["y"]), float(r["z"])] for r in rows])
     assert (xyz[:, 2] - terrain.height(xyz[:, 0], xyz[:, 1])).min() > scenario.constraints.terrain_margin
+
+
+def test_overwrite_leaves_no_file_of_the_old_run(tmp_path):
+    """A recorded run, then ``--overwrite --no-record`` into the same directory with another
+    planner: every file there is the new run's, and no ``recording.rrd`` is left."""
+    from cosim.observers.trace import MANIFEST
+
+    from .test_scenario import variant
+
+    path = variant(tmp_path, (r"^duration = 30.0", "duration = 2.0"))
+    out = tmp_path / "run"
+    assert run_cli("run", str(path), "--out", str(out), "--quiet") == 0
+    assert (out / "recording.rrd").is_file() and (out / "objective.csv").is_file()
+    old = {p.name for p in out.iterdir()}
+    assert old <= set(MANIFEST), old - set(MANIFEST)  # every file a run writes is in the manifest
+    stale = {name: (out / name).stat().st_mtime_ns for name in old}
+    assert run_cli("run", str(path), "--out", str(out), "--quiet", "--overwrite", "--no-record",
+                   "--planner", "voronoi") == 0
+    now = {p.name for p in out.iterdir()}
+    assert "recording.rrd" not in now
+    assert now == old - {"recording.rrd"}
+    assert json.loads((out / "summary.json").read_text())["planner"] == "voronoi"
+    assert json.loads((out / "run.json").read_text())["scenario"]["planner"]["name"] == "voronoi"
+    assert all((out / name).stat().st_mtime_ns >= stale[name] for name in now)
+
+
+def test_sweep_workers_is_a_deprecated_spelling_of_jobs(capsys):
+    from cosim.cli import _parser
+
+    args = _parser().parse_args(["sweep", "s.toml", "--out", "o", "--workers", "3"])
+    assert args.jobs == 3
+    assert "--workers is deprecated, use --jobs" in capsys.readouterr().err

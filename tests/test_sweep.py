@@ -16,10 +16,10 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from cosim.errors import InputError
-from cosim.config.sweep import load_sweep
-from cosim.app.sweep_report import Estimate, write_summary
 from cosim.app.sweep import read_results, run_sweep, run_task
+from cosim.app.sweep_report import Estimate, write_summary
+from cosim.config.sweep import load_sweep
+from cosim.errors import InputError
 
 from .conftest import NETWORKS, read_csv, run_cli
 

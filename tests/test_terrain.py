@@ -2,7 +2,8 @@
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from cosim.errors import InputError
 from cosim.model.dem import generate_hills, load_dem, save_geotiff

@@ -2,12 +2,27 @@
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from cosim.model.terrain import Terrain
-from cosim.model.uav import (HOVER, Control, FlightConstraints, QuantisationLevels, UavLimits, UavState,
-                       altitude_ok, control_set, hover_index, sample_piece, separation_ok, state_violations,
-                       step, substeps, terrain_ok)
+from cosim.model.uav import (
+    HOVER,
+    Control,
+    FlightConstraints,
+    QuantisationLevels,
+    UavLimits,
+    UavState,
+    altitude_ok,
+    control_set,
+    hover_index,
+    sample_piece,
+    separation_ok,
+    state_violations,
+    step,
+    substeps,
+    terrain_ok,
+)
 
 LIMITS = UavLimits(v_max=5.0, omega_max=0.5, u_max=0.5)
 CONSTRAINTS = FlightConstraints(z_min=10.0, z_max=30.0, safe_distance=10.0, terrain_margin=2.0)

@@ -28,7 +28,7 @@ from pathlib import Path
 
 from ..config.scenario import load_scenario
 from ..errors import InputError
-from .batch import BatchRun, run_batch
+from .run import BatchRun, run_batch
 
 
 # ------------------------------------------------------------------------ running

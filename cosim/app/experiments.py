@@ -20,11 +20,11 @@ from pathlib import Path
 
 import numpy as np
 
-from ..config.paths import scenarios_dir
+from ..config.scenario import scenarios_dir
 from ..config.summary import METRICS
 from ..config.sweep import resolve
 from ..errors import InputError
-from .batch import BatchRun, run_batch
+from .run import BatchRun, run_batch
 
 CASE1_GAMMAS = (0.0, 0.001, 0.003, 0.01, 0.03)
 METHODS = ("mpc", "voronoi", "standoff")

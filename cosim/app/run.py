@@ -1,19 +1,37 @@
-"""One complete run: scenario + DEM -> planner, trace files, metrics, recording (shared by the commands)."""
+"""Runs: one complete run (scenario + DEM -> planner, trace files, metrics, recording), and many.
+
+Many runs: a ``BatchRun`` (scenario file + axis values + where to write) -> one row.
+
+``execute_row`` is the one way the commands run a scenario in bulk: ``cosim check``
+and ``cosim experiments`` map it over a process pool (``run_batch``), ``cosim
+sweep`` submits it as Dask tasks.  It never raises for a failing run: the row says
+``status = "failed"`` with a one-line error.  A run directory is written under a
+temporary name beside its final one and moved into place only when the run
+finished, so no half-written run directory ever carries a final name.
+"""
 
 from __future__ import annotations
 
 import dataclasses
+import os
+import shutil
+import threading
+import time
+import traceback
+import uuid
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
+from typing import Any, Callable, Iterable
 
 from ..config.scenario import Scenario, check_against_terrain, load_scenario
-from ..config.summary import RunSummary
+from ..config.summary import METRICS, RunSummary
+from ..config.sweep import resolve
 from ..errors import InputError
 from ..model.dem import load_dem
 from ..model.terrain import Terrain
 from ..observers.metrics import MetricsObserver
-from ..observers.rundir import prepare_run_dir
-from ..observers.trace import TraceWriter
+from ..observers.trace import TraceWriter, prepare_run_dir
 from ..planners import make_planner
 from ..sim.loop import run
 from ..sim.records import RunOutcome
@@ -50,11 +68,88 @@ def execute(scenario: Scenario, terrain: Terrain, run_dir: Path | None, overwrit
         run_dir = prepare_run_dir(run_dir, overwrite)
         observers.insert(0, TraceWriter(run_dir, scenario))
         if record or spawn:
-            from ..observers.record import (
-                Recorder,  # rerun: a heavy import, only when recording
-            )
+            from ..observers.record import Recorder  # rerun: a heavy import, only when recording
 
             observers.append(Recorder(run_dir / "recording.rrd", scenario, terrain, spawn=spawn))
     metrics = MetricsObserver(scenario, planner.name, run_dir)
     outcome = run(scenario, terrain, planner, [*observers, metrics], progress)
     return outcome, metrics.summary
+
+
+# --------------------------------------------------------------------- many runs
+_SUMO_PROCESS = threading.Lock()  # libsumo: one simulation per process
+
+
+@dataclass(frozen=True)
+class BatchRun:
+    """One run of a batch: the scenario file, axis values applied to it in order (names
+    as in sweep files: ``planner``, ``gamma``, ``seed``, ...), and the run directory to
+    write (None: metrics only), with or without a recording."""
+
+    scenario: Path
+    params: tuple[tuple[str, Any], ...] = ()
+    out: Path | None = None
+    record: bool = False
+
+
+def describe(exc: BaseException) -> str:
+    """A failed run's error on one line: an input error as it reads, anything else with its
+    type and where it was raised."""
+    if isinstance(exc, InputError):
+        return " ".join(str(exc).split())
+    where = ""
+    frames = traceback.extract_tb(exc.__traceback__)
+    if frames:
+        where = f" ({Path(frames[-1].filename).name}:{frames[-1].lineno})"
+    return " ".join(f"{type(exc).__name__}: {exc}{where}".split())
+
+
+def execute_row(job: BatchRun) -> dict[str, Any]:
+    """Run one ``BatchRun`` (in this process) and return its row: ``planner``, ``status``
+    ("ok" or "failed"), ``error``, every metric of the run summary (absent when failed),
+    ``wall_time`` [s] and ``summary`` (the whole run summary as a dict, None when failed)."""
+    row: dict[str, Any] = {"planner": dict(job.params).get("planner"), "status": "failed", "error": "",
+                           "summary": None}
+    tmp = None
+    if job.out is not None:
+        final = Path(job.out)
+        tmp = final.parent / f".{final.name}.{uuid.uuid4().hex[:8]}.tmp"
+    with _SUMO_PROCESS:
+        started = time.perf_counter()
+        try:
+            scenario = resolve(job.scenario, job.params)
+            row["planner"] = scenario.planner.name
+            terrain = load_terrain(scenario)
+            _, summary = execute(scenario, terrain, tmp, record=job.record)
+            values = dataclasses.asdict(summary)
+            row.update({m: values[m] for m in METRICS}, summary=values, status="ok")
+            if tmp is not None:
+                shutil.rmtree(final, ignore_errors=True)  # an earlier attempt's, or --overwrite
+                os.replace(tmp, final)
+        except Exception as exc:  # a failing run is a result, not a crash of the batch
+            row["error"] = describe(exc)
+        finally:
+            if tmp is not None:
+                shutil.rmtree(tmp, ignore_errors=True)
+        row["wall_time"] = round(time.perf_counter() - started, 3)
+    return row
+
+
+def run_batch(runs: Iterable[BatchRun], jobs: int = 1,
+              on_row: Callable[[BatchRun, dict], None] | None = None) -> list[dict]:
+    """Every run's row, in the order given: in this process (``jobs`` = 1) or over a pool
+    of ``jobs`` worker processes.  ``on_row`` is told of each row as it is collected."""
+    runs = list(runs)
+    rows: list[dict] = []
+    if jobs > 1 and len(runs) > 1:
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            for job, row in zip(runs, pool.map(execute_row, runs)):
+                rows.append(row)
+                if on_row:
+                    on_row(job, row)
+    else:
+        for job in runs:
+            rows.append(execute_row(job))
+            if on_row:
+                on_row(job, rows[-1])
+    return rows

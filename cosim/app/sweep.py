@@ -30,7 +30,7 @@ from typing import Any, TextIO
 from ..config.summary import METRICS
 from ..config.sweep import RunSpec, Sweep, format_value
 from ..errors import InputError
-from .batch import BatchRun, execute_row
+from .run import BatchRun, execute_row
 
 
 def columns(sweep: Sweep) -> list[str]:

@@ -19,7 +19,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy import stats
 
 from ..config.summary import LABELS, REPORTED
 from ..config.sweep import NUMERIC_AXES, Sweep, format_value
@@ -46,6 +45,8 @@ class Estimate:
         if n == 1:
             return Estimate(1, mean, math.nan, math.nan, math.nan)
         sd = float(x.std(ddof=1))
+        from scipy import stats  # heavy (0.6 s): only when a report is written
+
         half = float(stats.t.ppf(0.975, n - 1)) * sd / math.sqrt(n)
         return Estimate(n, mean, sd, mean - half, mean + half)
 

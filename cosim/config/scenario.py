@@ -17,18 +17,12 @@ import numpy as np
 from ..errors import InputError
 from ..model.objective import AGGREGATIONS, ObjectiveWeights
 from ..model.terrain import Terrain
-from ..model.uav import (
-    FlightConstraints,
-    QuantisationLevels,
-    UavLimits,
-    UavState,
-    state_violations,
-)
+from ..model.uav import FlightConstraints, QuantisationLevels, UavLimits, UavState, state_violations
 from ..planners import PLANNERS, PlannerSettings, PlanningProblem
 from ..traffic.predict import SPEED_MODELS, WEIGHTINGS, PredictionSettings
 from ..traffic.roads import network_boundary
 from ..traffic.sumo_files import SumoFiles, read_sumocfg
-from .expect import Expectations, parse_expectations
+from .summary import Expectations, parse_expectations
 from .toml import Table, at_least_one, non_negative, positive, read_toml, whole_multiple
 
 INFORMATION = ("full", "observed")
@@ -204,3 +198,18 @@ def check_against_terrain(scenario: Scenario, terrain: Terrain) -> None:
                          f"y {ymin:.1f}..{ymax:.1f}")
     for v in state_violations(scenario.initial_state(), terrain, scenario.constraints):
         raise InputError(scenario.path, f"uav.initial[{v.uavs[0]}]", f"initial state breaks constraints: {v}")
+
+
+# --------------------------------------------------------------------- committed scenarios
+def scenarios_dir() -> Path:
+    """The ``networks/`` folder of the committed scenarios (InputError when none is found)."""
+    for root in (Path(__file__).resolve().parents[2], Path.cwd()):
+        if (root / "networks" / "hills" / "scenario.toml").is_file():
+            return root / "networks"
+    raise InputError("networks", None, "the committed scenarios are not here: run from the repository's "
+                     "root, or name a scenario file")
+
+
+def default_scenario() -> Path:
+    """``networks/hills/scenario.toml``."""
+    return scenarios_dir() / "hills" / "scenario.toml"

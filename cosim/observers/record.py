@@ -43,7 +43,7 @@ from ..config.scenario import Scenario
 from ..model.terrain import Terrain
 from ..sim.records import RunOutcome, SampleRecord
 from ..traffic.roads import lane_shapes
-from .rundir import jsonable
+from .trace import jsonable
 
 GREEN, RED, GREY, AMBER = (40, 200, 70), (230, 40, 40), (150, 150, 150), (250, 170, 30)
 UAV_COLOURS = [(31, 119, 180), (255, 127, 14), (148, 103, 189), (23, 190, 207), (214, 39, 40), (140, 86, 75)]

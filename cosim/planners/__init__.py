@@ -6,15 +6,7 @@ kernels), ``tracking`` (Voronoi, standoff and nearest tracking behind one safety
 filter).  Never SUMO or Rerun.
 """
 
-from .base import (
-                   Observation,
-                   Planner,
-                   PlannerError,
-                   PlannerSettings,
-                   PlanningProblem,
-                   PlanResult,
-                   SearchCounters,
-)
+from .base import Observation, Planner, PlannerError, PlannerSettings, PlanningProblem, PlanResult, SearchCounters
 from .registry import PLANNERS, REGISTRY, make_planner
 
 __all__ = ["Observation", "Planner", "PlannerError", "PlannerSettings", "PlanningProblem", "PlanResult",

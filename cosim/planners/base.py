@@ -16,13 +16,7 @@ from typing import Protocol
 import numpy as np
 
 from ..model.objective import ObjectiveWeights
-from ..model.uav import (
-    Control,
-    FlightConstraints,
-    QuantisationLevels,
-    UavLimits,
-    UavState,
-)
+from ..model.uav import Control, FlightConstraints, QuantisationLevels, UavLimits, UavState
 from ..traffic.predict import VehiclePrediction
 
 

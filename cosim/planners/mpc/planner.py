@@ -52,28 +52,9 @@ import numpy as np
 
 from ...model.objective import combine
 from ...model.terrain import Terrain
-from ...model.uav import (
-    UavState,
-    control_set,
-    hover_index,
-    state_violations,
-    step,
-    substeps,
-)
-from ..base import (
-    Observation,
-    PlannerError,
-    PlanningProblem,
-    PlanResult,
-    SearchCounters,
-)
-from .search import (
-    GROUPED_FROM,
-    JointSearch,
-    NodeBound,
-    optimistic_frontier,
-    tie_tolerance,
-)
+from ...model.uav import UavState, control_set, hover_index, state_violations, step, substeps
+from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
+from .search import GROUPED_FROM, JointSearch, NodeBound, optimistic_frontier, tie_tolerance
 from .tree import Targets, TreeBuilder, UavTree, build_tree, node_qos
 
 __all__ = ["MpcPlanner", "JointSearch", "Targets", "UavTree", "build_tree"]

@@ -36,13 +36,7 @@ from ...model.uav import (
     substeps,
     terrain_ok_along,
 )
-from ..base import (
-    Observation,
-    PlannerError,
-    PlanningProblem,
-    PlanResult,
-    SearchCounters,
-)
+from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
 
 
 def guidance(state: UavState, goal_xy: np.ndarray, goal_z: np.ndarray, problem: PlanningProblem) -> Control:
