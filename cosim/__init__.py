@@ -17,7 +17,7 @@ def _pin_proj_database() -> None:
     ``import sumo`` / ``import libsumo`` set ``PROJ_DATA`` to SUMO's older PROJ
     database when it is unset, after which rasterio fails on CRSs it has not
     resolved yet.  Setting it first (only if the user did not) avoids that.
-    netconvert, run as a subprocess, gets SUMO's own environment (see ``roads``).
+    netconvert, run as a subprocess, gets SUMO's own environment (see ``cosim.traffic.roads``).
     """
     if os.environ.get("PROJ_DATA") or os.environ.get("PROJ_LIB"):
         return

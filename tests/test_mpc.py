@@ -269,17 +269,25 @@ def test_compiled_separation_check_decides_like_the_plain_one(seed):
 
 
 def test_node_budget_reports_a_true_optimality_gap():
-    """With a budget the search may stop early; the reported gap covers the true shortfall."""
-    rng = np.random.default_rng(11)
-    terrain = hilly(rng)
-    sc = scenario(N=2, K=3 - 1, aggregation="worst", gamma=0.001)
-    obs = random_instance(rng, sc, terrain, "free")
-    exact = MpcPlanner(sc.problem, terrain).plan(obs)
-    assert exact.gap == 0.0
-    limited = dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, max_expanded=1))
-    result = MpcPlanner(limited.problem, terrain).plan(obs)
-    assert result.objective <= exact.objective + 1e-12
-    assert exact.objective - result.objective <= result.gap + 1e-12
+    """With a budget the search may stop early; the reported gap covers the true shortfall,
+    the bound is above the optimum, and the stop reason says whether the budget bound."""
+    stops = set()
+    for seed in (11, 1, 3):
+        rng = np.random.default_rng(seed)
+        terrain = hilly(rng)
+        sc = scenario(N=2, K=3 if seed != 11 else 2, aggregation="worst", gamma=0.001)
+        obs = random_instance(rng, sc, terrain, "free")
+        exact = MpcPlanner(sc.problem, terrain).plan(obs)
+        assert exact.gap == 0.0 and exact.stop == "optimal" and exact.bound == exact.objective
+        limited = dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, max_expanded=1))
+        result = MpcPlanner(limited.problem, terrain).plan(obs)
+        assert result.objective <= exact.objective + 1e-12
+        assert exact.objective - result.objective <= result.gap + 1e-12
+        assert result.bound >= exact.objective - 1e-12
+        if result.stop == "optimal":
+            assert result.gap == 0.0 and result.objective == pytest.approx(exact.objective, abs=1e-12)
+        stops.add(result.stop)
+    assert "budget" in stops  # instances 1 and 3 need more than one joint node
 
 
 @settings(max_examples=4, deadline=None)

@@ -46,6 +46,15 @@ def test_run_is_complete_and_self_describing(hills_run):
     assert len(plans) == 30 * scenario.uav_count
 
 
+def test_exact_plans_are_reported_optimal_in_trace_and_summary(hills_run):
+    plans = read_csv(hills_run / "plans.csv")
+    assert plans and {p["stop"] for p in plans} == {"optimal"}
+    assert all(float(p["gap"]) == 0.0 and float(p["bound"]) == float(p["objective"]) for p in plans)
+    summary = json.loads((hills_run / "summary.json").read_text())
+    assert summary["optimal_share"] == 1.0 and summary["gap_max"] == 0.0
+    assert summary["periods"] == len(plans) // 2  # two UAVs
+
+
 def test_constraints_never_break_along_the_trace(hills_run):
     scenario = load_scenario(HILLS)
     terrain = load_dem(scenario.terrain_path)

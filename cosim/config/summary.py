@@ -52,6 +52,8 @@ class RunSummary:
     planner_time_mean: float = metric(0.0, "planner time per step [s]", reported=True)
     planner_time_max: float = metric(0.0, "worst planner time per step [s]")
     periods: int = metric(0, "planner periods")
+    optimal_share: float = metric(float("nan"), "share of planner periods solved to optimality")
+    gap_max: float = metric(float("nan"), "worst optimality gap of a period's plan")
     seen_fraction: dict = field(default_factory=dict)
 
     def table(self) -> str:
@@ -63,6 +65,8 @@ class RunSummary:
                 ("energy, integral of |v|+|w|+|u|", f"{self.energy:.1f}"),
                 ("min separation / clearance [m]", f"{self.min_separation:.2f} / {self.min_clearance:.2f}"),
                 ("planner time per step [s]", f"{self.planner_time_mean:.4f} (max {self.planner_time_max:.4f})")]
+        if math.isfinite(self.optimal_share):
+            rows.append(("periods optimal / worst gap", f"{self.optimal_share:.3f} / {self.gap_max:.4g}"))
         return "\n".join(f"  {k:<34} {v}" for k, v in rows)
 
 

@@ -44,6 +44,7 @@ class MetricsObserver:
         self._distance_count = 0
         self._period: list[SampleRecord] = []
         self._plan_times: list[float] = []
+        self._stops: list[tuple[str, float]] = []
         self._control = None
         self._start = 0.0
         self._dt = scenario.step_length
@@ -64,6 +65,7 @@ class MetricsObserver:
         if r.plan is not None:
             self._close_period()
             self._plan_times.append(r.plan.counters.wall_time)
+            self._stops.append((r.plan.stop, r.plan.gap))
             self._control, self._start, self._period = r.controls, r.time, []
 
     def _close_period(self) -> None:
@@ -110,6 +112,10 @@ class MetricsObserver:
         if self._plan_times:
             s.planner_time_mean = float(np.mean(self._plan_times))
             s.planner_time_max = float(np.max(self._plan_times))
+        searched = [(stop, gap) for stop, gap in self._stops if stop != "heuristic"]
+        if searched:
+            s.optimal_share = sum(stop == "optimal" for stop, _ in searched) / len(searched)
+            s.gap_max = max(gap for _, gap in searched)
         if self.run_dir is not None and outcome.status == "finished":
             write_summary(self.run_dir, s, self.steps)
 

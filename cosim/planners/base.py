@@ -115,7 +115,11 @@ class PlanResult:
 
     ``objective`` and ``terms`` (min-coverage term, beta-weighted sum term, gamma-weighted
     energy) are NaN for planners that do not evaluate objective (7).  ``gap`` bounds how
-    far ``objective`` may be below the optimum (0: exact).
+    far ``objective`` may be below the optimum (0: exact), so ``bound`` = objective + gap
+    is a certified upper bound of (7) over the period.  ``stop`` says why the search
+    ended: ``"optimal"`` (searched to the end), ``"budget"`` (the node budget ran out;
+    the gap is then the largest bound left unexplored minus the value found) or
+    ``"heuristic"`` (a planner that does not optimise (7)).
     """
 
     sequence: Control
@@ -124,6 +128,12 @@ class PlanResult:
     terms: tuple[float, float, float] = (float("nan"), float("nan"), float("nan"))
     counters: SearchCounters = field(default_factory=SearchCounters)
     gap: float = 0.0
+    stop: str = "optimal"
+
+    @property
+    def bound(self) -> float:
+        """Certified upper bound of (7) over this period (NaN where (7) is not evaluated)."""
+        return self.objective + self.gap
 
     @property
     def first(self) -> Control:

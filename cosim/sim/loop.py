@@ -78,8 +78,7 @@ class _Loop:
         self.outcome.periods += 1
         return result, predictions
 
-    def sample(self, index: int, uavs: UavState, control: Control | None,
-               plan_here: bool) -> Control:
+    def sample(self, index: int, uavs: UavState, control: Control, plan_here: bool) -> Control:
         """One sample: look, plan when a period starts here, tell the observers.  Returns
         the input held from here on (the new plan's first input, or ``control``)."""
         t = round(index * self.scenario.step_length, 9)

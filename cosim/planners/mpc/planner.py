@@ -241,7 +241,10 @@ class MpcPlanner:
             pruned_bound=search.pruned_bound + sum(t.pruned_bound for t in trees) + before.pruned_bound,
             wall_time=time.perf_counter() - started)
         gap = max(0.0, search.open_bound - search.best_value)
-        return PlanResult(seq, predicted, objective=search.best_value, terms=terms, counters=counters, gap=gap)
+        # the shorter horizon's plan only seeds the cuts (any feasible value is valid there):
+        # this plan is optimal unless its own search ran out of budget
+        return PlanResult(seq, predicted, objective=search.best_value, terms=terms, counters=counters, gap=gap,
+                          stop="budget" if np.isfinite(search.open_bound) else "optimal")
 
     def _terms(self, trees, search: JointSearch, leaves) -> tuple[float, float, float]:
         q = np.max([trees[i].leaf_qos[leaf] for i, leaf in enumerate(leaves)], axis=0)

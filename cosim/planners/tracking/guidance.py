@@ -107,7 +107,7 @@ def tracking_result(state: UavState, inputs: Control, h: float, pruned: np.ndarr
     sequence = Control(inputs.v[:, None], inputs.omega[:, None], inputs.u[:, None])
     counters = SearchCounters(expanded=evaluated, pruned_altitude=int(pruned[0]), pruned_separation=int(pruned[1]),
                               pruned_terrain=int(pruned[2]), wall_time=time.perf_counter() - started)
-    return PlanResult(sequence, predicted, counters=counters)
+    return PlanResult(sequence, predicted, counters=counters, stop="heuristic")
 
 
 class TrackingPlanner:
