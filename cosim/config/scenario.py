@@ -18,7 +18,7 @@ from ..errors import InputError
 from ..model.objective import AGGREGATIONS, ObjectiveWeights
 from ..model.terrain import Terrain
 from ..model.uav import FlightConstraints, QuantisationLevels, UavLimits, UavState, state_violations
-from ..planners import PLANNERS, PlannerSettings, PlanningProblem
+from ..planners import MPC_MODES, PLANNERS, PlannerSettings, PlanningProblem
 from ..traffic.predict import SPEED_MODELS, WEIGHTINGS, PredictionSettings
 from ..traffic.roads import network_boundary
 from ..traffic.sumo_files import SumoFiles, read_sumocfg
@@ -173,7 +173,11 @@ def load_scenario(path: str | Path) -> Scenario:
         levels=QuantisationLevels(lv=plan.get("lv", int, 1, *at_least_one), lw=plan.get("lw", int, 1, *at_least_one),
                                   lu=plan.get("lu", int, 1, *at_least_one)),
         samples_per_step=plan.get("samples_per_step", int, 1, *at_least_one),
-        max_expanded=plan.get("max_expanded", int, 0, *non_negative))
+        max_expanded=plan.get("max_expanded", int, 0, *non_negative),
+        mode=plan.get("mode", str, "bounded", lambda v: v in MPC_MODES, f"must be one of {', '.join(MPC_MODES)}"),
+        budget=plan.get("budget", int, PlannerSettings.budget, *positive),
+        beam=plan.get("beam", int, PlannerSettings.beam, *at_least_one),
+        deadline=plan.get("deadline", float, 0.0, *positive))
     plan.done()
     top.seen.add("expect")
     expect = parse_expectations(path, data.get("expect"))

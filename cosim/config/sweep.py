@@ -29,7 +29,7 @@ from typing import Any, Callable
 
 from ..errors import InputError
 from ..model.objective import AGGREGATIONS
-from ..planners import PLANNERS
+from ..planners import MPC_MODES, PLANNERS
 from .scenario import INFORMATION, Scenario, load_scenario
 from .toml import Table, at_least_one, non_negative, positive, read_toml, whole_multiple
 
@@ -80,6 +80,10 @@ AXES = {a.name: a for a in (
     Axis("lu", int, *_ONE, _levels("lu"), "planner.lu"),
     Axis("samples_per_step", int, *_ONE, _planner("samples_per_step"), "planner.samples_per_step"),
     Axis("max_expanded", int, *_NON_NEG, _planner("max_expanded"), "planner.max_expanded"),
+    Axis("mode", str, lambda v: v in MPC_MODES, f"must be one of {', '.join(MPC_MODES)}", _planner("mode"),
+         "planner.mode"),
+    Axis("budget", int, *_POS, _planner("budget"), "planner.budget [nodes]"),
+    Axis("beam", int, *_ONE, _planner("beam"), "planner.beam"),
     Axis("uavs", int, *_ONE, lambda s, v: s.with_uav_count(v), "K: the first K states of uav.initial"),
     Axis("information", str, lambda v: v in INFORMATION, f"must be one of {', '.join(INFORMATION)}",
          _top("information"), "information"),

@@ -7,7 +7,7 @@ filter).  Never SUMO or Rerun.
 """
 
 from .base import Observation, Planner, PlannerError, PlannerSettings, PlanningProblem, PlanResult, SearchCounters
-from .registry import PLANNERS, REGISTRY, make_planner
+from .registry import MPC_MODES, PLANNERS, REGISTRY, make_planner
 
 __all__ = ["Observation", "Planner", "PlannerError", "PlannerSettings", "PlanningProblem", "PlanResult",
-           "SearchCounters", "PLANNERS", "REGISTRY", "make_planner"]
+           "SearchCounters", "MPC_MODES", "PLANNERS", "REGISTRY", "make_planner"]

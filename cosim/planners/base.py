@@ -24,9 +24,14 @@ from ..traffic.predict import VehiclePrediction
 class PlannerSettings:
     """Planner choice and the OS/MPC parameters: period h [s], horizon steps N, levels (8).
 
-    ``max_expanded`` (0: no limit, the exact optimum) caps the MPC search's joint
-    nodes; when it binds, the best sequence found is used and its optimality gap
-    (the largest bound left unexplored minus its value) is reported.
+    ``mode`` of the MPC: ``"exact"`` (the optimum of the quantised problem, as an
+    exhaustive search finds it) or ``"bounded"`` (``mpc.bounded``: the best plan found
+    within ``budget`` nodes per period, best response over beams of ``beam``
+    sequences per level, with a certified bound and gap; ``deadline`` > 0 also stops
+    it after that many seconds of wall time, which is not reproducible).
+    ``max_expanded`` (exact mode; 0: no limit) caps the exact search's joint nodes;
+    when it binds, the best sequence found is used and its optimality gap (the
+    largest bound left unexplored minus its value) is reported.
     """
 
     name: str
@@ -35,6 +40,10 @@ class PlannerSettings:
     levels: QuantisationLevels
     samples_per_step: int = 1
     max_expanded: int = 0
+    mode: str = "bounded"
+    budget: int = 2_000_000
+    beam: int = 24
+    deadline: float = 0.0
 
     @property
     def horizon(self) -> float:

@@ -4,11 +4,19 @@ from __future__ import annotations
 
 from ..model.terrain import Terrain
 from .base import Planner, PlanningProblem
-from .mpc import MpcPlanner
+from .mpc import BoundedPlanner, MpcPlanner
 from .tracking import NearestPlanner, StandoffPlanner, VoronoiPlanner
 
-#: Planner classes by name, in the order the CLI and the docs list them.
-REGISTRY = {p.name: p for p in (MpcPlanner, VoronoiPlanner, StandoffPlanner, NearestPlanner)}
+#: The MPC's modes (``planner.mode``).
+MPC_MODES = {"bounded": BoundedPlanner, "exact": MpcPlanner}
+
+
+def _mpc(problem: PlanningProblem, terrain: Terrain) -> Planner:
+    return MPC_MODES[problem.planner.mode](problem, terrain)
+
+
+#: Planner factories by name, in the order the CLI and the docs list them.
+REGISTRY = {"mpc": _mpc, **{p.name: p for p in (VoronoiPlanner, StandoffPlanner, NearestPlanner)}}
 PLANNERS = tuple(REGISTRY)
 
 

@@ -1,0 +1,270 @@
+"""The bounded mode of the MPC: the best plan found within a work budget, a certified bound, the gap.
+
+Per planner period, in this order, each step within ``planner.budget`` nodes (and,
+optionally, before ``planner.deadline`` seconds of wall time):
+
+1. *Exact, when it is small.*  If one UAV's unpruned tree has at most
+   ``EXACT_LEAVES`` sequences (b^N; b = |set (8)|), the exact planner runs with its
+   joint search capped at the budget.  When it finishes, its plan is the optimum
+   (``stop = "optimal"``, gap 0) and nothing else runs: for the committed scenarios
+   the bounded mode then flies exactly what the exact mode flies.
+2. *Best response over beams.*  Otherwise (or when the cap bound), the UAVs improve
+   their sequences one at a time given the others' current sequences, in rounds until
+   no UAV improves: each UAV's tree is grown level by level keeping the ``planner.beam``
+   nodes with the best value of (7) over the samples so far (the other UAVs fixed),
+   plus the hovering sequence and the previous period's plan shifted by one step and
+   extended by hovering (warm start); its best leaf that keeps (3) against every
+   other UAV's current sequence is taken when it beats the current value.  The start
+   is the better of all hovering and the shifted previous plan, so every plan
+   returned keeps (2), (3) and (4) exactly as the exact planner checks them.
+3. *The bound.*  An upper bound of (7) over all feasible sequences: each UAV's QoS
+   at each sample replaced by the best QoS from anywhere it can reach by then
+   (``tree.reachable_qos_bound``), efforts by 0 (each term of (7) is non-decreasing
+   in every QoS value); the exact search's own bound when it ran and is tighter.
+   ``gap`` = bound - value: certified, and loose where the horizon is long.
+
+``stop``: ``"optimal"`` (proven: gap within the tie tolerance), ``"deadline"`` (the
+wall-clock deadline cut the search; then not reproducible), else ``"budget"``.
+A work budget alone keeps the same scenario and seed giving the same trace.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+
+import numpy as np
+
+from ...model.objective import aggregate_flat, combine
+from ...model.terrain import Terrain
+from ...model.uav import UavState, control_set, hover_index, state_violations, step, substeps
+from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
+from .kernels import leaves_separated
+from .planner import MpcPlanner
+from .search import tie_tolerance
+from .tree import CHILDREN_PER_CHUNK, Targets, TreeBuilder, UavTree, reachable_qos_bound
+
+#: the exact search is tried when one UAV's unpruned tree has at most this many sequences
+EXACT_LEAVES = 20_000
+#: best-response rounds at most (each: every UAV once)
+ROUNDS = 4
+
+
+class _Deadline(Exception):
+    """The wall-clock deadline passed."""
+
+
+class BoundedPlanner:
+    """OS + MPC with a work budget (and optionally a deadline) per period; see the module docstring."""
+
+    name = "mpc"
+
+    def __init__(self, problem: PlanningProblem, terrain: Terrain, exact_leaves: int = EXACT_LEAVES) -> None:
+        """``exact_leaves``: see ``EXACT_LEAVES`` (the tests set 0 to test best response alone)."""
+        self.problem, self.terrain = problem, terrain
+        ps = problem.planner
+        self.controls = control_set(problem.limits, ps.levels)
+        self.b = len(self.controls.v)
+        self.hover = hover_index(self.controls)
+        self.n_sub = substeps(ps.h, problem.limits, problem.constraints, terrain)
+        self.width = int(min(ps.beam, max(1, CHILDREN_PER_CHUNK // self.b)))
+        self.exact = None
+        if self.b ** ps.N <= exact_leaves:
+            capped = dataclasses.replace(problem, planner=dataclasses.replace(ps, max_expanded=ps.budget))
+            self.exact = MpcPlanner(capped, terrain)
+        self.previous: np.ndarray | None = None  # (K, N) control indices of the last plan
+
+    # ------------------------------------------------------------------ the period
+    def plan(self, observation: Observation) -> PlanResult:
+        started = time.perf_counter()
+        ps = self.problem.planner
+        deadline = started + ps.deadline if ps.deadline > 0 else np.inf
+        state = observation.uavs
+        broken = state_violations(state, self.terrain, self.problem.constraints)
+        if broken:
+            raise PlannerError(f"t={observation.time:.2f} s: current state infeasible: {broken[0]}")
+        targets = Targets.from_observation(observation)
+        bound = self.root_bound(observation, targets)
+        exact = None
+        if self.exact is not None:
+            exact = self.exact.plan(observation)
+            bound = min(bound, exact.bound)
+            if exact.stop == "optimal":
+                return self._finish(exact, exact.objective, bound, "optimal", started)
+        work = _Work(ps.budget - (exact.counters.expanded if exact is not None else 0), deadline)
+        sequence, value, counters = self.best_response(observation, targets, work)
+        stop = "deadline" if work.late else "budget"
+        if exact is not None and exact.objective >= value:  # the exact search's incumbent is no worse
+            result = dataclasses.replace(exact, counters=_add(counters, exact.counters))
+            value = exact.objective
+        else:
+            result = self._result(state, sequence, value, _add(counters, exact.counters) if exact else counters)
+        if value >= bound - tie_tolerance(bound):
+            stop = "optimal"
+        return self._finish(result, value, bound, stop, started)
+
+    def _finish(self, result: PlanResult, value: float, bound: float, stop: str, started: float) -> PlanResult:
+        self.previous = self._indices(result.sequence)
+        counters = dataclasses.replace(result.counters, wall_time=time.perf_counter() - started)
+        gap = 0.0 if stop == "optimal" else max(0.0, bound - value)
+        return dataclasses.replace(result, objective=value, gap=gap, stop=stop, counters=counters)
+
+    def _indices(self, sequence) -> np.ndarray:
+        """(K, N) indices in set (8) of a sequence of inputs."""
+        c = self.controls
+        idx = np.empty(sequence.v.shape, dtype=np.intp)
+        for i in range(idx.shape[0]):
+            for k in range(idx.shape[1]):
+                hit = np.flatnonzero((c.v == sequence.v[i, k]) & (c.omega == sequence.omega[i, k])
+                                     & (c.u == sequence.u[i, k]))
+                idx[i, k] = hit[0] if len(hit) else self.hover
+        return idx
+
+    # ------------------------------------------------------------------ the bound
+    def root_bound(self, observation: Observation, targets: Targets) -> float:
+        """Upper bound of (7) over every feasible joint sequence (module docstring, 3)."""
+        lim, c, obj = self.problem.limits, self.problem.constraints, self.problem.objective
+        if targets.count == 0:
+            return 0.0
+        q = reachable_qos_bound(observation.uavs, observation.sample_times, targets.positions, lim.v_max,
+                                lim.omega_max, lim.u_max, c.z_min, c.z_max, self.problem.cone_angle, obj.c)
+        w = observation.sample_weights
+        V = np.einsum("sh,s->h", q.max(axis=0), w)
+        B = np.einsum("ksh,s->h", q, w)
+        Vj, Bj = aggregate_flat(V, B, targets.starts, targets.weights, obj.aggregation)
+        return float(combine(Vj, Bj, 0.0, obj.beta, obj.gamma).total)
+
+    # ------------------------------------------------------------------ best response
+    def best_response(self, observation: Observation, targets: Targets, work: "_Work"):
+        """Sequences (K, N indices), their value of (7) and the work counters (module docstring, 2)."""
+        state, N, K = observation.uavs, self.problem.planner.N, len(observation.uavs.x)
+        w = observation.sample_weights
+        hover = np.full(N, self.hover, dtype=np.intp)
+        forced = [[hover] for _ in range(K)]
+        if self.previous is not None and self.previous.shape == (K, N):
+            for i in range(K):
+                forced[i].append(np.append(self.previous[i, 1:], self.hover))
+        counters = SearchCounters()
+        # the start: everyone hovering, or the shifted previous plan if it keeps (2)-(4)
+        current = [self._path_tree(state[i], targets, hover) for i in range(K)]
+        value = self._value(current, targets, w)
+        if len(forced[0]) > 1:
+            shifted = [self._path_tree(state[i], targets, forced[i][1]) for i in range(K)]
+            if all(len(t.leaf_effort) for t in shifted) and self._all_separated(shifted):
+                shifted_value = self._value(shifted, targets, w)
+                if shifted_value > value + tie_tolerance(value):
+                    current, value = shifted, shifted_value
+        try:
+            for _ in range(ROUNDS):
+                changed = False
+                for m in range(K):
+                    if work.spent():
+                        raise _Deadline
+                    others = [current[i] for i in range(K) if i != m]
+                    tree, values = self._beam_tree(state[m], targets, others, w, forced[m], work)
+                    counters = _add(counters, SearchCounters(tree.expanded, tree.pruned_altitude, 0,
+                                                             tree.pruned_terrain, tree.pruned_bound))
+                    for leaf in np.lexsort((np.arange(len(values)), -values)):  # best first, ties: first leaf
+                        if values[leaf] <= value + tie_tolerance(value):
+                            break
+                        if all(self._separated(tree, leaf, o) for o in others):
+                            current[m], value, changed = _leaf(tree, leaf), float(values[leaf]), True
+                            break
+                        counters = dataclasses.replace(counters, pruned_separation=counters.pruned_separation + 1)
+                if not changed:
+                    break
+        except _Deadline:
+            pass
+        return np.array([t.leaf_controls[0] for t in current]), value, counters
+
+    def _path_tree(self, start: UavState, targets: Targets, path: np.ndarray) -> UavTree:
+        """The one-leaf tree of a given sequence of input indices (no leaf if it breaks (2) or (4))."""
+        builder = TreeBuilder(start, self.controls, self.problem, self.terrain, targets, self.n_sub)
+        for k in range(len(path)):
+            builder.expand(lambda level, qos, effort, ends, p: (p == path[:level + 1]).all(axis=1))
+        return builder.tree()
+
+    def _beam_tree(self, start, targets, others, w, forced, work):
+        """UAV's tree grown level by level keeping the ``width`` best nodes by (7) over the
+        samples so far with ``others`` fixed, plus the prefixes of the ``forced`` sequences;
+        returns the tree and each leaf's value of (7)."""
+        sps = self.problem.planner.samples_per_step
+        builder = TreeBuilder(start, self.controls, self.problem, self.terrain, targets, self.n_sub)
+
+        def keep(level, qos, effort, ends, path):
+            work.charge(len(effort))
+            value = self._partial_value(qos, effort, others, targets, w[:(level + 1) * sps])
+            chosen = np.zeros(len(value), dtype=bool)
+            chosen[np.lexsort((np.arange(len(value)), -value))[:self.width]] = True
+            for f in forced:
+                chosen |= (path == f[:level + 1]).all(axis=1)
+            return chosen
+
+        for _ in range(self.problem.planner.N):
+            builder.expand(keep)
+        tree = builder.tree()
+        return tree, self._partial_value(tree.leaf_qos, tree.leaf_effort, others, targets, w)
+
+    def _partial_value(self, qos, effort, others, targets, w) -> np.ndarray:
+        """(7) over the first len(w) samples for nodes (n, s, H) with the ``others`` fixed."""
+        obj = self.problem.objective
+        s = len(w)
+        q_fix = np.full(qos.shape[1:], -np.inf)
+        b_fix, e_fix = np.zeros(qos.shape[2]), 0.0
+        for t in others:
+            q_fix = np.maximum(q_fix, t.leaf_qos[0, :s])
+            b_fix = b_fix + np.einsum("sh,s->h", t.leaf_qos[0, :s], w)
+            e_fix += float(t.leaf_effort[0]) if s == len(t.leaf_qos[0]) else 0.0
+        V = np.einsum("nsh,s->nh", np.maximum(qos[:, :s], q_fix), w)
+        B = np.einsum("nsh,s->nh", qos[:, :s], w) + b_fix
+        Vj, Bj = aggregate_flat(V, B, targets.starts, targets.weights, obj.aggregation)
+        return combine(Vj, Bj, effort + e_fix, obj.beta, obj.gamma).total
+
+    def _value(self, trees: list[UavTree], targets: Targets, w) -> float:
+        """(7) of one leaf per UAV."""
+        if not trees:
+            return 0.0
+        return float(self._partial_value(trees[0].leaf_qos[:1], trees[0].leaf_effort[:1], trees[1:], targets, w)[0])
+
+    def _separated(self, tree: UavTree, leaf: int, other: UavTree) -> bool:
+        c = self.problem.constraints
+        return bool(leaves_separated(tree.leaf_starts, tree.leaf_inputs, np.array([leaf], dtype=np.intp),
+                                     other.leaf_starts[0], other.leaf_inputs[0], self.problem.planner.h,
+                                     self.n_sub, c.safe_distance)[0])
+
+    def _all_separated(self, trees: list[UavTree]) -> bool:
+        return all(self._separated(trees[i], 0, trees[j]) for i in range(len(trees)) for j in range(i))
+
+    def _result(self, state: UavState, sequence: np.ndarray, value: float, counters: SearchCounters) -> PlanResult:
+        seq = self.controls[sequence]
+        xs = [state]
+        for k in range(sequence.shape[1]):
+            xs.append(step(xs[-1], seq[:, k], self.problem.planner.h))
+        predicted = UavState(*(np.stack([getattr(s, f) for s in xs], axis=1) for f in ("x", "y", "z", "heading")))
+        return PlanResult(seq, predicted, objective=value, counters=counters)
+
+
+class _Work:
+    """Nodes left in the budget, and the deadline [perf_counter s]."""
+
+    def __init__(self, nodes: int, deadline: float) -> None:
+        self.nodes, self.deadline, self.late = nodes, deadline, False
+
+    def charge(self, n: int) -> None:
+        self.nodes -= n
+
+    def spent(self) -> bool:
+        if time.perf_counter() > self.deadline:
+            self.late = True
+        return self.late or self.nodes <= 0
+
+
+def _leaf(tree: UavTree, leaf: int) -> UavTree:
+    """A one-leaf tree of one of ``tree``'s leaves."""
+    r = slice(leaf, leaf + 1)
+    return UavTree(tree.leaf_controls[r], tree.leaf_qos[r], tree.leaf_effort[r], tree.leaf_nodes[:, r],
+                   tree.leaf_starts[r], tree.leaf_inputs[r], 0, 0, 0)
+
+
+def _add(a: SearchCounters, b: SearchCounters) -> SearchCounters:
+    return SearchCounters(*(getattr(a, f.name) + getattr(b, f.name) for f in dataclasses.fields(SearchCounters)))
