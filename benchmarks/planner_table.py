@@ -57,7 +57,7 @@ class Recorder(VoronoiPlanner):
 
 
 def instances(scenario, terrain, count: int, start: int = 5):
-    rec = Recorder(scenario, terrain)
+    rec = Recorder(scenario.problem, terrain)
     run(dataclasses.replace(scenario, duration=float(start + count)), terrain, rec)
     return rec.seen[start:start + count]
 
@@ -78,7 +78,7 @@ def with_samples(observation, scenario):
 
 #: where the time goes, by function (cumulative, so nested shares overlap: the N - 1
 #: solution contains its own tree growth and search)
-PARTS = {"N-1 solution": ("mpc.py", "_known_solution"), "tree growth": ("mpc.py", "_grow_against"),
+PARTS = {"N-1 solution": ("planner.py", "_known_solution"), "tree growth": ("planner.py", "_grow_against"),
          "  QoS and sight": ("tree.py", "node_qos"), "  node bounds": ("search.py", "__call__"),
          "  terrain (4)": ("tree.py", "_clear_of_terrain"), "joint search": ("search.py", "run"),
          "incumbent": ("search.py", "incumbent")}

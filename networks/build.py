@@ -5,6 +5,8 @@ Usage (from the repository root):
     python networks/build.py hills       # terrain/hills.tif + networks/hills/*
     python networks/build.py jacksboro   # networks/jacksboro/* on terrain/jacksboro.tif
                                          # (run terrain/convert_jacksboro.py first)
+    python networks/build.py hills40     # networks/hills40/hills40.rou.xml: 40 random trips on the
+                                         # hills network (SUMO's randomTrips, seed 40)
 
 Both are deterministic (fixed seeds).  The scenario files (``scenario.toml``) are
 written by hand and are not touched.
@@ -111,11 +113,33 @@ def build_jacksboro() -> None:
     print(f"built {out}")
 
 
+def build_hills40() -> None:
+    """40 vehicles on the hills network: SUMO's randomTrips (seed 40), one departure a second
+    over the first 40 s, trips at least 200 m long (so at 3 m/s most drive the whole 60 s run)."""
+    out = ROOT / "networks" / "hills40"
+    out.mkdir(parents=True, exist_ok=True)
+    net = ROOT / "networks" / "hills" / "hills.net.xml"
+    with tempfile.TemporaryDirectory() as tmp:
+        vtype = Path(tmp) / "car.add.xml"
+        vtype.write_text('<additional>\n    <vType id="car" vClass="passenger" maxSpeed="3.0" accel="0.8" '
+                         'decel="2.0" sigma="0.5" length="4.5"/>\n</additional>\n')
+        roads.run_sumo("randomTrips.py", ["-n", net, "-r", out / "hills40.rou.xml", "-o", Path(tmp) / "trips.xml",
+                                       "--seed", "40", "-b", "0", "-e", "40", "--period", "1",
+                                       "--min-distance", "200", "--fringe-factor", "1",
+                                       "--additional-file", vtype, "--random-departpos",
+                                       "--trip-attributes", 'type="car" departSpeed="max"'])
+    sumocfg = SUMOCFG.format(name="hills40").replace('"hills40.net.xml"', '"../hills/hills.net.xml"')
+    (out / "hills40.sumocfg").write_text(sumocfg)
+    strip_generated_comments(out / "hills40.rou.xml")
+    (out / "hills40.rou.alt.xml").unlink(missing_ok=True)
+    print(f"built {out}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("scenario", choices=["hills", "jacksboro"])
+    parser.add_argument("scenario", choices=["hills", "jacksboro", "hills40"])
     args = parser.parse_args()
-    {"hills": build_hills, "jacksboro": build_jacksboro}[args.scenario]()
+    {"hills": build_hills, "jacksboro": build_jacksboro, "hills40": build_hills40}[args.scenario]()
 
 
 if __name__ == "__main__":

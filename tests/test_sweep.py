@@ -24,7 +24,7 @@ from cosim.errors import InputError
 from .conftest import NETWORKS, read_csv, run_cli
 
 CASE2 = NETWORKS / "case2" / "scenario.toml"
-TIMING = {"wall_time", "worker", "planner_time_mean", "planner_time_max"}
+TIMING = {"wall_time", "worker", "planner_time_mean", "planner_time_max", "planner_time_first"}
 
 
 def write_sweep(tmp_path: Path, body: str, name: str = "sweep.toml") -> Path:

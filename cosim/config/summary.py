@@ -34,7 +34,12 @@ def metric(default, label: str, reported: bool = False):
 
 @dataclass
 class RunSummary:
-    """The metrics of one run (units: s, m; objective terms as in (7))."""
+    """The metrics of one run (units: s, m; objective terms as in (7)).
+
+    ``planner_time_mean`` and ``planner_time_max`` are over the planner periods after the
+    first, whose time (``planner_time_first``) also covers compiling or loading the
+    compiled kernels; with a single period they are that period's.
+    """
 
     scenario: str
     planner: str
@@ -51,6 +56,7 @@ class RunSummary:
     min_clearance: float = metric(float("inf"), "min terrain clearance [m]")
     planner_time_mean: float = metric(0.0, "planner time per step [s]", reported=True)
     planner_time_max: float = metric(0.0, "worst planner time per step [s]")
+    planner_time_first: float = metric(0.0, "planner time of the first step [s] (with loading the kernels)")
     periods: int = metric(0, "planner periods")
     optimal_share: float = metric(float("nan"), "share of planner periods solved to optimality")
     gap_max: float = metric(float("nan"), "worst optimality gap of a period's plan")

@@ -110,8 +110,10 @@ class MetricsObserver:
         if self._distance_count:
             s.mean_distance_seen = self._distance_sum / self._distance_count
         if self._plan_times:
-            s.planner_time_mean = float(np.mean(self._plan_times))
-            s.planner_time_max = float(np.max(self._plan_times))
+            s.planner_time_first = self._plan_times[0]
+            steady = self._plan_times[1:] or self._plan_times
+            s.planner_time_mean = float(np.mean(steady))
+            s.planner_time_max = float(np.max(steady))
         searched = [(stop, gap) for stop, gap in self._stops if stop != "heuristic"]
         if searched:
             s.optimal_share = sum(stop == "optimal" for stop, _ in searched) / len(searched)

@@ -22,7 +22,7 @@ Entities (one per kind, many instances each; few entity paths keep the viewer fa
     metrics/best_qos/<id>     each vehicle's best QoS max_i Lc_ij
     metrics/separation        min pairwise UAV distance and delta_s
     metrics/clearance         min terrain clearance and s_m
-    metrics/planner_time      planner wall time per step [s]
+    metrics/planner_time      planner wall time per step [s], from the second period on
 
 Timelines: ``sim_time`` (simulated seconds) and ``step`` (sample index).  Time
 series are buffered and sent as columns (``send_columns``) when the run ends.
@@ -177,7 +177,8 @@ class Recorder:
                             ("total", r.plan.objective)):
             if np.isfinite(value):
                 self.series[f"metrics/objective/{name}"].append((r.time, [float(value)]))
-        self.series["metrics/planner_time"].append((r.time, [r.plan.counters.wall_time]))
+        if r.index > 0:  # the first period also loads or compiles the kernels (summary: planner_time_first)
+            self.series["metrics/planner_time"].append((r.time, [r.plan.counters.wall_time]))
 
     def _scalars(self, r: SampleRecord) -> None:
         c = self.scenario.constraints

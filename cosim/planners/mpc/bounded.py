@@ -4,7 +4,8 @@ Per planner period, in this order, each step within ``planner.budget`` nodes (an
 optionally, before ``planner.deadline`` seconds of wall time):
 
 1. *Exact, when it is small.*  If one UAV's unpruned tree has at most
-   ``EXACT_LEAVES`` sequences (b^N; b = |set (8)|), the exact planner runs with its
+   ``EXACT_LEAVES`` sequences (b^N; b = |set (8)|) and the team at most ``EXACT_UAVS``
+   UAVs, the exact planner runs with its
    joint search capped at the budget.  When it finishes, its plan is the optimum
    (``stop = "optimal"``, gap 0) and nothing else runs: for the committed scenarios
    the bounded mode then flies exactly what the exact mode flies.
@@ -46,6 +47,10 @@ from .tree import CHILDREN_PER_CHUNK, Targets, TreeBuilder, UavTree, reachable_q
 
 #: the exact search is tried when one UAV's unpruned tree has at most this many sequences
 EXACT_LEAVES = 20_000
+#: ... and the team has at most this many UAVs (measured, N = 3: the capped exact search
+#: takes at most 0.5 s a period with 3 UAVs, up to 43 s with 6: its tree cuts and the
+#: shorter horizon's search are not under the cap)
+EXACT_UAVS = 3
 #: best-response rounds at most (each: every UAV once)
 ROUNDS = 4
 
@@ -59,8 +64,10 @@ class BoundedPlanner:
 
     name = "mpc"
 
-    def __init__(self, problem: PlanningProblem, terrain: Terrain, exact_leaves: int = EXACT_LEAVES) -> None:
-        """``exact_leaves``: see ``EXACT_LEAVES`` (the tests set 0 to test best response alone)."""
+    def __init__(self, problem: PlanningProblem, terrain: Terrain, exact_leaves: int = EXACT_LEAVES,
+                 exact_uavs: int = EXACT_UAVS) -> None:
+        """``exact_leaves``, ``exact_uavs``: see ``EXACT_LEAVES`` (the tests set 0 to test best
+        response alone)."""
         self.problem, self.terrain = problem, terrain
         ps = problem.planner
         self.controls = control_set(problem.limits, ps.levels)
@@ -72,6 +79,7 @@ class BoundedPlanner:
         if self.b ** ps.N <= exact_leaves:
             capped = dataclasses.replace(problem, planner=dataclasses.replace(ps, max_expanded=ps.budget))
             self.exact = MpcPlanner(capped, terrain)
+        self.exact_uavs = exact_uavs
         self.previous: np.ndarray | None = None  # (K, N) control indices of the last plan
 
     # ------------------------------------------------------------------ the period
@@ -86,7 +94,7 @@ class BoundedPlanner:
         targets = Targets.from_observation(observation)
         bound = self.root_bound(observation, targets)
         exact = None
-        if self.exact is not None:
+        if self.exact is not None and len(state.x) <= self.exact_uavs:
             exact = self.exact.plan(observation)
             bound = min(bound, exact.bound)
             if exact.stop == "optimal":
