@@ -83,7 +83,7 @@ def test_metrics_series_match_the_summary(recorded):
     assert min(v[0] for v in clear["Scalars:scalars"]) == pytest.approx(summary.min_clearance)
     _, planner = rows(rrd, "/metrics/planner_time")
     assert max(v[0] for v in planner["Scalars:scalars"]) == pytest.approx(summary.planner_time_max)
-    assert len(planner["Scalars:scalars"]) == summary.periods
+    assert len(planner["Scalars:scalars"]) == summary.periods - 1  # from the second period on
     n, total = rows(rrd, "/metrics/objective/total")
     assert n == summary.periods
     plans = {round(float(r["t"]), 3): float(r["objective"]) for r in read_csv(out / "plans.csv")}
