@@ -12,8 +12,11 @@ optionally, before ``planner.deadline`` seconds of wall time):
 2. *Best response over beams.*  Otherwise (or when the cap bound), the UAVs improve
    their sequences one at a time given the others' current sequences, in rounds until
    no UAV improves: each UAV's tree is grown level by level keeping the ``planner.beam``
-   nodes with the best value of (7) over the samples so far (the other UAVs fixed),
-   plus the hovering sequence and the previous period's plan shifted by one step and
+   nodes with the best upper bound of (7) over their completions (the other UAVs
+   fixed; the node's exact QoS so far, at later samples the best QoS from anywhere it
+   can reach by then, its effort so far: measured far better than ranking by the
+   samples so far alone, which missed turns that pay off later), plus the hovering
+   sequence and the previous period's plan shifted by one step and
    extended by hovering (warm start); its best leaf that keeps (3) against every
    other UAV's current sequence is taken when it beats the current value.  The start
    is the better of all hovering and the shifted previous plan, so every plan
@@ -42,7 +45,7 @@ from ...model.uav import UavState, control_set, hover_index, state_violations, s
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
 from .kernels import leaves_separated
 from .planner import MpcPlanner
-from .search import tie_tolerance
+from .search import optimistic_qos, tie_tolerance
 from .tree import CHILDREN_PER_CHUNK, Targets, TreeBuilder, UavTree, reachable_qos_bound
 
 #: the exact search is tried when one UAV's unpruned tree has at most this many sequences
@@ -169,7 +172,8 @@ class BoundedPlanner:
                     if work.spent():
                         raise _Deadline
                     others = [current[i] for i in range(K) if i != m]
-                    tree, values = self._beam_tree(state[m], targets, others, w, forced[m], work)
+                    tree, values = self._beam_tree(state[m], targets, others, observation.sample_times, w, forced[m],
+                                                   work)
                     counters = _add(counters, SearchCounters(tree.expanded, tree.pruned_altitude, 0,
                                                              tree.pruned_terrain, tree.pruned_bound))
                     for leaf in np.lexsort((np.arange(len(values)), -values)):  # best first, ties: first leaf
@@ -192,16 +196,17 @@ class BoundedPlanner:
             builder.expand(lambda level, qos, effort, ends, p: (p == path[:level + 1]).all(axis=1))
         return builder.tree()
 
-    def _beam_tree(self, start, targets, others, w, forced, work):
-        """UAV's tree grown level by level keeping the ``width`` best nodes by (7) over the
-        samples so far with ``others`` fixed, plus the prefixes of the ``forced`` sequences;
-        returns the tree and each leaf's value of (7)."""
-        sps = self.problem.planner.samples_per_step
+    def _beam_tree(self, start, targets, others, times, w, forced, work):
+        """UAV's tree grown level by level keeping the ``width`` nodes with the best upper
+        bound of (7) over their completions, ``others`` fixed (exact QoS so far, at later
+        samples the reachable-set bound, effort so far), plus the prefixes of the ``forced``
+        sequences; returns the tree and each leaf's value of (7)."""
         builder = TreeBuilder(start, self.controls, self.problem, self.terrain, targets, self.n_sub)
 
         def keep(level, qos, effort, ends, path):
             work.charge(len(effort))
-            value = self._partial_value(qos, effort, others, targets, w[:(level + 1) * sps])
+            value = self._partial_value(optimistic_qos(qos, ends, times, targets, self.problem), effort, others,
+                                        targets, w)
             chosen = np.zeros(len(value), dtype=bool)
             chosen[np.lexsort((np.arange(len(value)), -value))[:self.width]] = True
             for f in forced:
