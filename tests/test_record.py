@@ -88,6 +88,12 @@ def test_metrics_series_match_the_summary(recorded):
     assert n == summary.periods
     plans = {round(float(r["t"]), 3): float(r["objective"]) for r in read_csv(out / "plans.csv")}
     assert sorted(v[0] for v in total["Scalars:scalars"]) == pytest.approx(sorted(plans.values()))
+    _, bound = rows(rrd, "/metrics/objective/bound")
+    bounds = {round(float(r["t"]), 3): float(r["bound"]) for r in read_csv(out / "plans.csv")}
+    assert sorted(v[0] for v in bound["Scalars:scalars"]) == pytest.approx(sorted(bounds.values()))
+    n, log = rows(rrd, "/planner")
+    assert n == summary.periods
+    assert all(text[0].startswith("optimal: ") for text in log["TextLog:text"])
 
 
 def test_observed_mode_shows_predicted_vehicles(tmp_path):

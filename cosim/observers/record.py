@@ -18,7 +18,9 @@ Entities (one per kind, many instances each; few entity paths keep the viewer fa
                               green when clear, red when the terrain occludes them
     world/predictions         route hypotheses over the horizon (per planner period)
     world/plans               planned UAV trajectories over the horizon (per planner period)
-    metrics/objective/*       planned objective (7) and its terms (per planner period)
+    metrics/objective/*       planned objective (7), its terms and its certified bound (per planner period)
+    planner                   text log per planner period: why the search stopped (optimal, budget,
+                              deadline: a warning), value, bound, gap
     metrics/best_qos/<id>     each vehicle's best QoS max_i Lc_ij
     metrics/separation        min pairwise UAV distance and delta_s
     metrics/clearance         min terrain clearance and s_m
@@ -77,6 +79,7 @@ def blueprint() -> rrb.Blueprint:
                 rrb.TimeSeriesView(origin="metrics/separation", name="min separation"),
                 rrb.TimeSeriesView(origin="metrics/clearance", name="min terrain clearance"),
                 rrb.TimeSeriesView(origin="metrics/planner_time", name="planner time"),
+                rrb.TextLogView(origin="planner", name="planner stops"),
             ),
             column_shares=[3, 1],
         ),
@@ -174,9 +177,14 @@ class Recorder:
                                                radii=0.15))
         coverage, pairwise, energy = r.plan.terms
         for name, value in (("coverage", coverage), ("pairwise", pairwise), ("energy", -energy),
-                            ("total", r.plan.objective)):
+                            ("total", r.plan.objective), ("bound", r.plan.bound)):
             if np.isfinite(value):
                 self.series[f"metrics/objective/{name}"].append((r.time, [float(value)]))
+        if r.plan.stop != "heuristic":
+            rec.log("planner", rr.TextLog(f"{r.plan.stop}: (7) planned {r.plan.objective:.6g}, certified bound "
+                                          f"{r.plan.bound:.6g}, gap {r.plan.gap:.3g}",
+                                          level=rr.TextLogLevel.INFO if r.plan.stop == "optimal"
+                                          else rr.TextLogLevel.WARN))
         if r.index > 0:  # the first period also loads or compiles the kernels (summary: planner_time_first)
             self.series["metrics/planner_time"].append((r.time, [r.plan.counters.wall_time]))
 
