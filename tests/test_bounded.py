@@ -61,6 +61,10 @@ def test_best_response_plans_are_feasible_below_the_optimum_with_a_bound_above_i
     assert plan.objective <= values.max() + 1e-9
     assert plan.bound >= values.max() - 1e-9
     assert plan.gap >= 0 and plan.stop in ("optimal", "budget")
+    if budget == 1:  # spent by the first UAV's beam: the others never get their turn
+        assert plan.fallback == (K > 1)
+    elif budget == 10**7:
+        assert not plan.fallback
     if plan.stop == "optimal":
         assert plan.objective == pytest.approx(values.max(), abs=1e-9)
 
@@ -92,6 +96,8 @@ def test_tiny_budgets_and_deadlines_still_give_feasible_plans(budget, deadline):
         assert np.isfinite(values[joint_index(sc, plan)])
         assert plan.bound >= values.max() - 1e-9
         assert plan.stop in ("budget", "deadline", "optimal")
+        if exact_leaves == 0:  # best response alone, cut before every UAV had its turn
+            assert plan.fallback
     assert plan.stop == ("budget" if deadline == 0 else "deadline") or plan.gap == 0.0
 
 

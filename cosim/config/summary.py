@@ -60,6 +60,7 @@ class RunSummary:
     periods: int = metric(0, "planner periods")
     optimal_share: float = metric(float("nan"), "share of planner periods solved to optimality")
     gap_max: float = metric(float("nan"), "worst optimality gap of a period's plan")
+    fallback_periods: int = metric(0, "planner periods that fell back to hovering or the previous plan")
     seen_fraction: dict = field(default_factory=dict)
 
     def table(self) -> str:
@@ -72,7 +73,8 @@ class RunSummary:
                 ("min separation / clearance [m]", f"{self.min_separation:.2f} / {self.min_clearance:.2f}"),
                 ("planner time per step [s]", f"{self.planner_time_mean:.4f} (max {self.planner_time_max:.4f})")]
         if math.isfinite(self.optimal_share):
-            rows.append(("periods optimal / worst gap", f"{self.optimal_share:.3f} / {self.gap_max:.4g}"))
+            rows.append(("periods optimal / worst gap", f"{self.optimal_share:.3f} / {self.gap_max:.4g}"
+                         + (f" ({self.fallback_periods} fell back)" if self.fallback_periods else "")))
         return "\n".join(f"  {k:<34} {v}" for k, v in rows)
 
 

@@ -66,6 +66,7 @@ class MetricsObserver:
             self._close_period()
             self._plan_times.append(r.plan.counters.wall_time)
             self._stops.append((r.plan.stop, r.plan.gap))
+            self.summary.fallback_periods += int(r.plan.fallback)
             self._control, self._start, self._period = r.controls, r.time, []
 
     def _close_period(self) -> None:

@@ -4,7 +4,8 @@
     uavs.csv         t, uav, x, y, z, heading, v, omega, u          (one row per UAV and sample)
     vehicles.csv     t, vehicle, x, y, z, speed, edge, observed, known (one row per vehicle and sample)
     visibility.csv   t, uav, vehicle, in_cone, los_clear, distance   (one row per pair and sample)
-    plans.csv        t, uav, v, omega, u, expanded, pruned_*, wall_time, objective, gap, bound, stop
+    plans.csv        t, uav, v, omega, u, expanded, pruned_*, wall_time, objective, gap, bound, stop,
+                     fallback
                      (per UAV and period)
     predictions.csv  t, vehicle, observed_at, age, hypotheses, cut     (per known vehicle and period)
 
@@ -85,7 +86,8 @@ COLUMNS = {
     "vehicles.csv": ["t", "vehicle", "x", "y", "z", "speed", "edge", "observed", "known"],
     "visibility.csv": ["t", "uav", "vehicle", "in_cone", "los_clear", "distance"],
     "plans.csv": ["t", "uav", "v", "omega", "u", "expanded", "pruned_altitude", "pruned_separation",
-                  "pruned_terrain", "pruned_bound", "wall_time", "objective", "gap", "bound", "stop"],
+                  "pruned_terrain", "pruned_bound", "wall_time", "objective", "gap", "bound", "stop",
+                  "fallback"],
     "predictions.csv": ["t", "vehicle", "observed_at", "age", "hypotheses", "cut"],
 }
 
@@ -137,7 +139,7 @@ class TraceWriter:
                 w.writerow([t, i, _num(first.v[i]), _num(first.omega[i]), _num(first.u[i]), k.expanded,
                             k.pruned_altitude, k.pruned_separation, k.pruned_terrain, k.pruned_bound,
                             f"{k.wall_time:.6f}", f"{r.plan.objective:.9g}", f"{r.plan.gap:.9g}",
-                            f"{r.plan.bound:.9g}", r.plan.stop])
+                            f"{r.plan.bound:.9g}", r.plan.stop, int(r.plan.fallback)])
         w = self._writers["predictions.csv"]
         for p in r.predictions:
             w.writerow([t, p.id, f"{p.observed_at:.3f}", f"{p.age:.3f}", p.count, p.cut])

@@ -128,7 +128,9 @@ class PlanResult:
     is a certified upper bound of (7) over the period.  ``stop`` says why the search
     ended: ``"optimal"`` (searched to the end), ``"budget"`` (the node budget ran out;
     the gap is then the largest bound left unexplored minus the value found) or
-    ``"heuristic"`` (a planner that does not optimise (7)).
+    ``"heuristic"`` (a planner that does not optimise (7)).  ``fallback``: the search was
+    cut before it could improve on a feasible fallback (hovering or the shifted previous
+    plan), which is returned.
     """
 
     sequence: Control
@@ -138,6 +140,7 @@ class PlanResult:
     counters: SearchCounters = field(default_factory=SearchCounters)
     gap: float = 0.0
     stop: str = "optimal"
+    fallback: bool = False
 
     @property
     def bound(self) -> float:

@@ -29,6 +29,9 @@ optionally, before ``planner.deadline`` seconds of wall time):
 
 ``stop``: ``"optimal"`` (proven: gap within the tie tolerance), ``"deadline"`` (the
 wall-clock deadline cut the search; then not reproducible), else ``"budget"``.
+``fallback`` marks a plan that is only the start of best response (hovering or the
+shifted previous plan) because the budget or the deadline ran out before every UAV
+had its turn: feasible, never better than what was flown before.
 A work budget alone keeps the same scenario and seed giving the same trace.
 """
 
@@ -103,13 +106,14 @@ class BoundedPlanner:
             if exact.stop == "optimal":
                 return self._finish(exact, exact.objective, bound, "optimal", started)
         work = _Work(ps.budget - (exact.counters.expanded if exact is not None else 0), deadline)
-        sequence, value, counters = self.best_response(observation, targets, work)
+        sequence, value, counters, fallback = self.best_response(observation, targets, work)
         stop = "deadline" if work.late else "budget"
         if exact is not None and exact.objective >= value:  # the exact search's incumbent is no worse
             result = dataclasses.replace(exact, counters=_add(counters, exact.counters))
             value = exact.objective
         else:
             result = self._result(state, sequence, value, _add(counters, exact.counters) if exact else counters)
+            result = dataclasses.replace(result, fallback=fallback)
         if value >= bound - tie_tolerance(bound):
             stop = "optimal"
         return self._finish(result, value, bound, stop, started)
@@ -147,7 +151,9 @@ class BoundedPlanner:
 
     # ------------------------------------------------------------------ best response
     def best_response(self, observation: Observation, targets: Targets, work: "_Work"):
-        """Sequences (K, N indices), their value of (7) and the work counters (module docstring, 2)."""
+        """Sequences (K, N indices), their value of (7), the work counters, and whether the
+        budget or deadline cut it before every UAV had its first turn (the start, hovering
+        or the shifted previous plan, is then returned: a fallback).  Module docstring, 2."""
         state, N, K = observation.uavs, self.problem.planner.N, len(observation.uavs.x)
         w = observation.sample_weights
         hover = np.full(N, self.hover, dtype=np.intp)
@@ -165,6 +171,7 @@ class BoundedPlanner:
                 shifted_value = self._value(shifted, targets, w)
                 if shifted_value > value + tie_tolerance(value):
                     current, value = shifted, shifted_value
+        turns = 0
         try:
             for _ in range(ROUNDS):
                 changed = False
@@ -183,11 +190,12 @@ class BoundedPlanner:
                             current[m], value, changed = _leaf(tree, leaf), float(values[leaf]), True
                             break
                         counters = dataclasses.replace(counters, pruned_separation=counters.pruned_separation + 1)
+                    turns += 1
                 if not changed:
                     break
         except _Deadline:
             pass
-        return np.array([t.leaf_controls[0] for t in current]), value, counters
+        return np.array([t.leaf_controls[0] for t in current]), value, counters, turns < K
 
     def _path_tree(self, start: UavState, targets: Targets, path: np.ndarray) -> UavTree:
         """The one-leaf tree of a given sequence of input indices (no leaf if it breaks (2) or (4))."""
