@@ -64,7 +64,7 @@ CASES = {
     "h not a multiple of the SUMO step": ([(r"^h = 1.0", "h = 0.25")], "planner.h: must be a whole multiple"),
     "unknown MPC mode": ([(r"^N = 3", 'N = 3\nmode = "fast"')], "planner.mode: must be one of bounded, exact"),
     "non-positive budget": ([(r"^N = 3", "N = 3\nbudget = 0")], "planner.budget: must be > 0, got 0"),
-    "zero beam": ([(r"^N = 3", "N = 3\nbeam = 0")], "planner.beam: must be >= 1, got 0"),
+    "negative beam": ([(r"^N = 3", "N = 3\nbeam = -4")], "planner.beam: must be >= 0, got -4"),
     "negative deadline": ([(r"^N = 3", "N = 3\ndeadline = -1.0")], "planner.deadline: must be > 0, got -1.0"),
 }
 

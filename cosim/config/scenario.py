@@ -176,7 +176,7 @@ def load_scenario(path: str | Path) -> Scenario:
         max_expanded=plan.get("max_expanded", int, 0, *non_negative),
         mode=plan.get("mode", str, "bounded", lambda v: v in MPC_MODES, f"must be one of {', '.join(MPC_MODES)}"),
         budget=plan.get("budget", int, PlannerSettings.budget, *positive),
-        beam=plan.get("beam", int, PlannerSettings.beam, *at_least_one),
+        beam=plan.get("beam", int, PlannerSettings.beam, *non_negative),
         deadline=plan.get("deadline", float, 0.0, *positive))
     plan.done()
     top.seen.add("expect")

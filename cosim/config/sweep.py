@@ -83,7 +83,7 @@ AXES = {a.name: a for a in (
     Axis("mode", str, lambda v: v in MPC_MODES, f"must be one of {', '.join(MPC_MODES)}", _planner("mode"),
          "planner.mode"),
     Axis("budget", int, *_POS, _planner("budget"), "planner.budget [nodes]"),
-    Axis("beam", int, *_ONE, _planner("beam"), "planner.beam"),
+    Axis("beam", int, *_NON_NEG, _planner("beam"), "planner.beam (0: automatic)"),
     Axis("uavs", int, *_ONE, lambda s, v: s.with_uav_count(v), "K: the first K states of uav.initial"),
     Axis("information", str, lambda v: v in INFORMATION, f"must be one of {', '.join(INFORMATION)}",
          _top("information"), "information"),

@@ -27,7 +27,7 @@ class PlannerSettings:
     ``mode`` of the MPC: ``"exact"`` (the optimum of the quantised problem, as an
     exhaustive search finds it) or ``"bounded"`` (``mpc.bounded``: the best plan found
     within ``budget`` nodes per period, best response over beams of ``beam``
-    sequences per level, with a certified bound and gap; ``deadline`` > 0 also stops
+    sequences per level (0: sized to the problem), with a certified bound and gap; ``deadline`` > 0 also stops
     it after that many seconds of wall time, which is not reproducible).
     ``max_expanded`` (exact mode; 0: no limit) caps the exact search's joint nodes;
     when it binds, the best sequence found is used and its optimality gap (the
@@ -42,7 +42,7 @@ class PlannerSettings:
     max_expanded: int = 0
     mode: str = "bounded"
     budget: int = 2_000_000
-    beam: int = 24
+    beam: int = 0
     deadline: float = 0.0
 
     @property

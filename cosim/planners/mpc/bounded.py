@@ -59,6 +59,14 @@ EXACT_LEAVES = 20_000
 EXACT_UAVS = 3
 #: best-response rounds at most (each: every UAV once)
 ROUNDS = 4
+#: automatic beam (``planner.beam = 0``): about this many (node, hypothesis) QoS evaluations
+#: per best-response round, i.e. width = BEAM_PAIRS / (K N b H), within BEAM_RANGE.  Measured
+#: (benchmarks/scaling.py): 24 sequences fell 5.7 % short of the optimum on a K = 2, N = 5
+#: state of hills where 200 found it; 2,000,000 pairs took 1.1 s on K = 8, N = 6 with 40
+#: vehicles and 1,200,000 made K = 4, N = 4 with 40 vehicles take 0.16 s (median), where
+#: this value keeps it under 0.1 s.
+BEAM_PAIRS = 400_000
+BEAM_RANGE = (16, 256)
 
 
 class _Deadline(Exception):
@@ -80,7 +88,7 @@ class BoundedPlanner:
         self.b = len(self.controls.v)
         self.hover = hover_index(self.controls)
         self.n_sub = substeps(ps.h, problem.limits, problem.constraints, terrain)
-        self.width = int(min(ps.beam, max(1, CHILDREN_PER_CHUNK // self.b)))
+        self.max_width = max(1, CHILDREN_PER_CHUNK // self.b)
         self.exact = None
         if self.b ** ps.N <= exact_leaves:
             capped = dataclasses.replace(problem, planner=dataclasses.replace(ps, max_expanded=ps.budget))
@@ -197,6 +205,14 @@ class BoundedPlanner:
             pass
         return np.array([t.leaf_controls[0] for t in current]), value, counters, turns < K
 
+    def width(self, K: int, H: int) -> int:
+        """Sequences kept per level: ``planner.beam``, or automatic (``BEAM_PAIRS``) when 0."""
+        beam = self.problem.planner.beam
+        if beam == 0:
+            lo, hi = BEAM_RANGE
+            beam = int(np.clip(BEAM_PAIRS // (K * self.problem.planner.N * self.b * max(H, 1)), lo, hi))
+        return int(min(beam, self.max_width))
+
     def _path_tree(self, start: UavState, targets: Targets, path: np.ndarray) -> UavTree:
         """The one-leaf tree of a given sequence of input indices (no leaf if it breaks (2) or (4))."""
         builder = TreeBuilder(start, self.controls, self.problem, self.terrain, targets, self.n_sub)
@@ -210,13 +226,14 @@ class BoundedPlanner:
         samples the reachable-set bound, effort so far), plus the prefixes of the ``forced``
         sequences; returns the tree and each leaf's value of (7)."""
         builder = TreeBuilder(start, self.controls, self.problem, self.terrain, targets, self.n_sub)
+        width = self.width(len(others) + 1, targets.count)
 
         def keep(level, qos, effort, ends, path):
             work.charge(len(effort))
             value = self._partial_value(optimistic_qos(qos, ends, times, targets, self.problem), effort, others,
                                         targets, w)
             chosen = np.zeros(len(value), dtype=bool)
-            chosen[np.lexsort((np.arange(len(value)), -value))[:self.width]] = True
+            chosen[np.lexsort((np.arange(len(value)), -value))[:width]] = True
             for f in forced:
                 chosen |= (path == f[:level + 1]).all(axis=1)
             return chosen
