@@ -20,7 +20,7 @@ import tempfile
 from pathlib import Path
 
 import cosim  # noqa: F401  (pins PROJ to rasterio's database)
-from cosim.model.dem import generate_hills, load_dem, save_geotiff
+from cosim.model.dem import generate_canyons, generate_city, generate_hills, load_dem, save_geotiff
 from cosim.traffic import roads
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -135,11 +135,79 @@ def build_hills40() -> None:
     print(f"built {out}")
 
 
+def random_trips(net: Path, out: Path, name: str, seed: int, count: int, min_distance: float) -> None:
+    """``count`` random trips on ``net`` (SUMO's randomTrips, ``seed``), one departure a second
+    from t = 0, each at least ``min_distance`` [m], by slow cars (3 m/s, as on hills)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        vtype = Path(tmp) / "car.add.xml"
+        vtype.write_text('<additional>\n    <vType id="car" vClass="passenger" maxSpeed="3.0" accel="0.8" '
+                         'decel="2.0" sigma="0.5" length="4.5"/>\n</additional>\n')
+        roads.run_sumo("randomTrips.py", ["-n", net, "-r", out / f"{name}.rou.xml", "-o", Path(tmp) / "trips.xml",
+                                          "--seed", str(seed), "-b", "0", "-e", str(count), "--period", "1",
+                                          "--min-distance", str(min_distance), "--fringe-factor", "1",
+                                          "--additional-file", vtype, "--random-departpos",
+                                          "--trip-attributes", 'type="car" departSpeed="max"'])
+    strip_generated_comments(out / f"{name}.rou.xml")
+    (out / f"{name}.rou.alt.xml").unlink(missing_ok=True)
+
+
+def build_canyon() -> None:
+    """A random road network (netgenerate --rand, seed 14) in narrow canyons cut into a
+    plateau 15-35 m high (mostly below Zmax - s_m = 28 m, so UAVs can cut across it, but
+    not everywhere); the walls rise at slope 4 (76 degrees, steeper than the 45 degrees of
+    a sight line at the edge of a pi/2 cone) from 5 m off each road's centreline, so a UAV
+    above the plateau a few metres back from the rim cannot see the canyon floor, and a
+    vehicle that turns round a spur is hidden from a UAV on the other side of it."""
+    out = ROOT / "networks" / "canyon"
+    out.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        flat = Path(tmp) / "flat.net.xml"
+        roads.run_sumo("netgenerate", ["--rand", "--seed", "14", "--rand.iterations", "8",
+                                       "--rand.min-distance", "80", "--rand.max-distance", "130",
+                                       "--rand.min-angle", "35", "--default.lanenumber", "1",
+                                       "--default.speed", "8", "--no-turnarounds", "false",
+                                       "--offset.disable-normalization", "--output-file", flat])
+        valleys = [shape[:, :2] for shape in roads.lane_shapes(flat)]
+        xmin, ymin, xmax, ymax = roads.network_boundary(flat)
+        terrain = generate_canyons(seed=15, bounds=(xmin - 60.0, ymin - 60.0, xmax + 60.0, ymax + 60.0),
+                                   valleys=valleys, cell=2.0, plateau=(15.0, 35.0), wavelength=120.0,
+                                   valley_floor=5.0, wall_slope=4.0)
+        save_geotiff(terrain, ROOT / "terrain" / "canyon.tif")
+        roads.drape_network(flat, terrain, out / "canyon.net.xml", max_spacing=2.0)
+    strip_generated_comments(out / "canyon.net.xml")
+    random_trips(out / "canyon.net.xml", out, "canyon", seed=14, count=12, min_distance=150.0)
+    (out / "canyon.sumocfg").write_text(SUMOCFG.format(name="canyon"))
+    print(f"built {out} and terrain/canyon.tif")
+
+
+def build_urban() -> None:
+    """A 4x4 street grid 90 m apart on a digital surface model with buildings 10-40 m tall
+    (terrain/urban.tif, generate_city seed 21, 2 m cells): streets 12 m wide between blocks
+    of 2-4 x 2-4 buildings with 3 m alleys; the streets are draped on the ground, and the
+    UAVs (Zmax = 30 m) fly above the lower roofs or along the streets."""
+    out = ROOT / "networks" / "urban"
+    out.mkdir(parents=True, exist_ok=True)
+    spacing, n = 90.0, 4
+    lines = [spacing * k for k in range(n)]
+    terrain = generate_city(seed=21, bounds=(-60.0, -60.0, lines[-1] + 60.0, lines[-1] + 60.0), streets_x=lines,
+                            streets_y=lines, cell=2.0, street_half_width=6.0)
+    save_geotiff(terrain, ROOT / "terrain" / "urban.tif")
+    with tempfile.TemporaryDirectory() as tmp:
+        flat = Path(tmp) / "flat.net.xml"
+        roads.generate_grid(flat, nx=n, ny=n, spacing=spacing, speed=8.0)
+        roads.drape_network(flat, terrain, out / "urban.net.xml", max_spacing=2.0)
+    strip_generated_comments(out / "urban.net.xml")
+    random_trips(out / "urban.net.xml", out, "urban", seed=21, count=12, min_distance=150.0)
+    (out / "urban.sumocfg").write_text(SUMOCFG.format(name="urban"))
+    print(f"built {out} and terrain/urban.tif")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("scenario", choices=["hills", "jacksboro", "hills40"])
-    args = parser.parse_args()
-    {"hills": build_hills, "jacksboro": build_jacksboro, "hills40": build_hills40}[args.scenario]()
+    builders = {"hills": build_hills, "jacksboro": build_jacksboro, "hills40": build_hills40,
+                "canyon": build_canyon, "urban": build_urban}
+    parser.add_argument("scenario", choices=list(builders))
+    builders[parser.parse_args().scenario]()
 
 
 if __name__ == "__main__":

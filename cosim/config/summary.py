@@ -52,6 +52,8 @@ class RunSummary:
     worst_seen_fraction: float = metric(float("nan"), "worst vehicle's seen fraction", reported=True)
     mean_seen_fraction: float = metric(float("nan"), "mean seen fraction")
     mean_distance_seen: float = metric(float("nan"), "mean distance when seen [m]", reported=True)
+    occluded_share: float = metric(float("nan"), "share of in-cone samples the terrain occludes", reported=True)
+    longest_unseen: float = metric(0.0, "longest time a vehicle stayed unseen [s]", reported=True)
     min_separation: float = metric(float("inf"), "min separation [m]")
     min_clearance: float = metric(float("inf"), "min terrain clearance [m]")
     planner_time_mean: float = metric(0.0, "planner time per step [s]", reported=True)

@@ -147,3 +147,73 @@ def generate_hills(seed: int, bounds: tuple[float, float, float, float], cell: f
     description = (f"generate_hills(seed={seed}, cell={cell}, n_hills={n_hills}, "
                    f"hill_height={hill_height}, hill_radius={hill_radius})")
     return Terrain(ground + hills, float(xmin), float(ymin), cell, cell, source=description)
+
+
+def generate_canyons(seed: int, bounds: tuple[float, float, float, float], valleys, cell: float = 2.0,
+                     plateau: tuple[float, float] = (30.0, 55.0), wavelength: float = 120.0,
+                     valley_floor: float = 6.0, wall_slope: float = 2.5) -> Terrain:
+    """A seeded plateau cut by canyons: the land is a plateau whose height varies smoothly
+    within ``plateau`` [m] (a sum of random sinusoids of about ``wavelength`` [m]), and
+    along ``valleys`` (polylines of (x, y) [m], the roads) canyons are carved: flat within
+    ``valley_floor`` [m] of a valley line, walls rising at ``wall_slope`` [m/m] beyond it
+    until they meet the plateau.  Where roads meet at an acute angle the plateau between
+    them is a spur that hides one road from the other.
+    """
+    rng = np.random.default_rng(seed)
+    xmin, ymin, xmax, ymax = bounds
+    nx = int(round((xmax - xmin) / cell)) + 1
+    ny = int(round((ymax - ymin) / cell)) + 1
+    X, Y = np.meshgrid(xmin + cell * np.arange(nx), ymin + cell * np.arange(ny))
+    wave = np.zeros_like(X)
+    for _ in range(6):
+        k = 2 * np.pi / (wavelength * rng.uniform(0.6, 1.6))
+        angle = rng.uniform(0, np.pi)
+        wave += np.sin(k * (X * np.cos(angle) + Y * np.sin(angle)) + rng.uniform(0, 2 * np.pi))
+    wave = (wave - wave.min()) / max(wave.max() - wave.min(), 1e-9)
+    top = plateau[0] + (plateau[1] - plateau[0]) * wave
+    d = _distance_to_polylines(X, Y, valleys)
+    heights = np.minimum(top, wall_slope * np.maximum(d - valley_floor, 0.0))
+    description = (f"generate_canyons(seed={seed}, cell={cell}, plateau={plateau}, wavelength={wavelength}, "
+                   f"valley_floor={valley_floor}, wall_slope={wall_slope})")
+    return Terrain(heights, float(xmin), float(ymin), cell, cell, source=description)
+
+
+def generate_city(seed: int, bounds: tuple[float, float, float, float], streets_x, streets_y, cell: float = 1.0,
+                  street_half_width: float = 8.0, lots: tuple[int, int] = (2, 4), alley: float = 3.0,
+                  building_height: tuple[float, float] = (10.0, 40.0), grade: float = 0.01) -> Terrain:
+    """A seeded digital surface model of a street grid: gently sloping ground (``grade``
+    [m/m] towards the north-east) with buildings on it.  The blocks between the streets
+    (x = ``streets_x``, y = ``streets_y`` [m], kept free within ``street_half_width`` [m]
+    of each centreline) are split into 2-4 lots a side (``lots``) separated by alleys
+    ``alley`` [m] wide; each lot is a building whose roof stands a height drawn from
+    ``building_height`` [m] above the ground.  The same surface is the terrain of line of
+    sight and of constraint (4): UAVs fly above low roofs or along the streets.
+    """
+    rng = np.random.default_rng(seed)
+    xmin, ymin, xmax, ymax = bounds
+    nx = int(round((xmax - xmin) / cell)) + 1
+    ny = int(round((ymax - ymin) / cell)) + 1
+    xs, ys = xmin + cell * np.arange(nx), ymin + cell * np.arange(ny)
+    X, Y = np.meshgrid(xs, ys)
+    ground = grade * ((X - xmin) + (Y - ymin)) / np.sqrt(2.0)
+    roofs = np.zeros_like(X)
+    edges_x = [xmin - street_half_width, *sorted(streets_x), xmax + street_half_width]
+    edges_y = [ymin - street_half_width, *sorted(streets_y), ymax + street_half_width]
+    for x0, x1 in zip(edges_x[:-1], edges_x[1:]):
+        for y0, y1 in zip(edges_y[:-1], edges_y[1:]):
+            bx0, bx1, by0, by1 = x0 + street_half_width, x1 - street_half_width, y0 + street_half_width, \
+                y1 - street_half_width
+            if bx1 - bx0 < 4 * alley or by1 - by0 < 4 * alley:
+                continue
+            nlx, nly = (int(rng.integers(lots[0], lots[1] + 1)) for _ in range(2))
+            cut_x = np.linspace(bx0, bx1, nlx + 1)
+            cut_y = np.linspace(by0, by1, nly + 1)
+            for i in range(nlx):
+                for j in range(nly):
+                    height = rng.uniform(*building_height)
+                    inside = ((X >= cut_x[i] + alley / 2) & (X <= cut_x[i + 1] - alley / 2)
+                              & (Y >= cut_y[j] + alley / 2) & (Y <= cut_y[j + 1] - alley / 2))
+                    roofs = np.where(inside, height, roofs)
+    description = (f"generate_city(seed={seed}, cell={cell}, street_half_width={street_half_width}, lots={lots}, "
+                   f"alley={alley}, building_height={building_height}, grade={grade})")
+    return Terrain(ground + roofs, float(xmin), float(ymin), cell, cell, source=description)

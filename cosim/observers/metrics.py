@@ -10,7 +10,10 @@ vehicles present through the whole period:
 
 and the run's accumulated objective is the sum over periods.  Seen fractions count
 the samples at which a vehicle was in some UAV's cone with a clear line of sight,
-over the samples at which it was in the network.
+over the samples at which it was in the network.  The occluded share counts the
+(UAV, vehicle, sample) triples in the cone whose line of sight the terrain blocks,
+over all triples in the cone; the longest unseen time is the longest run of
+consecutive samples at which one vehicle was seen by no UAV, times the sample step.
 """
 
 from __future__ import annotations
@@ -42,6 +45,10 @@ class MetricsObserver:
         self._seen = defaultdict(int)
         self._distance_sum = 0.0
         self._distance_count = 0
+        self._in_cone = 0
+        self._occluded = 0
+        self._unseen_run = defaultdict(int)  # per vehicle: samples unseen in a row, now
+        self._unseen_longest = 0
         self._period: list[SampleRecord] = []
         self._plan_times: list[float] = []
         self._stops: list[tuple[str, float]] = []
@@ -54,8 +61,13 @@ class MetricsObserver:
         s.min_separation = min(s.min_separation, r.separation)
         s.min_clearance = min(s.min_clearance, r.clearance)
         seen = r.sight.seen
+        self._in_cone += int(r.sight.in_cone.sum())
+        self._occluded += int((r.sight.in_cone & ~r.sight.clear).sum())
         for j, v in enumerate(r.vehicles):
             self._present[v.id] += 1
+            run = 0 if seen[:, j].any() else self._unseen_run[v.id] + 1
+            self._unseen_run[v.id] = run
+            self._unseen_longest = max(self._unseen_longest, run)
             if seen[:, j].any():
                 self._seen[v.id] += 1
                 self._distance_sum += float(r.sight.distance[seen[:, j], j].min())
@@ -110,6 +122,9 @@ class MetricsObserver:
             s.mean_seen_fraction = float(np.mean(list(fractions.values())))
         if self._distance_count:
             s.mean_distance_seen = self._distance_sum / self._distance_count
+        if self._in_cone:
+            s.occluded_share = self._occluded / self._in_cone
+        s.longest_unseen = round(self._unseen_longest * self._dt, 9)
         if self._plan_times:
             s.planner_time_first = self._plan_times[0]
             steady = self._plan_times[1:] or self._plan_times

@@ -9,7 +9,9 @@ Entities (one per kind, many instances each; few entity paths keep the viewer fa
     scenario                  text: the scenario's parameters (static)
     world/terrain             mesh coloured by height (static)
     world/roads               every lane as a 3D line strip (static)
-    world/vehicles            points, labelled; green when some UAV sees them, grey when not
+    world/vehicles            points, labelled; green when some UAV sees them, red and larger
+                              ("hidden by terrain") when in some UAV's cone but every such sight
+                              line is blocked, grey otherwise
     world/vehicles/predicted  (observed mode) unseen known vehicles at their predicted position
     world/uavs                points, labelled;  world/uavs/body boxes turned to the heading
     world/uavs/heading        arrows;  world/uavs/trail  flown paths (per planner period)
@@ -123,9 +125,12 @@ class Recorder:
         rec.set_time("sim_time", duration=r.time)
         rec.set_time("step", sequence=r.index)
         cars = np.array([[v.x, v.y, v.z] for v in r.vehicles]).reshape(-1, 3)
-        seen = r.sight.seen
-        rec.log("world/vehicles", rr.Points3D(cars, labels=[v.id for v in r.vehicles], radii=1.2,
-                                              colors=[GREEN if s else GREY for s in seen.any(axis=0)]))
+        seen = r.sight.seen.any(axis=0)
+        hidden = r.sight.in_cone.any(axis=0) & ~seen  # in some cone, every such sight line blocked
+        rec.log("world/vehicles", rr.Points3D(
+            cars, labels=[f"{v.id} (hidden by terrain)" if h else v.id for v, h in zip(r.vehicles, hidden)],
+            radii=np.where(hidden, 2.0, 1.2), colors=np.array([GREEN if s else RED if h else GREY
+                                                                for s, h in zip(seen, hidden)], dtype=np.uint8)))
         uavs = r.uavs.position()
         K = len(uavs)
         colours = [UAV_COLOURS[i % len(UAV_COLOURS)] for i in range(K)]

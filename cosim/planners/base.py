@@ -69,7 +69,9 @@ class PlanningProblem:
     ``limits`` (Δ1 [m/s], Δ2 [rad/s], Δ3 [m/s]), ``constraints`` (Zmin, Zmax [m],
     δs [m], s_m [m], the continuous checks' tolerance [m]), ``cone_angle`` α [rad],
     ``objective`` (β, γ, c, aggregation of route hypotheses) and ``planner`` (name,
-    h [s], N, levels (8), samples per step, node budget).
+    h [s], N, levels (8), samples per step, node budget).  ``line_of_sight``: whether the
+    planner's model of visibility includes the terrain's line of sight (False: the cone
+    only, the ablation planner ``mpc-nolos``; the simulation always judges the true one).
     """
 
     limits: UavLimits
@@ -77,6 +79,7 @@ class PlanningProblem:
     cone_angle: float
     objective: ObjectiveWeights
     planner: PlannerSettings
+    line_of_sight: bool = True
 
     def with_horizon(self, N: int) -> "PlanningProblem":
         """The same problem over N steps."""

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 from ..model.terrain import Terrain
 from .base import Planner, PlanningProblem
 from .mpc import BoundedPlanner, MpcPlanner
@@ -15,8 +17,17 @@ def _mpc(problem: PlanningProblem, terrain: Terrain) -> Planner:
     return MPC_MODES[problem.planner.mode](problem, terrain)
 
 
+def _mpc_nolos(problem: PlanningProblem, terrain: Terrain) -> Planner:
+    """The ablation: the same MPC planning with the camera cone only (its model assumes every
+    line of sight clear), to isolate what the terrain's line of sight is worth."""
+    planner = MPC_MODES[problem.planner.mode](dataclasses.replace(problem, line_of_sight=False), terrain)
+    planner.name = "mpc-nolos"
+    return planner
+
+
 #: Planner factories by name, in the order the CLI and the docs list them.
-REGISTRY = {"mpc": _mpc, **{p.name: p for p in (VoronoiPlanner, StandoffPlanner, NearestPlanner)}}
+REGISTRY = {"mpc": _mpc, "mpc-nolos": _mpc_nolos,
+            **{p.name: p for p in (VoronoiPlanner, StandoffPlanner, NearestPlanner)}}
 PLANNERS = tuple(REGISTRY)
 
 

@@ -153,7 +153,8 @@ class MpcPlanner:
         n, rest = len(tree.leaf_effort), N - builder.level
         position = builder.ends.position()
         later = np.stack([node_qos(position, builder.targets.sample(s, self.terrain), self.terrain, sc.cone_angle,
-                                   sc.objective.c) for s in range(builder.level * sps, N * sps)], axis=1)
+                                   sc.objective.c, sc.line_of_sight) for s in range(builder.level * sps, N * sps)],
+                         axis=1)
         ends = np.column_stack([builder.ends.x, builder.ends.y, builder.ends.z, builder.ends.heading])
         return UavTree(np.column_stack([tree.leaf_controls, np.full((n, rest), hover_index(self.controls))]),
                        np.concatenate([tree.leaf_qos, later], axis=1), tree.leaf_effort,

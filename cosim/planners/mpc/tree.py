@@ -94,8 +94,11 @@ class UavTree:
     pruned_bound: int = 0
 
 
-def node_qos(positions: np.ndarray, sample: "TargetSample", terrain: Terrain, cone_angle: float, c: float):
-    """Lc of observers (M, 3) towards the targets of one sample: (M, H).
+def node_qos(positions: np.ndarray, sample: "TargetSample", terrain: Terrain, cone_angle: float, c: float,
+             line_of_sight: bool = True):
+    """Lc of observers (M, 3) towards the targets of one sample: (M, H).  Without
+    ``line_of_sight`` a target in the cone counts as seen whatever the terrain (the
+    ablation planner's model).
 
     Each distinct pair of positions is evaluated once: hypotheses coincide until
     their routes branch, and tree nodes coincide when their climb inputs differ
@@ -107,7 +110,9 @@ def node_qos(positions: np.ndarray, sample: "TargetSample", terrain: Terrain, co
     cone = in_cone(observers, sample.unique, cone_angle)
     distance = np.linalg.norm(observers[:, None, :] - sample.unique[None, :, :], axis=-1)
     seen = np.zeros_like(cone)
-    if cone.any():
+    if not line_of_sight:
+        seen = cone
+    elif cone.any():
         i, j = np.nonzero(cone)
         seen[i, j] = terrain.line_of_sight(observers[i], sample.lifted[j])
     return qos(seen, distance, c)[back][:, sample.inverse]
@@ -209,7 +214,8 @@ class TreeBuilder:
         q = np.empty((len(keep), sps, targets.count))
         for s, off in enumerate(h * np.arange(1, sps + 1) / sps):
             pos = step(src, ctl, off).position() if s < sps - 1 else ends.position()
-            q[:, s] = node_qos(pos, targets.sample(k * sps + s, terrain), terrain, sc.cone_angle, sc.objective.c)
+            q[:, s] = node_qos(pos, targets.sample(k * sps + s, terrain), terrain, sc.cone_angle, sc.objective.c,
+                               sc.line_of_sight)
         rows = rep[keep]
         qos = np.concatenate([self.qos[rows], q], axis=1)
         effort = self.effort[rows] + h * ctl.effort()

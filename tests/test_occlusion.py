@@ -1,0 +1,61 @@
+"""Terrain that hides vehicles: the ablation planner's model, the occlusion metrics against the
+trace, and the committed scenarios where the terrain occludes."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from collections import defaultdict
+
+import numpy as np
+
+from cosim.app.run import execute, prepare
+from cosim.model.terrain import Terrain
+from cosim.planners import make_planner
+from cosim.planners.mpc.tree import Targets, node_qos
+
+from .conftest import NETWORKS, read_csv
+
+
+def wall_terrain() -> Terrain:
+    """Flat ground with a wall 30 m tall along x = 10 m."""
+    xs = np.arange(0.0, 41.0, 1.0)
+    X, Y = np.meshgrid(xs, xs)
+    return Terrain(np.where(np.abs(X - 10.0) <= 1.0, 30.0, 0.0), 0.0, 0.0, 1.0, 1.0)
+
+
+def test_the_ablation_model_counts_an_occluded_target_as_seen():
+    terrain = wall_terrain()
+    uav = np.array([[14.0, 20.0, 25.0], [30.0, 20.0, 25.0]])  # the first behind the wall, the second far away
+    target = np.array([[[5.0, 20.0, 0.0]]])                      # in the first UAV's cone, behind the wall
+    sample = Targets(target, np.ones(1), np.zeros(1, dtype=np.intp)).sample(0, terrain)
+    with_los = node_qos(uav, sample, terrain, np.pi / 2, 0.1)
+    cone_only = node_qos(uav, sample, terrain, np.pi / 2, 0.1, line_of_sight=False)
+    assert with_los[0, 0] == -0.1                     # occluded: unseen
+    assert cone_only[0, 0] == 1.0 / np.linalg.norm(uav[0] - target[0, 0])
+    assert with_los[1, 0] == cone_only[1, 0] == -0.1  # out of the cone either way
+
+
+def test_the_ablation_planner_is_the_mpc_with_the_cone_only():
+    scenario, terrain = prepare(NETWORKS / "canyon" / "scenario.toml", planner="mpc-nolos")
+    planner = make_planner(scenario.problem, terrain)
+    assert planner.name == "mpc-nolos" and planner.problem.line_of_sight is False
+    assert make_planner(scenario.with_planner("mpc").problem, terrain).problem.line_of_sight is True
+
+
+def test_occlusion_metrics_agree_with_the_trace(tmp_path):
+    """occluded_share and longest_unseen recomputed from visibility.csv and vehicles.csv."""
+    scenario, terrain = prepare(NETWORKS / "urban" / "wide.toml", planner="voronoi")
+    scenario = dataclasses.replace(scenario, duration=20.0)
+    execute(scenario, terrain, tmp_path / "run")
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    vis = read_csv(tmp_path / "run" / "visibility.csv")
+    in_cone = [r for r in vis if r["in_cone"] == "1"]
+    occluded = [r for r in in_cone if r["los_clear"] == "0"]
+    assert len(occluded) > 0
+    assert summary["occluded_share"] == len(occluded) / len(in_cone)
+    runs, longest = defaultdict(int), 0
+    for r in read_csv(tmp_path / "run" / "vehicles.csv"):
+        runs[r["vehicle"]] = 0 if r["observed"] == "1" else runs[r["vehicle"]] + 1
+        longest = max(longest, runs[r["vehicle"]])
+    assert summary["longest_unseen"] == round(longest * scenario.step_length, 9)
