@@ -1,4 +1,4 @@
-"""Command line: ``cosim run|check|sweep|experiments|view`` (``cosim -h``).
+"""Command line: ``cosim run|check|sweep|experiments|view|plot`` (``cosim -h``).
 
 Bad input (scenario, files, options) is one line on stderr and exit code 2,
 with nothing written.
@@ -15,6 +15,7 @@ from pathlib import Path
 
 from .app.check import run_check
 from .app.experiments import run_experiments
+from .app.figures import topdown
 from .app.run import execute, prepare
 from .app.sweep import run_sweep
 from .app.sweep_report import draw_figures, write_summary
@@ -59,6 +60,9 @@ def _parser() -> argparse.ArgumentParser:
                      help="keep Rerun recordings of the runs (default: no)")
     view = sub.add_parser("view", help="open a run's recording in the Rerun viewer")
     view.add_argument("run_dir", type=Path)
+    plot = sub.add_parser("plot", help="a top-down picture of a run: terrain, roads, paths, blocked sight lines")
+    plot.add_argument("run_dir", type=Path)
+    plot.add_argument("--out", type=Path, required=True, help="image file (.png, .pdf, .svg)")
     swp = sub.add_parser("sweep", help="run a sweep file's runs on Dask: results.csv, summary.md, figures")
     swp.add_argument("sweep", type=Path, help="sweep TOML (a base scenario plus axes)")
     swp.add_argument("--out", type=Path, required=True, help="output directory")
@@ -142,6 +146,9 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_sweep(args)
         if args.command == "view":
             return cmd_view(args)
+        if args.command == "plot":
+            print(f"cosim: wrote {topdown(args.run_dir, args.out)}")
+            return 0
         if args.command == "check":
             return run_check(args.paths, jobs=args.jobs, junit=args.junit, json_path=args.json, record=args.record)
     except InputError as exc:

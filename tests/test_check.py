@@ -53,6 +53,7 @@ def test_failing_expectation_exits_1_with_a_readable_row(tmp_path, capsys):
     ('[expect]\nobjective = "at least 3"\n', 'expect.objective: must be a bound like ">= 0.8"'),
     ('[expect]\nobjective = 3\n', 'expect.objective: must be a bound like ">= 0.8"'),
     ('[expect]\nbeats = ["magic"]\n', "expect.beats: must be a list of planners"),
+    ('[expect]\nbeats = ["voronoi"]\nbeats_by = "smaller"\n', 'expect.beats_by: must be "higher" or "lower"'),
 ])
 def test_malformed_expectations_exit_2(tmp_path, capsys, expect, message):
     path = quick(tmp_path, "broken", expect)
@@ -84,3 +85,17 @@ def test_beats_runs_the_other_planner_on_the_same_scenario(tmp_path, capsys):
     out = capsys.readouterr().out
     row = next(line for line in out.splitlines() if "worst_seen_fraction: voronoi > standoff" in line)
     assert " vs " in row and code in (0, 1) and (("pass" in row) == (code == 0))
+
+
+def test_beats_by_lower_compares_the_other_way(tmp_path, capsys):
+    """On the same pair of runs, ``beats_by = "lower"`` passes exactly when "higher" fails
+    (their values differ)."""
+    results = {}
+    for by in ("higher", "lower"):
+        path = quick(tmp_path, f"duel-{by}", '[expect]\nbeats = ["standoff"]\nbeats_metric = "mean_distance_seen"\n'
+                     f'beats_by = "{by}"\n')
+        results[by] = run_cli("check", str(path))
+        out = capsys.readouterr().out
+        sign = ">" if by == "higher" else "<"
+        assert f"mean_distance_seen: voronoi {sign} standoff" in out
+    assert sorted(results.values()) == [0, 1]

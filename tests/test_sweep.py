@@ -304,3 +304,20 @@ def test_interrupt_keeps_finished_rows(tmp_path):
     assert sorted(r["run"] for r in rows) == sorted(s.key for s in sweep.runs)
     assert len(read_results(out / "results.csv")) == 4
     write_summary(sweep, out)
+
+
+def test_paired_comparison_by_seed():
+    from cosim.app.sweep_report import PAIRED, Cell, paired
+
+    def rows(values):
+        return tuple({"seed": str(k), **{m: str(v + (0.5 if m == "longest_unseen" else 0.0)) for m in PAIRED}}
+                     for k, v in enumerate(values))
+
+    mpc = Cell("g", (("planner", "mpc"),), rows([1.0, 2.0, 4.0]), 0)
+    other = Cell("g", (("planner", "voronoi"),), rows([0.0, 2.5, 3.0]), 0)
+    lines = paired([mpc, other])
+    row = next(line for line in lines if line.startswith("| voronoi"))
+    cells = row.strip("| ").split(" | ")[1:]
+    assert cells[0].startswith("+0.5 [") and cells[0].endswith("ahead on 2/3")   # objective: higher is better
+    assert cells[-1].endswith("ahead on 1/3")                                   # longest unseen: lower is better
+    assert paired([mpc, Cell("g", (("planner", "voronoi"), ("N", "4")), rows([0.0]), 0)]) == []

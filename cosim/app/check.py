@@ -88,12 +88,13 @@ def _rows(f: Path, sc, own: dict, others: list[dict]) -> list[Row]:
         value = own["summary"][bound.metric]
         out.append(Row(sc.name, str(f), str(bound), _fmt(value), bound.holds(value)))
     for other in others:
-        label = f"{exp.beats_metric}: {sc.planner.name} > {other['planner']}"
+        sign = ">" if exp.beats_by == "higher" else "<"
+        label = f"{exp.beats_metric}: {sc.planner.name} {sign} {other['planner']}"
         if own["error"] or other["error"]:
             out.append(Row(sc.name, str(f), label, "crashed", False, own["error"] or other["error"]))
             continue
         mine, theirs = own["summary"][exp.beats_metric], other["summary"][exp.beats_metric]
-        ok = mine is not None and theirs is not None and mine > theirs
+        ok = mine is not None and theirs is not None and (mine > theirs if sign == ">" else mine < theirs)
         out.append(Row(sc.name, str(f), label, f"{_fmt(mine)} vs {_fmt(theirs)}", ok))
     return out
 

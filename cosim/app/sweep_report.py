@@ -117,12 +117,43 @@ def write_summary(sweep: Sweep, out: Path, command: str = "") -> Path:
             lines.append("| " + " | ".join([values[n] for n in axes] + [str(len(c.rows)), str(c.failed)]
                                            + [c.estimate(m).cell() for m in REPORTED]) + " |")
         lines.append("")
+        lines += paired(mine)
     errors = [r for r in rows if r["status"] != "ok" and r["run"] in {s.key for s in sweep.runs}]
     if errors:
         lines += ["## Failed runs", ""] + [f"- `{r['run']}`: {r['error']}" for r in errors] + [""]
     path = out / "summary.md"
     path.write_text("\n".join(lines))
     return path
+
+
+#: metrics compared seed by seed in ``paired`` (higher is better for all but the last two)
+PAIRED = ("objective", "worst_seen_fraction", "mean_seen_fraction", "occluded_share", "longest_unseen")
+
+
+def paired(group: list[Cell]) -> list[str]:
+    """Where a group compares planners over the same seeds: the first planner minus each other,
+    seed by seed (the same initial state and traffic), mean difference [95 % CI, Student's t]
+    and on how many seeds the first is ahead (for the two lower-is-better metrics: behind)."""
+    planners = list(dict.fromkeys(dict(c.values)["planner"] for c in group))
+    rest = {tuple((n, v) for n, v in c.values if n != "planner") for c in group}
+    if len(planners) < 2 or len(rest) != 1:  # only planners differ between the cells
+        return []
+    by_planner = {dict(c.values)["planner"]: {r["seed"]: r for r in c.rows} for c in group}
+    first = planners[0]
+    out = [f"Paired by seed: {first} minus each other planner (mean difference [95 % CI]; ahead on: seeds "
+           f"where {first} is better, lower being better for the occluded share and the longest unseen time).",
+           "", "| " + " | ".join(["planner"] + [LABELS[m] for m in PAIRED]) + " |", "|" + "---|" * (1 + len(PAIRED))]
+    for other in planners[1:]:
+        seeds = sorted(set(by_planner[first]) & set(by_planner[other]), key=int)
+        cells_ = []
+        for m in PAIRED:
+            d = [float(by_planner[first][k][m]) - float(by_planner[other][k][m]) for k in seeds]
+            d = [x for x in d if math.isfinite(x)]
+            e = Estimate.of(d)
+            ahead = sum((x < 0) if m in PAIRED[-2:] else (x > 0) for x in d)
+            cells_.append("n/a" if e.n == 0 else f"{e.mean:+.3g} [{e.low:+.3g}, {e.high:+.3g}], ahead on {ahead}/{e.n}")
+        out.append(f"| {other} | " + " | ".join(cells_) + " |")
+    return out + [""]
 
 
 def draw_figures(sweep: Sweep, out: Path, metrics: tuple[str, ...] = ("objective", "worst_seen_fraction",

@@ -10,6 +10,7 @@ new metric is added in one place.  An ``[expect]`` table::
     min_separation = ">= 10"
     beats = ["voronoi", "standoff"]    # the scenario's planner scores higher than each ...
     beats_metric = "objective"         # ... on this metric (default: objective)
+    beats_by = "higher"                # "lower" for metrics where less is better (default: higher)
 
 is parsed and validated here; ``cosim check`` (``cosim.app.check``) runs and compares.
 """
@@ -111,6 +112,7 @@ class Expectations:
     bounds: tuple[Bound, ...] = ()
     beats: tuple[str, ...] = ()
     beats_metric: str = "objective"
+    beats_by: str = "higher"        # "lower": beating means a lower value (occluded_share, longest_unseen)
 
     @property
     def empty(self) -> bool:
@@ -123,7 +125,7 @@ def parse_expectations(source: Path, table) -> Expectations:
         return Expectations()
     if not isinstance(table, dict):
         raise InputError(source, "expect", "must be a table")
-    bounds, beats, metric = [], (), "objective"
+    bounds, beats, metric, by = [], (), "objective", "higher"
     for key, value in table.items():
         if key == "beats":
             if not isinstance(value, list) or not all(isinstance(v, str) and v in PLANNERS for v in value):
@@ -133,6 +135,10 @@ def parse_expectations(source: Path, table) -> Expectations:
             if value not in METRICS:
                 raise InputError(source, "expect.beats_metric", f"unknown metric {value!r} (known: {', '.join(METRICS)})")
             metric = value
+        elif key == "beats_by":
+            if value not in ("higher", "lower"):
+                raise InputError(source, "expect.beats_by", f'must be "higher" or "lower", got {value!r}')
+            by = value
         elif key not in METRICS:
             raise InputError(source, f"expect.{key}", f"unknown metric (known: {', '.join(METRICS)})")
         else:
@@ -140,4 +146,4 @@ def parse_expectations(source: Path, table) -> Expectations:
             if not match:
                 raise InputError(source, f"expect.{key}", f'must be a bound like ">= 0.8" (>=, <=, > or <), got {value!r}')
             bounds.append(Bound(key, match.group(1), float(match.group(2))))
-    return Expectations(tuple(bounds), beats, metric)
+    return Expectations(tuple(bounds), beats, metric, by)
