@@ -112,3 +112,30 @@ def test_no_record_writes_no_recording(tmp_path):
     assert main(["run", str(HILLS), "--out", str(tmp_path / "r"), "--no-record", "--quiet", "--planner",
                  "voronoi"]) == 0
     assert not (tmp_path / "r" / "recording.rrd").exists() and (tmp_path / "r" / "uavs.csv").exists()
+
+
+def test_vehicles_hidden_by_terrain_are_marked(tmp_path):
+    """In the city with a wide camera (Voronoi tracking: many blocked sight lines), a vehicle is
+    drawn red exactly at the samples where it is in some cone and every such sight line is
+    blocked, green where some UAV sees it, grey otherwise."""
+    rr.set_strict_mode(True)
+    scenario, terrain = prepare(NETWORKS / "urban" / "wide.toml", planner="voronoi")
+    scenario = dataclasses.replace(scenario, duration=16.0)  # the first hidden vehicle: t = 11.9 s
+    out = tmp_path / "run"
+    execute(scenario, terrain, out, record=True)
+    cone, seen = defaultdict(bool), defaultdict(bool)
+    for r in read_csv(out / "visibility.csv"):
+        key = (round(float(r["t"]) * 10), r["vehicle"])
+        cone[key] |= r["in_cone"] == "1"
+        seen[key] |= r["in_cone"] == "1" and r["los_clear"] == "1"
+    _, data = rows(out / "recording.rrd", "/world/vehicles")
+    hidden = 0
+    for step, labels, colours in zip(data["step"], data["Points3D:labels"], data["Points3D:colors"]):
+        for label, c in zip(labels, colours):
+            vid = label.removesuffix(" (hidden by terrain)")
+            key = (step, vid)
+            want = GREEN if seen[key] else RED if cone[key] else [150, 150, 150]
+            assert [(c >> 24) & 255, (c >> 16) & 255, (c >> 8) & 255] == want
+            assert label.endswith("(hidden by terrain)") == (cone[key] and not seen[key])
+            hidden += cone[key] and not seen[key]
+    assert hidden > 0
