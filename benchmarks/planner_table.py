@@ -47,8 +47,8 @@ EXTRA = {"K=3": (3, 1, 1, 1, 3), "K=4": (4, 1, 1, 1, 3), "N=6": (2, 1, 1, 1, 6)}
 class Recorder(VoronoiPlanner):
     """Voronoi planner that keeps every observation it was given."""
 
-    def __init__(self, scenario, terrain):
-        super().__init__(scenario, terrain)
+    def __init__(self, problem, terrain):
+        super().__init__(problem, terrain)
         self.seen = []
 
     def plan(self, observation):

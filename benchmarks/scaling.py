@@ -44,10 +44,9 @@ sys.path.insert(0, str(ROOT))
 from cosim.app.run import prepare  # noqa: E402
 from cosim.config.scenario import InitialUav  # noqa: E402
 from cosim.planners.mpc import BoundedPlanner, MpcPlanner  # noqa: E402
-from cosim.planners.tracking import VoronoiPlanner  # noqa: E402
 from cosim.sim.loop import run  # noqa: E402
 
-from planner_table import with_samples  # noqa: E402
+from planner_table import Recorder, with_samples  # noqa: E402
 
 #: eight UAV states above the hills roads (mid-segments), z = 20 m
 HILLS_TEAM = [InitialUav(x, y, 20.0, 1.5707963267948966) for x, y in
@@ -56,18 +55,6 @@ HILLS_TEAM = [InitialUav(x, y, 20.0, 1.5707963267948966) for x, y in
 #: source: (scenario, the first recorded period [s]: hills40's 40 vehicles have all departed by 40 s)
 SOURCES = {"hills": ("networks/hills/scenario.toml", 5), "jacksboro": ("networks/jacksboro/scenario.toml", 5),
            "hills40": ("networks/hills40/scenario.toml", 42)}
-
-
-class Recorder(VoronoiPlanner):
-    """Voronoi planner that keeps every observation it was given."""
-
-    def __init__(self, problem, terrain):
-        super().__init__(problem, terrain)
-        self.seen = []
-
-    def plan(self, observation):
-        self.seen.append(observation)
-        return super().plan(observation)
 
 
 def instances(source: str, K: int, steps: int, longest: int):

@@ -151,6 +151,15 @@ def random_trips(net: Path, out: Path, name: str, seed: int, count: int, min_dis
     (out / f"{name}.rou.alt.xml").unlink(missing_ok=True)
 
 
+def with_random_trips(out: Path, name: str, seed: int, count: int, min_distance: float) -> None:
+    """The demand and the sumocfg of a network just built as ``out/name.net.xml`` (draped over
+    ``terrain/name.tif``)."""
+    strip_generated_comments(out / f"{name}.net.xml")
+    random_trips(out / f"{name}.net.xml", out, name, seed=seed, count=count, min_distance=min_distance)
+    (out / f"{name}.sumocfg").write_text(SUMOCFG.format(name=name))
+    print(f"built {out} and terrain/{name}.tif")
+
+
 def build_canyon() -> None:
     """A random road network (netgenerate --rand, seed 14) in narrow canyons cut into a
     plateau 15-35 m high (mostly below Zmax - s_m = 28 m, so UAVs can cut across it, but
@@ -174,10 +183,7 @@ def build_canyon() -> None:
                                    valley_floor=5.0, wall_slope=4.0)
         save_geotiff(terrain, ROOT / "terrain" / "canyon.tif")
         roads.drape_network(flat, terrain, out / "canyon.net.xml", max_spacing=2.0)
-    strip_generated_comments(out / "canyon.net.xml")
-    random_trips(out / "canyon.net.xml", out, "canyon", seed=14, count=12, min_distance=150.0)
-    (out / "canyon.sumocfg").write_text(SUMOCFG.format(name="canyon"))
-    print(f"built {out} and terrain/canyon.tif")
+    with_random_trips(out, "canyon", seed=14, count=12, min_distance=150.0)
 
 
 def build_urban() -> None:
@@ -196,10 +202,7 @@ def build_urban() -> None:
         flat = Path(tmp) / "flat.net.xml"
         roads.generate_grid(flat, nx=n, ny=n, spacing=spacing, speed=8.0)
         roads.drape_network(flat, terrain, out / "urban.net.xml", max_spacing=2.0)
-    strip_generated_comments(out / "urban.net.xml")
-    random_trips(out / "urban.net.xml", out, "urban", seed=21, count=12, min_distance=150.0)
-    (out / "urban.sumocfg").write_text(SUMOCFG.format(name="urban"))
-    print(f"built {out} and terrain/urban.tif")
+    with_random_trips(out, "urban", seed=21, count=12, min_distance=150.0)
 
 
 def main() -> None:

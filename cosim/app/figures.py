@@ -56,10 +56,10 @@ def topdown(run_dir: Path, out: Path, title: str | None = None) -> Path:
                       alpha=0.85)
     fig.colorbar(image, ax=ax, shrink=0.7, label="terrain height [m]")
     for lane in lane_shapes(Path(info["files"]["net"])):
-        ax.plot(lane[:, 0], lane[:, 1], color="0.15", lw=0.5)
+        ax.plot(lane[:, 0], lane[:, 1], color="0.15", lw=0.4)
     for path in cars.values():
         p = np.array(path)
-        ax.plot(p[:, 0], p[:, 1], color="0.3", lw=1.0)
+        ax.plot(p[:, 0], p[:, 1], color="white", lw=1.2, alpha=0.9)
     if blocked:
         ax.add_collection(LineCollection(np.array(blocked), colors=(0.85, 0.1, 0.1, 0.25), linewidths=0.6,
                                          label=f"blocked sight lines ({len(blocked)} samples)"))
