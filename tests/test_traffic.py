@@ -106,3 +106,37 @@ def test_session_closed_when_the_body_fails():
             1 / 0
     with TrafficSession(files, 0.1, seed=0):  # would raise if the first were still open
         pass
+
+
+def test_gzipped_network_and_a_gui_only_section_load_and_run(tmp_path):
+    """SUMO files as users have them: a ``.net.xml.gz`` and a sumocfg with a ``<gui_only>``
+    section (as in SUMO's shipped examples) load, run, and give the same vehicles as the plain
+    files."""
+    import gzip
+
+    from .conftest import NETWORKS
+
+    hills = NETWORKS / "hills"
+    with open(hills / "hills.net.xml", "rb") as src, gzip.open(tmp_path / "hills.net.xml.gz", "wb") as dst:
+        dst.write(src.read())
+    (tmp_path / "hills.rou.xml").write_bytes((hills / "hills.rou.xml").read_bytes())
+    config = tmp_path / "hills.sumocfg"
+    config.write_text('<configuration>\n  <input>\n    <net-file value="hills.net.xml.gz"/>\n'
+                      '    <route-files value="hills.rou.xml"/>\n  </input>\n'
+                      '  <gui_only>\n    <gui-settings-file value="missing.settings.xml"/>\n'
+                      '    <osg-view value="true"/>\n  </gui_only>\n</configuration>\n')
+    files = read_sumocfg(config)
+    assert files.gui_only and files.net.name == "hills.net.xml.gz"
+
+    def positions(files):
+        with TrafficSession(files, 0.1, 0) as session:
+            for _ in range(20):
+                session.step()
+            return [(v.id, round(v.x, 6), round(v.y, 6), round(v.z, 6)) for v in session.snapshot().vehicles]
+
+    assert positions(files) == positions(read_sumocfg(hills / "hills.sumocfg"))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["hills.net.xml.gz", "hills.rou.xml", "hills.sumocfg"]
+    from cosim.traffic.roads import lane_shapes, network_boundary
+
+    assert network_boundary(files.net) == network_boundary(hills / "hills.net.xml")
+    assert len(lane_shapes(files.net)) == len(lane_shapes(hills / "hills.net.xml"))

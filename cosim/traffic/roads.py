@@ -27,6 +27,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..model.terrain import Terrain
+from .sumo_files import open_xml
 
 
 class SumoToolError(RuntimeError):
@@ -167,9 +168,10 @@ def drape_network(net_in: Path, terrain: Terrain, net_out: Path, max_spacing: fl
 # ----------------------------------------------------------------------- reading back
 def network_boundary(net: Path) -> tuple[float, float, float, float]:
     """(xmin, ymin, xmax, ymax) [m] of a network, from its ``<location convBoundary>``."""
-    for _, elem in ET.iterparse(net, events=("start",)):
-        if elem.tag == "location":
-            return tuple(float(v) for v in elem.get("convBoundary").split(","))  # type: ignore[return-value]
+    with open_xml(net) as f:
+        for _, elem in ET.iterparse(f, events=("start",)):
+            if elem.tag == "location":
+                return tuple(float(v) for v in elem.get("convBoundary").split(","))  # type: ignore[return-value]
     raise InputError(net, "location", "network file has no <location convBoundary=...>")
 
 
@@ -183,8 +185,9 @@ def read_network(net: Path):
 def lane_shapes(net: Path) -> list[np.ndarray]:
     """Every lane's 3D shape [m] (normal and internal lanes), as (n, 3) arrays."""
     out = []
-    for _, elem in ET.iterparse(net, events=("end",)):
-        if elem.tag == "lane":
-            pts = [[float(v) for v in p.split(",")] for p in elem.get("shape").split()]
-            out.append(np.array([p if len(p) == 3 else p + [0.0] for p in pts]))
+    with open_xml(net) as f:
+        for _, elem in ET.iterparse(f, events=("end",)):
+            if elem.tag == "lane":
+                pts = [[float(v) for v in p.split(",")] for p in elem.get("shape").split()]
+                out.append(np.array([p if len(p) == 3 else p + [0.0] for p in pts]))
     return out

@@ -18,7 +18,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from .roads import SumoToolError, run_sumo
-from .sumo_files import SumoFiles, TrafficSnapshot, VehicleState
+from .sumo_files import SumoFiles, TrafficSnapshot, VehicleState, run_config
 
 
 def _libsumo():
@@ -30,13 +30,14 @@ def _libsumo():
 
 
 def preflight(args: list[str], config: Path) -> None:
-    """Load the simulation once in a separate ``sumo`` process (``--end 0``).
+    """Load the simulation once in a separate ``sumo`` process (one second of it: ``--end 1``;
+    ``--end 0`` is refused by configurations with mean-data outputs).
 
     libsumo crashes the whole process on some broken inputs instead of raising;
     a child process turns that into a clear error with SUMO's own reason.
     """
     try:
-        run_sumo("sumo", args[1:] + ["--end", "0"])
+        run_sumo("sumo", args[1:] + ["--end", "1"])
     except SumoToolError as exc:
         reason = str(exc).removeprefix("sumo failed: ").strip() or "sumo could not load it"
         raise InputError(config, None, f"SUMO refused it: {reason}") from None
@@ -69,7 +70,8 @@ class TrafficSession:
             raise RuntimeError("a libsumo simulation is already running in this process")
         self.files = files
         self.step_length = float(step_length)
-        args = ["sumo", "-c", str(files.config), "--step-length", repr(self.step_length), "--seed", str(int(seed)),
+        self._folder = tempfile.TemporaryDirectory(prefix="cosim-sumo-")  # a <gui_only>-free config, if needed
+        args = ["sumo", "-c", str(run_config(files, Path(self._folder.name))), "--step-length", repr(self.step_length), "--seed", str(int(seed)),
                 "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
                 "--begin", "0"]
         if depart_offset > 0:
@@ -96,6 +98,7 @@ class TrafficSession:
             self._closed = True
             with contextlib.suppress(Exception):
                 self._sumo.close()
+            self._folder.cleanup()
 
     def __enter__(self) -> "TrafficSession":
         return self

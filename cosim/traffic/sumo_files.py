@@ -1,10 +1,13 @@
 """SUMO's data as plain values: vehicle states, snapshots, the files a ``.sumocfg`` names.
 
-XML only (the standard library); nothing here starts SUMO.
+XML only (the standard library); nothing here starts SUMO.  Files may be gzipped
+(``.net.xml.gz``, as SUMO reads them), and a configuration may carry a ``<gui_only>``
+section (as SUMO's shipped examples do): ``run_config`` gives SUMO a copy without it.
 """
 
 from __future__ import annotations
 
+import gzip
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
@@ -60,6 +63,30 @@ class SumoFiles:
     net: Path
     routes: tuple[Path, ...]
     additionals: tuple[Path, ...]
+    gui_only: bool = False  # the configuration has a <gui_only> section (which libsumo refuses)
+
+
+def open_xml(path: Path):
+    """A SUMO XML file opened for reading as bytes, gunzipped when its name ends in ``.gz``."""
+    path = Path(path)
+    return gzip.open(path, "rb") if path.suffix == ".gz" else open(path, "rb")
+
+
+def run_config(files: SumoFiles, folder: Path) -> Path:
+    """The configuration to hand SUMO: ``files.config`` itself, or, when it has a ``<gui_only>``
+    section, a copy in ``folder`` without it and with every file name made absolute."""
+    if not files.gui_only:
+        return files.config
+    root = ET.parse(files.config).getroot()
+    for gui in root.findall("gui_only"):
+        root.remove(gui)
+    for elem in root.find("input") or []:
+        if elem.get("value") and (elem.tag.endswith("-files") or elem.tag.endswith("-file")):
+            elem.set("value", ",".join(str((files.config.parent / v.strip()).resolve())
+                                       for v in elem.get("value", "").split(",") if v.strip()))
+    out = Path(folder) / files.config.name
+    ET.ElementTree(root).write(out, encoding="utf-8", xml_declaration=True)
+    return out
 
 
 def read_sumocfg(config: Path) -> SumoFiles:
@@ -81,13 +108,15 @@ def read_sumocfg(config: Path) -> SumoFiles:
     nets = values("net-file")
     if len(nets) != 1:
         raise InputError(config, "input/net-file", "must name exactly one network file")
-    files = SumoFiles(config.resolve(), nets[0], tuple(values("route-files")), tuple(values("additional-files")))
+    files = SumoFiles(config.resolve(), nets[0], tuple(values("route-files")), tuple(values("additional-files")),
+                      gui_only=root.find("gui_only") is not None)
     for path in (files.net, *files.routes, *files.additionals):
         if not path.is_file():
             raise InputError(config, "input", f"file {path} does not exist")
         try:
-            for _ in ET.iterparse(path):
-                pass
-        except ET.ParseError as exc:
+            with open_xml(path) as f:
+                for _ in ET.iterparse(f):
+                    pass
+        except (ET.ParseError, OSError, EOFError) as exc:
             raise InputError(path, None, f"not well-formed XML ({exc})") from None
     return files
