@@ -20,8 +20,12 @@ EARTH_RADIUS = 6_371_008.8
 
 
 # ---------------------------------------------------------------------- loading
-def load_dem(path: str | Path) -> Terrain:
+def load_dem(path: str | Path, native: bool = False) -> Terrain:
     """Read a DEM raster with rasterio into a ``Terrain``.
+
+    ``native``: keep the raster's own coordinates, also for a geographic raster (x = lon,
+    y = lat in degrees, for interpolating it at transformed points; ``crs`` is the raster's
+    CRS as WKT).
 
     - Band 1 is used; no-data cells are an error (a DEM with holes is not a terrain).
     - Rasters are north-up; rows are flipped so that row 0 is the south edge.
@@ -60,7 +64,7 @@ def load_dem(path: str | Path) -> Terrain:
         cy0, ystep = cy_first + (ny - 1) * yres, -yres
     else:
         cy0, ystep = cy_first, yres
-    if crs is not None and crs.is_geographic:
+    if crs is not None and crs.is_geographic and not native:
         lon0 = cx0 + 0.5 * (nx - 1) * xres
         lat0 = cy0 + 0.5 * (ny - 1) * ystep
         kx = EARTH_RADIUS * np.cos(np.radians(lat0)) * np.pi / 180.0
