@@ -1,4 +1,4 @@
-"""Command line: ``cosim run|check|sweep|experiments|view|plot`` (``cosim -h``).
+"""Command line: ``cosim run|check|sweep|experiments|view|plot|import`` (``cosim -h``).
 
 Bad input (scenario, files, options) is one line on stderr and exit code 2,
 with nothing written.
@@ -16,6 +16,7 @@ from pathlib import Path
 from .app.check import run_check
 from .app.experiments import run_experiments
 from .app.figures import topdown
+from .app.importer import run_import
 from .app.run import execute, prepare
 from .app.sweep import run_sweep
 from .app.sweep_report import draw_figures, write_summary
@@ -60,6 +61,16 @@ def _parser() -> argparse.ArgumentParser:
                      help="keep Rerun recordings of the runs (default: no)")
     view = sub.add_parser("view", help="open a run's recording in the Rerun viewer")
     view.add_argument("run_dir", type=Path)
+    imp = sub.add_parser("import", help="a georeferenced SUMO network and a DEM into a scenario directory")
+    imp.add_argument("--net", type=Path, required=True, help="SUMO network (.net.xml or .net.xml.gz)")
+    imp.add_argument("--dem", type=Path, help="DEM raster in any CRS GDAL reads")
+    imp.add_argument("--flat", action="store_true", help="flat ground at z = 0 instead of a DEM")
+    imp.add_argument("--out", type=Path, required=True, help="scenario directory to write")
+    imp.add_argument("--routes", type=Path, help="route file (default: SUMO's randomTrips)")
+    imp.add_argument("--vehicles", type=int, default=30, help="random trips, one departure a second")
+    imp.add_argument("--seed", type=int, default=0, help="randomTrips' seed and the scenario's")
+    imp.add_argument("--uavs", type=int, default=3, help="K")
+    imp.add_argument("--overwrite", action="store_true", help="replace an existing --out")
     plot = sub.add_parser("plot", help="a top-down picture of a run: terrain, roads, paths, blocked sight lines")
     plot.add_argument("run_dir", type=Path)
     plot.add_argument("--out", type=Path, required=True, help="image file (.png, .pdf, .svg)")
@@ -146,6 +157,11 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_sweep(args)
         if args.command == "view":
             return cmd_view(args)
+        if args.command == "import":
+            path = run_import(args.net, args.out, dem=args.dem, flat=args.flat, routes=args.routes,
+                              vehicles=args.vehicles, seed=args.seed, uavs=args.uavs, overwrite=args.overwrite)
+            print(f"cosim: wrote {args.out} (network, DEM, routes, sumocfg); run it with: cosim run {path}")
+            return 0
         if args.command == "plot":
             print(f"cosim: wrote {topdown(args.run_dir, args.out)}")
             return 0

@@ -15,7 +15,6 @@ written by hand and are not touched.
 from __future__ import annotations
 
 import argparse
-import re
 import tempfile
 from pathlib import Path
 
@@ -35,12 +34,6 @@ SUMOCFG = """<configuration>
     </time>
 </configuration>
 """
-
-
-def strip_generated_comments(path: Path) -> None:
-    """Drop SUMO's "generated on ..." header comments (timestamps, temporary paths)."""
-    text = re.sub(r"<!-- generated on .*?-->\s*", "", path.read_text(), flags=re.S)
-    path.write_text(text)
 
 
 #: The hills demand: two groups (the paper's "groups of ground vehicles"), each
@@ -75,7 +68,7 @@ def write_groups(out: Path, name: str, vehicles, speed: float, accel: float, dec
                                      "--output-file", out / f"{name}.rou.xml", "--no-step-log", "true"])
     (out / f"{name}.sumocfg").write_text(SUMOCFG.format(name=name))
     for path in (out / f"{name}.net.xml", out / f"{name}.rou.xml"):
-        strip_generated_comments(path)
+        roads.strip_generated_comments(path)
     (out / "vtypes.add.xml").unlink(missing_ok=True)
     (out / f"{name}.rou.alt.xml").unlink(missing_ok=True)
 
@@ -130,7 +123,7 @@ def build_hills40() -> None:
                                        "--trip-attributes", 'type="car" departSpeed="max"'])
     sumocfg = SUMOCFG.format(name="hills40").replace('"hills40.net.xml"', '"../hills/hills.net.xml"')
     (out / "hills40.sumocfg").write_text(sumocfg)
-    strip_generated_comments(out / "hills40.rou.xml")
+    roads.strip_generated_comments(out / "hills40.rou.xml")
     (out / "hills40.rou.alt.xml").unlink(missing_ok=True)
     print(f"built {out}")
 
@@ -147,14 +140,14 @@ def random_trips(net: Path, out: Path, name: str, seed: int, count: int, min_dis
                                           "--min-distance", str(min_distance), "--fringe-factor", "1",
                                           "--additional-file", vtype, "--random-departpos",
                                           "--trip-attributes", 'type="car" departSpeed="max"'])
-    strip_generated_comments(out / f"{name}.rou.xml")
+    roads.strip_generated_comments(out / f"{name}.rou.xml")
     (out / f"{name}.rou.alt.xml").unlink(missing_ok=True)
 
 
 def with_random_trips(out: Path, name: str, seed: int, count: int, min_distance: float) -> None:
     """The demand and the sumocfg of a network just built as ``out/name.net.xml`` (draped over
     ``terrain/name.tif``)."""
-    strip_generated_comments(out / f"{name}.net.xml")
+    roads.strip_generated_comments(out / f"{name}.net.xml")
     random_trips(out / f"{name}.net.xml", out, name, seed=seed, count=count, min_distance=min_distance)
     (out / f"{name}.sumocfg").write_text(SUMOCFG.format(name=name))
     print(f"built {out} and terrain/{name}.tif")

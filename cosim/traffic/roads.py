@@ -165,6 +165,15 @@ def drape_network(net_in: Path, terrain: Terrain, net_out: Path, max_spacing: fl
         build_from_plain(draped, Path(net_out))
 
 
+def strip_generated_comments(path: Path) -> None:
+    """Drop SUMO's "generated on ..." header comments (timestamps, temporary paths) from a file
+    SUMO wrote, so that the same inputs give the same bytes."""
+    import re
+
+    path = Path(path)
+    path.write_text(re.sub(r"<!-- generated on .*?-->\s*", "", path.read_text(), flags=re.S))
+
+
 # ----------------------------------------------------------------------- reading back
 def network_boundary(net: Path) -> tuple[float, float, float, float]:
     """(xmin, ymin, xmax, ymax) [m] of a network, from its ``<location convBoundary>``."""

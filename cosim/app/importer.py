@@ -1,0 +1,203 @@
+"""``cosim import``: a georeferenced SUMO network and a DEM (or flat ground) into a scenario directory.
+
+    cosim import --net NET.net.xml[.gz] (--dem DEM | --flat) --out DIR [--routes FILE]
+                 [--vehicles N] [--seed S] [--uavs K] [--overwrite]
+
+Writes into ``DIR`` (named after it): ``NAME.net.xml`` (the network draped over the DEM in
+its own coordinates: z from the DEM at every node and shape point, see
+``traffic.georef``), ``NAME.dem.tif`` (the DEM resampled in the network's frame, no CRS:
+network coordinates; the georeference is written in the scenario's comments),
+``NAME.rou.xml`` (the user's routes, or SUMO's randomTrips with the seed: one departure
+a second), ``NAME.sumocfg`` and a commented ``scenario.toml`` whose UAV states are
+feasible (above the terrain plus the margin, separated, inside the altitude band) and
+whose weights are scaled to the scene (the reasoning is in the file).  Everything is
+written in a temporary directory beside ``DIR`` and moved into place at the end, so bad
+input or a failure leaves nothing; an existing ``DIR`` is replaced only with
+``overwrite``.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from ..config.scenario import check_against_terrain, load_scenario
+from ..errors import InputError
+from ..model.dem import save_geotiff
+from ..model.terrain import Terrain
+from ..traffic import roads
+from ..traffic.georef import dem_in_network_frame, read_location
+from ..traffic.sumo_files import open_xml
+
+SUMOCFG = """<configuration>
+    <input>
+        <net-file value="{name}.net.xml"/>
+        <route-files value="{name}.rou.xml"/>
+    </input>
+</configuration>
+"""
+
+
+def _flat(net: Path, margin: float = 50.0, cell: float = 10.0) -> Terrain:
+    xmin, ymin, xmax, ymax = read_location(net).conv_boundary
+    nx = int(math.ceil((xmax - xmin + 2 * margin) / cell)) + 1
+    ny = int(math.ceil((ymax - ymin + 2 * margin) / cell)) + 1
+    return Terrain(np.zeros((ny, nx)), xmin - margin, ymin - margin, cell, cell, source="flat ground (cosim import)")
+
+
+def _max_lane_speed(net: Path) -> float:
+    import xml.etree.ElementTree as ET
+
+    speeds = [0.0]
+    with open_xml(net) as f:
+        for _, elem in ET.iterparse(f, events=("end",)):
+            if elem.tag == "lane" and not (elem.get("id") or "").startswith(":"):
+                speeds.append(float(elem.get("speed", 0.0)))
+    return max(speeds)
+
+
+def _spread(points: np.ndarray, k: int, min_distance: float) -> np.ndarray:
+    """k of the points, far apart (farthest-point sampling from the one nearest the centre)."""
+    start = int(np.argmin(np.linalg.norm(points - points.mean(axis=0), axis=1)))
+    chosen = [start]
+    d = np.linalg.norm(points - points[start], axis=1)
+    while len(chosen) < k:
+        nxt = int(np.argmax(d))
+        if d[nxt] < min_distance:
+            raise InputError("--uavs", None, f"the network has too few junctions {min_distance:g} m apart for {k} UAVs")
+        chosen.append(nxt)
+        d = np.minimum(d, np.linalg.norm(points - points[nxt], axis=1))
+    return points[chosen]
+
+
+def scenario_text(name: str, terrain: Terrain, net: Path, georef: str, uavs: int, seed: int) -> str:
+    """A commented scenario for the imported network (see the module docstring)."""
+    import xml.etree.ElementTree as ET
+
+    nodes = []
+    with open_xml(net) as f:
+        for _, elem in ET.iterparse(f, events=("end",)):
+            if elem.tag == "junction" and elem.get("type") not in ("internal", None):
+                nodes.append((float(elem.get("x")), float(elem.get("y"))))
+    nodes = np.array(nodes)
+    roads_z = terrain.height(nodes[:, 0], nodes[:, 1])
+    v_road = _max_lane_speed(net)
+    v_max = float(min(30.0, max(5.0, 1.5 * v_road)))
+    safe = 10.0
+    margin = 2.0 if terrain.cell_size <= 10 else round(terrain.cell_size / 5.0, 1)
+    z_min = float(np.floor(roads_z.min() + 10.0))
+    z_max = float(np.ceil(roads_z.max() + 40.0))
+    start = _spread(nodes, uavs, 2 * safe)
+    ground = terrain.height(start[:, 0], start[:, 1])
+    z0 = np.clip(ground + margin + 15.0, z_min, z_max)
+    typical = 20.0                                   # [m]: a view from about 20 m above a road
+    c = round(1.0 / (2 * safe), 4)
+    gamma = round(0.01 * (1.0 / typical) / (v_max + 0.5 + 0.5), 7)  # full-speed step = 1 % of a 20 m view
+    blocks = "".join(f"""
+[[uav.initial]]
+x = {x:.2f}
+y = {y:.2f}
+z = {z:.2f}
+heading = 0.0
+""" for (x, y), z in zip(start, z0))
+    return f'''# {name}: imported by `cosim import`. Georeference of the network: {georef}.
+# Network coordinates (x east, y north, metres) are the projection's minus netOffset; the DEM
+# {name}.dem.tif is in the same frame (no CRS in the file).
+# Chosen by the import, and why (change any of them):
+# - UAV speed v_max = max(5, 1.5 x the fastest lane's {v_road:.1f} m/s), at most 30 m/s, so a UAV
+#   can catch up with the traffic; omega_max and u_max the paper's;
+# - altitude band: from 10 m above the lowest junction ({roads_z.min():.1f} m) to 40 m above the
+#   highest ({roads_z.max():.1f} m), absolute heights as the paper's Zmin, Zmax;
+# - terrain margin s_m = {margin:g} m (2 m, or a fifth of the DEM cell on DEMs coarser than 10 m);
+# - UAVs start above junctions spread over the network (farthest-point sampling), {margin:g} + 15 m
+#   above the ground, inside the band;
+# - the objective's scale depends on distances: a seen vehicle is worth 1/d (0.05 at d = 20 m,
+#   0.007 at 150 m), an unseen one -c. c = 1/(2 delta_s) = {c:g}, so being seen at any distance
+#   beyond 2 delta_s beats being unseen by less than being seen close; gamma = {gamma:g}, so that
+#   flying at full speed for one step costs about a hundredth of the QoS of a view from {typical:g} m
+#   (the paper's 0.001 over vehicles 10-20 m away would make hovering optimal over a city where
+#   vehicles are 150 m apart).
+name = "{name}"
+description = "imported: {uavs} UAVs over {net.name}"
+information = "full"
+
+[files]
+sumocfg = "{name}.sumocfg"
+terrain = "{name}.dem.tif"
+
+[run]
+duration = 60.0               # [s]
+step_length = 0.1             # SUMO step [s]
+seed = {seed}
+
+[uav]
+count = {uavs}                     # K
+v_max = {v_max:g}                   # Delta1 [m/s]
+omega_max = 0.5               # Delta2 [rad/s]
+u_max = 0.5                   # Delta3 [m/s]
+z_min = {z_min:g}                  # Zmin [m]
+z_max = {z_max:g}                  # Zmax [m]
+safe_distance = {safe:g}          # delta_s [m]
+terrain_margin = {margin:g}          # s_m [m]
+cone_angle = 1.5707963267948966  # alpha [rad] = pi/2
+constraint_tolerance = 0.25   # [m]
+{blocks}
+[objective]
+beta = 0.1                    # beta
+gamma = {gamma:g}              # gamma
+c = {c:g}                      # c
+aggregation = "worst"
+
+[planner]
+name = "mpc"
+h = 1.0                       # h [s]
+N = 4                         # N; the bounded mode (default) plans over T = 4 s in real time
+'''
+
+
+def run_import(net: Path, out: Path, dem: Path | None = None, flat: bool = False, routes: Path | None = None,
+               vehicles: int = 30, seed: int = 0, uavs: int = 3, overwrite: bool = False) -> Path:
+    """Build the scenario directory ``out`` (see the module docstring); returns the scenario file."""
+    net, out = Path(net), Path(out)
+    if not net.is_file():
+        raise InputError(net, "--net", "network file does not exist")
+    if (dem is None) == (not flat):
+        raise InputError("--dem", None, "give exactly one of --dem DEM and --flat")
+    if routes is not None and not Path(routes).is_file():
+        raise InputError(routes, "--routes", "route file does not exist")
+    if out.exists() and not overwrite:
+        raise InputError(out, "--out", "exists (use --overwrite to replace it)")
+    name = out.name
+    location = read_location(net)
+    georef = (f"projParameter {location.proj!r}, netOffset {location.offset}" if location.georeferenced
+              else "none (local coordinates)")
+    terrain = _flat(net) if flat else dem_in_network_frame(Path(dem), net)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{name}.", dir=out.parent))
+    try:
+        save_geotiff(terrain, tmp / f"{name}.dem.tif")
+        roads.drape_network(net, terrain, tmp / f"{name}.net.xml", max_spacing=max(terrain.cell_size, 2.0))
+        if routes is not None:
+            shutil.copyfile(routes, tmp / f"{name}.rou.xml")
+        else:
+            roads.run_sumo("randomTrips.py", ["-n", tmp / f"{name}.net.xml", "-r", tmp / f"{name}.rou.xml",
+                                              "-o", tmp / "trips.xml", "--seed", str(seed), "-b", "0",
+                                              "-e", str(vehicles), "--period", "1", "--validate"])
+            for extra in ("trips.xml", f"{name}.rou.alt.xml"):
+                (tmp / extra).unlink(missing_ok=True)
+        for written in (f"{name}.net.xml", f"{name}.rou.xml"):
+            roads.strip_generated_comments(tmp / written)
+        (tmp / f"{name}.sumocfg").write_text(SUMOCFG.format(name=name))
+        (tmp / "scenario.toml").write_text(scenario_text(name, terrain, tmp / f"{name}.net.xml", georef, uavs, seed))
+        check_against_terrain(load_scenario(tmp / "scenario.toml"), terrain)
+        if out.exists():
+            shutil.rmtree(out)
+        tmp.rename(out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return out / "scenario.toml"
