@@ -69,8 +69,8 @@ BEAM_PAIRS = 400_000
 BEAM_RANGE = (16, 256)
 
 
-class _Deadline(Exception):
-    """The wall-clock deadline passed."""
+class _OutOfWork(Exception):
+    """The work budget is spent or the wall-clock deadline passed."""
 
 
 class BoundedPlanner:
@@ -185,7 +185,7 @@ class BoundedPlanner:
                 changed = False
                 for m in range(K):
                     if work.spent():
-                        raise _Deadline
+                        raise _OutOfWork
                     others = [current[i] for i in range(K) if i != m]
                     tree, values = self._beam_tree(state[m], targets, others, observation.sample_times, w, forced[m],
                                                    work)
@@ -201,7 +201,7 @@ class BoundedPlanner:
                     turns += 1
                 if not changed:
                     break
-        except _Deadline:
+        except _OutOfWork:
             pass
         return np.array([t.leaf_controls[0] for t in current]), value, counters, turns < K
 
