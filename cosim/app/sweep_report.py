@@ -10,6 +10,10 @@ Figures (``fig_<group>_<axis>.png``): for each numeric axis with more than one
 value, each reported metric against the axis, one line per planner (and per
 combination of the other non-seed axes) with its confidence band; a group with
 no such axis gets a bar chart per planner with the intervals as error bars.
+
+Where a group compares planners over seeds (and nothing else varies), ``summary.md`` also
+pairs them seed by seed: the first planner minus each other, mean difference with its
+confidence interval, and on how many seeds the first is ahead.
 """
 
 from __future__ import annotations
@@ -136,7 +140,8 @@ def paired(group: list[Cell]) -> list[str]:
     and on how many seeds the first is ahead (for the two lower-is-better metrics: behind)."""
     planners = list(dict.fromkeys(dict(c.values)["planner"] for c in group))
     rest = {tuple((n, v) for n, v in c.values if n != "planner") for c in group}
-    if len(planners) < 2 or len(rest) != 1:  # only planners differ between the cells
+    seeded = all(r.get("seed") not in (None, "") for c in group for r in c.rows)
+    if len(planners) < 2 or len(rest) != 1 or not seeded:  # planners compared over seeds, nothing else varies
         return []
     by_planner = {dict(c.values)["planner"]: {r["seed"]: r for r in c.rows} for c in group}
     first = planners[0]
