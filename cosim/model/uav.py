@@ -153,6 +153,13 @@ def hover_index(controls: Control) -> int:
     return int(idx[0])
 
 
+def control_indices(controls: Control, sequence: Control) -> np.ndarray:
+    """Indices in the control set ``controls`` of each input of ``sequence`` (any shape)."""
+    flat = [int(np.flatnonzero((controls.v == v) & (controls.omega == w) & (controls.u == u))[0])
+            for v, w, u in zip(np.ravel(sequence.v), np.ravel(sequence.omega), np.ravel(sequence.u))]
+    return np.array(flat, dtype=np.intp).reshape(np.shape(sequence.v))
+
+
 # --------------------------------------------------------------------- constraints
 def substeps(dt: float, limits: UavLimits, constraints: FlightConstraints, terrain: Terrain) -> int:
     """Number of samples per piece of length ``dt`` [s] for the continuous checks.

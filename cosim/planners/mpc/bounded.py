@@ -44,7 +44,7 @@ import numpy as np
 
 from ...model.objective import aggregate_flat, combine
 from ...model.terrain import Terrain
-from ...model.uav import UavState, control_set, hover_index, state_violations, step, substeps
+from ...model.uav import UavState, control_indices, control_set, hover_index, state_violations, step, substeps
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
 from .kernels import leaves_separated
 from .planner import MpcPlanner
@@ -127,21 +127,10 @@ class BoundedPlanner:
         return self._finish(result, value, bound, stop, started)
 
     def _finish(self, result: PlanResult, value: float, bound: float, stop: str, started: float) -> PlanResult:
-        self.previous = self._indices(result.sequence)
+        self.previous = control_indices(self.controls, result.sequence)
         counters = dataclasses.replace(result.counters, wall_time=time.perf_counter() - started)
         gap = 0.0 if stop == "optimal" else max(0.0, bound - value)
         return dataclasses.replace(result, objective=value, gap=gap, stop=stop, counters=counters)
-
-    def _indices(self, sequence) -> np.ndarray:
-        """(K, N) indices in set (8) of a sequence of inputs."""
-        c = self.controls
-        idx = np.empty(sequence.v.shape, dtype=np.intp)
-        for i in range(idx.shape[0]):
-            for k in range(idx.shape[1]):
-                hit = np.flatnonzero((c.v == sequence.v[i, k]) & (c.omega == sequence.omega[i, k])
-                                     & (c.u == sequence.u[i, k]))
-                idx[i, k] = hit[0] if len(hit) else self.hover
-        return idx
 
     # ------------------------------------------------------------------ the bound
     def root_bound(self, observation: Observation, targets: Targets) -> float:

@@ -52,7 +52,7 @@ import numpy as np
 
 from ...model.objective import combine
 from ...model.terrain import Terrain
-from ...model.uav import UavState, control_set, hover_index, state_violations, step, substeps
+from ...model.uav import UavState, control_indices, control_set, hover_index, state_violations, step, substeps
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
 from .search import GROUPED_FROM, JointSearch, NodeBound, optimistic_frontier, tie_tolerance
 from .tree import Targets, TreeBuilder, UavTree, build_tree, node_qos
@@ -179,7 +179,7 @@ class MpcPlanner:
             observation, sample_times=observation.sample_times[:S], sample_weights=observation.sample_weights[:S],
             predictions=tuple(dataclasses.replace(p, positions=p.positions[:, :S + 1]) for p in observation.predictions))
         result = self._shorter.plan(cut)
-        prefixes = [self._indices(result.sequence[i]) for i in range(len(observation.uavs.x))]
+        prefixes = list(control_indices(self.controls, result.sequence))
         return self._best_extension(observation, targets, prefixes), result
 
     def _best_extension(self, observation: Observation, targets: Targets, prefixes: list[np.ndarray]):
@@ -202,12 +202,6 @@ class MpcPlanner:
         search.run([])
         paths = [trees[i].leaf_controls[leaf] for i, leaf in enumerate(search.best)]
         return paths, search.best_value
-
-    def _indices(self, sequence) -> np.ndarray:
-        """Indices in set (8) of one UAV's inputs (N,)."""
-        c = self.controls
-        return np.array([int(np.flatnonzero((c.v == v) & (c.omega == w) & (c.u == u))[0])
-                         for v, w, u in zip(sequence.v, sequence.omega, sequence.u)], dtype=np.intp)
 
     def _leaf_of(self, tree: UavTree, path: np.ndarray) -> int:
         rows = np.flatnonzero((tree.leaf_controls == path).all(axis=1))
