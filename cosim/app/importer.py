@@ -21,6 +21,7 @@ from __future__ import annotations
 import math
 import shutil
 import tempfile
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
@@ -50,8 +51,6 @@ def _flat(net: Path, margin: float = 50.0, cell: float = 10.0) -> Terrain:
 
 
 def _max_lane_speed(net: Path) -> float:
-    import xml.etree.ElementTree as ET
-
     speeds = [0.0]
     with open_xml(net) as f:
         for _, elem in ET.iterparse(f, events=("end",)):
@@ -76,8 +75,6 @@ def _spread(points: np.ndarray, k: int, min_distance: float) -> np.ndarray:
 
 def scenario_text(name: str, terrain: Terrain, net: Path, georef: str, uavs: int, seed: int) -> str:
     """A commented scenario for the imported network (see the module docstring)."""
-    import xml.etree.ElementTree as ET
-
     nodes = []
     with open_xml(net) as f:
         for _, elem in ET.iterparse(f, events=("end",)):

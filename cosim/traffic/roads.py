@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -168,8 +169,6 @@ def drape_network(net_in: Path, terrain: Terrain, net_out: Path, max_spacing: fl
 def strip_generated_comments(path: Path) -> None:
     """Drop SUMO's "generated on ..." header comments (timestamps, temporary paths) from a file
     SUMO wrote, so that the same inputs give the same bytes."""
-    import re
-
     path = Path(path)
     path.write_text(re.sub(r"<!-- generated on .*?-->\s*", "", path.read_text(), flags=re.S))
 
