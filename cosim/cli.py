@@ -61,15 +61,21 @@ def _parser() -> argparse.ArgumentParser:
                      help="keep Rerun recordings of the runs (default: no)")
     view = sub.add_parser("view", help="open a run's recording in the Rerun viewer")
     view.add_argument("run_dir", type=Path)
-    imp = sub.add_parser("import", help="a georeferenced SUMO network and a DEM into a scenario directory")
-    imp.add_argument("--net", type=Path, required=True, help="SUMO network (.net.xml or .net.xml.gz)")
+    imp = sub.add_parser("import", help="a georeferenced SUMO network or an OSM extract, and a DEM, into a "
+                                        "scenario directory")
+    imp.add_argument("--net", type=Path, help="SUMO network (.net.xml or .net.xml.gz)")
+    imp.add_argument("--osm", type=Path, help="OSM extract (.osm or .osm.gz), converted by netconvert: passenger "
+                                              "roads, junctions joined, ramps, roundabouts and signals guessed")
     imp.add_argument("--dem", type=Path, help="DEM raster in any CRS GDAL reads")
     imp.add_argument("--flat", action="store_true", help="flat ground at z = 0 instead of a DEM")
     imp.add_argument("--out", type=Path, required=True, help="scenario directory to write")
     imp.add_argument("--routes", type=Path, help="route file (default: SUMO's randomTrips)")
-    imp.add_argument("--vehicles", type=int, default=30, help="random trips, one departure a second")
+    imp.add_argument("--vehicles", type=int, default=30, help="random trips (default 30)")
+    imp.add_argument("--period", type=float, default=1.0, help="seconds between random trips' departures (default 1)")
     imp.add_argument("--seed", type=int, default=0, help="randomTrips' seed and the scenario's")
     imp.add_argument("--uavs", type=int, default=3, help="K")
+    imp.add_argument("--targets", type=int, default=0,
+                     help="surveillance targets drawn among the vehicles (default 0: every vehicle)")
     imp.add_argument("--overwrite", action="store_true", help="replace an existing --out")
     plot = sub.add_parser("plot", help="a top-down picture of a run: terrain, roads, paths, blocked sight lines")
     plot.add_argument("run_dir", type=Path)
@@ -159,8 +165,10 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_view(args)
         if args.command == "import":
             path = run_import(args.net, args.out, dem=args.dem, flat=args.flat, routes=args.routes,
-                              vehicles=args.vehicles, seed=args.seed, uavs=args.uavs, overwrite=args.overwrite)
-            print(f"cosim: wrote {args.out} (network, DEM, routes, sumocfg); run it with: cosim run {path}")
+                              vehicles=args.vehicles, seed=args.seed, uavs=args.uavs, overwrite=args.overwrite,
+                              osm=args.osm, targets=args.targets, period=args.period)
+            print(f"cosim: wrote {args.out} (network, DEM, routes, sumocfg, scenario.toml); "
+                  f"run it with: cosim run {path}")
             return 0
         if args.command == "plot":
             print(f"cosim: wrote {topdown(args.run_dir, args.out)}")

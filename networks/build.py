@@ -7,6 +7,9 @@ Usage (from the repository root):
                                          # (run terrain/convert_jacksboro.py first)
     python networks/build.py hills40     # networks/hills40/hills40.rou.xml: 40 random trips on the
                                          # hills network (SUMO's randomTrips, seed 40)
+    python networks/build.py braunschweig  # terrain/braunschweig.tif (a generated relief in EPSG:4326
+                                         # at the place of SUMO's Braunschweig network), then
+                                         # networks/braunschweig/ by `cosim import` (BRAUNSCHWEIG_IMPORT)
 
 Both are deterministic (fixed seeds).  The scenario files (``scenario.toml``) are
 written by hand and are not touched.
@@ -19,7 +22,16 @@ import tempfile
 from pathlib import Path
 
 import cosim  # noqa: F401  (pins PROJ to rasterio's database)
-from cosim.model.dem import generate_canyons, generate_city, generate_hills, load_dem, save_geotiff
+from cosim.app.importer import run_import
+from cosim.model.dem import (
+    generate_canyons,
+    generate_city,
+    generate_hills,
+    generate_relief_lonlat,
+    load_dem,
+    save_geotiff,
+)
+from cosim.traffic.georef import read_location
 from cosim.traffic import roads
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -198,10 +210,26 @@ def build_urban() -> None:
     with_random_trips(out, "urban", seed=21, count=12, min_distance=150.0)
 
 
+#: the committed Braunschweig example: the equivalent command line is
+#: cosim import --net $SUMO_HOME/tools/game/bs3d/bs.net.xml --dem terrain/braunschweig.tif
+#:   --out networks/braunschweig --vehicles 400 --period 0.15 --targets 8 --uavs 4 --seed 0 --overwrite
+BRAUNSCHWEIG_IMPORT = dict(vehicles=400, period=0.15, targets=8, uavs=4, seed=0)
+
+
+def build_braunschweig() -> None:
+    net = roads.sumo_home() / "tools" / "game" / "bs3d" / "bs.net.xml"
+    lon0, lat0, lon1, lat1 = read_location(net).orig_boundary
+    pad = 0.004  # [deg]: about 270 m east-west, 450 m north-south beyond the network
+    relief = generate_relief_lonlat(seed=52, lon=(lon0 - pad, lon1 + pad), lat=(lat0 - pad, lat1 + pad))
+    save_geotiff(relief, ROOT / "terrain" / "braunschweig.tif", crs="EPSG:4326")
+    run_import(net, ROOT / "networks" / "braunschweig", dem=ROOT / "terrain" / "braunschweig.tif", overwrite=True,
+               **BRAUNSCHWEIG_IMPORT)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     builders = {"hills": build_hills, "jacksboro": build_jacksboro, "hills40": build_hills40,
-                "canyon": build_canyon, "urban": build_urban}
+                "canyon": build_canyon, "urban": build_urban, "braunschweig": build_braunschweig}
     parser.add_argument("scenario", choices=list(builders))
     builders[parser.parse_args().scenario]()
 

@@ -39,18 +39,18 @@ SHAPES = [(2, 2), (1, 3), (3, 1), (2, 1)]
 
 
 @settings(max_examples=30, deadline=None)
-@given(seed=st.integers(0, 10**6), shape=st.sampled_from(SHAPES), kind=st.sampled_from(["free", "ceiling", "close"]),
-       agg=st.sampled_from(["worst", "mean"]), beam=st.sampled_from([1, 3, 50]),
-       budget=st.sampled_from([1, 50, 10**7]))
+@given(seed=st.integers(0, 10**6), shape=st.sampled_from(SHAPES),
+       kind=st.sampled_from(["free", "ceiling", "close", "far"]), agg=st.sampled_from(["worst", "mean"]),
+       beam=st.sampled_from([1, 3, 50]), budget=st.sampled_from([1, 50, 10**7]), terminal=st.sampled_from([0.0, 2.0]))
 def test_best_response_plans_are_feasible_below_the_optimum_with_a_bound_above_it(seed, shape, kind, agg, beam,
-                                                                                   budget):
+                                                                                   budget, terminal):
     """The best-response path alone (the exact search disabled): every plan keeps (2)-(4)
     as the exhaustive search judges them, its value is the plain value of (7) of its
     sequences, at most the optimum, and the reported bound is at least the optimum."""
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
     K, N = shape
-    sc = bounded(scenario(N=N, K=K, aggregation=agg, gamma=0.001), beam=beam, budget=budget)
+    sc = bounded(scenario(N=N, K=K, aggregation=agg, gamma=0.001, terminal=terminal), beam=beam, budget=budget)
     obs = random_instance(rng, sc, terrain, kind)
     values, _, _ = brute_force(sc, terrain, obs)
     planner = BoundedPlanner(sc.problem, terrain, exact_leaves=0)
@@ -70,12 +70,13 @@ def test_best_response_plans_are_feasible_below_the_optimum_with_a_bound_above_i
 
 
 @settings(max_examples=15, deadline=None)
-@given(seed=st.integers(0, 10**6), shape=st.sampled_from(SHAPES), kind=st.sampled_from(["free", "ceiling", "close"]))
-def test_with_budget_to_spare_the_bounded_mode_is_the_exhaustive_optimum(seed, shape, kind):
+@given(seed=st.integers(0, 10**6), shape=st.sampled_from(SHAPES),
+       kind=st.sampled_from(["free", "ceiling", "close", "far"]), terminal=st.sampled_from([0.0, 2.0]))
+def test_with_budget_to_spare_the_bounded_mode_is_the_exhaustive_optimum(seed, shape, kind, terminal):
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
     K, N = shape
-    sc = bounded(scenario(N=N, K=K, gamma=0.001), budget=10**9)
+    sc = bounded(scenario(N=N, K=K, gamma=0.001, terminal=terminal), budget=10**9)
     obs = random_instance(rng, sc, terrain, kind)
     values, _, _ = brute_force(sc, terrain, obs)
     plan = BoundedPlanner(sc.problem, terrain).plan(obs)

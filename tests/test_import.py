@@ -3,14 +3,20 @@ is one line, exit 2, nothing written."""
 
 from __future__ import annotations
 
+import csv
 import dataclasses
 import json
+from pathlib import Path
 
 import numpy as np
+import pytest
 
 from cosim.app.run import execute, prepare
+from cosim.config.scenario import load_scenario
+from cosim.errors import InputError
 from cosim.model.dem import save_geotiff
 from cosim.model.terrain import Terrain
+from cosim.traffic.targets import TargetRule
 
 from .conftest import run_cli
 from .test_georef import LAT0, LON0, dems, utm_network
@@ -66,3 +72,86 @@ def test_bad_input_is_one_line_exit_2_nothing_written(tmp_path, capsys):
     assert run_cli("import", "--net", str(net), "--flat", "--out", str(existing), "--overwrite", "--vehicles",
                    "3") == 0
     assert json.dumps(sorted(p.name for p in existing.iterdir())).count("taken") == 4
+
+
+TINY_OSM = Path(__file__).parent / "data" / "tiny.osm"
+
+
+def test_a_tiny_osm_extract_imports_and_runs_with_targets_among_background_traffic(tmp_path, capsys):
+    """netconvert turns the hand-made extract into a UTM network of passenger roads (the
+    footway is dropped); 3 targets among 50 vehicles: only they are predicted, seen and
+    measured; the same seed draws the same targets, the background is recorded."""
+    out = tmp_path / "tiny"
+    assert run_cli("import", "--osm", str(TINY_OSM), "--flat", "--out", str(out), "--vehicles", "50",
+                   "--period", "0.2", "--targets", "3", "--uavs", "2", "--seed", "3") == 0
+    capsys.readouterr()
+    net = (out / "tiny.net.xml").read_text()
+    assert "+proj=utm +zone=32" in net and 'netOffset="' in net
+    assert "footway" not in net and 'allow="pedestrian"' not in net
+    assert (out / "tiny.rou.xml").read_text().count("<vehicle ") == 50
+    scenario, terrain = prepare(out / "scenario.toml")
+    assert scenario.targets.count == 3
+    rule = TargetRule(scenario.targets, scenario.sumo.routes, scenario.seed)
+    assert len(rule.drawn) == 3
+    assert TargetRule(scenario.targets, scenario.sumo.routes, scenario.seed).drawn == rule.drawn
+    scenario = dataclasses.replace(scenario, duration=20.0)
+    seen_background = []
+
+    class Background:
+        def sample(self, r):
+            seen_background.append(len(r.background))
+            assert {v.id for v in r.vehicles} <= rule.drawn
+
+        def finish(self, outcome):
+            pass
+
+    outcome, summary = execute(scenario, terrain, tmp_path / "run", observers=(Background(),))
+    assert outcome.status == "finished" and max(seen_background) > 3
+    for name, column in (("vehicles.csv", "vehicle"), ("visibility.csv", "vehicle"), ("predictions.csv", "vehicle")):
+        with open(tmp_path / "run" / name) as f:
+            ids = {row[column] for row in csv.DictReader(f)}
+        assert ids and ids <= rule.drawn, name
+    assert set(summary.seen_fraction) <= rule.drawn and summary.seen_fraction
+    assert summary.min_separation >= scenario.constraints.safe_distance
+    assert summary.min_clearance > scenario.constraints.terrain_margin
+    run_json = json.loads((tmp_path / "run" / "run.json").read_text())
+    assert run_json["georeference"]["network_projection"].startswith("+proj=utm +zone=32")
+    other = TargetRule(dataclasses.replace(scenario.targets), scenario.sumo.routes, scenario.seed + 1)
+    assert len(other.drawn) == 3
+
+
+def test_bad_osm_and_target_input_is_one_line_exit_2_nothing_written(tmp_path, capsys):
+    garbage = tmp_path / "garbage.osm"
+    garbage.write_text("<osm><node id='1' lat='nope'/>not xml at all")
+    net = utm_network(tmp_path)
+    cases = [
+        (["--osm", str(garbage), "--flat"], "netconvert could not convert it"),
+        (["--osm", str(tmp_path / "missing.osm"), "--flat"], "OSM file does not exist"),
+        (["--osm", str(TINY_OSM), "--net", str(net), "--flat"], "give exactly one of --net"),
+        (["--flat"], "give exactly one of --net"),
+        (["--osm", str(TINY_OSM), "--flat", "--vehicles", "5", "--targets", "6"], "must be at most --vehicles"),
+        (["--osm", str(TINY_OSM), "--flat", "--period", "0"], "--period: must be > 0"),
+    ]
+    for extra, message in cases:
+        out = tmp_path / "out"
+        assert run_cli("import", "--out", str(out), *extra) == 2
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1 and message in err, err
+        assert not out.exists()
+        assert not [p for p in tmp_path.iterdir() if p.name.startswith(".out.")]
+
+
+def test_targets_table_is_validated_against_the_route_files(tmp_path):
+    out = tmp_path / "town"
+    net = utm_network(tmp_path)
+    assert run_cli("import", "--net", str(net), "--flat", "--out", str(out), "--vehicles", "6") == 0
+    text = (out / "scenario.toml").read_text()
+    for table, message in (("count = 7", "targets.count: must be at most the 6 vehicles"),
+                           ('ids = ["nobody"]', "targets.ids: vehicle 'nobody' is not defined"),
+                           ("count = -1", "targets.count: must be >= 0"),
+                           ("ids = [3]", "targets.ids: must be a list of non-empty strings"),
+                           ("count = 3\ndepart_before = 1.5", "must be at most the 2 vehicles the route files "
+                                                              "define departing before 1.5 s")):
+        (out / "scenario.toml").write_text(text + f"\n[targets]\n{table}\n")
+        with pytest.raises(InputError, match=message.replace("[", r"\[")):
+            load_scenario(out / "scenario.toml")

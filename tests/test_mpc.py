@@ -35,10 +35,10 @@ from .references import search_values_reference
 BASE = load_scenario(HILLS)
 
 
-def scenario(N=2, K=2, sps=1, aggregation="worst", gamma=0.01, beta=0.1, c=0.1):
+def scenario(N=2, K=2, sps=1, aggregation="worst", gamma=0.01, beta=0.1, c=0.1, terminal=0.0):
     sc = dataclasses.replace(BASE, planner=dataclasses.replace(BASE.planner, N=N, samples_per_step=sps),
                              objective=dataclasses.replace(BASE.objective, aggregation=aggregation,
-                                                           gamma=gamma, beta=beta, c=c))
+                                                           gamma=gamma, beta=beta, c=c, terminal=terminal))
     return dataclasses.replace(sc, initial=sc.initial[:1] * K)
 
 
@@ -79,7 +79,7 @@ def random_instance(rng, sc, terrain, kind):
         # near a UAV, at the edge of what its cone can reach in the horizon: the optimum
         # depends on where every UAV flies, and hills occlude some of the sight lines
         owner = j % K
-        angle, radius = rng.uniform(-np.pi, np.pi), rng.uniform(5, 25)
+        angle, radius = rng.uniform(-np.pi, np.pi), rng.uniform(*((25, 60) if kind == "far" else (5, 25)))
         base = np.array([x[owner] + radius * np.cos(angle), y[owner] + radius * np.sin(angle)])
         pts = base + np.cumsum(rng.normal(0, 2.0, (n, S + 1, 2)), axis=1)
         pts = np.clip(pts, 1, 119)
@@ -122,7 +122,7 @@ def brute_force(sc, terrain, obs):
             ctrls.append(ctl)
             effort += h * (np.abs(ctl.v) + np.abs(ctl.omega) + np.abs(ctl.u))
             state = end
-        per_uav.append((feasible, samples, ctrls, lcs, effort))
+        per_uav.append((feasible, samples, ctrls, lcs, effort, state))
     grids = np.meshgrid(*[np.arange(len(seqs))] * K, indexing="ij")
     combos = np.stack([g.ravel() for g in grids], axis=1)  # lexicographic joint order
     ok = np.all([per_uav[i][0][combos[:, i]] for i in range(K)], axis=0)
@@ -151,7 +151,31 @@ def brute_force(sc, terrain, obs):
         coverage = np.zeros(len(combos))
     effort = np.sum([per_uav[i][4][combos[:, i]] for i in range(K)], axis=0)
     value = coverage + sc.objective.beta * pairwise - sc.objective.gamma * effort
+    if sc.objective.terminal > 0 and obs.predictions:
+        ends = [per_uav[i][5] for i in range(K)]
+        value = value - sum(terminal_reference(sc, obs, i, ends[i])[combos[:, i]] for i in range(K))
     return np.where(ok, value, -np.inf), combos, seqs
+
+
+def terminal_reference(sc, obs, i, end):
+    """The terminal term's cost of UAV i ending at ``end`` (one state per sequence), from its
+    definition (``cosim.model.objective``): kappa c / (Delta1 L) times, over the vehicles whose
+    estimated position now is horizontally nearest to UAV i, the weight-normalised sum over
+    hypotheses of the horizontal distance beyond the camera footprint at the end."""
+    cars = np.array([(p.weights[:, None] * p.positions[:, 0]).sum(axis=0) / p.weights.sum() for p in obs.predictions])
+    d = np.hypot(obs.uavs.x[:, None] - cars[None, :, 0], obs.uavs.y[:, None] - cars[None, :, 1])
+    owner = np.argmin(d, axis=0)
+    scale = sc.objective.terminal * sc.objective.c / (sc.limits.v_max * len(obs.predictions))
+    total = np.zeros(len(end.x))
+    for j, p in enumerate(obs.predictions):
+        if owner[j] != i:
+            continue
+        for r in range(p.count):
+            P = p.positions[r, -1]
+            radius = np.maximum(end.z - P[2], 0.0) * np.tan(sc.cone_angle / 2)
+            total += scale * p.weights[r] / p.weights.sum() * np.maximum(np.hypot(end.x - P[0], end.y - P[1]) - radius,
+                                                                          0.0)
+    return total
 
 
 CASES = [(K, N, sps, agg, kind) for (K, N) in [(2, 2), (1, 3), (3, 1)] for sps in (1, 2)
@@ -186,6 +210,25 @@ def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind, paths):
         assert result.counters.pruned_altitude > 0
     if kind == "close" and K > 1:
         assert result.counters.pruned_separation + result.counters.pruned_bound > 0
+
+
+@pytest.mark.parametrize("paths", PATHS)
+@pytest.mark.parametrize("K,N,kind", [(2, 2, "far"), (1, 3, "far"), (3, 1, "far"), (2, 1, "far"), (1, 2, "far")])
+def test_with_the_terminal_term_the_optimum_equals_exhaustive_search(K, N, kind, paths):
+    """The terminal term enters every bound, so the exact mode stays exact for the extended
+    objective (the exhaustive search evaluates it from its definition)."""
+    rng = np.random.default_rng(hash((K, N, kind, "terminal")) % 2**32)
+    terrain = hilly(rng)
+    sc = scenario(N=N, K=K, gamma=0.001, terminal=float(rng.choice([1.0, 5.0])))
+    obs = random_instance(rng, sc, terrain, kind)
+    values, combos, seqs = brute_force(sc, terrain, obs)
+    plain, _, _ = brute_force(dataclasses.replace(sc, objective=dataclasses.replace(sc.objective, terminal=0.0)),
+                              terrain, obs)
+    assert (values[np.isfinite(values)] < plain[np.isfinite(plain)]).any(), "the instance leaves the term at 0"
+    result = MpcPlanner(sc.problem, terrain, *paths).plan(obs)
+    assert result.objective == pytest.approx(values.max(), abs=1e-9)
+    assert result.terminal > 0
+    assert sum(result.terms[:2]) - result.terms[2] - result.terminal == pytest.approx(result.objective, abs=1e-9)
 
 
 @settings(max_examples=15, deadline=None)

@@ -1,14 +1,17 @@
 """``cosim import``: a georeferenced SUMO network and a DEM (or flat ground) into a scenario directory.
 
-    cosim import --net NET.net.xml[.gz] (--dem DEM | --flat) --out DIR [--routes FILE]
-                 [--vehicles N] [--seed S] [--uavs K] [--overwrite]
+    cosim import (--net NET.net.xml[.gz] | --osm FILE.osm[.gz]) (--dem DEM | --flat) --out DIR
+                 [--routes FILE] [--vehicles N] [--seed S] [--uavs K] [--targets T] [--overwrite]
+
+An OSM extract is first converted by netconvert with ``traffic.roads.OSM_OPTIONS``
+(passenger roads, junctions joined, ramps, roundabouts and traffic lights guessed, UTM).
 
 Writes into ``DIR`` (named after it): ``NAME.net.xml`` (the network draped over the DEM in
 its own coordinates: z from the DEM at every node and shape point, see
 ``traffic.georef``), ``NAME.dem.tif`` (the DEM resampled in the network's frame, no CRS:
 network coordinates; the georeference is written in the scenario's comments),
-``NAME.rou.xml`` (the user's routes, or SUMO's randomTrips with the seed: one departure
-a second), ``NAME.sumocfg`` and a commented ``scenario.toml`` whose UAV states are
+``NAME.rou.xml`` (the user's routes, or SUMO's randomTrips with the seed: ``vehicles``
+departures, one every ``period`` seconds), ``NAME.sumocfg`` and a commented ``scenario.toml`` whose UAV states are
 feasible (above the terrain plus the margin, separated, inside the altitude band) and
 whose weights are scaled to the scene (the reasoning is in the file).  Everything is
 written in a temporary directory beside ``DIR`` and moved into place at the end, so bad
@@ -50,13 +53,19 @@ def _flat(net: Path, margin: float = 50.0, cell: float = 10.0) -> Terrain:
     return Terrain(np.zeros((ny, nx)), xmin - margin, ymin - margin, cell, cell, source="flat ground (cosim import)")
 
 
-def _max_lane_speed(net: Path) -> float:
-    speeds = [0.0]
+def _fast_lane_speed(net: Path) -> float:
+    """The lane speed limit [m/s] that 90 % of the network's lane length is at or below
+    (the largest one is often an unlimited motorway's placeholder)."""
+    speeds, lengths = [0.0], [0.0]
     with open_xml(net) as f:
         for _, elem in ET.iterparse(f, events=("end",)):
             if elem.tag == "lane" and not (elem.get("id") or "").startswith(":"):
                 speeds.append(float(elem.get("speed", 0.0)))
-    return max(speeds)
+                lengths.append(float(elem.get("length", 0.0)))
+    order = np.argsort(speeds)
+    cumulative = np.cumsum(np.array(lengths)[order])
+    at = int(np.searchsorted(cumulative, 0.9 * cumulative[-1])) if cumulative[-1] > 0 else len(order) - 1
+    return float(np.array(speeds)[order][min(at, len(order) - 1)])
 
 
 def _spread(points: np.ndarray, k: int, min_distance: float) -> np.ndarray:
@@ -82,7 +91,7 @@ def scenario_text(name: str, terrain: Terrain, net: Path, georef: str, uavs: int
                 nodes.append((float(elem.get("x")), float(elem.get("y"))))
     nodes = np.array(nodes)
     roads_z = terrain.height(nodes[:, 0], nodes[:, 1])
-    v_road = _max_lane_speed(net)
+    v_road = _fast_lane_speed(net)
     v_max = float(min(30.0, max(5.0, 1.5 * v_road)))
     safe = 10.0
     margin = 2.0 if terrain.cell_size <= 10 else round(terrain.cell_size / 5.0, 1)
@@ -105,8 +114,9 @@ heading = 0.0
 # Network coordinates (x east, y north, metres) are the projection's minus netOffset; the DEM
 # {name}.dem.tif is in the same frame (no CRS in the file).
 # Chosen by the import, and why (change any of them):
-# - UAV speed v_max = max(5, 1.5 x the fastest lane's {v_road:.1f} m/s), at most 30 m/s, so a UAV
-#   can catch up with the traffic; omega_max and u_max the paper's;
+# - UAV speed v_max = max(5, 1.5 x {v_road:.1f} m/s), at most 30 m/s, so a UAV can catch up with
+#   the traffic ({v_road:.1f} m/s: the speed limit of 90 % of the lane length); omega_max and
+#   u_max the paper's;
 # - altitude band: from 10 m above the lowest junction ({roads_z.min():.1f} m) to 40 m above the
 #   highest ({roads_z.max():.1f} m), absolute heights as the paper's Zmin, Zmax;
 # - terrain margin s_m = {margin:g} m (2 m, or a fifth of the DEM cell on DEMs coarser than 10 m);
@@ -148,6 +158,9 @@ beta = 0.1                    # beta
 gamma = {gamma:g}              # gamma
 c = {c:g}                      # c
 aggregation = "worst"
+terminal = 1.0                # beyond the paper: values the plan's end state by the distance to the
+                              # vehicles each UAV owns (their Voronoi cell), kappa c / (Delta1 L) per m;
+                              # 1 estimates the coverage lost after the horizon (README); 0: the paper's (7)
 
 [planner]
 name = "mpc"
@@ -156,12 +169,33 @@ N = 4                         # N; the bounded mode (default) plans over T = 4 s
 '''
 
 
-def run_import(net: Path, out: Path, dem: Path | None = None, flat: bool = False, routes: Path | None = None,
-               vehicles: int = 30, seed: int = 0, uavs: int = 3, overwrite: bool = False) -> Path:
-    """Build the scenario directory ``out`` (see the module docstring); returns the scenario file."""
-    net, out = Path(net), Path(out)
-    if not net.is_file():
+TARGETS = """
+[targets]
+count = {count}                     # surveillance targets, drawn with run.seed among the vehicles of the
+                              # route files departing before depart_before; the others are
+                              # background traffic (driven and recorded, not planned for)
+depart_before = 6.0           # [s]: a tenth of the run, so that the targets are there most of it
+"""
+
+
+def run_import(net: Path | None, out: Path, dem: Path | None = None, flat: bool = False, routes: Path | None = None,
+               vehicles: int = 30, seed: int = 0, uavs: int = 3, overwrite: bool = False, osm: Path | None = None,
+               targets: int = 0, period: float = 1.0) -> Path:
+    """Build the scenario directory ``out`` (see the module docstring); returns the scenario file.
+    ``targets`` > 0: that many surveillance targets drawn among the vehicles (``[targets]``)."""
+    out = Path(out)
+    if (net is None) == (osm is None):
+        raise InputError("--net", None, "give exactly one of --net NET.net.xml and --osm FILE.osm")
+    if osm is not None and not Path(osm).is_file():
+        raise InputError(osm, "--osm", "OSM file does not exist")
+    if net is not None and not Path(net).is_file():
         raise InputError(net, "--net", "network file does not exist")
+    if not period > 0:
+        raise InputError("--period", None, "must be > 0")
+    if targets < 0:
+        raise InputError("--targets", None, "must be >= 0")
+    if routes is None and targets > vehicles:
+        raise InputError("--targets", None, f"must be at most --vehicles ({vehicles})")
     if (dem is None) == (not flat):
         raise InputError("--dem", None, "give exactly one of --dem DEM and --flat")
     if routes is not None and not Path(routes).is_file():
@@ -169,13 +203,20 @@ def run_import(net: Path, out: Path, dem: Path | None = None, flat: bool = False
     if out.exists() and not overwrite:
         raise InputError(out, "--out", "exists (use --overwrite to replace it)")
     name = out.name
-    location = read_location(net)
-    georef = (f"projParameter {location.proj!r}, netOffset {location.offset}" if location.georeferenced
-              else "none (local coordinates)")
-    terrain = _flat(net) if flat else dem_in_network_frame(Path(dem), net)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{name}.", dir=out.parent))
     try:
+        if osm is not None:
+            net = tmp / "osm.net.xml"
+            try:
+                roads.osm_to_net(Path(osm), net)
+            except roads.SumoToolError as exc:
+                raise InputError(osm, "--osm", f"netconvert could not convert it: {exc}") from None
+        net = Path(net)
+        location = read_location(net)
+        georef = (f"projParameter {location.proj!r}, netOffset {location.offset}" if location.georeferenced
+                  else "none (local coordinates)")
+        terrain = _flat(net) if flat else dem_in_network_frame(Path(dem), net)
         save_geotiff(terrain, tmp / f"{name}.dem.tif")
         roads.drape_network(net, terrain, tmp / f"{name}.net.xml", max_spacing=max(terrain.cell_size, 2.0))
         if routes is not None:
@@ -183,17 +224,23 @@ def run_import(net: Path, out: Path, dem: Path | None = None, flat: bool = False
         else:
             roads.run_sumo("randomTrips.py", ["-n", tmp / f"{name}.net.xml", "-r", tmp / f"{name}.rou.xml",
                                               "-o", tmp / "trips.xml", "--seed", str(seed), "-b", "0",
-                                              "-e", str(vehicles), "--period", "1", "--validate"])
+                                              "-e", repr((vehicles - 0.5) * period), "--period", repr(period),
+                                              "--validate"])
             for extra in ("trips.xml", f"{name}.rou.alt.xml"):
                 (tmp / extra).unlink(missing_ok=True)
         for written in (f"{name}.net.xml", f"{name}.rou.xml"):
             roads.strip_generated_comments(tmp / written)
         (tmp / f"{name}.sumocfg").write_text(SUMOCFG.format(name=name))
-        (tmp / "scenario.toml").write_text(scenario_text(name, terrain, tmp / f"{name}.net.xml", georef, uavs, seed))
+        text = scenario_text(name, terrain, tmp / f"{name}.net.xml", georef, uavs, seed)
+        if targets:
+            text += TARGETS.format(count=targets)
+        (tmp / "scenario.toml").write_text(text)
         check_against_terrain(load_scenario(tmp / "scenario.toml"), terrain)
+        (tmp / "osm.net.xml").unlink(missing_ok=True)
         if out.exists():
             shutil.rmtree(out)
         tmp.rename(out)
+        out.chmod(0o755)  # mkdtemp made it private
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise

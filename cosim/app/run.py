@@ -35,6 +35,7 @@ from ..observers.trace import TraceWriter, prepare_run_dir
 from ..planners import make_planner
 from ..sim.loop import run
 from ..sim.records import RunOutcome
+from ..traffic.georef import read_location
 
 
 def prepare(path: Path, planner: str | None = None, gamma: float | None = None) -> tuple[Scenario, Terrain]:
@@ -66,7 +67,7 @@ def execute(scenario: Scenario, terrain: Terrain, run_dir: Path | None, overwrit
     observers = list(observers)
     if run_dir is not None:
         run_dir = prepare_run_dir(run_dir, overwrite)
-        observers.insert(0, TraceWriter(run_dir, scenario))
+        observers.insert(0, TraceWriter(run_dir, scenario, {"georeference": georeference(scenario, terrain)}))
         if record or spawn:
             from ..observers.record import Recorder  # rerun: a heavy import, only when recording
 
@@ -74,6 +75,25 @@ def execute(scenario: Scenario, terrain: Terrain, run_dir: Path | None, overwrit
     metrics = MetricsObserver(scenario, planner.name, run_dir)
     outcome = run(scenario, terrain, planner, [*observers, metrics], progress)
     return outcome, metrics.summary
+
+
+def georeference(scenario: Scenario, terrain: Terrain) -> dict[str, Any]:
+    """What maps the trace's coordinates back to the Earth (for ``run.json``): the network's
+    projection and offset (``vehicles.csv``/``uavs.csv`` are in network coordinates) and the
+    DEM's own CRS and source."""
+    try:
+        loc = read_location(scenario.sumo.net)
+    except InputError:
+        loc = None
+    projected = loc is not None and loc.georeferenced
+    return {
+        "network_projection": loc.proj if projected else "",
+        "net_offset": list(loc.offset) if loc is not None else [0.0, 0.0],
+        "coordinates": ("x, y [m] are network coordinates: (x - net_offset[0], y - net_offset[1]) in "
+                        "network_projection" if projected else "x, y [m] are the network's local coordinates"),
+        "terrain_crs": terrain.crs,
+        "terrain_source": terrain.source,
+    }
 
 
 # --------------------------------------------------------------------- many runs

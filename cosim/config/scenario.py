@@ -22,6 +22,7 @@ from ..planners import MPC_MODES, PLANNERS, PlannerSettings, PlanningProblem
 from ..traffic.predict import SPEED_MODELS, WEIGHTINGS, PredictionSettings
 from ..traffic.roads import network_boundary
 from ..traffic.sumo_files import SumoFiles, read_sumocfg
+from ..traffic.targets import TargetRule, TargetSettings
 from .summary import Expectations, parse_expectations
 from .toml import Table, at_least_one, non_negative, positive, read_toml, whole_multiple
 
@@ -61,6 +62,7 @@ class Scenario:
     expect: Expectations = Expectations()
     depart_offset: float = 0.0
     initial_jitter: float = 0.0
+    targets: TargetSettings = TargetSettings()
 
     @property
     def uav_count(self) -> int:
@@ -153,7 +155,8 @@ def load_scenario(path: str | Path) -> Scenario:
                                gamma=obj.get("gamma", float, check=non_negative[0], rule=non_negative[1]),
                                c=obj.get("c", float, check=positive[0], rule=positive[1]),
                                aggregation=obj.get("aggregation", str, "worst", lambda v: v in AGGREGATIONS,
-                                                   f"must be one of {', '.join(AGGREGATIONS)}"))
+                                                   f"must be one of {', '.join(AGGREGATIONS)}"),
+                               terminal=obj.get("terminal", float, 0.0, check=non_negative[0], rule=non_negative[1]))
     obj.done()
 
     pred = top.table("prediction", required=False)
@@ -164,6 +167,18 @@ def load_scenario(path: str | Path) -> Scenario:
                          f"must be one of {', '.join(WEIGHTINGS)}"),
         max_hypotheses=pred.get("max_hypotheses", int, 64, *at_least_one))
     pred.done()
+
+    tg = top.table("targets", required=False)
+    names = {}
+    for key in ("ids", "types", "routes"):
+        value = tg.get(key, list, [])
+        if not all(isinstance(v, str) and v for v in value):
+            raise InputError(path, f"targets.{key}", "must be a list of non-empty strings")
+        names[key] = tuple(value)
+    targets = TargetSettings(count=tg.get("count", int, 0, *non_negative),
+                             depart_before=tg.get("depart_before", float, 0.0, *non_negative), **names)
+    tg.done()
+    TargetRule(targets, sumo.routes, seed, path)  # checks the ids and the count against the route files
 
     plan = top.table("planner")
     planner = PlannerSettings(
@@ -188,7 +203,7 @@ def load_scenario(path: str | Path) -> Scenario:
                     step_length=step_length, seed=seed, limits=limits, constraints=constraints,
                     cone_angle=cone_angle, initial=tuple(initial), objective=weights, planner=planner,
                     information=information, prediction=prediction, description=description, expect=expect,
-                    depart_offset=depart_offset, initial_jitter=initial_jitter)
+                    depart_offset=depart_offset, initial_jitter=initial_jitter, targets=targets)
 
 
 def check_against_terrain(scenario: Scenario, terrain: Terrain) -> None:

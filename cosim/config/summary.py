@@ -51,7 +51,7 @@ class RunSummary:
     energy_term: float = metric(0.0, "gamma * energy")
     energy: float = metric(0.0, "energy [(m/s + rad/s) s]", reported=True)
     worst_seen_fraction: float = metric(float("nan"), "worst vehicle's seen fraction", reported=True)
-    mean_seen_fraction: float = metric(float("nan"), "mean seen fraction")
+    mean_seen_fraction: float = metric(float("nan"), "mean seen fraction", reported=True)
     mean_distance_seen: float = metric(float("nan"), "mean distance when seen [m]", reported=True)
     occluded_share: float = metric(float("nan"), "share of in-cone samples the terrain occludes", reported=True)
     longest_unseen: float = metric(0.0, "longest time a vehicle stayed unseen [s]", reported=True)

@@ -73,6 +73,7 @@ AXES = {a.name: a for a in (
     Axis("c", float, *_POS, _objective("c"), "objective.c"),
     Axis("aggregation", str, lambda v: v in AGGREGATIONS, f"must be one of {', '.join(AGGREGATIONS)}",
          _objective("aggregation"), "objective.aggregation"),
+    Axis("terminal", float, *_NON_NEG, _objective("terminal"), "objective.terminal (terminal term's weight)"),
     Axis("N", int, *_ONE, _planner("N"), "planner.N"),
     Axis("h", float, *_POS, _planner("h"), "planner.h [s]"),
     Axis("lv", int, *_ONE, _levels("lv"), "planner.lv"),

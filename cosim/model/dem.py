@@ -221,3 +221,29 @@ def generate_city(seed: int, bounds: tuple[float, float, float, float], streets_
     description = (f"generate_city(seed={seed}, cell={cell}, street_half_width={street_half_width}, lots={lots}, "
                    f"alley={alley}, building_height={building_height}, grade={grade})")
     return Terrain(ground + roofs, float(xmin), float(ymin), cell, cell, source=description)
+
+
+def generate_relief_lonlat(seed: int, lon: tuple[float, float], lat: tuple[float, float], arcsec: float = 0.5,
+                           base: float = 75.0, n_hills: int = 30, hill_height: tuple[float, float] = (10.0, 40.0),
+                           hill_radius: tuple[float, float] = (60.0, 180.0), tilt: float = 0.004) -> Terrain:
+    """A seeded relief on a geographic (lon/lat, EPSG:4326) grid of ``arcsec`` arc-seconds:
+    ``base`` [m] plus a plane rising ``tilt`` [m/m] to the north-east plus Gaussian hills
+    (peaks ``hill_height`` [m], radii ``hill_radius`` [m]), the hills placed and sized in
+    metres (equirectangular about the grid's centre).  The ``Terrain``'s x, y are lon, lat
+    [deg]: write it with ``save_geotiff(..., crs="EPSG:4326")``."""
+    rng = np.random.default_rng(seed)
+    step = arcsec / 3600.0
+    lons = np.arange(lon[0], lon[1] + step / 2, step)
+    lats = np.arange(lat[0], lat[1] + step / 2, step)
+    lon0, lat0 = 0.5 * (lon[0] + lon[1]), 0.5 * (lat[0] + lat[1])
+    LON, LAT = np.meshgrid(lons, lats)
+    X = np.radians(LON - lon0) * EARTH_RADIUS * np.cos(np.radians(lat0))
+    Y = np.radians(LAT - lat0) * EARTH_RADIUS
+    heights = base + tilt * (X + Y)
+    for _ in range(n_hills):
+        cx, cy = rng.uniform(X.min(), X.max()), rng.uniform(Y.min(), Y.max())
+        height, radius = rng.uniform(*hill_height), rng.uniform(*hill_radius)
+        heights = heights + height * np.exp(-((X - cx) ** 2 + (Y - cy) ** 2) / (2 * radius ** 2))
+    description = (f"generate_relief_lonlat(seed={seed}, arcsec={arcsec}, base={base}, n_hills={n_hills}, "
+                   f"hill_height={hill_height}, hill_radius={hill_radius}, tilt={tilt})")
+    return Terrain(heights, float(lons[0]), float(lats[0]), step, step, crs="EPSG:4326", source=description)

@@ -10,6 +10,20 @@ separately) or "mean" (weighted by the hypothesis weights).  Then
 effort = sum_i integral (|v_i| + |omega_i| + |u_i|) dt.  Integrals are sums over
 sample times with weights w_s (the paper's rule: one sample at the end of each of
 the N steps, weight h).
+
+Beyond the paper, an optional terminal term (``terminal`` = kappa > 0; 0, the paper's
+objective, by default) values the plan's end state, so that a UAV is drawn toward
+vehicles it cannot reach within the horizon:
+    objective - kappa * c / (Delta1 L) * sum_j sum_r w_jr e_jr,
+e_jr = max(0, horizontal distance from the vehicle's owner UAV at the end of the
+horizon to hypothesis r's end point - that UAV's camera footprint radius there) [m],
+w_jr its hypothesis weights normalised per vehicle, the owner being the UAV
+horizontally nearest to the vehicle at the plan time (the Voronoi cells of the
+tracking benchmark).  e / Delta1 is the least time [s] the owner needs to bring the
+vehicle into its footprint, during which the vehicle's QoS is -c: with kappa = 1 the
+term estimates the coverage term's loss after the horizon, averaged over the L
+vehicles.  It is additive over UAVs and every planner bound includes it
+(``terminal_cost``), so the exact mode stays exact for the extended objective.
 """
 
 from __future__ import annotations
@@ -24,12 +38,14 @@ AGGREGATIONS = ("worst", "mean")
 @dataclass(frozen=True)
 class ObjectiveWeights:
     """Weights of objective (7): beta (pairwise QoS sum), gamma (energy), c (QoS of unseen = -c),
-    and how a vehicle's route hypotheses are combined ("worst" or "mean")."""
+    how a vehicle's route hypotheses are combined ("worst" or "mean"), and the terminal
+    term's weight kappa (0: the paper's objective; module docstring)."""
 
     beta: float
     gamma: float
     c: float
     aggregation: str = "worst"
+    terminal: float = 0.0
 
 
 @dataclass(frozen=True)

@@ -20,10 +20,13 @@ Entities (one per kind, many instances each; few entity paths keep the viewer fa
                               green when clear, red when the terrain occludes them
     world/predictions         route hypotheses over the horizon (per planner period)
     world/plans               planned UAV trajectories over the horizon (per planner period)
-    metrics/objective/*       planned objective (7), its terms and its certified bound (per planner period)
+    metrics/objective/*       planned objective (7), its terms (and the terminal term's, when on) and its
+                              certified bound (per planner period)
     planner                   text log per planner period: why the search stopped (optimal, budget,
                               deadline: a warning), value, bound, gap
-    metrics/best_qos/<id>     each vehicle's best QoS max_i Lc_ij
+    world/background          background traffic (not targets: the scenario's [targets]), dimmed
+    metrics/best_qos/<id>     each target's best QoS max_i Lc_ij (out of the layout with many targets)
+    metrics/targets           over the targets: worst and mean best QoS, share seen
     metrics/separation        min pairwise UAV distance and delta_s
     metrics/clearance         min terrain clearance and s_m
     metrics/planner_time      planner wall time per step [s], from the second period on
@@ -47,9 +50,11 @@ from ..config.scenario import Scenario
 from ..model.terrain import Terrain
 from ..sim.records import RunOutcome, SampleRecord
 from ..traffic.roads import lane_shapes
+from ..traffic.targets import defined_vehicles
 from .trace import jsonable
 
 GREEN, RED, GREY, AMBER = (40, 200, 70), (230, 40, 40), (150, 150, 150), (250, 170, 30)
+DIM = (90, 90, 90, 110)  # background traffic (not a target): dark grey, translucent
 UAV_COLOURS = [(31, 119, 180), (255, 127, 14), (148, 103, 189), (23, 190, 207), (214, 39, 40), (140, 86, 75)]
 
 
@@ -71,13 +76,20 @@ def terrain_mesh(terrain: Terrain, max_cells: int = 250) -> rr.Mesh3D:
     return rr.Mesh3D(vertex_positions=vertices, triangle_indices=triangles, vertex_colors=colours)
 
 
-def blueprint() -> rrb.Blueprint:
+#: with more targets than this the per-vehicle QoS series leave the layout (still recorded);
+#: the summary series (worst, mean, share seen) stay
+MANY_TARGETS = 12
+
+
+def blueprint(many: bool = False) -> rrb.Blueprint:
+    per_vehicle = [] if many else [rrb.TimeSeriesView(origin="metrics/best_qos", name="best QoS per vehicle")]
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Spatial3DView(origin="world", name="world"),
             rrb.Vertical(
                 rrb.TimeSeriesView(origin="metrics/objective", name="objective (7), planned"),
-                rrb.TimeSeriesView(origin="metrics/best_qos", name="best QoS per vehicle"),
+                *per_vehicle,
+                rrb.TimeSeriesView(origin="metrics/targets", name="targets: worst and mean best QoS, share seen"),
                 rrb.TimeSeriesView(origin="metrics/separation", name="min separation"),
                 rrb.TimeSeriesView(origin="metrics/clearance", name="min terrain clearance"),
                 rrb.TimeSeriesView(origin="metrics/planner_time", name="planner time"),
@@ -87,6 +99,15 @@ def blueprint() -> rrb.Blueprint:
         ),
         collapse_panels=True,
     )
+
+
+def expected_targets(scenario: Scenario) -> int:
+    """How many targets the run will have at most (for the layout): the vehicles the route
+    files define, or the ``[targets]`` table's count and ids (types and routes: many)."""
+    t = scenario.targets
+    if t.everyone:
+        return len(defined_vehicles(scenario.sumo.routes))
+    return MANY_TARGETS + 1 if (t.types or t.routes) else t.count + len(t.ids)
 
 
 def _circle(x: float, y: float, radius: float, terrain: Terrain, n: int = 36) -> np.ndarray:
@@ -108,7 +129,7 @@ class Recorder:
         if spawn:
             rr.spawn(connect=False)
             sinks.insert(0, rr.GrpcSink())
-        self.rec.set_sinks(*sinks, default_blueprint=blueprint())
+        self.rec.set_sinks(*sinks, default_blueprint=blueprint(expected_targets(scenario) > MANY_TARGETS))
         self.rec.log("scenario", rr.TextDocument("```json\n" + json.dumps(jsonable(scenario), indent=2) + "\n```",
                                                  media_type=rr.MediaType.MARKDOWN), static=True)
         self.rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
@@ -118,6 +139,7 @@ class Recorder:
         self.trails: list[list[np.ndarray]] = [[] for _ in scenario.initial]
         self.series: dict[str, list[tuple[float, list[float]]]] = defaultdict(list)
         self.tan = math.tan(scenario.cone_angle / 2)
+        self.had_background = False
 
     # --------------------------------------------------------------- per sample
     def sample(self, r: SampleRecord) -> None:
@@ -135,6 +157,9 @@ class Recorder:
         K = len(uavs)
         colours = [UAV_COLOURS[i % len(UAV_COLOURS)] for i in range(K)]
         rec.log("world/uavs", rr.Points3D(uavs, labels=[f"UAV {i}" for i in range(K)], radii=0.6, colors=colours))
+        if len(r.background) or self.had_background:
+            rec.log("world/background", rr.Points3D(r.background, radii=0.8, colors=DIM))
+            self.had_background = True
         half = np.tile([1.5, 1.5, 0.3], (K, 1))
         quats = [rr.Quaternion(xyzw=[0.0, 0.0, math.sin(h / 2), math.cos(h / 2)]) for h in r.uavs.heading]
         rec.log("world/uavs/body", rr.Boxes3D(centers=uavs, half_sizes=half, quaternions=quats, colors=colours))
@@ -181,8 +206,9 @@ class Recorder:
         rec.log("world/plans", rr.LineStrips3D(plans, colors=[UAV_COLOURS[i % 6] for i in range(len(plans))],
                                                radii=0.15))
         coverage, pairwise, energy = r.plan.terms
+        terminal = -r.plan.terminal if self.scenario.objective.terminal > 0 else float("nan")
         for name, value in (("coverage", coverage), ("pairwise", pairwise), ("energy", -energy),
-                            ("total", r.plan.objective), ("bound", r.plan.bound)):
+                            ("terminal", terminal), ("total", r.plan.objective), ("bound", r.plan.bound)):
             if np.isfinite(value):
                 self.series[f"metrics/objective/{name}"].append((r.time, [float(value)]))
         if r.plan.stop != "heuristic":
@@ -198,6 +224,10 @@ class Recorder:
         lc = r.qos
         for j, v in enumerate(r.vehicles):
             self.series[f"metrics/best_qos/{v.id}"].append((r.time, [float(lc[:, j].max())]))
+        if len(r.vehicles):
+            best = lc.max(axis=0)
+            self.series["metrics/targets"].append((r.time, [float(best.min()), float(best.mean()),
+                                                            float(r.observed.mean())]))
         sep = r.separation
         if np.isfinite(sep):
             self.series["metrics/separation"].append((r.time, [sep, c.safe_distance]))
@@ -207,11 +237,13 @@ class Recorder:
     # --------------------------------------------------------------- the end
     def finish(self, outcome: RunOutcome) -> None:
         names = {"metrics/separation": ["min separation [m]", "delta_s [m]"],
-                 "metrics/clearance": ["min clearance [m]", "s_m [m]"]}
+                 "metrics/clearance": ["min clearance [m]", "s_m [m]"],
+                 "metrics/targets": ["worst best QoS", "mean best QoS", "share seen"]}
         for entity, rows in self.series.items():
             if entity in names:
-                self.rec.log(entity, rr.SeriesLines(names=names[entity], colors=[(31, 119, 180), (214, 39, 40)]),
-                             static=True)
+                self.rec.log(entity, rr.SeriesLines(names=names[entity],
+                                                    colors=[(31, 119, 180), (214, 39, 40), (44, 160, 44)][
+                                                        :len(names[entity])]), static=True)
             times = np.array([t for t, _ in rows])
             values = np.array([v for _, v in rows])
             columns = rr.Scalars.columns(scalars=values.ravel()).partition(lengths=[values.shape[1]] * len(rows))

@@ -133,7 +133,9 @@ class PlanResult:
     the gap is then the largest bound left unexplored minus the value found) or
     ``"heuristic"`` (a planner that does not optimise (7)).  ``fallback``: the search was
     cut before it could improve on a feasible fallback (hovering or the shifted previous
-    plan), which is returned.
+    plan), which is returned.  ``terminal``: the terminal term's cost (beyond the paper;
+    0 without it), which ``objective`` includes: objective = coverage + pairwise - energy
+    - terminal where the terms are evaluated.
     """
 
     sequence: Control
@@ -144,6 +146,7 @@ class PlanResult:
     gap: float = 0.0
     stop: str = "optimal"
     fallback: bool = False
+    terminal: float = 0.0
 
     @property
     def bound(self) -> float:

@@ -2,7 +2,8 @@
 
 Every planner period h (slow clock): route prediction of the known vehicles ->
 ``planner.plan(observation)``; its first input is then held (MPC2) over the
-period's SUMO steps (fast clock).  At every SUMO step (``step_length``): the UAVs'
+period's SUMO steps (fast clock).  Only the scenario's targets (``traffic.targets``)
+are predicted, seen and planned for; background traffic is only recorded.  At every SUMO step (``step_length``): the UAVs'
 exact positions, the pairwise sight (cone and line of sight), the information
 update (which vehicles the team knows), the ``SampleRecord`` to the observers
 (trace files, recordings, metrics), then SUMO advances.  The last sample, at
@@ -27,6 +28,7 @@ from ..traffic.information import InformationModel
 from ..traffic.predict import RoutePredictor, VehiclePrediction
 from ..traffic.session import TrafficSession
 from ..traffic.sumo_files import TrafficSnapshot, VehicleState
+from ..traffic.targets import TargetRule
 from .records import ConstraintViolation, Observer, RunOutcome, SampleRecord
 
 
@@ -91,7 +93,7 @@ class _Loop:
         record = SampleRecord(index, t, uavs, control, snap.vehicles, pairs, observed, known,
                               qos(pairs.seen, pairs.distance, self.scenario.objective.c),
                               self.terrain.height(uavs.x, uavs.y), min_separation(uavs), plan, predictions,
-                              snap.appeared, snap.left)
+                              snap.appeared, snap.left, snap.background)
         with self.shares.timing("observers"):
             for obs in self.observers:
                 obs.sample(record)
@@ -116,7 +118,8 @@ def run(scenario: Scenario, terrain: Terrain, planner: Planner, observers: Seque
     period_start = scenario.initial_state()
     control = _hover(period_start)
     try:
-        with TrafficSession(scenario.sumo, dt, scenario.seed, scenario.depart_offset) as traffic:
+        rule = TargetRule(scenario.targets, scenario.sumo.routes, scenario.seed, scenario.path)
+        with TrafficSession(scenario.sumo, dt, scenario.seed, scenario.depart_offset, rule) as traffic:
             loop = _Loop(scenario, terrain, planner, observers, outcome, traffic)
             for first in range(0, total, per_period):                    # slow clock: planner periods
                 steps = min(per_period, total - first)

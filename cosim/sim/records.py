@@ -34,7 +34,9 @@ class SampleRecord:
     full information mode).  ``qos`` (UAVs x vehicles) is Lc_ij [1/m] (-c unseen),
     ``ground`` the terrain height under each UAV [m], ``separation`` the smallest
     pairwise UAV distance [m] (inf for one UAV).  On samples where the planner ran
-    (period starts) ``plan`` and ``predictions`` are set, else None and ().
+    (period starts) ``plan`` and ``predictions`` are set, else None and ().  ``vehicles``
+    are the surveillance targets only; ``background`` (n, 3) [m] where the background
+    traffic is (the scenario's ``[targets]``; empty when every vehicle is a target).
     """
 
     index: int
@@ -52,6 +54,7 @@ class SampleRecord:
     predictions: tuple[VehiclePrediction, ...] = ()
     appeared: frozenset[str] = frozenset()
     left: frozenset[str] = frozenset()
+    background: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
 
     @property
     def clearance(self) -> float:

@@ -75,6 +75,22 @@ def generate_grid(out_net: Path, nx: int, ny: int, spacing: float, speed: float 
                              "--offset.disable-normalization", "--output-file", out_net])
 
 
+#: netconvert's options for an OSM extract (``cosim import --osm``): road traffic as SUMO's
+#: OSM guide recommends it: passenger roads only (no footways, rails or waterways), isolated
+#: fragments removed, clusters of junctions joined, highway ramps, roundabouts and traffic
+#: lights guessed, geometry nodes that are not junctions removed; UTM projection (SUMO's
+#: default for OSM input) recorded in the network's <location>.
+OSM_OPTIONS = ("--keep-edges.by-vclass", "passenger", "--remove-edges.isolated", "true",
+               "--junctions.join", "true", "--ramps.guess", "true", "--roundabouts.guess", "true",
+               "--tls.guess-signals", "true", "--tls.discard-simple", "true", "--geometry.remove", "true",
+               "--proj.utm", "true", "--no-warnings", "true")
+
+
+def osm_to_net(osm: Path, out_net: Path) -> None:
+    """An OSM extract (``.osm`` or ``.osm.gz``) converted to a SUMO network with ``OSM_OPTIONS``."""
+    run_sumo("netconvert", ["--osm-files", osm, "--output-file", out_net, *OSM_OPTIONS])
+
+
 def export_plain(net: Path, prefix: Path) -> None:
     """Export a ``.net.xml`` to plain XML files ``prefix.{nod,edg,con,tll,typ}.xml``."""
     run_sumo("netconvert", ["--sumo-net-file", net, "--plain-output-prefix", prefix,

@@ -16,8 +16,11 @@ import os
 import tempfile
 from pathlib import Path
 
+import numpy as np
+
 from ..errors import InputError
 from .roads import SumoToolError, run_sumo
+from .targets import TargetRule
 from .sumo_files import SumoFiles, TrafficSnapshot, VehicleState, run_config
 
 
@@ -62,9 +65,12 @@ def _captured_stderr():
 class TrafficSession:
     """An in-process SUMO simulation.  Use as a context manager; always closed on exit."""
 
-    def __init__(self, files: SumoFiles, step_length: float, seed: int, depart_offset: float = 0.0) -> None:
+    def __init__(self, files: SumoFiles, step_length: float, seed: int, depart_offset: float = 0.0,
+                 targets: TargetRule | None = None) -> None:
         """``depart_offset`` [s]: SUMO's ``--random-depart-offset`` (every vehicle departs
-        up to that much later, drawn from SUMO's RNG with ``seed``)."""
+        up to that much later, drawn from SUMO's RNG with ``seed``); ``targets``: which
+        vehicles are surveillance targets (None: all); the others are background traffic,
+        of which snapshots carry only the positions."""
         libsumo = self._sumo = _libsumo()
         if libsumo.simulation.isLoaded():
             raise RuntimeError("a libsumo simulation is already running in this process")
@@ -89,6 +95,8 @@ class TrafficSession:
             reason = reason or "SUMO could not load the simulation"
             raise InputError(files.config, None, f"SUMO refused it: {reason}")
         self._known: frozenset[str] = frozenset()
+        self._targets = targets
+        self._is_target: dict[str, bool] = {}
         self._closed = False
         libsumo.simulationStep()  # execute step 0: vehicles departing at t = 0 are inserted
 
@@ -120,11 +128,15 @@ class TrafficSession:
         self._sumo.simulationStep()
 
     def snapshot(self) -> TrafficSnapshot:
-        """Immutable state of every vehicle now, plus appeared/left since the last snapshot."""
+        """Immutable state of every target vehicle now, plus the targets that appeared/left
+        since the last snapshot, and the background vehicles' positions."""
         veh = self._sumo.vehicle
-        states = []
+        states, background = [], []
         for vid in sorted(veh.getIDList()):
             x, y, z = veh.getPosition3D(vid)
+            if not self._target(vid):
+                background.append((x, y, z))
+                continue
             states.append(VehicleState(
                 id=vid, x=x, y=y, z=z, speed=veh.getSpeed(vid),
                 heading=math.remainder(math.pi / 2 - math.radians(veh.getAngle(vid)), 2 * math.pi),
@@ -132,6 +144,16 @@ class TrafficSession:
                 route=tuple(veh.getRoute(vid)), route_index=veh.getRouteIndex(vid),
                 vclass=veh.getVehicleClass(vid)))
         ids = frozenset(v.id for v in states)
-        snap = TrafficSnapshot(self.time, tuple(states), ids - self._known, self._known - ids)
+        snap = TrafficSnapshot(self.time, tuple(states), ids - self._known, self._known - ids,
+                               np.array(background, dtype=float).reshape(-1, 3))
         self._known = ids
         return snap
+
+    def _target(self, vid: str) -> bool:
+        """Whether a vehicle is a target (decided once, when it first appears)."""
+        if self._targets is None:
+            return True
+        if vid not in self._is_target:
+            veh = self._sumo.vehicle
+            self._is_target[vid] = self._targets(vid, lambda: veh.getTypeID(vid), lambda: veh.getRouteID(vid))
+        return self._is_target[vid]

@@ -9,10 +9,12 @@ from __future__ import annotations
 
 import gzip
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
 from typing import Mapping
+
+import numpy as np
 
 from ..errors import InputError
 
@@ -41,14 +43,16 @@ class VehicleState:
     vclass: str
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class TrafficSnapshot:
-    """Every vehicle in the network at ``time`` [s], sorted by id, and what changed."""
+    """Every target vehicle in the network at ``time`` [s], sorted by id, and what changed;
+    ``background`` (n, 3) [m]: where the other vehicles (background traffic) are."""
 
     time: float
     vehicles: tuple[VehicleState, ...]
     appeared: frozenset[str]
     left: frozenset[str]
+    background: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
 
     @property
     def by_id(self) -> Mapping[str, VehicleState]:

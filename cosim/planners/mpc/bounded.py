@@ -46,7 +46,7 @@ from ...model.objective import aggregate_flat, combine
 from ...model.terrain import Terrain
 from ...model.uav import UavState, control_indices, control_set, hover_index, state_violations, step, substeps
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
-from .kernels import leaves_separated
+from .kernels import leaves_separated, terminal_cost
 from .planner import MpcPlanner
 from .search import optimistic_qos, tie_tolerance
 from .tree import CHILDREN_PER_CHUNK, Targets, TreeBuilder, UavTree, reachable_qos_bound
@@ -105,7 +105,7 @@ class BoundedPlanner:
         broken = state_violations(state, self.terrain, self.problem.constraints)
         if broken:
             raise PlannerError(f"t={observation.time:.2f} s: current state infeasible: {broken[0]}")
-        targets = Targets.from_observation(observation)
+        targets = Targets.from_observation(observation, self.problem)
         bound = self.root_bound(observation, targets)
         exact = None
         if self.exact is not None and len(state.x) <= self.exact_uavs:
@@ -144,7 +144,13 @@ class BoundedPlanner:
         V = np.einsum("sh,s->h", q.max(axis=0), w)
         B = np.einsum("ksh,s->h", q, w)
         Vj, Bj = aggregate_flat(V, B, targets.starts, targets.weights, obj.aggregation)
-        return float(combine(Vj, Bj, 0.0, obj.beta, obj.gamma).total)
+        terminal = 0.0
+        if targets.owned is not None:  # its lower bound from anywhere the UAVs can reach by the end
+            s, ends = observation.uavs, np.ascontiguousarray(targets.positions[-1])
+            tau, tan_half = self.problem.planner.horizon, float(np.tan(self.problem.cone_angle / 2))
+            terminal = sum(float(terminal_cost(s.x[i:i + 1], s.y[i:i + 1], s.z[i:i + 1], tau, ends, targets.owned[i],
+                                               lim.v_max, lim.u_max, c.z_max, tan_half)[0]) for i in range(len(s.x)))
+        return float(combine(Vj, Bj, 0.0, obj.beta, obj.gamma).total) - terminal
 
     # ------------------------------------------------------------------ best response
     def best_response(self, observation: Observation, targets: Targets, work: "_Work"):
@@ -160,10 +166,10 @@ class BoundedPlanner:
                 forced[i].append(np.append(self.previous[i, 1:], self.hover))
         counters = SearchCounters()
         # the start: everyone hovering, or the shifted previous plan if it keeps (2)-(4)
-        current = [self._path_tree(state[i], targets, hover) for i in range(K)]
+        current = [self._path_tree(state[i], targets.for_uav(i), hover) for i in range(K)]
         value = self._value(current, targets, w)
         if len(forced[0]) > 1:
-            shifted = [self._path_tree(state[i], targets, forced[i][1]) for i in range(K)]
+            shifted = [self._path_tree(state[i], targets.for_uav(i), forced[i][1]) for i in range(K)]
             if all(len(t.leaf_effort) for t in shifted) and self._all_separated(shifted):
                 shifted_value = self._value(shifted, targets, w)
                 if shifted_value > value + tie_tolerance(value):
@@ -176,8 +182,8 @@ class BoundedPlanner:
                     if work.spent():
                         raise _OutOfWork
                     others = [current[i] for i in range(K) if i != m]
-                    tree, values = self._beam_tree(state[m], targets, others, observation.sample_times, w, forced[m],
-                                                   work)
+                    tree, values = self._beam_tree(state[m], targets.for_uav(m), others, observation.sample_times, w,
+                                                   forced[m], work)
                     counters = _add(counters, SearchCounters(tree.expanded, tree.pruned_altitude, 0,
                                                              tree.pruned_terrain, tree.pruned_bound))
                     for leaf in np.lexsort((np.arange(len(values)), -values)):  # best first, ties: first leaf
@@ -212,14 +218,15 @@ class BoundedPlanner:
     def _beam_tree(self, start, targets, others, times, w, forced, work):
         """UAV's tree grown level by level keeping the ``width`` nodes with the best upper
         bound of (7) over their completions, ``others`` fixed (exact QoS so far, at later
-        samples the reachable-set bound, effort so far), plus the prefixes of the ``forced``
+        samples the reachable-set bound, cost so far: gamma effort and the terminal term's
+        lower bound), plus the prefixes of the ``forced``
         sequences; returns the tree and each leaf's value of (7)."""
         builder = TreeBuilder(start, self.controls, self.problem, self.terrain, targets, self.n_sub)
         width = self.width(len(others) + 1, targets.count)
 
-        def keep(level, qos, effort, ends, path):
-            work.charge(len(effort))
-            value = self._partial_value(optimistic_qos(qos, ends, times, targets, self.problem), effort, others,
+        def keep(level, qos, cost, ends, path):
+            work.charge(len(cost))
+            value = self._partial_value(optimistic_qos(qos, ends, times, targets, self.problem), cost, others,
                                         targets, w)
             chosen = np.zeros(len(value), dtype=bool)
             chosen[np.lexsort((np.arange(len(value)), -value))[:width]] = True
@@ -230,10 +237,11 @@ class BoundedPlanner:
         for _ in range(self.problem.planner.N):
             builder.expand(keep)
         tree = builder.tree()
-        return tree, self._partial_value(tree.leaf_qos, tree.leaf_effort, others, targets, w)
+        return tree, self._partial_value(tree.leaf_qos, tree.cost(self.problem.objective.gamma), others, targets, w)
 
-    def _partial_value(self, qos, effort, others, targets, w) -> np.ndarray:
-        """(7) over the first len(w) samples for nodes (n, s, H) with the ``others`` fixed."""
+    def _partial_value(self, qos, cost, others, targets, w) -> np.ndarray:
+        """(7) over the first len(w) samples for nodes (n, s, H) of cost (n,) (gamma effort
+        + terminal term) with the ``others`` fixed."""
         obj = self.problem.objective
         s = len(w)
         q_fix = np.full(qos.shape[1:], -np.inf)
@@ -241,17 +249,18 @@ class BoundedPlanner:
         for t in others:
             q_fix = np.maximum(q_fix, t.leaf_qos[0, :s])
             b_fix = b_fix + np.einsum("sh,s->h", t.leaf_qos[0, :s], w)
-            e_fix += float(t.leaf_effort[0]) if s == len(t.leaf_qos[0]) else 0.0
+            e_fix += float(t.cost(obj.gamma)[0]) if s == len(t.leaf_qos[0]) else 0.0
         V = np.einsum("nsh,s->nh", np.maximum(qos[:, :s], q_fix), w)
         B = np.einsum("nsh,s->nh", qos[:, :s], w) + b_fix
         Vj, Bj = aggregate_flat(V, B, targets.starts, targets.weights, obj.aggregation)
-        return combine(Vj, Bj, effort + e_fix, obj.beta, obj.gamma).total
+        return combine(Vj, Bj, cost + e_fix, obj.beta, 1.0).total
 
     def _value(self, trees: list[UavTree], targets: Targets, w) -> float:
         """(7) of one leaf per UAV."""
         if not trees:
             return 0.0
-        return float(self._partial_value(trees[0].leaf_qos[:1], trees[0].leaf_effort[:1], trees[1:], targets, w)[0])
+        cost = trees[0].cost(self.problem.objective.gamma)[:1]
+        return float(self._partial_value(trees[0].leaf_qos[:1], cost, trees[1:], targets, w)[0])
 
     def _separated(self, tree: UavTree, leaf: int, other: UavTree) -> bool:
         c = self.problem.constraints
@@ -288,9 +297,7 @@ class _Work:
 
 def _leaf(tree: UavTree, leaf: int) -> UavTree:
     """A one-leaf tree of one of ``tree``'s leaves."""
-    r = slice(leaf, leaf + 1)
-    return UavTree(tree.leaf_controls[r], tree.leaf_qos[r], tree.leaf_effort[r], tree.leaf_nodes[:, r],
-                   tree.leaf_starts[r], tree.leaf_inputs[r], 0, 0, 0)
+    return tree.rows(slice(leaf, leaf + 1))
 
 
 def _add(a: SearchCounters, b: SearchCounters) -> SearchCounters:

@@ -326,3 +326,26 @@ def reachable_qos(x, y, z, heading, delays, targets, v_max, omega_max, u_max, z_
                 else:
                     out[m, f, h] = -c
     return out
+
+
+@njit(cache=True)
+def terminal_cost(x, y, z, tau, ends, w, v_max, u_max, z_max, tan_half):
+    """The terminal term's cost (``objective`` module docstring) of nodes at (x, y, z)
+    (n,) [m], or a lower bound of it over their completions when ``tau`` [s] of the
+    horizon remain: sum_h w[h] max(0, horizontal distance to ``ends[h]`` - v_max tau -
+    footprint radius), the radius max(0, min(z_max, z + u_max tau) - ends[h, 2]) tan(alpha/2)
+    (no completion gets closer or higher).  ``w`` (H,) [1/m, objective units]: 0 for the
+    hypotheses of vehicles another UAV owns.  (n,)."""
+    n = x.shape[0]
+    out = np.zeros(n)
+    reach = v_max * tau
+    for h in range(ends.shape[0]):
+        if w[h] == 0.0:
+            continue
+        ex, ey, ez = ends[h, 0], ends[h, 1], ends[h, 2]
+        for k in range(n):
+            radius = max(0.0, min(z_max, z[k] + u_max * tau) - ez) * tan_half
+            e = np.hypot(x[k] - ex, y[k] - ey) - reach - radius
+            if e > 0.0:
+                out[k] += w[h] * e
+    return out

@@ -92,11 +92,12 @@ class MpcPlanner:
         broken = state_violations(state, self.terrain, sc.constraints)
         if broken:
             raise PlannerError(f"t={observation.time:.2f} s: current state infeasible: {broken[0]}")
-        targets = Targets.from_observation(observation)
+        targets = Targets.from_observation(observation, sc)
         K = len(state.x)
         known, shorter = self._known_solution(observation, targets)
         if known is None:
-            trees = [build_tree(state[i], self.controls, sc, self.terrain, targets, self.n_sub) for i in range(K)]
+            trees = [build_tree(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
+                     for i in range(K)]
             start = [self._hover_leaf(t) for t in trees]
         else:
             trees, paths = self._grow_against(state, targets, observation, *known)
@@ -123,7 +124,8 @@ class MpcPlanner:
         sc = self.problem
         K = len(state.x)
         times = observation.sample_times
-        builders = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets, self.n_sub) for i in range(K)]
+        builders = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
+                    for i in range(K)]
         frontiers = JointSearch([optimistic_frontier(b, times) for b in builders], targets,
                                 observation.sample_weights, sc, [0] * K, self.n_sub)
         N = sc.planner.N
@@ -160,7 +162,8 @@ class MpcPlanner:
                        np.concatenate([tree.leaf_qos, later], axis=1), tree.leaf_effort,
                        np.vstack([tree.leaf_nodes, np.tile(np.arange(n), (rest, 1))]),
                        np.concatenate([tree.leaf_starts, np.repeat(ends[:, None], rest, axis=1)], axis=1),
-                       np.concatenate([tree.leaf_inputs, np.zeros((n, rest, 3))], axis=1), 0, 0, 0)
+                       np.concatenate([tree.leaf_inputs, np.zeros((n, rest, 3))], axis=1), 0, 0, 0, 0,
+                       builder.terminal_bound(builder.ends, builder.level, hovering=True))
 
     def _known_solution(self, observation: Observation, targets: Targets):
         """A feasible joint solution and its value (7), to cut the trees against: the
@@ -190,10 +193,10 @@ class MpcPlanner:
         N = sc.planner.N
 
         def on_prefix(prefix):
-            return lambda k, qos, effort, ends, path: (np.ones(len(effort), dtype=bool) if k == N - 1
+            return lambda k, qos, cost, ends, path: (np.ones(len(cost), dtype=bool) if k == N - 1
                                                         else path[:, k] == prefix[k])
 
-        trees = [build_tree(observation.uavs[i], self.controls, sc, self.terrain, targets, self.n_sub,
+        trees = [build_tree(observation.uavs[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub,
                             on_prefix(prefix)) for i, prefix in enumerate(prefixes)]
         hover = hover_index(self.controls)
         start = [self._leaf_of(t, np.append(prefix, hover)) for t, prefix in zip(trees, prefixes)]
@@ -227,6 +230,8 @@ class MpcPlanner:
             xs.append(step(xs[-1], seq[:, k], sc.planner.h))
         predicted = UavState(*(np.stack([getattr(s, f) for s in xs], axis=1) for f in ("x", "y", "z", "heading")))
         terms = self._terms(trees, search, leaves)
+        terminal = sum(float(trees[i].leaf_terminal[leaf]) for i, leaf in enumerate(leaves)
+                       if trees[i].leaf_terminal is not None)
         before = shorter.counters if shorter is not None else SearchCounters()
         counters = SearchCounters(
             expanded=sum(t.expanded for t in trees) + search.expanded + before.expanded,
@@ -239,7 +244,7 @@ class MpcPlanner:
         # the shorter horizon's plan only seeds the cuts (any feasible value is valid there):
         # this plan is optimal unless its own search ran out of budget
         return PlanResult(seq, predicted, objective=search.best_value, terms=terms, counters=counters, gap=gap,
-                          stop="budget" if np.isfinite(search.open_bound) else "optimal")
+                          stop="budget" if np.isfinite(search.open_bound) else "optimal", terminal=terminal)
 
     def _terms(self, trees, search: JointSearch, leaves) -> tuple[float, float, float]:
         q = np.max([trees[i].leaf_qos[leaf] for i, leaf in enumerate(leaves)], axis=0)

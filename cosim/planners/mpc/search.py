@@ -36,8 +36,10 @@ class JointSearch:
         self.agg = problem.objective.aggregation
         self.beta, self.gamma = problem.objective.beta, problem.objective.gamma
         self.c = problem.objective.c
-        self.pairwise, self.q_max, self.b_max, self.e_min, self.alone, self.gain_max, self.own_max = (
-            [list(x) for x in zip(*[self._aggregate(t) for t in trees])] if trees else [[] for _ in range(7)])
+        # per UAV: what it subtracts from (7) on its own (gamma effort + terminal term) and
+        # what the bounds need of its tree (``_aggregate``)
+        self.cost, self.pairwise, self.q_max, self.b_max, self.e_min, self.alone, self.gain_max, self.own_max = (
+            [list(x) for x in zip(*[self._aggregate(t) for t in trees])] if trees else [[] for _ in range(8)])
         self.best_value = -np.inf
         self.best: tuple[int, ...] | None = None
         self._static: list[np.ndarray] | None = None
@@ -51,21 +53,23 @@ class JointSearch:
         self.pruned_bound = 0
 
     def _aggregate(self, t: UavTree) -> tuple:
-        """What the bounds need of one UAV's tree, over its leaves: pairwise terms b_i
-        (n, H); elementwise QoS maxima (S, H), pairwise maxima (H,), effort minimum; the
-        best it achieves alone for each vehicle's coverage term (L,); the most it can add
-        to a vehicle's term on top of any other view (L,); the best of its own separable
-        part, max over leaves of beta sum_j max_r b_i[j, r] - gamma effort_i."""
+        """What the bounds need of one UAV's tree, over its leaves: their cost (gamma
+        effort + terminal term, (n,)); pairwise terms b_i (n, H); elementwise QoS maxima
+        (S, H), pairwise maxima (H,), cost minimum; the best it achieves alone for each
+        vehicle's coverage term (L,); the most it can add to a vehicle's term on top of
+        any other view (L,); the best of its own separable part, max over leaves of
+        beta sum_j max_r b_i[j, r] - cost_i."""
+        cost = t.cost(self.gamma)
         p = np.einsum("nsh,s->nh", t.leaf_qos, self.w)
         alone = self.per_vehicle(p, p)[0].max(axis=0) if len(p) else np.zeros(0)
         gain = self.best_per_vehicle(np.einsum("nsh,s->nh", np.maximum(t.leaf_qos + self.c, 0.0), self.w)).max(axis=0)
-        own = float((self.beta * self.best_per_vehicle(p).sum(axis=-1) - self.gamma * t.leaf_effort).max())
-        return p, t.leaf_qos.max(axis=0), p.max(axis=0), t.leaf_effort.min(), alone, gain, own
+        own = float((self.beta * self.best_per_vehicle(p).sum(axis=-1) - cost).max()) if len(cost) else -np.inf
+        return cost, p, t.leaf_qos.max(axis=0), p.max(axis=0), cost.min() if len(cost) else 0.0, alone, gain, own
 
     def replace_tree(self, i: int, tree: UavTree) -> None:
         """UAV i's tree replaced (a grown frontier), its aggregates recomputed."""
         self.trees[i] = tree
-        for name, value in zip(("pairwise", "q_max", "b_max", "e_min", "alone", "gain_max", "own_max"),
+        for name, value in zip(("cost", "pairwise", "q_max", "b_max", "e_min", "alone", "gain_max", "own_max"),
                                self._aggregate(tree)):
             getattr(self, name)[i] = value
         self._free_cache = {}
@@ -91,19 +95,19 @@ class JointSearch:
             return self.exact(fixed, m, cands)
         tm = self.trees[m]
         return bound_values(*self._fixed_terms(fixed), *self._free_terms(tuple(free)), tm.leaf_qos,
-                            self.pairwise[m], tm.leaf_effort, np.asarray(cands, dtype=np.intp),
+                            self.pairwise[m], self.cost[m], np.asarray(cands, dtype=np.intp),
                             np.asarray(self.w, dtype=float), self.targets.starts, self.targets.weights,
-                            self.agg == "worst", self.beta, self.gamma, self.c)
+                            self.agg == "worst", self.beta, 1.0, self.c)
 
     def _fixed_terms(self, fixed) -> tuple[np.ndarray, np.ndarray, float]:
         """What fixed UAVs ((uav, leaf) pairs) contribute: their max QoS (S, H) (-inf if
-        none), summed pairwise terms (H,), summed effort."""
+        none), summed pairwise terms (H,), summed cost."""
         S, H = self.trees[0].leaf_qos.shape[1:]
         q_fix, b_fix, e_fix = np.full((S, H), -np.inf), np.zeros(H), 0.0
         for i, leaf in fixed:
             q_fix = np.maximum(q_fix, self.trees[i].leaf_qos[leaf])
             b_fix = b_fix + self.pairwise[i][leaf]
-            e_fix += float(self.trees[i].leaf_effort[leaf])
+            e_fix += float(self.cost[i][leaf])
         return q_fix, b_fix, e_fix
 
     def _free_terms(self, free: tuple[int, ...]):
@@ -125,9 +129,9 @@ class JointSearch:
     def exact(self, fixed: list, m: int, cands: np.ndarray) -> np.ndarray:
         """(7) for candidates of UAV m with every other UAV fixed (compiled kernel)."""
         tm = self.trees[m]
-        return exact_values(*self._fixed_terms(fixed), tm.leaf_qos, self.pairwise[m], tm.leaf_effort,
+        return exact_values(*self._fixed_terms(fixed), tm.leaf_qos, self.pairwise[m], self.cost[m],
                             np.asarray(cands, dtype=np.intp), np.asarray(self.w, dtype=float),
-                            self.targets.starts, self.targets.weights, self.agg == "worst", self.beta, self.gamma)
+                            self.targets.starts, self.targets.weights, self.agg == "worst", self.beta, 1.0)
 
     def incumbent(self, rounds: int = 4) -> None:
         """A good feasible solution to bound against: best responses from ``start``.
@@ -189,7 +193,7 @@ class JointSearch:
         """The same search with the UAVs taken in ``order`` (per-UAV data reordered, the
         incumbent and counters kept)."""
         other = copy.copy(self)
-        for name in ("trees", "start", "pairwise", "q_max", "b_max", "e_min", "alone", "gain_max", "own_max"):
+        for name in ("trees", "start", "cost", "pairwise", "q_max", "b_max", "e_min", "alone", "gain_max", "own_max"):
             setattr(other, name, [getattr(self, name)[i] for i in order])
         other._static = [self.static_bounds()[i] for i in order]
         other.best = tuple(self.best[i] for i in order)
@@ -232,9 +236,7 @@ class JointSearch:
                 if len(rows) == 0:
                     terms.append(None)
                     continue
-                sub = UavTree(tree.leaf_controls[rows], tree.leaf_qos[rows], tree.leaf_effort[rows],
-                              tree.leaf_nodes[:, rows], tree.leaf_starts[rows], tree.leaf_inputs[rows], 0, 0, 0)
-                _, q_max, b_max, e_min, alone, _, own = self._aggregate(sub)
+                _, _, q_max, b_max, e_min, alone, _, own = self._aggregate(tree.rows(rows))
                 terms.append((q_max, b_max, float(e_min), np.asarray(alone, dtype=float), own))
             self._groups[i] = (first, terms)
         return self._groups[i]
@@ -249,10 +251,10 @@ class JointSearch:
         out = np.full((len(terms), len(cands)), -np.inf)
         for g, t in enumerate(terms):
             if t is not None:
-                out[g] = bound_values(q_fix, b_fix, e_fix, *t, tm.leaf_qos, self.pairwise[m], tm.leaf_effort,
+                out[g] = bound_values(q_fix, b_fix, e_fix, *t, tm.leaf_qos, self.pairwise[m], self.cost[m],
                                       np.asarray(cands, dtype=np.intp), np.asarray(self.w, dtype=float),
                                       self.targets.starts, self.targets.weights, self.agg == "worst", self.beta,
-                                      self.gamma, self.c)
+                                      1.0, self.c)
         return out
 
     def run(self, fixed: list[int], allowed: np.ndarray | None = None) -> None:
@@ -355,11 +357,11 @@ class NodeBound:
 
     A node's bound is the search's bound with every other UAV free (``values`` with
     no UAV fixed) applied to an optimistic leaf: the node's exact QoS at the samples
-    so far, ``reachable_qos_bound`` from its end state at the later ones, its effort
-    so far.  The other UAVs enter through ``others``, a search over trees whose
-    leaves dominate theirs (their trees themselves, or the optimistic leaves of their
-    trees cut short).  Every term of (7) and every bound is non-decreasing in the QoS
-    values and non-increasing in effort, so a node's bound is at least that of every
+    so far, ``reachable_qos_bound`` from its end state at the later ones, its cost
+    so far (gamma effort so far and the terminal term's lower bound).  The other UAVs
+    enter through ``others``, a search over trees whose leaves dominate theirs (their
+    trees themselves, or the optimistic leaves of their trees cut short).  Every term of (7) and every bound is non-decreasing in the QoS
+    values and non-increasing in cost, so a node's bound is at least that of every
     leaf below it, which is at least the value of every joint solution through it.
     """
 
@@ -368,20 +370,20 @@ class NodeBound:
         self.times = np.asarray(sample_times, dtype=float)
         self.others = tuple(i for i in range(len(others.trees)) if i != m)
 
-    def __call__(self, k: int, qos: np.ndarray, effort: np.ndarray, ends: UavState, path=None) -> np.ndarray:
+    def __call__(self, k: int, qos: np.ndarray, cost: np.ndarray, ends: UavState, path=None) -> np.ndarray:
         s = self.search
         qos = optimistic_qos(qos, ends, self.times, s.targets, s.problem)
         pairwise = np.einsum("nsh,s->nh", qos, s.w)
-        cands = np.arange(len(effort), dtype=np.intp)
+        cands = np.arange(len(cost), dtype=np.intp)
         S, H = qos.shape[1:]
         if not self.others:
-            bound = exact_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, qos, pairwise, effort, cands,
+            bound = exact_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, qos, pairwise, cost, cands,
                                  np.asarray(s.w, dtype=float), s.targets.starts, s.targets.weights,
-                                 s.agg == "worst", s.beta, s.gamma)
+                                 s.agg == "worst", s.beta, 1.0)
         else:
             bound = bound_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, *s._free_terms(self.others), qos,
-                                 pairwise, effort, cands, np.asarray(s.w, dtype=float), s.targets.starts,
-                                 s.targets.weights, s.agg == "worst", s.beta, s.gamma, s.c)
+                                 pairwise, cost, cands, np.asarray(s.w, dtype=float), s.targets.starts,
+                                 s.targets.weights, s.agg == "worst", s.beta, 1.0, s.c)
         return bound >= self.floor
 
 
@@ -403,9 +405,10 @@ def optimistic_qos(qos: np.ndarray, ends: UavState, times: np.ndarray, targets: 
 
 def optimistic_frontier(builder: TreeBuilder, times: np.ndarray) -> UavTree:
     """A growing tree's frontier nodes as leaves that dominate every leaf below them:
-    QoS extended by ``optimistic_qos``, effort so far (effort only grows)."""
+    QoS extended by ``optimistic_qos``, effort so far (effort only grows) and the terminal
+    term's lower bound over their completions."""
     qos = optimistic_qos(builder.qos, builder.ends, times, builder.targets, builder.problem)
     n = len(builder.effort)
     # only the QoS and effort enter the bounds; no separation check is run on a frontier
     return UavTree(builder.path, qos, builder.effort, builder.nodes.T, np.zeros((n, 0, 4)), np.zeros((n, 0, 3)),
-                   0, 0, 0)
+                   0, 0, 0, 0, builder.terminal_bound(builder.ends, builder.level))

@@ -9,7 +9,7 @@ bounds the QoS a UAV can achieve at later samples from where it can fly by then.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable
 
 import numpy as np
@@ -19,7 +19,7 @@ from ...model.terrain import Terrain
 from ...model.uav import Control, UavState, altitude_ok, step
 from ...model.visibility import in_cone, lift_to_surface
 from ..base import Observation, PlanningProblem
-from .kernels import pieces_clear_of_terrain
+from .kernels import pieces_clear_of_terrain, terminal_cost
 
 
 @dataclass(frozen=True, eq=False)
@@ -27,13 +27,23 @@ class Targets:
     """All hypotheses of all vehicles at the objective's samples, flat.
 
     positions (S, H, 3) [m]; weights (H,); vehicle j's hypotheses are the contiguous
-    block starting at ``starts[j]`` (L vehicles, H hypotheses in all).
+    block starting at ``starts[j]`` (L vehicles, H hypotheses in all).  For the terminal
+    term (``objective`` module docstring): ``owned`` (K, H), each UAV's weights of the
+    hypotheses of the vehicles it owns, kappa c / (Delta1 L) folded in (None: no
+    terminal term); ``terminal`` (H,): the row of the UAV a tree is grown for
+    (``for_uav``).
     """
 
     positions: np.ndarray
     weights: np.ndarray
     starts: np.ndarray
     _samples: dict = field(default_factory=dict, repr=False)
+    owned: np.ndarray | None = None
+    terminal: np.ndarray | None = None
+
+    def for_uav(self, i: int) -> "Targets":
+        """The same targets (sharing the sample cache) with UAV i's terminal weights."""
+        return self if self.owned is None else replace(self, terminal=self.owned[i])
 
     @property
     def count(self) -> int:
@@ -47,14 +57,40 @@ class Targets:
         return self._samples[s]
 
     @staticmethod
-    def from_observation(obs: Observation) -> "Targets":
+    def from_observation(obs: Observation, problem: PlanningProblem | None = None) -> "Targets":
+        """The observation's hypotheses; with a ``problem`` whose terminal weight is > 0,
+        also the owners' terminal weights."""
         S = len(obs.sample_times)
         blocks = [np.swapaxes(p.positions[:, 1:], 0, 1) for p in obs.predictions]  # (S, n_j, 3)
         positions = np.concatenate(blocks, axis=1) if blocks else np.zeros((S, 0, 3))
         weights = np.concatenate([np.maximum(p.weights, 0.0) for p in obs.predictions]) if blocks else np.zeros(0)
         counts = [p.count for p in obs.predictions]
         starts = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.intp) if counts else np.zeros(0, np.intp)
-        return Targets(positions, weights, starts)
+        owned = None
+        if problem is not None and problem.objective.terminal > 0:
+            owned = terminal_weights(obs, weights, starts, problem)
+        return Targets(positions, weights, starts, owned=owned)
+
+
+def terminal_weights(obs: Observation, weights: np.ndarray, starts: np.ndarray, problem: PlanningProblem):
+    """(K, H): kappa c / (Delta1 L) times each hypothesis' weight normalised over its vehicle,
+    in the row of the vehicle's owner (the UAV horizontally nearest to its estimated
+    position now; ties: the lower index), 0 elsewhere."""
+    K, L = len(obs.uavs.x), len(starts)
+    out = np.zeros((K, len(weights)))
+    if L == 0 or K == 0:
+        return out
+    cars = obs.vehicle_positions()
+    d = np.hypot(obs.uavs.x[:, None] - cars[None, :, 0], obs.uavs.y[:, None] - cars[None, :, 1])
+    owner = np.argmin(d, axis=0)
+    scale = problem.objective.terminal * problem.objective.c / (problem.limits.v_max * L)
+    bounds = np.append(starts, len(weights))
+    for j in range(L):
+        block = slice(bounds[j], bounds[j + 1])
+        total = weights[block].sum()
+        if total > 0:
+            out[owner[j], block] = scale * weights[block] / total
+    return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -79,7 +115,9 @@ class UavTree:
     QoS towards every hypothesis at every sample (n, S, H), its integrated effort
     [(m/s + rad/s) s] (n,), and, per level, the index of its node at that level
     (N, n).  For the checks of (3), each leaf's piece start states (n, N, 4: x, y, z,
-    heading) and inputs (n, N, 3: v, omega, u).
+    heading) and inputs (n, N, 3: v, omega, u).  ``leaf_terminal`` (n,): the terminal
+    term's cost [objective units] (of the end state after N levels; a lower bound over
+    the completions of a node cut short); None: 0.
     """
 
     leaf_controls: np.ndarray
@@ -92,6 +130,18 @@ class UavTree:
     pruned_altitude: int
     pruned_terrain: int
     pruned_bound: int = 0
+    leaf_terminal: np.ndarray | None = None
+
+    def cost(self, gamma: float) -> np.ndarray:
+        """What each leaf subtracts from (7) on its own: gamma effort + the terminal term (n,)."""
+        cost = gamma * self.leaf_effort
+        return cost if self.leaf_terminal is None else cost + self.leaf_terminal
+
+    def rows(self, rows) -> "UavTree":
+        """The tree of some of its leaves (``rows``: indices or a slice; no counters)."""
+        return UavTree(self.leaf_controls[rows], self.leaf_qos[rows], self.leaf_effort[rows], self.leaf_nodes[:, rows],
+                       self.leaf_starts[rows], self.leaf_inputs[rows], 0, 0, 0, 0,
+                       None if self.leaf_terminal is None else self.leaf_terminal[rows])
 
 
 def node_qos(positions: np.ndarray, sample: "TargetSample", terrain: Terrain, cone_angle: float, c: float,
@@ -175,8 +225,9 @@ class TreeBuilder:
     def expand(self, node_filter: NodeFilter | None = None) -> None:
         """Add the next level: every input of set (8) from every frontier node, keeping
         the children whose piece keeps (2) and (4) and, when given, that
-        ``node_filter(k, qos, effort, ends, path)`` keeps (k the new level's index; the
-        children's QoS at the samples so far, effort so far, end states, input indices).
+        ``node_filter(k, qos, cost, ends, path)`` keeps (k the new level's index; the
+        children's QoS at the samples so far, their ``cost`` so far: gamma effort plus
+        the terminal term's lower bound (``terminal_bound``), end states, input indices).
         With a filter, (4) is checked on the children it keeps only (``pruned_terrain``
         then counts those)."""
         b = len(self.controls.v)
@@ -222,7 +273,11 @@ class TreeBuilder:
         path = np.concatenate([self.path[rows], ctl_idx[keep, None]], axis=1)
         if node_filter is not None and len(keep):
             # the bound first, (4) on the nodes it keeps: the same survivors, fewer checks
-            alive = np.flatnonzero(node_filter(k, qos, effort, ends, path))
+            cost = sc.objective.gamma * effort
+            terminal = self.terminal_bound(ends, k + 1)
+            if terminal is not None:
+                cost = cost + terminal
+            alive = np.flatnonzero(node_filter(k, qos, cost, ends, path))
             self.pruned_bound += len(keep) - len(alive)
             alive = alive[self._clear_of_terrain(src[alive], ctl[alive])]
             src, ctl, ends, rows = src[alive], ctl[alive], ends[alive], rows[alive]
@@ -248,7 +303,20 @@ class TreeBuilder:
         leaf_inputs = np.stack([self.level_controls[k][nodes[k]] for k in levels], axis=1) if self.level \
             else np.zeros((len(self.effort), 0, 3))
         return UavTree(self.path, self.qos, self.effort, nodes.copy(), leaf_starts, leaf_inputs, self.expanded,
-                       self.pruned_altitude, self.pruned_terrain, self.pruned_bound)
+                       self.pruned_altitude, self.pruned_terrain, self.pruned_bound,
+                       self.terminal_bound(self.ends, self.level))
+
+    def terminal_bound(self, ends: UavState, level: int, hovering: bool = False) -> np.ndarray | None:
+        """The terminal term's cost of nodes at ``level`` with end states ``ends``: exact at
+        level N (or when ``hovering`` to the end), else a lower bound over their
+        completions (``kernels.terminal_cost``).  None without a terminal term."""
+        t = self.targets.terminal
+        if t is None:
+            return None
+        sc = self.problem
+        tau = 0.0 if hovering else (sc.planner.N - level) * sc.planner.h
+        return terminal_cost(ends.x, ends.y, ends.z, tau, np.ascontiguousarray(self.targets.positions[-1]), t,
+                             sc.limits.v_max, sc.limits.u_max, sc.constraints.z_max, float(np.tan(sc.cone_angle / 2)))
 
 
 def reachable_qos_bound(states: UavState, delays: np.ndarray, targets: np.ndarray, v_max: float,
