@@ -46,7 +46,7 @@ def _parser() -> argparse.ArgumentParser:
                      help="scenario TOML (default: networks/hills/scenario.toml)")
     run.add_argument("--out", type=Path, help="run directory (default: runs/<name>-<timestamp>)")
     run.add_argument("--overwrite", action="store_true", help="replace the files of an existing run directory")
-    run.add_argument("--planner", choices=PLANNERS, help="override the scenario's planner")
+    run.add_argument("--planner", help=f"override the scenario's planner ({', '.join(PLANNERS)})")
     run.add_argument("--quiet", action="store_true", help="no progress lines")
     run.add_argument("--record", action=argparse.BooleanOptionalAction, default=True,
                      help="write recording.rrd (default: yes)")
@@ -61,6 +61,9 @@ def _parser() -> argparse.ArgumentParser:
                      help="keep Rerun recordings of the runs (default: no)")
     view = sub.add_parser("view", help="open a run's recording in the Rerun viewer")
     view.add_argument("run_dir", type=Path)
+    view.add_argument("--web", action="store_true",
+                      help="serve the web viewer on 127.0.0.1 (no display needed) and print its URL")
+    view.add_argument("--port", type=int, default=9090, help="web viewer port (default 9090)")
     imp = sub.add_parser("import", help="a georeferenced SUMO network or an OSM extract, and a DEM, into a "
                                         "scenario directory")
     imp.add_argument("--net", type=Path, help="SUMO network (.net.xml or .net.xml.gz)")
@@ -99,6 +102,8 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
+    if args.planner is not None and args.planner not in PLANNERS:
+        raise InputError("--planner", None, f"unknown planner {args.planner!r}: choose one of {', '.join(PLANNERS)}")
     scenario, terrain = prepare(args.scenario or default_scenario(), planner=args.planner)
     out = args.out or Path("runs") / f"{scenario.name}-{time.strftime('%Y%m%d-%H%M%S')}"
     say = (lambda *a: None) if args.quiet else print
@@ -126,7 +131,15 @@ def cmd_view(args: argparse.Namespace) -> int:
     if not rrd.is_file():
         raise InputError(args.run_dir, None, "has no recording.rrd (was it run with --no-record?)")
     exe = shutil.which("rerun") or str(Path(sys.executable).with_name("rerun"))
-    return subprocess.call([exe, str(rrd)])
+    if not args.web:
+        return subprocess.call([exe, str(rrd)])
+    print(f"cosim: serving the web viewer on http://127.0.0.1:{args.port} (localhost only; Ctrl-C to stop)",
+          flush=True)
+    try:
+        return subprocess.call([exe, "--web-viewer", "--bind", "127.0.0.1", "--web-viewer-port", str(args.port),
+                                str(rrd)])
+    except KeyboardInterrupt:
+        return 0
 
 
 def cmd_experiments(args: argparse.Namespace) -> int:
@@ -136,13 +149,13 @@ def cmd_experiments(args: argparse.Namespace) -> int:
 
 def cmd_sweep(args: argparse.Namespace) -> int:
     sweep = load_sweep(args.sweep)
-    print(f"cosim sweep: {sweep.name}: {len(sweep.runs)} runs -> {args.out}", file=sys.stderr)
     try:
         rows = run_sweep(sweep, args.out, scheduler=args.scheduler, workers=args.jobs, resume=args.resume,
                          record=args.record)
     except KeyboardInterrupt:
-        print(f"\ncosim sweep: interrupted; finished runs are kept in {args.out / 'results.csv'} "
-              "(continue with --resume)", file=sys.stderr)
+        resume = " ".join(["cosim", *[a for a in sys.argv[1:] if a != "--resume"], "--resume"])
+        print(f"\ncosim sweep: interrupted; finished runs are kept in {args.out / 'results.csv'}; "
+              f"continue with: {resume}", file=sys.stderr)
         return 130
     summary = write_summary(sweep, args.out, command=" ".join(["cosim", *sys.argv[1:]]))
     figures = draw_figures(sweep, args.out)

@@ -16,6 +16,7 @@ from cosim.model.uav import (
     UavState,
     altitude_ok,
     control_set,
+    pair_substeps,
     sample_piece,
     separation_ok,
     state_violations,
@@ -97,6 +98,7 @@ def brute_force(sc, terrain, obs):
     b, N, K = len(controls.v), sc.planner.N, sc.uav_count
     h, sps, c = sc.planner.h, sc.planner.samples_per_step, sc.constraints
     n_sub = substeps(h, sc.limits, c, terrain)
+    n_pair = pair_substeps(h, sc.limits, c)  # (3) is sampled for the UAVs' relative speed only
     seqs = np.array(list(itertools.product(range(b), repeat=N)))  # (b^N, N), lexicographic
     per_uav = []
     for i in range(K):
@@ -118,7 +120,7 @@ def brute_force(sc, terrain, obs):
                     sg = sight(pos, tgt, terrain, sc.cone_angle)
                     lc.append(np.where(sg.seen, 1.0 / sg.distance, -sc.objective.c))  # (n_seq, n_j)
                 lcs.append(lc)
-            samples.append(piece)
+            samples.append(sample_piece(state, ctl, h, n_pair))
             ctrls.append(ctl)
             effort += h * (np.abs(ctl.v) + np.abs(ctl.omega) + np.abs(ctl.u))
             state = end

@@ -12,8 +12,10 @@ finished, so no half-written run directory ever carries a final name.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import os
+import signal
 import shutil
 import threading
 import time
@@ -33,9 +35,11 @@ from ..model.terrain import Terrain
 from ..observers.metrics import MetricsObserver
 from ..observers.trace import TraceWriter, prepare_run_dir
 from ..planners import make_planner
-from ..sim.loop import run
+from ..planners.base import SearchTooLarge
+from ..sim.loop import StopRequest, run
 from ..sim.records import RunOutcome
 from ..traffic.georef import read_location
+from ..traffic.session import check_files
 
 
 def prepare(path: Path, planner: str | None = None, gamma: float | None = None) -> tuple[Scenario, Terrain]:
@@ -65,6 +69,7 @@ def execute(scenario: Scenario, terrain: Terrain, run_dir: Path | None, overwrit
     except ValueError as exc:
         raise InputError(scenario.path, "planner.name", str(exc)) from None
     observers = list(observers)
+    check_files(scenario.sumo, scenario.step_length, scenario.seed, scenario.depart_offset)  # before any file
     if run_dir is not None:
         run_dir = prepare_run_dir(run_dir, overwrite)
         observers.insert(0, TraceWriter(run_dir, scenario, {"georeference": georeference(scenario, terrain)}))
@@ -73,8 +78,35 @@ def execute(scenario: Scenario, terrain: Terrain, run_dir: Path | None, overwrit
 
             observers.append(Recorder(run_dir / "recording.rrd", scenario, terrain, spawn=spawn))
     metrics = MetricsObserver(scenario, planner.name, run_dir)
-    outcome = run(scenario, terrain, planner, [*observers, metrics], progress)
+    with deferred_interrupts() as stop:
+        try:
+            outcome = run(scenario, terrain, planner, [*observers, metrics], progress, stop, checked=True)
+        except SearchTooLarge as exc:
+            raise InputError(scenario.path, "planner.max_memory", str(exc)) from None
     return outcome, metrics.summary
+
+
+@contextlib.contextmanager
+def deferred_interrupts():
+    """SIGINT (Ctrl-C) and SIGTERM stop the run at the next sample boundary, so every file
+    holds whole samples; a second signal interrupts at once.  Only in the main thread
+    (signal handlers cannot be set elsewhere: there the run stops where Python raises)."""
+    stop = StopRequest()
+    if threading.current_thread() is not threading.main_thread():
+        yield stop
+        return
+
+    def handler(signum, frame):
+        if stop.requested:
+            raise KeyboardInterrupt
+        stop.requested = True
+
+    saved = {sig: signal.signal(sig, handler) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield stop
+    finally:
+        for sig, old in saved.items():
+            signal.signal(sig, old)
 
 
 def georeference(scenario: Scenario, terrain: Terrain) -> dict[str, Any]:

@@ -21,7 +21,9 @@ import csv
 import math
 import os
 import shutil
+import signal
 import sys
+import threading
 import time
 import uuid
 from pathlib import Path
@@ -140,11 +142,22 @@ def _client(scheduler: str | None, workers: int | None):
         return client, None
     import logging
 
-    cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                           dashboard_address=None, silence_logs=logging.ERROR,
-                           # no dashboard; the scheduler's HTTP routes on a free port, not 8787
-                           scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
+    # the worker processes start with Ctrl-C ignored (inherited): the sweep's own process
+    # handles it, cancels the runs and closes the cluster, without a traceback per worker
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if _main_thread() else None
+    try:
+        cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                               dashboard_address=None, silence_logs=logging.CRITICAL,
+                               # no dashboard; the scheduler's HTTP routes on a free port, not 8787
+                               scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGINT, previous)
     return Client(cluster), cluster
+
+
+def _main_thread() -> bool:
+    return threading.current_thread() is threading.main_thread()
 
 
 def _running(client) -> int:
@@ -159,12 +172,19 @@ def run_sweep(sweep: Sweep, out: Path, scheduler: str | None = None, workers: in
               resume: bool = False, record: bool = False, stream: TextIO = sys.stderr) -> list[dict]:
     """Run every run of the sweep not finished yet; returns the rows of this sweep's runs."""
     if workers is not None and workers < 1:
-        raise InputError("--workers", None, f"must be >= 1, got {workers}")
+        raise InputError("--jobs", None, f"must be >= 1, got {workers}")
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise InputError(out, "--out", "exists and is not a directory")
-    out.mkdir(parents=True, exist_ok=True)
+    if (out / "results.csv").exists() and not resume:
+        raise InputError(out, "--out", "already holds a sweep (results.csv); use --resume to continue it, "
+                         "or another --out")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(out, "--out", f"cannot create it: {exc.strerror or exc}") from None
     results = ResultsFile(out / "results.csv", columns(sweep), resume)
+    print(f"cosim sweep: {sweep.name}: {len(sweep.runs)} runs -> {out}", file=stream)
     todo = [r for r in sweep.runs if r.key not in results.done]
     rows = {k: r for k, r in results.done.items() if k in {s.key for s in sweep.runs}}
     progress = Progress(len(sweep.runs), stream)

@@ -20,7 +20,7 @@ from ..model.terrain import Terrain
 from ..model.uav import FlightConstraints, QuantisationLevels, UavLimits, UavState, state_violations
 from ..planners import MPC_MODES, PLANNERS, PlannerSettings, PlanningProblem
 from ..traffic.predict import SPEED_MODELS, WEIGHTINGS, PredictionSettings
-from ..traffic.roads import network_boundary
+from ..traffic.roads import lane_shapes, network_boundary
 from ..traffic.sumo_files import SumoFiles, read_sumocfg
 from ..traffic.targets import TargetRule, TargetSettings
 from .summary import Expectations, parse_expectations
@@ -192,10 +192,20 @@ def load_scenario(path: str | Path) -> Scenario:
         mode=plan.get("mode", str, "bounded", lambda v: v in MPC_MODES, f"must be one of {', '.join(MPC_MODES)}"),
         budget=plan.get("budget", int, PlannerSettings.budget, *positive),
         beam=plan.get("beam", int, PlannerSettings.beam, *non_negative),
-        deadline=plan.get("deadline", float, 0.0, *positive))
+        deadline=plan.get("deadline", float, 0.0, *positive),
+        max_sequences=plan.get("max_sequences", int, PlannerSettings.max_sequences, *non_negative),
+        max_memory=plan.get("max_memory", float, PlannerSettings.max_memory, *positive))
     plan.done()
+    b = (2 * planner.levels.lw + 1) * (planner.levels.lv + 1) * (2 * planner.levels.lu + 1)
+    if planner.name in ("mpc", "mpc-nolos") and planner.mode == "exact" and planner.max_sequences \
+            and b ** planner.N > planner.max_sequences:
+        raise InputError(path, "planner.N", f"the exact search's tree would hold b^N = {b}^{planner.N} = "
+                         f"{b ** planner.N:,} sequences per UAV, above planner.max_sequences = "
+                         f"{planner.max_sequences:,}: lower planner.N or the levels, or use planner.mode = \"bounded\"")
     top.seen.add("expect")
     expect = parse_expectations(path, data.get("expect"))
+    if not whole_multiple(duration, step_length):
+        raise InputError(path, "run.duration", f"must be a whole multiple of run.step_length ({step_length})")
     if not whole_multiple(planner.h, step_length):
         raise InputError(path, "planner.h", f"must be a whole multiple of run.step_length ({step_length})")
     top.done()
@@ -215,8 +225,36 @@ def check_against_terrain(scenario: Scenario, terrain: Terrain) -> None:
                          f"DEM {scenario.terrain_path.name} covers x {txmin:.1f}..{txmax:.1f}, "
                          f"y {tymin:.1f}..{tymax:.1f} but the network spans x {xmin:.1f}..{xmax:.1f}, "
                          f"y {ymin:.1f}..{ymax:.1f}")
+    check_roads_on_surface(scenario, terrain)
     for v in state_violations(scenario.initial_state(), terrain, scenario.constraints):
         raise InputError(scenario.path, f"uav.initial[{v.uavs[0]}]", f"initial state breaks constraints: {v}")
+
+
+#: the largest median distance [m] between the network's lane points and the DEM under them
+#: (the committed networks: at most 0.01 m; SUMO's flat junctions on slopes add a few metres
+#: at single points, which the median ignores)
+OFF_SURFACE = 5.0
+
+
+def check_roads_on_surface(scenario: Scenario, terrain: Terrain) -> None:
+    """The network lies on the DEM: SUMO's vehicle heights come from the lanes' z, so a
+    network that was never draped (z = 0) or a DEM of another place would put every vehicle
+    under or above the surface."""
+    shapes = [s for s in lane_shapes(scenario.sumo.net) if len(s)]
+    if not shapes:
+        return
+    pts = np.vstack(shapes)
+    ground = terrain.height(pts[:, 0], pts[:, 1])
+    ok = np.isfinite(ground)
+    if not ok.any():
+        return
+    offset = float(np.median(pts[ok, 2] - ground[ok]))
+    if abs(offset) > OFF_SURFACE:
+        where = "below" if offset < 0 else "above"
+        raise InputError(scenario.path, "files.terrain",
+                         f"the network's roads lie {abs(offset):.1f} m {where} the DEM {scenario.terrain_path.name} "
+                         f"(median over its lane points; at most {OFF_SURFACE:g} m): drape the network over the DEM "
+                         f"with `cosim import --net {scenario.sumo.net.name} --dem DEM --out DIR`")
 
 
 # --------------------------------------------------------------------- committed scenarios

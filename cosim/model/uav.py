@@ -176,6 +176,15 @@ def substeps(dt: float, limits: UavLimits, constraints: FlightConstraints, terra
     return max(1, math.ceil(dt / tau - 1e-9))
 
 
+def pair_substeps(dt: float, limits: UavLimits, constraints: FlightConstraints) -> int:
+    """Number of samples per piece of length ``dt`` [s] for the continuous check of (3)
+    alone: the Lipschitz margin L*tau/2 at most ``constraints.tolerance`` for the largest
+    relative speed of two UAVs (the terrain's slope, which sets ``substeps`` for (4) on
+    steep DEMs, does not enter)."""
+    rate = max(2.0 * math.hypot(limits.v_max, limits.u_max), 1e-9)
+    return max(1, math.ceil(dt / (2.0 * constraints.tolerance / rate) - 1e-9))
+
+
 def sample_piece(state: UavState, control: Control, dt: float, n: int) -> UavState:
     """States at n+1 equally spaced times of a piece, on a new last axis."""
     return step(_expand(state), _expand(control), np.linspace(0.0, dt, n + 1))

@@ -30,6 +30,7 @@ import numpy as np
 from ..config.scenario import Scenario
 from ..config.summary import RunSummary
 from ..sim.records import RunOutcome, SampleRecord
+from .trace import write_json
 
 OBJECTIVE_COLUMNS = ["t", "coverage", "pairwise", "energy", "objective", "vehicles"]
 
@@ -55,9 +56,17 @@ class MetricsObserver:
         self._control = None
         self._start = 0.0
         self._dt = scenario.step_length
+        self._last_time = 0.0
+        self._objective = None
+        if run_dir is not None:  # one row per completed planner period, written as it completes
+            self._objective_file = open(Path(run_dir) / "objective.csv", "w", newline="")
+            self._objective = csv.DictWriter(self._objective_file, fieldnames=OBJECTIVE_COLUMNS)
+            self._objective.writeheader()
+            self._objective_file.flush()
 
     def sample(self, r: SampleRecord) -> None:
         s = self.summary
+        self._last_time = r.time
         s.min_separation = min(s.min_separation, r.separation)
         s.min_clearance = min(s.min_clearance, r.clearance)
         seen = r.sight.seen
@@ -100,8 +109,12 @@ class MetricsObserver:
         pairwise = sc.objective.beta * B
         energy_term = sc.objective.gamma * effort
         total = coverage + pairwise - energy_term
-        self.steps.append(dict(t=round(self._start, 6), coverage=coverage, pairwise=pairwise, energy=energy_term,
-                               objective=total, vehicles=len(ids)))
+        row = dict(t=round(self._start, 6), coverage=coverage, pairwise=pairwise, energy=energy_term,
+                   objective=total, vehicles=len(ids))
+        self.steps.append(row)
+        if self._objective is not None:
+            self._objective.writerow({k: (f"{v:.9g}" if isinstance(v, float) else v) for k, v in row.items()})
+            self._objective_file.flush()
         s = self.summary
         s.coverage += coverage
         s.pairwise += pairwise
@@ -113,7 +126,8 @@ class MetricsObserver:
         self._control = None
 
     def finish(self, outcome: RunOutcome) -> None:
-        self._close_period()
+        if outcome.status == "finished":  # an interrupted run's last period is incomplete: not counted
+            self._close_period()
         s = self.summary
         fractions = {vid: self._seen[vid] / n for vid, n in sorted(self._present.items()) if n > 0}
         s.seen_fraction = fractions
@@ -134,8 +148,9 @@ class MetricsObserver:
         if searched:
             s.optimal_share = sum(stop == "optimal" for stop, _ in searched) / len(searched)
             s.gap_max = max(gap for _, gap in searched)
-        if self.run_dir is not None and outcome.status == "finished":
-            write_summary(self.run_dir, s, self.steps)
+        if self.run_dir is not None:
+            self._objective_file.close()
+            write_summary(self.run_dir, s, outcome.status, self._last_time)
 
 
 def _clean(value):
@@ -146,11 +161,9 @@ def _clean(value):
     return value
 
 
-def write_summary(run_dir: Path, summary: RunSummary, steps: list[dict]) -> None:
+def write_summary(run_dir: Path, summary: RunSummary, status: str, time_reached: float) -> None:
+    """``summary.json``: the metrics over the samples simulated, the run's status
+    ("finished", "interrupted", "failed") and the last sample's time [s]."""
     data = {k: _clean(v) for k, v in asdict(summary).items()}
-    (run_dir / "summary.json").write_text(json.dumps(data, indent=2) + "\n")
-    with open(run_dir / "objective.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=OBJECTIVE_COLUMNS)
-        w.writeheader()
-        for row in steps:
-            w.writerow({k: (f"{v:.9g}" if isinstance(v, float) else v) for k, v in row.items()})
+    data.update(status=status, time_reached=round(time_reached, 9))
+    write_json(Path(run_dir) / "summary.json", data)

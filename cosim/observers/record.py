@@ -39,6 +39,12 @@ from __future__ import annotations
 
 import json
 import math
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import time
 from collections import defaultdict
 from pathlib import Path
 
@@ -53,12 +59,13 @@ from ..traffic.roads import lane_shapes
 from ..traffic.targets import defined_vehicles
 from .trace import jsonable
 
-GREEN, RED, GREY, AMBER = (40, 200, 70), (230, 40, 40), (150, 150, 150), (250, 170, 30)
+GREEN, RED, GREY = (40, 200, 70), (230, 40, 40), (150, 150, 150)
+PINK = (255, 60, 200)  # route predictions: a colour no UAV has
 DIM = (90, 90, 90, 110)  # background traffic (not a target): dark grey, translucent
 UAV_COLOURS = [(31, 119, 180), (255, 127, 14), (148, 103, 189), (23, 190, 207), (214, 39, 40), (140, 86, 75)]
 
 
-def terrain_mesh(terrain: Terrain, max_cells: int = 250) -> rr.Mesh3D:
+def terrain_mesh(terrain: Terrain, max_cells: int = 600) -> rr.Mesh3D:
     """The DEM as a triangle mesh coloured by height (vectorised; subsampled above max_cells)."""
     ny, nx = terrain.shape
     stride = max(1, math.ceil(max(nx, ny) / max_cells))
@@ -81,24 +88,91 @@ def terrain_mesh(terrain: Terrain, max_cells: int = 250) -> rr.Mesh3D:
 MANY_TARGETS = 12
 
 
-def blueprint(many: bool = False) -> rrb.Blueprint:
+def scene_frame(scenario: Scenario, terrain: Terrain) -> tuple[np.ndarray, np.ndarray, float]:
+    """Where the 3D view opens: looking at the UAVs' start (the centre of their initial
+    positions, on the ground) from the south-west above, far enough to hold all of them and
+    a camera footprint; and the scene's length scale [m] (for marker sizes)."""
+    start = np.array([[u.x, u.y, u.z] for u in scenario.initial], dtype=float)
+    centre = start.mean(axis=0)
+    ground = terrain.height(np.array([centre[0]]), np.array([centre[1]]))[0]
+    centre[2] = float(ground) if np.isfinite(ground) else float(start[:, 2].min())
+    footprint = (scenario.constraints.z_max - centre[2]) * math.tan(scenario.cone_angle / 2)
+    reach = max(float(np.ptp(start[:, 0])), float(np.ptp(start[:, 1])), 2 * footprint, 40.0)
+    eye = centre + np.array([-0.9, -0.9, 0.8]) * reach
+    scale = max(1.0, reach / 150.0)
+    return eye, centre, scale
+
+
+LEGEND = """### Colour code
+
+- **UAVs**: points, boxes and heading arrows in their own colour ({uavs}); **thick lines**: flown
+  paths (trails); **thin light lines**: the current plan over the horizon; circles: camera footprints
+- **targets**: green = seen, red = in a camera cone but hidden by the terrain (labelled), grey = unseen
+- **background traffic** (not targets): small dark grey points
+- **sight lines**: green = clear, red = blocked by the terrain
+- **route predictions**: pink lines over the horizon; pink points: predicted positions of known,
+  unseen vehicles (observed information mode)
+- time series: `sim_time` (seconds) and `step` (sample index) timelines
+"""
+
+
+def blueprint(many: bool = False, eye: np.ndarray | None = None, target: np.ndarray | None = None) -> rrb.Blueprint:
     per_vehicle = [] if many else [rrb.TimeSeriesView(origin="metrics/best_qos", name="best QoS per vehicle")]
+    controls = None if eye is None else rrb.EyeControls3D(position=eye.tolist(), look_target=target.tolist(),
+                                                          eye_up=[0.0, 0.0, 1.0])
     return rrb.Blueprint(
         rrb.Horizontal(
-            rrb.Spatial3DView(origin="world", name="world"),
+            rrb.Vertical(
+                rrb.Spatial3DView(origin="world", name="world", eye_controls=controls),
+                rrb.Tabs(rrb.TextDocumentView(origin="legend", name="colour code"),
+                         rrb.TextDocumentView(origin="scenario", name="scenario"),
+                         rrb.TextLogView(origin="planner", name="planner stops")),
+                row_shares=[4, 1],
+            ),
             rrb.Vertical(
                 rrb.TimeSeriesView(origin="metrics/objective", name="objective (7), planned"),
                 *per_vehicle,
                 rrb.TimeSeriesView(origin="metrics/targets", name="targets: worst and mean best QoS, share seen"),
                 rrb.TimeSeriesView(origin="metrics/separation", name="min separation"),
                 rrb.TimeSeriesView(origin="metrics/clearance", name="min terrain clearance"),
-                rrb.TimeSeriesView(origin="metrics/planner_time", name="planner time"),
-                rrb.TextLogView(origin="planner", name="planner stops"),
+                rrb.TimeSeriesView(origin="metrics/planner_time", name="planner time (after the first period)"),
             ),
             column_shares=[3, 1],
         ),
+        rrb.TimePanel(timeline="sim_time"),
         collapse_panels=True,
     )
+
+
+def live_viewer(port: int = 9876, wait: float = 5.0) -> bool:
+    """Start a Rerun viewer listening on ``port`` and wait until it does; False with one
+    warning line when none can be started or stays up (no display, no ``rerun``
+    executable): the run then records to its file only and never blocks on a stream nobody
+    reads.  The viewer's own log goes nowhere (it is a separate, detached process)."""
+    def unavailable(why: str) -> bool:
+        print(f"cosim: warning: no Rerun viewer ({why}); recording to the file only "
+              "(open it with: cosim view RUN_DIR, or cosim view RUN_DIR --web)", file=sys.stderr)
+        return False
+
+    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        return unavailable("no display: neither DISPLAY nor WAYLAND_DISPLAY is set")
+    exe = shutil.which("rerun") or str(Path(sys.executable).with_name("rerun"))
+    try:
+        viewer = subprocess.Popen([exe, "--port", str(port)], stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.DEVNULL, start_new_session=True)
+    except OSError as exc:
+        return unavailable(f"cannot start {exe}: {exc.strerror or exc}")
+    deadline = time.monotonic() + wait
+    while time.monotonic() < deadline and viewer.poll() is None:
+        try:
+            with socket.create_connection(("127.0.0.1", port), timeout=0.5):
+                time.sleep(0.5)  # a viewer that cannot open its window exits right after binding
+                if viewer.poll() is None:
+                    return True
+        except OSError:
+            time.sleep(0.2)
+    return unavailable(f"{exe} exited with code {viewer.returncode}" if viewer.poll() is not None
+                       else f"nothing listens on 127.0.0.1:{port}")
 
 
 def expected_targets(scenario: Scenario) -> int:
@@ -125,17 +199,21 @@ class Recorder:
         self.path = Path(path)
         self.scenario, self.terrain = scenario, terrain
         self.rec = rr.RecordingStream("cosim", recording_id=recording_id or f"{scenario.name}")
+        eye, target, self.scale = scene_frame(scenario, terrain)
         sinks = [rr.FileSink(str(self.path))]
-        if spawn:
-            rr.spawn(connect=False)
-            sinks.insert(0, rr.GrpcSink())
-        self.rec.set_sinks(*sinks, default_blueprint=blueprint(expected_targets(scenario) > MANY_TARGETS))
+        if spawn and live_viewer():
+            sinks.insert(0, rr.GrpcSink(f"rerun+http://127.0.0.1:9876/proxy"))
+        self.rec.set_sinks(*sinks, default_blueprint=blueprint(expected_targets(scenario) > MANY_TARGETS, eye, target))
         self.rec.log("scenario", rr.TextDocument("```json\n" + json.dumps(jsonable(scenario), indent=2) + "\n```",
                                                  media_type=rr.MediaType.MARKDOWN), static=True)
+        uavs = ", ".join(f"UAV {i}: rgb{UAV_COLOURS[i % len(UAV_COLOURS)]}" for i in range(len(scenario.initial)))
+        self.rec.log("legend", rr.TextDocument(LEGEND.format(uavs=uavs), media_type=rr.MediaType.MARKDOWN),
+                     static=True)
         self.rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         self.rec.log("world/terrain", terrain_mesh(terrain), static=True)
-        self.rec.log("world/roads", rr.LineStrips3D(lane_shapes(scenario.sumo.net), colors=(60, 60, 60), radii=0.3),
-                     static=True)
+        # lanes 0.3 m above their draped height: the mesh between its vertices is a plane, not the DEM
+        lanes = [shape + np.array([0.0, 0.0, 0.3]) for shape in lane_shapes(scenario.sumo.net)]
+        self.rec.log("world/roads", rr.LineStrips3D(lanes, colors=(60, 60, 60), radii=0.3 * self.scale), static=True)
         self.trails: list[list[np.ndarray]] = [[] for _ in scenario.initial]
         self.series: dict[str, list[tuple[float, list[float]]]] = defaultdict(list)
         self.tan = math.tan(scenario.cone_angle / 2)
@@ -151,19 +229,20 @@ class Recorder:
         hidden = r.sight.in_cone.any(axis=0) & ~seen  # in some cone, every such sight line blocked
         rec.log("world/vehicles", rr.Points3D(
             cars, labels=[f"{v.id} (hidden by terrain)" if h else v.id for v, h in zip(r.vehicles, hidden)],
-            radii=np.where(hidden, 2.0, 1.2), colors=np.array([GREEN if s else RED if h else GREY
+            radii=np.where(hidden, 2.0, 1.2) * self.scale, colors=np.array([GREEN if s else RED if h else GREY
                                                                 for s, h in zip(seen, hidden)], dtype=np.uint8)))
         uavs = r.uavs.position()
         K = len(uavs)
         colours = [UAV_COLOURS[i % len(UAV_COLOURS)] for i in range(K)]
-        rec.log("world/uavs", rr.Points3D(uavs, labels=[f"UAV {i}" for i in range(K)], radii=0.6, colors=colours))
+        rec.log("world/uavs", rr.Points3D(uavs, labels=[f"UAV {i}" for i in range(K)], radii=0.6 * self.scale,
+                                          colors=colours))
         if len(r.background) or self.had_background:
-            rec.log("world/background", rr.Points3D(r.background, radii=0.8, colors=DIM))
+            rec.log("world/background", rr.Points3D(r.background, radii=0.8 * self.scale, colors=DIM))
             self.had_background = True
-        half = np.tile([1.5, 1.5, 0.3], (K, 1))
+        half = np.tile([1.5, 1.5, 0.3], (K, 1)) * self.scale
         quats = [rr.Quaternion(xyzw=[0.0, 0.0, math.sin(h / 2), math.cos(h / 2)]) for h in r.uavs.heading]
         rec.log("world/uavs/body", rr.Boxes3D(centers=uavs, half_sizes=half, quaternions=quats, colors=colours))
-        heading = np.column_stack([np.cos(r.uavs.heading), np.sin(r.uavs.heading), np.zeros(K)]) * 4.0
+        heading = np.column_stack([np.cos(r.uavs.heading), np.sin(r.uavs.heading), np.zeros(K)]) * 4.0 * self.scale
         rec.log("world/uavs/heading", rr.Arrows3D(origins=uavs, vectors=heading, colors=colours))
         ground = r.ground
         # strips of equal length as one (n, m, 3) array and colours as uint8: Rerun converts
@@ -171,11 +250,11 @@ class Recorder:
         rec.log("world/uavs/footprint", rr.LineStrips3D(
             np.array([_circle(x, y, max(z - g, 0.0) * self.tan, self.terrain) for x, y, z, g in
                       zip(r.uavs.x, r.uavs.y, r.uavs.z, ground)]).reshape(K, -1, 3),
-            colors=np.array(colours, dtype=np.uint8), radii=0.15))
+            colors=np.array(colours, dtype=np.uint8), radii=0.15 * self.scale))
         i, j = np.nonzero(r.sight.in_cone)
         rec.log("world/sight", rr.LineStrips3D(np.stack([uavs[i], cars[j]], axis=1).reshape(-1, 2, 3),
                                                colors=np.where(r.sight.clear[i, j, None], GREEN, RED).astype(np.uint8),
-                                               radii=0.1))
+                                               radii=0.1 * self.scale))
         if sc.information == "observed" and r.plan is not None:
             self._predicted(r)
         for k in range(K):
@@ -192,19 +271,19 @@ class Recorder:
                 pts.append((p.weights[:, None] * p.positions[:, 0]).sum(axis=0))
                 labels.append(f"{p.id} (predicted, {p.age:.1f} s old)")
         self.rec.log("world/vehicles/predicted", rr.Points3D(np.array(pts).reshape(-1, 3), labels=labels,
-                                                             colors=AMBER, radii=1.0))
+                                                             colors=PINK, radii=1.0 * self.scale))
 
     def _period(self, r: SampleRecord) -> None:
         rec = self.rec
         rec.log("world/uavs/trail", rr.LineStrips3D([np.array(t) for t in self.trails],
                                                     colors=[UAV_COLOURS[i % 6] for i in range(len(self.trails))],
-                                                    radii=0.2))
+                                                    radii=0.3 * self.scale))
         strips = [p.positions[k] for p in r.predictions for k in range(p.count)]
-        rec.log("world/predictions", rr.LineStrips3D(strips, colors=AMBER, radii=0.25))
+        rec.log("world/predictions", rr.LineStrips3D(strips, colors=PINK, radii=0.2 * self.scale))
         pred = r.plan.predicted
         plans = [np.column_stack([pred.x[i], pred.y[i], pred.z[i]]) for i in range(len(pred.x))]
-        rec.log("world/plans", rr.LineStrips3D(plans, colors=[UAV_COLOURS[i % 6] for i in range(len(plans))],
-                                               radii=0.15))
+        light = [tuple(int(c + 0.6 * (255 - c)) for c in UAV_COLOURS[i % 6]) for i in range(len(plans))]
+        rec.log("world/plans", rr.LineStrips3D(plans, colors=light, radii=0.08 * self.scale))
         coverage, pairwise, energy = r.plan.terms
         terminal = -r.plan.terminal if self.scenario.objective.terminal > 0 else float("nan")
         for name, value in (("coverage", coverage), ("pairwise", pairwise), ("energy", -energy),
@@ -246,7 +325,9 @@ class Recorder:
                                                         :len(names[entity])]), static=True)
             times = np.array([t for t, _ in rows])
             values = np.array([v for _, v in rows])
+            steps = np.round(times / self.scenario.step_length).astype(np.int64)
             columns = rr.Scalars.columns(scalars=values.ravel()).partition(lengths=[values.shape[1]] * len(rows))
-            self.rec.send_columns(entity, indexes=[rr.TimeColumn("sim_time", duration=times)], columns=columns)
+            self.rec.send_columns(entity, indexes=[rr.TimeColumn("sim_time", duration=times),
+                                                   rr.TimeColumn("step", sequence=steps)], columns=columns)
         self.rec.flush()
         self.rec.disconnect()

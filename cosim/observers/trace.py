@@ -57,7 +57,13 @@ def prepare_run_dir(path: Path, overwrite: bool) -> Path:
         for name in MANIFEST:
             (path / name).unlink(missing_ok=True)
             (path / f"{name}.tmp").unlink(missing_ok=True)
-    path.mkdir(parents=True, exist_ok=True)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        probe = path / ".cosim-write-test"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as exc:
+        raise InputError(path, "--out", f"cannot write the run directory here: {exc.strerror or exc}") from None
     return path
 
 
@@ -112,6 +118,7 @@ class TraceWriter:
             **(extra or {}),
         }
         write_json(self.run_dir / "run.json", self.info)
+        self.samples = 0  # whole samples written (run.json's count)
         self._files = {name: open(self.run_dir / name, "w", newline="") for name in COLUMNS}
         self._writers = {name: csv.writer(f) for name, f in self._files.items()}
         for name, cols in COLUMNS.items():
@@ -145,10 +152,11 @@ class TraceWriter:
             w.writerow([t, p.id, f"{p.observed_at:.3f}", f"{p.age:.3f}", p.count, p.cut])
         for f in self._files.values():
             f.flush()
+        self.samples += 1
 
     def finish(self, outcome: RunOutcome) -> None:
         for f in self._files.values():
             f.close()
-        self.info.update(status=outcome.status, error=outcome.error, samples=outcome.samples,
+        self.info.update(status=outcome.status, error=outcome.error, samples=self.samples,
                          periods=outcome.periods, wall_time=dataclasses.asdict(outcome.times))
         write_json(self.run_dir / "run.json", self.info)

@@ -31,7 +31,10 @@ class PlannerSettings:
     it after that many seconds of wall time, which is not reproducible).
     ``max_expanded`` (exact mode; 0: no limit) caps the exact search's joint nodes;
     when it binds, the best sequence found is used and its optimality gap (the
-    largest bound left unexplored minus its value) is reported.
+    largest bound left unexplored minus its value) is reported.  ``max_sequences``
+    (exact mode; 0: no limit): the most sequences b^N one UAV's tree may have (checked
+    when the scenario is loaded); ``max_memory`` [GB]: the most one UAV's search tree
+    may hold (``SearchTooLarge`` when a level would need more, never the OS's kill).
     """
 
     name: str
@@ -44,6 +47,8 @@ class PlannerSettings:
     budget: int = 2_000_000
     beam: int = 0
     deadline: float = 0.0
+    max_sequences: int = 5_000_000
+    max_memory: float = 4.0
 
     @property
     def horizon(self) -> float:
@@ -167,4 +172,8 @@ class Planner(Protocol):
 
 class PlannerError(RuntimeError):
     """A planner was handed a state that breaks a constraint (a bug upstream)."""
+
+
+class SearchTooLarge(PlannerError):
+    """A search would need more memory than ``PlannerSettings.max_memory`` allows."""
 

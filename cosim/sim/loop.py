@@ -107,9 +107,20 @@ class _Loop:
             self.snapshot = self.traffic.snapshot()
 
 
+class StopRequest:
+    """Set ``requested`` (from a signal handler) to stop a run at the next sample: the run
+    then ends as if interrupted by Ctrl-C, with every sample before it whole."""
+
+    def __init__(self) -> None:
+        self.requested = False
+
+
 def run(scenario: Scenario, terrain: Terrain, planner: Planner, observers: Sequence[Observer] = (),
-        progress: Callable[[float, int], None] | None = None) -> RunOutcome:
-    """Run a scenario to its duration.  SUMO is always closed; observers always finish."""
+        progress: Callable[[float, int], None] | None = None, stop: StopRequest | None = None,
+        checked: bool = False) -> RunOutcome:
+    """Run a scenario to its duration.  SUMO is always closed; observers always finish.
+    ``stop``: checked before every sample (KeyboardInterrupt when requested); ``checked``:
+    SUMO's preflight of the files already passed (``traffic.session.check_files``)."""
     outcome = RunOutcome()
     started = time.perf_counter()
     h, dt = scenario.planner.h, scenario.step_length
@@ -119,11 +130,13 @@ def run(scenario: Scenario, terrain: Terrain, planner: Planner, observers: Seque
     control = _hover(period_start)
     try:
         rule = TargetRule(scenario.targets, scenario.sumo.routes, scenario.seed, scenario.path)
-        with TrafficSession(scenario.sumo, dt, scenario.seed, scenario.depart_offset, rule) as traffic:
+        with TrafficSession(scenario.sumo, dt, scenario.seed, scenario.depart_offset, rule, checked) as traffic:
             loop = _Loop(scenario, terrain, planner, observers, outcome, traffic)
             for first in range(0, total, per_period):                    # slow clock: planner periods
                 steps = min(per_period, total - first)
                 for offset in range(steps):                              # fast clock: SUMO steps
+                    if stop is not None and stop.requested:
+                        raise KeyboardInterrupt
                     uavs = step(period_start, control, offset * dt) if offset else period_start
                     control = loop.sample(first + offset, uavs, control, plan_here=offset == 0)
                     loop.advance()

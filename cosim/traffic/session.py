@@ -32,15 +32,33 @@ def _libsumo():
     return libsumo
 
 
+def sumo_args(config: Path, step_length: float, seed: int, depart_offset: float = 0.0) -> list[str]:
+    """SUMO's command line for a run of ``config`` (a ``<gui_only>``-free configuration)."""
+    args = ["sumo", "-c", str(config), "--step-length", repr(float(step_length)), "--seed", str(int(seed)),
+            "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true", "--begin", "0"]
+    if depart_offset > 0:
+        args += ["--random-depart-offset", repr(float(depart_offset))]
+    return args
+
+
+def check_files(files: SumoFiles, step_length: float, seed: int, depart_offset: float = 0.0) -> None:
+    """SUMO's own check of a run's network and every route (``preflight``), before anything
+    of the run is written; InputError with SUMO's reason."""
+    with tempfile.TemporaryDirectory(prefix="cosim-sumo-") as folder:
+        preflight(sumo_args(run_config(files, Path(folder)), step_length, seed, depart_offset), files.config)
+
+
 def preflight(args: list[str], config: Path) -> None:
     """Load the simulation once in a separate ``sumo`` process (one second of it: ``--end 1``;
-    ``--end 0`` is refused by configurations with mean-data outputs).
+    ``--end 0`` is refused by configurations with mean-data outputs), with every route file
+    read at once (``--route-steps 0``), so that a vehicle on an unknown edge departing late
+    is found too.
 
     libsumo crashes the whole process on some broken inputs instead of raising;
     a child process turns that into a clear error with SUMO's own reason.
     """
     try:
-        run_sumo("sumo", args[1:] + ["--end", "1"])
+        run_sumo("sumo", args[1:] + ["--end", "1", "--route-steps", "0"])
     except SumoToolError as exc:
         reason = str(exc).removeprefix("sumo failed: ").strip() or "sumo could not load it"
         raise InputError(config, None, f"SUMO refused it: {reason}") from None
@@ -66,23 +84,21 @@ class TrafficSession:
     """An in-process SUMO simulation.  Use as a context manager; always closed on exit."""
 
     def __init__(self, files: SumoFiles, step_length: float, seed: int, depart_offset: float = 0.0,
-                 targets: TargetRule | None = None) -> None:
+                 targets: TargetRule | None = None, checked: bool = False) -> None:
         """``depart_offset`` [s]: SUMO's ``--random-depart-offset`` (every vehicle departs
         up to that much later, drawn from SUMO's RNG with ``seed``); ``targets``: which
         vehicles are surveillance targets (None: all); the others are background traffic,
-        of which snapshots carry only the positions."""
+        of which snapshots carry only the positions; ``checked``: ``check_files`` already
+        passed (no second preflight)."""
         libsumo = self._sumo = _libsumo()
         if libsumo.simulation.isLoaded():
             raise RuntimeError("a libsumo simulation is already running in this process")
         self.files = files
         self.step_length = float(step_length)
         self._folder = tempfile.TemporaryDirectory(prefix="cosim-sumo-")  # a <gui_only>-free config, if needed
-        args = ["sumo", "-c", str(run_config(files, Path(self._folder.name))), "--step-length", repr(self.step_length), "--seed", str(int(seed)),
-                "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
-                "--begin", "0"]
-        if depart_offset > 0:
-            args += ["--random-depart-offset", repr(float(depart_offset))]
-        preflight(args, files.config)
+        args = sumo_args(run_config(files, Path(self._folder.name)), self.step_length, seed, depart_offset)
+        if not checked:
+            preflight(args, files.config)
         with _captured_stderr() as err:
             try:
                 libsumo.start(args)

@@ -44,7 +44,16 @@ import numpy as np
 
 from ...model.objective import aggregate_flat, combine
 from ...model.terrain import Terrain
-from ...model.uav import UavState, control_indices, control_set, hover_index, state_violations, step, substeps
+from ...model.uav import (
+    UavState,
+    control_indices,
+    control_set,
+    hover_index,
+    pair_substeps,
+    state_violations,
+    step,
+    substeps,
+)
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
 from .kernels import leaves_separated, terminal_cost
 from .planner import MpcPlanner
@@ -88,6 +97,7 @@ class BoundedPlanner:
         self.b = len(self.controls.v)
         self.hover = hover_index(self.controls)
         self.n_sub = substeps(ps.h, problem.limits, problem.constraints, terrain)
+        self.n_pair = pair_substeps(ps.h, problem.limits, problem.constraints)
         self.max_width = max(1, CHILDREN_PER_CHUNK // self.b)
         self.exact = None
         if self.b ** ps.N <= exact_leaves:
@@ -266,7 +276,7 @@ class BoundedPlanner:
         c = self.problem.constraints
         return bool(leaves_separated(tree.leaf_starts, tree.leaf_inputs, np.array([leaf], dtype=np.intp),
                                      other.leaf_starts[0], other.leaf_inputs[0], self.problem.planner.h,
-                                     self.n_sub, c.safe_distance)[0])
+                                     self.n_pair, c.safe_distance)[0])
 
     def _all_separated(self, trees: list[UavTree]) -> bool:
         return all(self._separated(trees[i], 0, trees[j]) for i in range(len(trees)) for j in range(i))

@@ -9,6 +9,7 @@ import numpy as np
 from ...model.objective import aggregate_flat
 from ..base import PlanningProblem
 from .kernels import bound_values, exact_values, leaves_separated, reachable_qos
+from ...model.uav import pair_substeps
 from .tree import Targets, TreeBuilder, UavState, UavTree
 
 
@@ -47,6 +48,8 @@ class JointSearch:
         self._groups: dict[int, tuple] = {}
         self._large: bool | None = None
         self.budget = problem.planner.max_expanded
+        self.n_pair = pair_substeps(problem.planner.h, problem.limits, problem.constraints)
+        self.checked = 0  # (3) checks of candidate leaves against fixed ones (work, beside expanded)
         self.open_bound = -np.inf
         self.expanded = 0
         self.pruned_separation = 0
@@ -177,9 +180,10 @@ class JointSearch:
             if len(alive) == 0:
                 break
             ti = self.trees[i]
+            self.checked += len(alive)
             ok[alive] = leaves_separated(tm.leaf_starts, tm.leaf_inputs, np.asarray(cands[alive], dtype=np.intp),
                                          ti.leaf_starts[leaf], ti.leaf_inputs[leaf], self.problem.planner.h,
-                                         self.n_sub, c.safe_distance)
+                                         self.n_pair, c.safe_distance)
         return ok
 
     def beats(self, bound: float, prefix: list[int]) -> bool:
@@ -211,7 +215,7 @@ class JointSearch:
 
     def out_of_budget(self, bound: float) -> bool:
         """Whether the node budget is spent; then ``bound`` stays open (for the gap)."""
-        if self.budget and self.expanded >= self.budget:
+        if self.budget and self.expanded + self.checked >= self.budget:
             self.open_bound = max(self.open_bound, bound)
             return True
         return False

@@ -18,7 +18,7 @@ from ...model.objective import qos
 from ...model.terrain import Terrain
 from ...model.uav import Control, UavState, altitude_ok, step
 from ...model.visibility import in_cone, lift_to_surface
-from ..base import Observation, PlanningProblem
+from ..base import Observation, PlanningProblem, SearchTooLarge
 from .kernels import pieces_clear_of_terrain, terminal_cost
 
 
@@ -231,6 +231,12 @@ class TreeBuilder:
         With a filter, (4) is checked on the children it keeps only (``pruned_terrain``
         then counts those)."""
         b = len(self.controls.v)
+        ps = self.problem.planner
+        need = len(self.ends.x) * b * ((self.level + 1) * ps.samples_per_step * max(self.targets.count, 1) + 16) * 8
+        if need > ps.max_memory * 1e9:
+            raise SearchTooLarge(f"level {self.level + 1} of a UAV's search tree would hold up to {len(self.ends.x) * b:,} "
+                                 f"nodes, {need / 1e9:.1f} GB, above planner.max_memory = {ps.max_memory:g} GB: "
+                                 f"lower planner.N or the levels, or use planner.mode = \"bounded\"")
         per_chunk = max(1, CHILDREN_PER_CHUNK // b)  # bounded memory: children in chunks of parents
         parts = [self._children(np.arange(lo, min(lo + per_chunk, len(self.ends.x))), node_filter)
                  for lo in range(0, len(self.ends.x), per_chunk)]

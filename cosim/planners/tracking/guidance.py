@@ -30,6 +30,7 @@ from ...model.uav import (
     UavState,
     altitude_ok,
     control_set,
+    pair_substeps,
     separation_ok_along,
     state_violations,
     step,
@@ -59,6 +60,7 @@ class SafetyFilter:
         self.problem, self.terrain, self.continuous = problem, terrain, continuous
         self.candidates = control_set(problem.limits, problem.planner.levels)
         self.n_sub = substeps(problem.planner.h, problem.limits, problem.constraints, terrain)
+        self.n_pair = pair_substeps(problem.planner.h, problem.limits, problem.constraints)
 
     def masks(self, index: int, state: UavState, inputs: Control, chosen: Control):
         """Masks of ``inputs`` of UAV ``index`` keeping (2), (3), (4) over one period."""
@@ -69,7 +71,7 @@ class SafetyFilter:
         sep = np.ones_like(alt)
         for k in range(len(state.x)):
             if k != index:
-                sep &= separation_ok_along(own, inputs, state[k], chosen[k], h, self.n_sub, c)
+                sep &= separation_ok_along(own, inputs, state[k], chosen[k], h, self.n_pair, c)
         return alt, sep, ter
 
     def apply(self, time_now: float, state: UavState, command: Control) -> tuple[Control, np.ndarray]:
