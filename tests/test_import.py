@@ -18,7 +18,7 @@ from cosim.model.dem import save_geotiff
 from cosim.model.terrain import Terrain
 from cosim.traffic.targets import TargetRule
 
-from .conftest import run_cli
+from .conftest import ROOT, run_cli
 from .test_georef import LAT0, LON0, dems, utm_network
 
 
@@ -155,3 +155,41 @@ def test_targets_table_is_validated_against_the_route_files(tmp_path):
         (out / "scenario.toml").write_text(text + f"\n[targets]\n{table}\n")
         with pytest.raises(InputError, match=message.replace("[", r"\[")):
             load_scenario(out / "scenario.toml")
+
+
+def test_the_committed_braunschweig_example_is_what_the_import_writes_and_it_runs(tmp_path):
+    """networks/braunschweig is `cosim import` of SUMO's shipped Braunschweig network (UTM with a
+    net offset) over terrain/braunschweig.tif (EPSG:4326), byte for byte; 10 s of it keep
+    (2)-(4), with the 8 targets among background traffic."""
+    import importlib.util
+
+    from cosim.app.importer import run_import
+    from cosim.traffic.roads import sumo_home
+
+    spec = importlib.util.spec_from_file_location("build", ROOT / "networks" / "build.py")
+    build = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(build)
+    out = tmp_path / "braunschweig"
+    run_import(sumo_home() / "tools" / "game" / "bs3d" / "bs.net.xml", out, dem=ROOT / "terrain" / "braunschweig.tif",
+               **build.BRAUNSCHWEIG_IMPORT)
+    committed = ROOT / "networks" / "braunschweig"
+    assert sorted(p.name for p in out.iterdir()) == sorted(p.name for p in committed.iterdir())
+    for name in ("braunschweig.net.xml", "braunschweig.rou.xml", "braunschweig.sumocfg", "scenario.toml"):
+        assert (out / name).read_bytes() == (committed / name).read_bytes(), name
+    scenario, terrain = prepare(committed / "scenario.toml")
+    assert scenario.targets.count == 8 and scenario.uav_count == 4
+    scenario = dataclasses.replace(scenario, duration=10.0)
+    background = []
+
+    class Count:
+        def sample(self, r):
+            background.append(len(r.background))
+            assert len(r.vehicles) <= 8
+
+        def finish(self, outcome):
+            pass
+
+    outcome, summary = execute(scenario, terrain, tmp_path / "run", observers=(Count(),))
+    assert outcome.status == "finished" and max(background) > 50
+    assert summary.min_separation >= scenario.constraints.safe_distance
+    assert summary.min_clearance > scenario.constraints.terrain_margin

@@ -5,8 +5,8 @@ optionally, before ``planner.deadline`` seconds of wall time):
 
 1. *Exact, when it is small.*  If one UAV's unpruned tree has at most
    ``EXACT_LEAVES`` sequences (b^N; b = |set (8)|) and the team at most ``EXACT_UAVS``
-   UAVs, the exact planner runs with its
-   joint search capped at the budget.  When it finishes, its plan is the optimum
+   UAVs, the exact planner runs with its joint search (its candidates and its checks of
+   (3)) capped at 1/``EXACT_SHARE`` of the budget.  When it finishes, its plan is the optimum
    (``stop = "optimal"``, gap 0) and nothing else runs: for the committed scenarios
    the bounded mode then flies exactly what the exact mode flies.
 2. *Best response over beams.*  Otherwise (or when the cap bound), the UAVs improve
@@ -66,6 +66,10 @@ EXACT_LEAVES = 20_000
 #: takes at most 0.5 s a period with 3 UAVs, up to 43 s with 6: its tree cuts and the
 #: shorter horizon's search are not under the cap)
 EXACT_UAVS = 3
+#: the exact attempt's joint search gets this fraction of the budget (1/EXACT_SHARE; measured:
+#: a joint node costs up to 3 us in Python where the trees' nodes cost 0.1 us, so with the
+#: whole budget the attempt took up to 10 s a period in the city)
+EXACT_SHARE = 8
 #: best-response rounds at most (each: every UAV once)
 ROUNDS = 4
 #: automatic beam (``planner.beam = 0``): about this many (node, hypothesis) QoS evaluations
@@ -101,7 +105,7 @@ class BoundedPlanner:
         self.max_width = max(1, CHILDREN_PER_CHUNK // self.b)
         self.exact = None
         if self.b ** ps.N <= exact_leaves:
-            capped = dataclasses.replace(problem, planner=dataclasses.replace(ps, max_expanded=ps.budget))
+            capped = dataclasses.replace(problem, planner=dataclasses.replace(ps, max_expanded=ps.budget // EXACT_SHARE))
             self.exact = MpcPlanner(capped, terrain)
         self.exact_uavs = exact_uavs
         self.previous: np.ndarray | None = None  # (K, N) control indices of the last plan

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import math
 
 import numpy as np
 
@@ -186,12 +187,13 @@ class JointSearch:
                                          self.n_pair, c.safe_distance)
         return ok
 
-    def beats(self, bound: float, prefix: list[int]) -> bool:
-        """Whether a branch with this bound may still hold a better solution (or an equal one
-        that wins the tie)."""
-        if abs(bound - self.best_value) <= self.eps(bound):
-            return self._smaller(prefix)
-        return bound > self.best_value
+    def beats(self, bound: float, fixed: list[int], idx: int) -> bool:
+        """Whether a branch (``fixed`` then ``idx``) with this bound may still hold a better
+        solution (or an equal one that wins the tie).  Plain floats: called per candidate."""
+        best = self.best_value
+        if abs(bound - best) <= self.eps(bound):
+            return self._smaller(fixed + [idx])
+        return bound > best
 
     def permuted(self, order: list[int]) -> "JointSearch":
         """The same search with the UAVs taken in ``order`` (per-UAV data reordered, the
@@ -310,7 +312,7 @@ class JointSearch:
         feasible = np.ones(len(cands), dtype=bool)
         checked = 0 if m > 0 else len(cands)
         for pos, (idx, bound) in enumerate(zip(cands.tolist(), bounds.tolist())):
-            if not self.beats(bound, fixed + [idx]):
+            if not self.beats(bound, fixed, idx):
                 # every later candidate is no better, and no earlier in the tie order
                 self.pruned_bound += len(cands) - pos
                 return
@@ -345,8 +347,9 @@ class JointSearch:
         return sorted(range(len(self.trees)), key=lambda i: (counts[i], i))
 
     def eps(self, value: float) -> float:
-        """Values closer than this are ties (absorbs round-off between bound and value)."""
-        return float(tie_tolerance(value)) if np.isfinite(value) else 0.0
+        """Values closer than this are ties (absorbs round-off between bound and value):
+        ``tie_tolerance`` on one float, in plain Python (the same IEEE operations)."""
+        return 1e-12 * (1.0 + abs(value)) if math.isfinite(value) else 0.0
 
     def _smaller(self, prefix: list[int]) -> bool:
         return self.best is None or tuple(prefix) < self.best[:len(prefix)]
