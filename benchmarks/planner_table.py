@@ -33,6 +33,7 @@ sys.path.insert(0, str(ROOT))
 from cosim.app.run import prepare  # noqa: E402
 from cosim.config.scenario import InitialUav  # noqa: E402
 from cosim.model.uav import QuantisationLevels  # noqa: E402
+from cosim.planners.base import SearchTooLarge  # noqa: E402
 from cosim.planners.mpc import MpcPlanner  # noqa: E402
 from cosim.planners.tracking import VoronoiPlanner  # noqa: E402
 from cosim.sim.loop import run  # noqa: E402
@@ -128,8 +129,13 @@ def main() -> None:
     parser.add_argument("--lines", default="1,2,3,4,5,6,7,8,9", help="Table I lines to run")
     parser.add_argument("--extra", action="store_true", help="also K = 3, K = 4 and N = 6")
     parser.add_argument("--profile", action="store_true", help="also where the time goes (cProfile)")
+    parser.add_argument("--max-memory", type=float, default=None,
+                        help="planner.max_memory [GB] for every line (default: the scenario's, 4 GB)")
     args = parser.parse_args()
     base, terrain = prepare(ROOT / "networks" / "hills" / "scenario.toml")
+    base = dataclasses.replace(base, planner=dataclasses.replace(base.planner, mode="exact"))
+    if args.max_memory:
+        base = dataclasses.replace(base, planner=dataclasses.replace(base.planner, max_memory=args.max_memory))
     longest = max([N for _, _, _, N, _ in TABLE_I.values()] + [N for *_, N in EXTRA.values()])
     observations = instances(dataclasses.replace(base, planner=dataclasses.replace(base.planner, N=longest)),
                              terrain, args.steps)
@@ -146,7 +152,10 @@ def main() -> None:
             initial = base.initial + tuple(InitialUav(121.0 + 30.0 * k, 121.0, 20.0, 0.0) for k in range(K - 2))
             sc = dataclasses.replace(base, initial=initial[:K], planner=dataclasses.replace(
                 base.planner, N=N, levels=QuantisationLevels(lv=lv, lw=lw, lu=lu)))
-            print(measure(label, sc, terrain, instances(sc, terrain, args.steps), None, args.profile), flush=True)
+            try:
+                print(measure(label, sc, terrain, instances(sc, terrain, args.steps), None, args.profile), flush=True)
+            except SearchTooLarge as exc:  # the planner's memory bound, not the OS's kill
+                print(f"| {label} | refused: {exc} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -124,7 +124,16 @@ def test_bad_osm_and_target_input_is_one_line_exit_2_nothing_written(tmp_path, c
     garbage = tmp_path / "garbage.osm"
     garbage.write_text("<osm><node id='1' lat='nope'/>not xml at all")
     net = utm_network(tmp_path)
+    geo, _ = dems(tmp_path, net)
+    bogus = tmp_path / "bogus.net.xml"
+    text = net.read_text()
+    start = text.index('projParameter="') + len('projParameter="')
+    bogus.write_text(text[:start] + "+proj=nonsense +zone=99" + text[text.index('"', start):])
+    no_crs = tmp_path / "nocrs.tif"
+    save_geotiff(Terrain(np.zeros((10, 10)), 0.0, 0.0, 10.0, 10.0), no_crs)
     cases = [
+        (["--net", str(bogus), "--dem", str(geo)], "unknown projection '+proj=nonsense +zone=99'"),
+        (["--net", str(net), "--dem", str(no_crs)], "the DEM has no CRS"),
         (["--osm", str(garbage), "--flat"], "netconvert could not convert it"),
         (["--osm", str(tmp_path / "missing.osm"), "--flat"], "OSM file does not exist"),
         (["--osm", str(TINY_OSM), "--net", str(net), "--flat"], "give exactly one of --net"),

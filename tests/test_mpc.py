@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import itertools
+import zlib
 
 import numpy as np
 import pytest
@@ -180,6 +181,17 @@ def terminal_reference(sc, obs, i, end):
     return total
 
 
+def joint_row(sc, result, combos, seqs) -> int:
+    """The row of ``brute_force``'s table that a plan's sequences are."""
+    controls = control_set(sc.limits, sc.planner.levels)
+    chosen = []
+    for i in range(result.sequence.v.shape[0]):
+        idx = [int(np.flatnonzero((controls.v == result.sequence.v[i, k]) & (controls.omega == result.sequence.omega[i, k])
+                                  & (controls.u == result.sequence.u[i, k]))[0]) for k in range(sc.planner.N)]
+        chosen.append(int(np.flatnonzero((seqs == idx).all(axis=1))[0]))
+    return int(np.flatnonzero((combos == chosen).all(axis=1))[0])
+
+
 CASES = [(K, N, sps, agg, kind) for (K, N) in [(2, 2), (1, 3), (3, 1)] for sps in (1, 2)
          for agg in ("worst", "mean") for kind in ("free", "ceiling", "close")]
 #: (deepen_from, grouped_from): the defaults, then every optional path taken on small cases
@@ -219,7 +231,7 @@ def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind, paths):
 def test_with_the_terminal_term_the_optimum_equals_exhaustive_search(K, N, kind, paths):
     """The terminal term enters every bound, so the exact mode stays exact for the extended
     objective (the exhaustive search evaluates it from its definition)."""
-    rng = np.random.default_rng(hash((K, N, kind, "terminal")) % 2**32)
+    rng = np.random.default_rng(zlib.crc32(repr((K, N, kind, "terminal", paths)).encode()))
     terrain = hilly(rng)
     sc = scenario(N=N, K=K, gamma=0.001, terminal=float(rng.choice([1.0, 5.0])))
     obs = random_instance(rng, sc, terrain, kind)
@@ -229,7 +241,9 @@ def test_with_the_terminal_term_the_optimum_equals_exhaustive_search(K, N, kind,
     assert (values[np.isfinite(values)] < plain[np.isfinite(plain)]).any(), "the instance leaves the term at 0"
     result = MpcPlanner(sc.problem, terrain, *paths).plan(obs)
     assert result.objective == pytest.approx(values.max(), abs=1e-9)
-    assert result.terminal > 0
+    # the reported terminal cost is the exhaustive one of the chosen sequences
+    row = joint_row(sc, result, combos, seqs)
+    assert result.terminal == pytest.approx(plain[row] - values[row], abs=1e-9)
     assert sum(result.terms[:2]) - result.terms[2] - result.terminal == pytest.approx(result.objective, abs=1e-9)
 
 

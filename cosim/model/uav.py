@@ -15,9 +15,14 @@ Constraints, checked *continuously* along a piece:
   (4) z > p(x, y) + terrain_margin   -- terrain clearance, strictly.
 (3) and (4) are sampled every ``tau`` seconds with a Lipschitz margin: between two
 samples a distance moving at rate at most L can dip at most L*tau/2 below the
-smaller sampled value, so a piece passes only if every sample clears its bound by
-that much.  No violation between samples goes unseen; the check is conservative by
-at most ``tolerance`` metres, which sets tau (see ``substeps``).
+smaller sampled value, so a piece whose every sample clears its bound by that much
+passes at once.  A piece with a sample inside that margin but none breaking the
+constraint is decided exactly, to ``exact_checks.EXACT_TOL`` = 1e-6 m, by bisection
+with the same Lipschitz bound (``exact_checks``): it passes when the constraint is
+proven to hold to 1e-6 m, and fails only where a violating point is found (or, for a
+piece grazing the constraint over a long stretch, after ``MAX_EVALUATIONS`` points,
+conservatively).  No violation between samples goes unseen; ``tolerance`` sets tau
+(see ``substeps``) and so only how often the refinement runs.
 """
 
 from __future__ import annotations
@@ -27,6 +32,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+
+from .exact_checks import KEPT, certify_clearance, certify_separation
 
 from .terrain import Terrain
 
@@ -207,8 +214,21 @@ def terrain_ok(samples: UavState, control: Control, dt: float, terrain: Terrain,
     rate = np.abs(control.u) + terrain.max_slope * np.abs(control.v)
     margin = np.asarray(rate * tau / 2)[..., None]
     clearance = samples.z - terrain.height(samples.x, samples.y) - constraints.terrain_margin
-    ok = clearance > margin
-    return ok.all(axis=-1)
+    ok = np.array((clearance > margin).all(axis=-1))
+    # inside the sampling margin but above s_m at every sample: decided to 1e-6 m
+    graze = np.flatnonzero((~ok & (clearance > 0).all(axis=-1)).ravel())
+    if len(graze):
+        start = _flat(UavState(samples.x[..., 0], samples.y[..., 0], samples.z[..., 0], samples.heading[..., 0]),
+                      ok.shape)
+        ctl = _flat(control, ok.shape)
+        h = np.ascontiguousarray(terrain.heights, dtype=float)
+        for k in graze:
+            ok.ravel()[k] = certify_clearance(
+                np.array([start.x[k], start.y[k], start.z[k], start.heading[k]]), np.array([ctl.v[k], ctl.omega[k],
+                                                                                           ctl.u[k]]),
+                float(dt), max(n, 1), h, float(terrain.x0), float(terrain.y0), float(terrain.dx), float(terrain.dy),
+                float(terrain.max_slope), float(constraints.terrain_margin)) == KEPT
+    return ok
 
 
 def separation_ok(samples_a: UavState, control_a: Control, samples_b: UavState, control_b: Control,
@@ -220,7 +240,21 @@ def separation_ok(samples_a: UavState, control_a: Control, samples_b: UavState, 
     margin = np.asarray(rate * tau / 2)[..., None]
     d = np.sqrt((samples_a.x - samples_b.x) ** 2 + (samples_a.y - samples_b.y) ** 2
                 + (samples_a.z - samples_b.z) ** 2)
-    return (d >= constraints.safe_distance + margin).all(axis=-1)
+    ok = np.array((d >= constraints.safe_distance + margin).all(axis=-1))
+    # inside the sampling margin but not below delta_s at any sample: decided to 1e-6 m
+    graze = np.flatnonzero((~ok & (d >= constraints.safe_distance).all(axis=-1)).ravel())
+    if len(graze):
+        sa = _flat(UavState(samples_a.x[..., 0], samples_a.y[..., 0], samples_a.z[..., 0], samples_a.heading[..., 0]),
+                   ok.shape)
+        sb = _flat(UavState(samples_b.x[..., 0], samples_b.y[..., 0], samples_b.z[..., 0], samples_b.heading[..., 0]),
+                   ok.shape)
+        ca, cb = _flat(control_a, ok.shape), _flat(control_b, ok.shape)
+        for k in graze:
+            ok.ravel()[k] = certify_separation(
+                np.array([sa.x[k], sa.y[k], sa.z[k], sa.heading[k]]), np.array([ca.v[k], ca.omega[k], ca.u[k]]),
+                np.array([sb.x[k], sb.y[k], sb.z[k], sb.heading[k]]), np.array([cb.v[k], cb.omega[k], cb.u[k]]),
+                float(dt), max(n, 1), float(constraints.safe_distance)) == KEPT
+    return ok
 
 
 def _coarse_indices(n: int, stride: int) -> np.ndarray:
@@ -242,7 +276,8 @@ def terrain_ok_along(state: UavState, control: Control, dt: float, n: int, terra
     idx = _coarse_indices(n, stride)
     coarse = step(_expand(state), _expand(control), dt * idx / max(n, 1))
     clearance = coarse.z - terrain.height(coarse.x, coarse.y) - constraints.terrain_margin
-    fail = ~(clearance > margin[..., None]).all(axis=-1)
+    # a coarse sample below s_m fails the piece; one inside the margin leaves it to the full check
+    fail = ~(clearance > 0).all(axis=-1)
     sure = (clearance > (margin + rate * stride * tau / 2)[..., None]).all(axis=-1)
     ok = sure & ~fail
     open_ = np.flatnonzero((~fail & ~sure).ravel())
@@ -286,7 +321,7 @@ def _separation_coarse_fine(state_a, control_a, state_b, control_b, dt, n, const
     pb = step(_expand(state_b), _expand(control_b), times)
     d = np.sqrt((pa.x - pb.x) ** 2 + (pa.y - pb.y) ** 2 + (pa.z - pb.z) ** 2)
     limit = constraints.safe_distance + margin
-    fail = ~(d >= np.asarray(limit)[..., None]).all(axis=-1)
+    fail = ~(d >= constraints.safe_distance).all(axis=-1)  # below delta_s at a coarse sample
     sure = (d >= np.asarray(limit + rate * stride * tau / 2)[..., None]).all(axis=-1)
     ok = sure & ~fail
     open_ = np.flatnonzero((~fail & ~sure).ravel())

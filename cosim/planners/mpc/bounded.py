@@ -6,7 +6,7 @@ optionally, before ``planner.deadline`` seconds of wall time):
 1. *Exact, when it is small.*  If one UAV's unpruned tree has at most
    ``EXACT_LEAVES`` sequences (b^N; b = |set (8)|) and the team at most ``EXACT_UAVS``
    UAVs, the exact planner runs with its joint search (its candidates and its checks of
-   (3)) capped at 1/``EXACT_SHARE`` of the budget.  When it finishes, its plan is the optimum
+   (3)) capped at the budget (two UAVs) or 1/``EXACT_SHARE`` of it (three).  When it finishes, its plan is the optimum
    (``stop = "optimal"``, gap 0) and nothing else runs: for the committed scenarios
    the bounded mode then flies exactly what the exact mode flies.
 2. *Best response over beams.*  Otherwise (or when the cap bound), the UAVs improve
@@ -66,9 +66,11 @@ EXACT_LEAVES = 20_000
 #: takes at most 0.5 s a period with 3 UAVs, up to 43 s with 6: its tree cuts and the
 #: shorter horizon's search are not under the cap)
 EXACT_UAVS = 3
-#: the exact attempt's joint search gets this fraction of the budget (1/EXACT_SHARE; measured:
-#: a joint node costs up to 3 us in Python where the trees' nodes cost 0.1 us, so with the
-#: whole budget the attempt took up to 10 s a period in the city)
+#: with three or more UAVs the exact attempt's joint search gets 1/EXACT_SHARE of the budget.
+#: Measured: with two UAVs the joint search evaluates the last UAV's candidates in compiled
+#: batches (hills: up to 2 million nodes in 0.13 s, and every period solved to optimality);
+#: with three, each branch of the middle UAV is a Python call (up to 3 us a node: the city's
+#: worst period took 37 s with the whole budget, 1.3 s with an eighth)
 EXACT_SHARE = 8
 #: best-response rounds at most (each: every UAV once)
 ROUNDS = 4
@@ -103,10 +105,8 @@ class BoundedPlanner:
         self.n_sub = substeps(ps.h, problem.limits, problem.constraints, terrain)
         self.n_pair = pair_substeps(ps.h, problem.limits, problem.constraints)
         self.max_width = max(1, CHILDREN_PER_CHUNK // self.b)
-        self.exact = None
-        if self.b ** ps.N <= exact_leaves:
-            capped = dataclasses.replace(problem, planner=dataclasses.replace(ps, max_expanded=ps.budget // EXACT_SHARE))
-            self.exact = MpcPlanner(capped, terrain)
+        self.exact_possible = self.b ** ps.N <= exact_leaves
+        self._exact: dict[int, MpcPlanner] = {}  # the capped exact planner, by its share of the budget
         self.exact_uavs = exact_uavs
         self.previous: np.ndarray | None = None  # (K, N) control indices of the last plan
 
@@ -122,8 +122,8 @@ class BoundedPlanner:
         targets = Targets.from_observation(observation, self.problem)
         bound = self.root_bound(observation, targets)
         exact = None
-        if self.exact is not None and len(state.x) <= self.exact_uavs:
-            exact = self.exact.plan(observation)
+        if self.exact_possible and len(state.x) <= self.exact_uavs:
+            exact = self._exact_planner(len(state.x)).plan(observation)
             bound = min(bound, exact.bound)
             if exact.stop == "optimal":
                 return self._finish(exact, exact.objective, bound, "optimal", started)
@@ -139,6 +139,15 @@ class BoundedPlanner:
         if value >= bound - tie_tolerance(bound):
             stop = "optimal"
         return self._finish(result, value, bound, stop, started)
+
+    def _exact_planner(self, K: int) -> MpcPlanner:
+        """The exact planner with its joint search capped (module docstring, 1; ``EXACT_SHARE``)."""
+        share = 1 if K <= 2 else EXACT_SHARE
+        if share not in self._exact:
+            ps = self.problem.planner
+            capped = dataclasses.replace(self.problem, planner=dataclasses.replace(ps, max_expanded=ps.budget // share))
+            self._exact[share] = MpcPlanner(capped, self.terrain)
+        return self._exact[share]
 
     def _finish(self, result: PlanResult, value: float, bound: float, stop: str, started: float) -> PlanResult:
         self.previous = control_indices(self.controls, result.sequence)

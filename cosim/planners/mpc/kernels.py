@@ -12,6 +12,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ...model.exact_checks import KEPT, certify_clearance, certify_separation
+from ...model.exact_checks import height as _height
+from ...model.exact_checks import position as _position
+
 
 @njit(cache=True)
 def exact_values(q_fix, b_fix, e_fix, q, b, e, cands, w, starts, hyp_weights, worst, beta, gamma):
@@ -72,26 +76,14 @@ def exact_values(q_fix, b_fix, e_fix, q, b, e, cands, w, starts, hyp_weights, wo
 
 
 @njit(cache=True)
-def _position(x, y, z, heading, v, w, u, t):
-    # the same formulas, in the same order, as uav.step
-    h1 = heading + w * t
-    if abs(w) > 1e-12:
-        px = x + v / w * (np.sin(h1) - np.sin(heading))
-        py = y + v / w * (np.cos(heading) - np.cos(h1))
-    else:
-        px = x + v * t * np.cos(heading)
-        py = y + v * t * np.sin(heading)
-    return px, py, z + u * t
-
-
-@njit(cache=True)
 def pieces_separated(starts, controls, other_start, other_control, dt, n, safe_distance):
     """(3) along one piece for many pieces of one UAV (starts (M, 4): x, y, z, heading;
     controls (M, 3): v, omega, u) against one piece of another UAV.
 
     The decision of ``uav.separation_ok`` on ``uav.sample_piece(..., n)``: every one of
-    the n+1 samples (at numpy.linspace(0, dt, n+1)) must be at least safe_distance plus
-    the Lipschitz margin rate*tau/2 apart.  Stops at the first sample that fails.
+    the n+1 samples (at numpy.linspace(0, dt, n+1)) at least safe_distance plus the
+    Lipschitz margin rate*tau/2 apart passes; a piece with a sample inside the margin but
+    not below safe_distance is decided by ``exact_checks.certify_separation`` (to 1e-6 m).
     """
     M = starts.shape[0]
     out = np.ones(M, dtype=np.bool_)
@@ -110,8 +102,11 @@ def pieces_separated(starts, controls, other_start, other_control, dt, n, safe_d
             t = dt if i == n else i * step_t
             pxa, pya, pza = _position(xa, ya, za, ha, va, wa, ua, t)
             pxb, pyb, pzb = _position(xb, yb, zb, hb, vb, wb, ub, t)
-            if not np.sqrt((pxa - pxb) ** 2 + (pya - pyb) ** 2 + (pza - pzb) ** 2) >= limit:
-                out[k] = False
+            d = np.sqrt((pxa - pxb) ** 2 + (pya - pyb) ** 2 + (pza - pzb) ** 2)
+            if not d >= limit:
+                # within the sampling margin but not below delta_s: decided by refinement
+                out[k] = d >= safe_distance and certify_separation(starts[k], controls[k], other_start,
+                                                                   other_control, dt, n, safe_distance) == KEPT
                 break
     return out
 
@@ -134,28 +129,14 @@ def leaves_separated(starts, controls, cands, other_starts, other_controls, dt, 
 
 
 @njit(cache=True)
-def _height(heights, x0, y0, dx, dy, x, y):
-    # the same formula, in the same order, as Terrain.height; NaN outside the grid
-    ny, nx = heights.shape
-    if not (x0 <= x <= x0 + (nx - 1) * dx and y0 <= y <= y0 + (ny - 1) * dy):
-        return np.nan
-    gx = (x - x0) / dx
-    gy = (y - y0) / dy
-    i = min(max(int(np.floor(gx)), 0), nx - 2)
-    j = min(max(int(np.floor(gy)), 0), ny - 2)
-    fx = gx - i
-    fy = gy - j
-    return (heights[j, i] * (1 - fx) * (1 - fy) + heights[j, i + 1] * fx * (1 - fy)
-            + heights[j + 1, i] * (1 - fx) * fy + heights[j + 1, i + 1] * fx * fy)
-
-
-@njit(cache=True)
 def pieces_clear_of_terrain(starts, controls, dt, n, heights, x0, y0, dx, dy, max_slope, terrain_margin):
     """(4) along one piece for many pieces (starts (M, 4), controls (M, 3)).
 
-    The decision of ``uav.terrain_ok`` on ``uav.sample_piece(..., n)``: at each of the
-    n+1 samples the clearance above terrain_margin must exceed the Lipschitz margin
-    (|u| + max_slope |v|) tau / 2; outside the DEM fails.  Stops at the first failure.
+    The decision of ``uav.terrain_ok`` on ``uav.sample_piece(..., n)``: a piece whose
+    clearance above terrain_margin exceeds the Lipschitz margin (|u| + max_slope |v|) tau / 2
+    at each of the n+1 samples passes; one with a sample inside the margin but above
+    terrain_margin is decided by ``exact_checks.certify_clearance`` (to 1e-6 m); outside
+    the DEM fails.
     """
     M = starts.shape[0]
     out = np.ones(M, dtype=np.bool_)
@@ -177,23 +158,26 @@ def pieces_clear_of_terrain(starts, controls, dt, n, heights, x0, y0, dx, dy, ma
             clearance = pz - _height(heights, x0, y0, dx, dy, px, py) - terrain_margin
             if not clearance > margin:
                 failed = True
+                sure = False
                 break
             if not clearance > margin + rate * stride * (dt / n) / 2:
                 sure = False
             if i == n:
                 break
             i = min(i + stride, n)
-        if failed:
-            out[k] = False
-            continue
         if sure:
+            continue
+        if failed and not clearance > 0:  # a sample breaks (4): no refinement can save it
+            out[k] = False
             continue
         for i in range(n + 1):
             t = dt if i == n else i * step_t
             px, py, pz = _position(x, y, z, h, v, w, u, t)
             clearance = pz - _height(heights, x0, y0, dx, dy, px, py) - terrain_margin
             if not clearance > margin:
-                out[k] = False
+                # within the sampling margin but above s_m: decided by refinement
+                out[k] = clearance > 0 and certify_clearance(starts[k], controls[k], dt, n, heights, x0, y0, dx, dy,
+                                                             max_slope, terrain_margin) == KEPT
                 break
     return out
 
