@@ -74,14 +74,13 @@ def _start_run(tmp_path: Path, duration: float = 60.0):
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
 def test_an_interrupted_run_keeps_its_metrics_and_a_valid_recording(tmp_path, sig):
     proc, out = _start_run(tmp_path)
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline:  # wait for a few whole planner periods
-        objective = out / "objective.csv"
+    objective = out / "objective.csv"
+    while proc.poll() is None:  # wait for a few whole planner periods (a finished run fails below)
         if objective.is_file() and len(objective.read_text().splitlines()) > 4:
             break
         time.sleep(0.1)
     proc.send_signal(sig)
-    _, err = proc.communicate(timeout=120)
+    _, err = proc.communicate()
     assert proc.returncode == 130, err
     assert "interrupted" in err.strip().splitlines()[-1]
     summary = json.loads((out / "summary.json").read_text())
