@@ -560,3 +560,27 @@ def test_branch_and_bound_alone_finds_the_optimum(K, N, sps, aggregation, kind, 
                          planner.n_sub, grouped_from)
     search.run([])
     assert search.best_value == pytest.approx(values.max(), abs=1e-9)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_the_closest_approach_floor_holds_for_every_point_above_the_margin(seed):
+    """``Targets.with_closest``: no point keeping (4) is closer to a target than the floor the
+    reachable-set bound uses (dense points around the targets, at s_m above the DEM and
+    higher; targets on the DEM and up to 0.5 m above it)."""
+    from cosim.planners.mpc.tree import Targets
+
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    sc = scenario(N=1, K=1)
+    c = sc.constraints
+    xy = rng.uniform(20, 100, (40, 2))
+    lift = rng.uniform(0.0, 0.5, 40)
+    pts = np.column_stack([xy, terrain.height(xy[:, 0], xy[:, 1]) + lift])
+    targets = Targets(pts[None], np.ones(40), np.arange(40)).with_closest(terrain, c)
+    assert targets.closest > 1e-3  # the floor binds: (2 m - 0.5 m) / sqrt(1 + L^2)
+    for p in pts:
+        offs = rng.uniform(-4, 4, (20000, 2))
+        qx, qy = p[0] + offs[:, 0], p[1] + offs[:, 1]
+        qz = terrain.height(qx, qy) + c.terrain_margin + rng.uniform(0, 0.2, len(qx)) ** 2
+        d = np.sqrt((qx - p[0]) ** 2 + (qy - p[1]) ** 2 + (qz - p[2]) ** 2)
+        assert np.nanmin(d) >= targets.closest - 1e-12

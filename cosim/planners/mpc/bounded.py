@@ -119,7 +119,8 @@ class BoundedPlanner:
         broken = state_violations(state, self.terrain, self.problem.constraints)
         if broken:
             raise PlannerError(f"t={observation.time:.2f} s: current state infeasible: {broken[0]}")
-        targets = Targets.from_observation(observation, self.problem)
+        targets = Targets.from_observation(observation, self.problem).with_closest(self.terrain,
+                                                                                   self.problem.constraints)
         bound = self.root_bound(observation, targets)
         exact = None
         if self.exact_possible and len(state.x) <= self.exact_uavs:
@@ -162,7 +163,8 @@ class BoundedPlanner:
         if targets.count == 0:
             return 0.0
         q = reachable_qos_bound(observation.uavs, observation.sample_times, targets.positions, lim.v_max,
-                                lim.omega_max, lim.u_max, c.z_min, c.z_max, self.problem.cone_angle, obj.c)
+                                lim.omega_max, lim.u_max, c.z_min, c.z_max, self.problem.cone_angle, obj.c,
+                                targets.closest)
         w = observation.sample_weights
         V = np.einsum("sh,s->h", q.max(axis=0), w)
         B = np.einsum("ksh,s->h", q, w)

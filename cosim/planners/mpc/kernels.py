@@ -271,7 +271,8 @@ def bound_values(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, q
 
 
 @njit(cache=True)
-def reachable_qos(x, y, z, heading, delays, targets, v_max, omega_max, u_max, z_min, z_max, tan_half, c):
+def reachable_qos(x, y, z, heading, delays, targets, v_max, omega_max, u_max, z_min, z_max, tan_half, c,
+                  closest=1e-9):
     """``tree.reachable_qos_bound`` (its numpy definition) for states (M,) in one pass:
     (M, F, H)."""
     M = x.shape[0]
@@ -306,7 +307,7 @@ def reachable_qos(x, y, z, heading, delays, targets, v_max, omega_max, u_max, z_
                 tz = targets[f, h, 2]
                 if near <= (z_hi - tz) * tan_half:
                     dmin = np.hypot(near, max(z_lo - tz, 0.0))
-                    out[m, f, h] = 1.0 / max(dmin, 1e-9)
+                    out[m, f, h] = 1.0 / max(dmin, closest, 1e-9)
                 else:
                     out[m, f, h] = -c
     return out

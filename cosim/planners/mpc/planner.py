@@ -92,7 +92,7 @@ class MpcPlanner:
         broken = state_violations(state, self.terrain, sc.constraints)
         if broken:
             raise PlannerError(f"t={observation.time:.2f} s: current state infeasible: {broken[0]}")
-        targets = Targets.from_observation(observation, sc)
+        targets = Targets.from_observation(observation, sc).with_closest(self.terrain, sc.constraints)
         K = len(state.x)
         known, shorter = self._known_solution(observation, targets)
         if known is None:

@@ -8,9 +8,9 @@ import math
 import numpy as np
 
 from ...model.objective import aggregate_flat
+from ...model.uav import pair_substeps
 from ..base import PlanningProblem
 from .kernels import bound_values, exact_values, leaves_separated, reachable_qos
-from ...model.uav import pair_substeps
 from .tree import Targets, TreeBuilder, UavState, UavTree
 
 
@@ -406,7 +406,7 @@ def optimistic_qos(qos: np.ndarray, ends: UavState, times: np.ndarray, targets: 
     later = reachable_qos(ends.x, ends.y, ends.z, ends.heading, np.ascontiguousarray(times[done:] - start),
                           np.ascontiguousarray(targets.positions[done:]), sc.limits.v_max, sc.limits.omega_max,
                           sc.limits.u_max, sc.constraints.z_min, sc.constraints.z_max, float(np.tan(sc.cone_angle / 2)),
-                          sc.objective.c)
+                          sc.objective.c, targets.closest)
     return np.concatenate([qos, later], axis=1)
 
 

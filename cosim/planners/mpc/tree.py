@@ -40,6 +40,25 @@ class Targets:
     _samples: dict = field(default_factory=dict, repr=False)
     owned: np.ndarray | None = None
     terminal: np.ndarray | None = None
+    closest: float = 1e-9
+
+    def with_closest(self, terrain: Terrain, constraints) -> "Targets":
+        """The same targets with ``closest`` [m]: the least distance from any point that keeps
+        (4) to any target.  A UAV r metres (horizontally) from a target at height z_t on a
+        DEM of slope at most L is above p(target) - L r + s_m, and z_t is at most delta above
+        p(target) (delta: the largest height of a target over the DEM, here), so its
+        distance is at least sqrt(r^2 + max(0, s_m - delta - L r)^2) >= (s_m - delta) /
+        sqrt(1 + L^2).  The reachable-set bound uses it for 1/d (instead of 1e-9)."""
+        pts = self.positions.reshape(-1, 3)
+        if len(pts) == 0:
+            return self
+        above = pts[:, 2] - terrain.height(pts[:, 0], pts[:, 1])
+        if not np.isfinite(above).all():
+            return self
+        spare = constraints.terrain_margin - max(float(above.max()), 0.0)
+        if spare <= 0:
+            return self
+        return replace(self, closest=max(1e-9, spare / float(np.hypot(1.0, terrain.max_slope))))
 
     def for_uav(self, i: int) -> "Targets":
         """The same targets (sharing the sample cache) with UAV i's terminal weights."""
@@ -327,7 +346,7 @@ class TreeBuilder:
 
 def reachable_qos_bound(states: UavState, delays: np.ndarray, targets: np.ndarray, v_max: float,
                         omega_max: float, u_max: float, z_min: float, z_max: float, cone_angle: float,
-                        c: float) -> np.ndarray:
+                        c: float, closest: float = 1e-9) -> np.ndarray:
     """Upper bound of Lc over every point a UAV in ``states`` (M) can reach ``delays``
     (F,) [s] later, towards ``targets`` (F, H, 3): (M, F, H).
 
@@ -337,7 +356,8 @@ def reachable_qos_bound(states: UavState, delays: np.ndarray, targets: np.ndarra
     altitude in [max(z_min, z - u_max d), min(z_max, z + u_max d)].  A target that no
     such point has in its cone (5) gets -c (unseen, exactly); any other gets 1/d_min,
     d_min being the least distance from that set to the target (no sight line can be
-    closer), with the floor 1e-9 of ``objective.qos``.
+    closer), at least ``closest`` [m] (``Targets.with_closest``; the floor 1e-9 of
+    ``objective.qos`` by default).
     """
     d = np.asarray(delays, dtype=float)[None, :, None]                  # (1, F, 1)
     x, y, z = (a[:, None, None] for a in (states.x, states.y, states.z))
@@ -358,7 +378,7 @@ def reachable_qos_bound(states: UavState, delays: np.ndarray, targets: np.ndarra
     z_lo = np.maximum(z_min, z - u_max * d)
     possible = near <= (z_hi - tz) * np.tan(cone_angle / 2)
     d_min = np.hypot(near, np.maximum(z_lo - tz, 0.0))
-    return np.where(possible, 1.0 / np.maximum(d_min, 1e-9), -c)
+    return np.where(possible, 1.0 / np.maximum(d_min, max(closest, 1e-9)), -c)
 
 
 def _segment_distance(px, py, angle, length):
