@@ -140,6 +140,8 @@ def test_bad_osm_and_target_input_is_one_line_exit_2_nothing_written(tmp_path, c
         (["--flat"], "give exactly one of --net"),
         (["--osm", str(TINY_OSM), "--flat", "--vehicles", "5", "--targets", "6"], "must be at most --vehicles"),
         (["--osm", str(TINY_OSM), "--flat", "--period", "0"], "--period: must be > 0"),
+        (["--osm", str(TINY_OSM), "--flat", "--vehicles", "20", "--targets", "7"],
+         "--targets: only 6 vehicles depart in the first 6 s"),
     ]
     for extra, message in cases:
         out = tmp_path / "out"

@@ -36,6 +36,7 @@ from ..model.terrain import Terrain
 from ..traffic import roads
 from ..traffic.georef import dem_in_network_frame, read_location
 from ..traffic.sumo_files import open_xml
+from ..traffic.targets import defined_vehicles
 
 SUMOCFG = """<configuration>
     <input>
@@ -174,8 +175,11 @@ TARGETS = """
 count = {count}                     # surveillance targets, drawn with run.seed among the vehicles of the
                               # route files departing before depart_before; the others are
                               # background traffic (driven and recorded, not planned for)
-depart_before = 6.0           # [s]: a tenth of the run, so that the targets are there most of it
+depart_before = {before!r}           # [s]: a tenth of the run, so that the targets are there most of it
 """
+
+#: the import's targets are drawn among the vehicles departing before this [s] (a tenth of its 60 s run)
+TARGETS_DEPART_BEFORE = 6.0
 
 
 def run_import(net: Path | None, out: Path, dem: Path | None = None, flat: bool = False, routes: Path | None = None,
@@ -207,7 +211,7 @@ def run_import(net: Path | None, out: Path, dem: Path | None = None, flat: bool 
     tmp = Path(tempfile.mkdtemp(prefix=f".{name}.", dir=out.parent))
     try:
         if osm is not None:
-            net = tmp / "osm.net.xml"
+            net = tmp / ".osm-converted.net.xml"
             try:
                 roads.osm_to_net(Path(osm), net)
             except roads.SumoToolError as exc:
@@ -233,10 +237,16 @@ def run_import(net: Path | None, out: Path, dem: Path | None = None, flat: bool 
         (tmp / f"{name}.sumocfg").write_text(SUMOCFG.format(name=name))
         text = scenario_text(name, terrain, tmp / f"{name}.net.xml", georef, uavs, seed)
         if targets:
-            text += TARGETS.format(count=targets)
+            early = [i for i, depart in defined_vehicles([tmp / f"{name}.rou.xml"], with_departures=True)
+                     if depart < TARGETS_DEPART_BEFORE]
+            if targets > len(early):
+                raise InputError("--targets", None, f"only {len(early)} vehicles depart in the first "
+                                 f"{TARGETS_DEPART_BEFORE:g} s, among which the targets are drawn: lower --targets "
+                                 "or --period")
+            text += TARGETS.format(count=targets, before=TARGETS_DEPART_BEFORE)
         (tmp / "scenario.toml").write_text(text)
         check_against_terrain(load_scenario(tmp / "scenario.toml"), terrain)
-        (tmp / "osm.net.xml").unlink(missing_ok=True)
+        (tmp / ".osm-converted.net.xml").unlink(missing_ok=True)
         if out.exists():
             shutil.rmtree(out)
         tmp.rename(out)
