@@ -433,7 +433,7 @@ def test_compiled_bounds_equal_the_plain_ones(seed, K, aggregation):
     planner = MpcPlanner(sc.problem, terrain)
     targets = Targets.from_observation(obs)
     trees = [build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub) for i in range(K)]
-    search = JointSearch(trees, targets, obs.sample_weights, sc.problem, [planner._hover_leaf(t) for t in trees], planner.n_sub)
+    search = JointSearch(trees, targets, obs.sample_weights, sc.problem, [planner._hover_leaf(t) for t in trees])
     for _ in range(6):
         m = int(rng.integers(K))
         assignment = [None if rng.uniform() < 0.5 else int(rng.integers(len(t.leaf_effort))) for t in trees]
@@ -557,7 +557,7 @@ def test_branch_and_bound_alone_finds_the_optimum(K, N, sps, aggregation, kind, 
     targets = Targets.from_observation(obs)
     trees = [build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub) for i in range(K)]
     search = JointSearch(trees, targets, obs.sample_weights, sc.problem, [planner._hover_leaf(t) for t in trees],
-                         planner.n_sub, grouped_from)
+                         grouped_from)
     search.run([])
     assert search.best_value == pytest.approx(values.max(), abs=1e-9)
 

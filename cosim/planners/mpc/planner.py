@@ -102,7 +102,7 @@ class MpcPlanner:
         else:
             trees, paths = self._grow_against(state, targets, observation, *known)
             start = [self._leaf_of(t, path) for t, path in zip(trees, paths)]
-        search = JointSearch(trees, targets, observation.sample_weights, sc, start, self.n_sub, self.grouped_from)
+        search = JointSearch(trees, targets, observation.sample_weights, sc, start, self.grouped_from)
         search.incumbent()
         order = search.search_order()
         if order != sorted(order):
@@ -127,7 +127,7 @@ class MpcPlanner:
         builders = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
                     for i in range(K)]
         frontiers = JointSearch([optimistic_frontier(b, times) for b in builders], targets,
-                                observation.sample_weights, sc, [0] * K, self.n_sub)
+                                observation.sample_weights, sc, [0] * K)
         N = sc.planner.N
         hover = hover_index(self.controls)
         for level in range(N):
@@ -135,7 +135,7 @@ class MpcPlanner:
                 hovering = [self._hover_rest(b) for b in builders]
                 search = JointSearch(hovering, targets, observation.sample_weights, sc,
                                      [self._leaf_of(t, np.append(p[:level], [hover] * (N - level)))
-                                      for t, p in zip(hovering, paths)], self.n_sub)
+                                      for t, p in zip(hovering, paths)])
                 search.incumbent()
                 search.run([])
                 if search.best_value > value:
@@ -200,7 +200,7 @@ class MpcPlanner:
                             on_prefix(prefix)) for i, prefix in enumerate(prefixes)]
         hover = hover_index(self.controls)
         start = [self._leaf_of(t, np.append(prefix, hover)) for t, prefix in zip(trees, prefixes)]
-        search = JointSearch(trees, targets, observation.sample_weights, sc, start, self.n_sub)
+        search = JointSearch(trees, targets, observation.sample_weights, sc, start)
         search.incumbent()
         search.run([])
         paths = [trees[i].leaf_controls[leaf] for i, leaf in enumerate(search.best)]

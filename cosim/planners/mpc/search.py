@@ -29,11 +29,11 @@ class JointSearch:
     """Branch and bound over the UAVs' trees (see the module docstring)."""
 
     def __init__(self, trees: list[UavTree], targets: Targets, weights: np.ndarray, problem: PlanningProblem,
-                 start: list[int], n_sub: int, grouped_from: int = GROUPED_FROM) -> None:
+                 start: list[int], grouped_from: int = GROUPED_FROM) -> None:
         """``start``: per UAV, the leaf of a feasible joint solution the incumbent starts from;
         ``grouped_from``: see ``last_is_large`` (the tests lower it to cover that path)."""
         self.grouped_from = grouped_from
-        self.trees, self.targets, self.problem, self.start, self.n_sub = list(trees), targets, problem, start, n_sub
+        self.trees, self.targets, self.problem, self.start = list(trees), targets, problem, start
         self.w = weights  # (S,) sample weights [s]
         self.agg = problem.objective.aggregation
         self.beta, self.gamma = problem.objective.beta, problem.objective.gamma
