@@ -28,7 +28,6 @@ from cosim.model.uav import (
 from cosim.model.visibility import sight
 from cosim.planners import Observation, PlannerError
 from cosim.planners.mpc import DEEPEN_FROM, MpcPlanner
-from cosim.planners.mpc.search import GROUPED_FROM
 from cosim.traffic.predict import VehiclePrediction
 
 from .conftest import HILLS
@@ -194,8 +193,8 @@ def joint_row(sc, result, combos, seqs) -> int:
 
 CASES = [(K, N, sps, agg, kind) for (K, N) in [(2, 2), (1, 3), (3, 1)] for sps in (1, 2)
          for agg in ("worst", "mean") for kind in ("free", "ceiling", "close")]
-#: (deepen_from, grouped_from): the defaults, then every optional path taken on small cases
-PATHS = ((DEEPEN_FROM, GROUPED_FROM), (2, 0))
+#: (deepen_from,): the default, then the trees cut against the shorter horizon on small cases
+PATHS = ((DEEPEN_FROM,), (2,))
 
 
 @pytest.mark.parametrize("paths", PATHS)
@@ -540,9 +539,8 @@ def test_compiled_reachable_bound_equals_the_plain_one(seed):
     np.testing.assert_allclose(fast, plain, rtol=1e-9, atol=1e-12)
 
 
-@pytest.mark.parametrize("grouped_from", (GROUPED_FROM, 0))
 @pytest.mark.parametrize("K,N,sps,aggregation,kind", [c for c in CASES if c[0] > 1])
-def test_branch_and_bound_alone_finds_the_optimum(K, N, sps, aggregation, kind, grouped_from):
+def test_branch_and_bound_alone_finds_the_optimum(K, N, sps, aggregation, kind):
     """The joint search from no incumbent at all (so every bound and cut of the search,
     not a good start, decides the answer) against the exhaustive search."""
     from cosim.planners.mpc.search import JointSearch
@@ -556,9 +554,8 @@ def test_branch_and_bound_alone_finds_the_optimum(K, N, sps, aggregation, kind, 
     planner = MpcPlanner(sc.problem, terrain)
     targets = Targets.from_observation(obs)
     trees = [build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub) for i in range(K)]
-    search = JointSearch(trees, targets, obs.sample_weights, sc.problem, [planner._hover_leaf(t) for t in trees],
-                         grouped_from)
-    search.run([])
+    search = JointSearch(trees, targets, obs.sample_weights, sc.problem, [planner._hover_leaf(t) for t in trees])
+    search.run()
     assert search.best_value == pytest.approx(values.max(), abs=1e-9)
 
 

@@ -26,53 +26,58 @@ def exact_values(q_fix, b_fix, e_fix, q, b, e, cands, w, starts, hyp_weights, wo
     w (S,) sample weights; starts (L,) first hypothesis of each vehicle; hyp_weights
     (H,) (<= 0: ignored); worst: aggregation "worst" (else "mean").
     """
+    out = np.empty(cands.shape[0])
+    V = np.empty(q_fix.shape[1])
+    for k in range(cands.shape[0]):
+        out[k] = exact_one(q_fix, b_fix, e_fix, q, b, e, cands[k], w, starts, hyp_weights, worst, beta, gamma, V)
+    return out
+
+
+@njit(cache=True)
+def exact_one(q_fix, b_fix, e_fix, q, b, e, c, w, starts, hyp_weights, worst, beta, gamma, V):
+    """``exact_values`` of one candidate row ``c`` (V: a work array (H,))."""
     S, H = q_fix.shape
     L = starts.shape[0]
-    out = np.empty(cands.shape[0])
-    V = np.empty(H)
-    for k in range(cands.shape[0]):
-        c = cands[k]
-        for h in range(H):
-            acc = 0.0
-            for s in range(S):
-                a = q_fix[s, h]
-                x = q[c, s, h]
-                acc += w[s] * (a if a > x else x)
-            V[h] = acc
-        coverage = np.inf
-        pairwise = 0.0
-        for j in range(L):
-            lo = starts[j]
-            hi = starts[j + 1] if j + 1 < L else H
-            if worst:
-                vj = np.inf
-                bj = np.inf
-                for h in range(lo, hi):
-                    if hyp_weights[h] > 0:
-                        bh = b_fix[h] + b[c, h]
-                        if V[h] < vj:
-                            vj = V[h]
-                        if bh < bj:
-                            bj = bh
-            else:
-                total = 0.0
-                vj = 0.0
-                bj = 0.0
-                for h in range(lo, hi):
-                    if hyp_weights[h] > 0:
-                        total += hyp_weights[h]
-                        vj += hyp_weights[h] * V[h]
-                        bj += hyp_weights[h] * (b_fix[h] + b[c, h])
-                total = max(total, 1e-300)
-                vj /= total
-                bj /= total
-            if vj < coverage:
-                coverage = vj
-            pairwise += bj
-        if L == 0:
-            coverage = 0.0
-        out[k] = coverage + beta * pairwise - gamma * (e_fix + e[c])
-    return out
+    for h in range(H):
+        acc = 0.0
+        for s in range(S):
+            a = q_fix[s, h]
+            x = q[c, s, h]
+            acc += w[s] * (a if a > x else x)
+        V[h] = acc
+    coverage = np.inf
+    pairwise = 0.0
+    for j in range(L):
+        lo = starts[j]
+        hi = starts[j + 1] if j + 1 < L else H
+        if worst:
+            vj = np.inf
+            bj = np.inf
+            for h in range(lo, hi):
+                if hyp_weights[h] > 0:
+                    bh = b_fix[h] + b[c, h]
+                    if V[h] < vj:
+                        vj = V[h]
+                    if bh < bj:
+                        bj = bh
+        else:
+            total = 0.0
+            vj = 0.0
+            bj = 0.0
+            for h in range(lo, hi):
+                if hyp_weights[h] > 0:
+                    total += hyp_weights[h]
+                    vj += hyp_weights[h] * V[h]
+                    bj += hyp_weights[h] * (b_fix[h] + b[c, h])
+            total = max(total, 1e-300)
+            vj /= total
+            bj /= total
+        if vj < coverage:
+            coverage = vj
+        pairwise += bj
+    if L == 0:
+        coverage = 0.0
+    return coverage + beta * pairwise - gamma * (e_fix + e[c])
 
 
 @njit(cache=True)
@@ -87,44 +92,54 @@ def pieces_separated(starts, controls, other_start, other_control, dt, n, safe_d
     """
     M = starts.shape[0]
     out = np.ones(M, dtype=np.bool_)
+    for k in range(M):
+        out[k] = piece_separated(starts[k], controls[k], other_start, other_control, dt, n, safe_distance)
+    return out
+
+
+@njit(cache=True)
+def piece_separated(start, control, other_start, other_control, dt, n, safe_distance):
+    """``pieces_separated`` of one piece (start (4,), control (3,))."""
     xb, yb, zb, hb = other_start[0], other_start[1], other_start[2], other_start[3]
     vb, wb, ub = other_control[0], other_control[1], other_control[2]
     step_t = dt / n
-    for k in range(M):
-        xa, ya, za, ha = starts[k, 0], starts[k, 1], starts[k, 2], starts[k, 3]
-        va, wa, ua = controls[k, 0], controls[k, 1], controls[k, 2]
-        rate = np.hypot(abs(va) + abs(vb), abs(ua) + abs(ub))
-        limit = safe_distance + rate * (dt / n) / 2
-        d0 = np.sqrt((xa - xb) ** 2 + (ya - yb) ** 2 + (za - zb) ** 2)
-        if d0 - rate * dt >= limit:
-            continue  # too far apart to come close within the piece
-        for i in range(n + 1):
-            t = dt if i == n else i * step_t
-            pxa, pya, pza = _position(xa, ya, za, ha, va, wa, ua, t)
-            pxb, pyb, pzb = _position(xb, yb, zb, hb, vb, wb, ub, t)
-            d = np.sqrt((pxa - pxb) ** 2 + (pya - pyb) ** 2 + (pza - pzb) ** 2)
-            if not d >= limit:
-                # within the sampling margin but not below delta_s: decided by refinement
-                out[k] = d >= safe_distance and certify_separation(starts[k], controls[k], other_start,
-                                                                   other_control, dt, n, safe_distance) == KEPT
-                break
-    return out
+    xa, ya, za, ha = start[0], start[1], start[2], start[3]
+    va, wa, ua = control[0], control[1], control[2]
+    rate = np.hypot(abs(va) + abs(vb), abs(ua) + abs(ub))
+    limit = safe_distance + rate * (dt / n) / 2
+    d0 = np.sqrt((xa - xb) ** 2 + (ya - yb) ** 2 + (za - zb) ** 2)
+    if d0 - rate * dt >= limit:
+        return True  # too far apart to come close within the piece
+    for i in range(n + 1):
+        t = dt if i == n else i * step_t
+        pxa, pya, pza = _position(xa, ya, za, ha, va, wa, ua, t)
+        pxb, pyb, pzb = _position(xb, yb, zb, hb, vb, wb, ub, t)
+        d = np.sqrt((pxa - pxb) ** 2 + (pya - pyb) ** 2 + (pza - pzb) ** 2)
+        if not d >= limit:
+            # within the sampling margin but not below delta_s: decided by refinement
+            return d >= safe_distance and certify_separation(start, control, other_start, other_control, dt, n,
+                                                             safe_distance) == KEPT
+    return True
+
+
+@njit(cache=True)
+def leaf_separated(starts, controls, leaf, other_starts, other_controls, dt, n, safe_distance):
+    """(3) along all N pieces of one leaf (starts (n_leaves, N, 4), controls (n_leaves, N, 3))
+    against one leaf of another UAV (other_* (N, 4), (N, 3))."""
+    for k in range(starts.shape[1]):
+        if not piece_separated(starts[leaf, k], controls[leaf, k], other_starts[k], other_controls[k], dt, n,
+                               safe_distance):
+            return False
+    return True
 
 
 @njit(cache=True)
 def leaves_separated(starts, controls, cands, other_starts, other_controls, dt, n, safe_distance):
     """(3) along all N pieces for candidate leaves of one UAV (starts (n_leaves, N, 4),
     controls (n_leaves, N, 3)) against one leaf of another UAV (other_* (N, 4), (N, 3))."""
-    M = cands.shape[0]
-    N = starts.shape[1]
-    out = np.ones(M, dtype=np.bool_)
-    for k in range(N):
-        for c in range(M):
-            if out[c]:
-                leaf = cands[c]
-                ok = pieces_separated(starts[leaf, k:k + 1], controls[leaf, k:k + 1], other_starts[k],
-                                      other_controls[k], dt, n, safe_distance)
-                out[c] = ok[0]
+    out = np.ones(cands.shape[0], dtype=np.bool_)
+    for c in range(cands.shape[0]):
+        out[c] = leaf_separated(starts, controls, cands[c], other_starts, other_controls, dt, n, safe_distance)
     return out
 
 
@@ -194,80 +209,89 @@ def bound_values(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, q
     bound (b)'s per-vehicle term of the free UAVs; own_free: bound (c)'s sum of the free
     UAVs' best separable parts; q (n, S, H), b (n, H), e (n,): the candidate UAV's leaves.
     """
+    out = np.empty(cands.shape[0])
+    V = np.empty(q_fix.shape[1])
+    G = np.empty(q_fix.shape[1])
+    for k in range(cands.shape[0]):
+        out[k] = bound_one(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, q, b, e, cands[k], w, starts,
+                           hyp_weights, worst, beta, gamma, c, V, G)
+    return out
+
+
+@njit(cache=True)
+def bound_one(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, q, b, e, cd, w, starts, hyp_weights,
+              worst, beta, gamma, c, V, G):
+    """``bound_values`` of one candidate row ``cd`` (V, G: work arrays (H,)).  A row that
+    dominates some leaves (QoS and pairwise terms at least theirs, cost at most theirs:
+    a group's aggregate) gets a bound of all of them (every term is monotone)."""
     S, H = q_fix.shape
     L = starts.shape[0]
-    out = np.empty(cands.shape[0])
-    V = np.empty(H)
-    G = np.empty(H)
-    for k in range(cands.shape[0]):
-        cd = cands[k]
-        for h in range(H):
-            acc = 0.0
-            gain = 0.0
-            for s in range(S):
-                own = q[cd, s, h]
-                if q_fix[s, h] > own:
-                    own = q_fix[s, h]
-                best = own if own > q_free[s, h] else q_free[s, h]
-                acc += w[s] * best
-                if own + c > 0.0:
-                    gain += w[s] * (own + c)
-            V[h] = acc
-            G[h] = gain
-        coverage = np.inf
-        pairwise = 0.0
-        pairwise_own = 0.0
-        for j in range(L):
-            lo = starts[j]
-            hi = starts[j + 1] if j + 1 < L else H
-            if worst:
-                vj = np.inf
-                bj = np.inf
-                oj = np.inf
-                extra = -np.inf
-                for h in range(lo, hi):
-                    if G[h] > extra:
-                        extra = G[h]
-                    if hyp_weights[h] > 0:
-                        own_b = b_fix[h] + b[cd, h]
-                        if V[h] < vj:
-                            vj = V[h]
-                        if own_b + b_free[h] < bj:
-                            bj = own_b + b_free[h]
-                        if own_b < oj:
-                            oj = own_b
-            else:
-                total = 0.0
-                vj = 0.0
-                bj = 0.0
-                oj = 0.0
-                extra = 0.0
-                for h in range(lo, hi):
-                    if hyp_weights[h] > 0:
-                        wt = hyp_weights[h]
-                        own_b = b_fix[h] + b[cd, h]
-                        total += wt
-                        vj += wt * V[h]
-                        bj += wt * (own_b + b_free[h])
-                        oj += wt * own_b
-                        extra += wt * G[h]
-                total = max(total, 1e-300)
-                vj /= total
-                bj /= total
-                oj /= total
-                extra /= total
-            if alone[j] + extra < vj:
-                vj = alone[j] + extra
-            if vj < coverage:
-                coverage = vj
-            pairwise += bj
-            pairwise_own += oj
-        if L == 0:
-            coverage = 0.0
-        value = coverage + beta * pairwise - gamma * (e_fix + e[cd] + e_free)
-        other = coverage + beta * pairwise_own - gamma * (e_fix + e[cd]) + own_free
-        out[k] = value if value < other else other
-    return out
+    for h in range(H):
+        acc = 0.0
+        gain = 0.0
+        for s in range(S):
+            own = q[cd, s, h]
+            if q_fix[s, h] > own:
+                own = q_fix[s, h]
+            best = own if own > q_free[s, h] else q_free[s, h]
+            acc += w[s] * best
+            if own + c > 0.0:
+                gain += w[s] * (own + c)
+        V[h] = acc
+        G[h] = gain
+    coverage = np.inf
+    pairwise = 0.0
+    pairwise_own = 0.0
+    for j in range(L):
+        lo = starts[j]
+        hi = starts[j + 1] if j + 1 < L else H
+        if worst:
+            vj = np.inf
+            bj = np.inf
+            oj = np.inf
+            extra = -np.inf
+            for h in range(lo, hi):
+                if G[h] > extra:
+                    extra = G[h]
+                if hyp_weights[h] > 0:
+                    own_b = b_fix[h] + b[cd, h]
+                    if V[h] < vj:
+                        vj = V[h]
+                    if own_b + b_free[h] < bj:
+                        bj = own_b + b_free[h]
+                    if own_b < oj:
+                        oj = own_b
+        else:
+            total = 0.0
+            vj = 0.0
+            bj = 0.0
+            oj = 0.0
+            extra = 0.0
+            for h in range(lo, hi):
+                if hyp_weights[h] > 0:
+                    wt = hyp_weights[h]
+                    own_b = b_fix[h] + b[cd, h]
+                    total += wt
+                    vj += wt * V[h]
+                    bj += wt * (own_b + b_free[h])
+                    oj += wt * own_b
+                    extra += wt * G[h]
+            total = max(total, 1e-300)
+            vj /= total
+            bj /= total
+            oj /= total
+            extra /= total
+        if alone[j] + extra < vj:
+            vj = alone[j] + extra
+        if vj < coverage:
+            coverage = vj
+        pairwise += bj
+        pairwise_own += oj
+    if L == 0:
+        coverage = 0.0
+    value = coverage + beta * pairwise - gamma * (e_fix + e[cd] + e_free)
+    other = coverage + beta * pairwise_own - gamma * (e_fix + e[cd]) + own_free
+    return value if value < other else other
 
 
 @njit(cache=True)

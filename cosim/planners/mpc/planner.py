@@ -54,7 +54,7 @@ from ...model.objective import combine
 from ...model.terrain import Terrain
 from ...model.uav import UavState, control_indices, control_set, hover_index, state_violations, step, substeps
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
-from .search import GROUPED_FROM, JointSearch, NodeBound, optimistic_frontier, tie_tolerance
+from .search import JointSearch, NodeBound, optimistic_frontier, tie_tolerance
 from .tree import Targets, TreeBuilder, UavTree, build_tree, node_qos
 
 __all__ = ["MpcPlanner", "JointSearch", "Targets", "UavTree", "build_tree"]
@@ -72,13 +72,10 @@ class MpcPlanner:
 
     name = "mpc"
 
-    def __init__(self, problem: PlanningProblem, terrain: Terrain, deepen_from: int = DEEPEN_FROM,
-                 grouped_from: int = GROUPED_FROM) -> None:
+    def __init__(self, problem: PlanningProblem, terrain: Terrain, deepen_from: int = DEEPEN_FROM) -> None:
         """``deepen_from``: the least N at which the trees are cut against the shorter
-        horizon's solution; ``grouped_from``: see ``JointSearch.last_is_large`` (the oracle
-        tests lower both to cover those paths on small cases)."""
+        horizon's solution (the oracle tests lower it to cover that path on small cases)."""
         self.deepen_from = max(2, deepen_from)
-        self.grouped_from = grouped_from
         self.problem = problem
         self.terrain = terrain
         self.controls = control_set(problem.limits, problem.planner.levels)
@@ -102,12 +99,12 @@ class MpcPlanner:
         else:
             trees, paths = self._grow_against(state, targets, observation, *known)
             start = [self._leaf_of(t, path) for t, path in zip(trees, paths)]
-        search = JointSearch(trees, targets, observation.sample_weights, sc, start, self.grouped_from)
+        search = JointSearch(trees, targets, observation.sample_weights, sc, start)
         search.incumbent()
         order = search.search_order()
         if order != sorted(order):
             search = search.permuted(order)
-        search.run([])
+        search.run()
         leaves = [0] * len(order)
         for pos, i in enumerate(order):
             leaves[i] = search.best[pos]
@@ -137,7 +134,7 @@ class MpcPlanner:
                                      [self._leaf_of(t, np.append(p[:level], [hover] * (N - level)))
                                       for t, p in zip(hovering, paths)])
                 search.incumbent()
-                search.run([])
+                search.run()
                 if search.best_value > value:
                     value = search.best_value
                     floor = value - tie_tolerance(value)
@@ -176,7 +173,7 @@ class MpcPlanner:
             return None, None
         if self._shorter is None:
             self._shorter = MpcPlanner(sc.with_horizon(N - 1),
-                                       self.terrain, self.deepen_from, self.grouped_from)
+                                       self.terrain, self.deepen_from)
         S = (N - 1) * sps
         cut = dataclasses.replace(
             observation, sample_times=observation.sample_times[:S], sample_weights=observation.sample_weights[:S],
@@ -202,7 +199,7 @@ class MpcPlanner:
         start = [self._leaf_of(t, np.append(prefix, hover)) for t, prefix in zip(trees, prefixes)]
         search = JointSearch(trees, targets, observation.sample_weights, sc, start)
         search.incumbent()
-        search.run([])
+        search.run()
         paths = [trees[i].leaf_controls[leaf] for i, leaf in enumerate(search.best)]
         return paths, search.best_value
 

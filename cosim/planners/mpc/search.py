@@ -10,6 +10,7 @@ import numpy as np
 from ...model.objective import aggregate_flat
 from ...model.uav import pair_substeps
 from ..base import PlanningProblem
+from .core import joint_search, tree_groups
 from .kernels import bound_values, exact_values, leaves_separated, reachable_qos
 from .tree import Targets, TreeBuilder, UavState, UavTree
 
@@ -20,19 +21,12 @@ def tie_tolerance(value):
     return 1e-12 * (1.0 + np.abs(value))
 
 
-#: the least number of the last UAV's sequences (surviving the root bound) from which its
-#: leaves are bounded group by group (measured: below it the extra passes cost more)
-GROUPED_FROM = 20_000
-
-
 class JointSearch:
     """Branch and bound over the UAVs' trees (see the module docstring)."""
 
     def __init__(self, trees: list[UavTree], targets: Targets, weights: np.ndarray, problem: PlanningProblem,
-                 start: list[int], grouped_from: int = GROUPED_FROM) -> None:
-        """``start``: per UAV, the leaf of a feasible joint solution the incumbent starts from;
-        ``grouped_from``: see ``last_is_large`` (the tests lower it to cover that path)."""
-        self.grouped_from = grouped_from
+                 start: list[int]) -> None:
+        """``start``: per UAV, the leaf of a feasible joint solution the incumbent starts from."""
         self.trees, self.targets, self.problem, self.start = list(trees), targets, problem, start
         self.w = weights  # (S,) sample weights [s]
         self.agg = problem.objective.aggregation
@@ -46,8 +40,6 @@ class JointSearch:
         self.best: tuple[int, ...] | None = None
         self._static: list[np.ndarray] | None = None
         self._free_cache: dict[tuple[int, ...], tuple] = {}
-        self._groups: dict[int, tuple] = {}
-        self._large: bool | None = None
         self.budget = problem.planner.max_expanded
         self.n_pair = pair_substeps(problem.planner.h, problem.limits, problem.constraints)
         self.checked = 0  # (3) checks of candidate leaves against fixed ones (work, beside expanded)
@@ -77,7 +69,6 @@ class JointSearch:
                                self._aggregate(tree)):
             getattr(self, name)[i] = value
         self._free_cache = {}
-        self._groups = {}
         self._static = None
 
     def best_per_vehicle(self, b: np.ndarray) -> np.ndarray:
@@ -187,14 +178,6 @@ class JointSearch:
                                          self.n_pair, c.safe_distance)
         return ok
 
-    def beats(self, bound: float, fixed: list[int], idx: int) -> bool:
-        """Whether a branch (``fixed`` then ``idx``) with this bound may still hold a better
-        solution (or an equal one that wins the tie).  Plain floats: called per candidate."""
-        best = self.best_value
-        if abs(bound - best) <= self.eps(bound):
-            return self._smaller(fixed + [idx])
-        return bound > best
-
     def permuted(self, order: list[int]) -> "JointSearch":
         """The same search with the UAVs taken in ``order`` (per-UAV data reordered, the
         incumbent and counters kept)."""
@@ -204,8 +187,6 @@ class JointSearch:
         other._static = [self.static_bounds()[i] for i in order]
         other.best = tuple(self.best[i] for i in order)
         other._free_cache = {}
-        other._groups = {}
-        other._large = None
         return other
 
     def static_bounds(self) -> list[np.ndarray]:
@@ -215,129 +196,70 @@ class JointSearch:
             self._static = [self.values([None] * K, i, np.arange(len(t.leaf_effort))) for i, t in enumerate(self.trees)]
         return self._static
 
-    def out_of_budget(self, bound: float) -> bool:
-        """Whether the node budget is spent; then ``bound`` stays open (for the gap)."""
-        if self.budget and self.expanded + self.checked >= self.budget:
-            self.open_bound = max(self.open_bound, bound)
-            return True
-        return False
-
-    def last_is_large(self) -> bool:
-        """Whether the last UAV has so many sequences still worth evaluating that bounding
-        it group by group (18 or so kernel passes per candidate before it) pays off."""
-        if self._large is None:
-            floor = self.best_value - self.eps(self.best_value)
-            self._large = int((self.static_bounds()[-1] >= floor).sum()) >= self.grouped_from
-        return self._large
-
-    def groups(self, i: int) -> tuple[np.ndarray, list[tuple]]:
-        """UAV i's leaves grouped by their first input (group index per leaf), and each
-        group's terms for the bounds as the only free UAV (cached)."""
-        if i not in self._groups:
-            tree = self.trees[i]
-            first = tree.leaf_nodes[0] if len(tree.leaf_nodes) else np.zeros(len(tree.leaf_effort), dtype=np.intp)
-            terms = []
-            for g in range(int(first.max()) + 1 if len(first) else 0):
-                rows = np.flatnonzero(first == g)
-                if len(rows) == 0:
-                    terms.append(None)
-                    continue
-                _, _, q_max, b_max, e_min, alone, _, own = self._aggregate(tree.rows(rows))
-                terms.append((q_max, b_max, float(e_min), np.asarray(alone, dtype=float), own))
-            self._groups[i] = (first, terms)
-        return self._groups[i]
-
-    def group_bounds(self, fixed: list[int], m: int, cands: np.ndarray) -> np.ndarray:
-        """For candidates of UAV m = K - 2 with UAVs 0..m-1 fixed: the bound with the last
-        UAV restricted to each group of its leaves (G, n) (-inf for empty groups)."""
+    def run(self) -> None:
+        """The joint branch and bound from the incumbent (``core.joint_search``: compiled,
+        the UAVs in this search's order, each tree through its groups ``tree_groups``)."""
         K = len(self.trees)
-        first, terms = self.groups(K - 1)
-        tm = self.trees[m]
-        q_fix, b_fix, e_fix = self._fixed_terms(list(enumerate(fixed)))
-        out = np.full((len(terms), len(cands)), -np.inf)
-        for g, t in enumerate(terms):
-            if t is not None:
-                out[g] = bound_values(q_fix, b_fix, e_fix, *t, tm.leaf_qos, self.pairwise[m], self.cost[m],
-                                      np.asarray(cands, dtype=np.intp), np.asarray(self.w, dtype=float),
-                                      self.targets.starts, self.targets.weights, self.agg == "worst", self.beta,
-                                      1.0, self.c)
-        return out
-
-    def run(self, fixed: list[int], allowed: np.ndarray | None = None) -> None:
-        """Extend the partial assignment ``fixed`` (UAVs 0..m-1) by UAV m; ``allowed``
-        (for the last UAV): the groups of its leaves still worth evaluating."""
-        m = len(fixed)
-        K = len(self.trees)
-        # a sequence whose bound with every other UAV free is below the best cannot improve it
-        static = self.static_bounds()[m]
-        floor = self.best_value - self.eps(self.best_value)
-        live = static >= floor
-        if allowed is not None:
-            live &= allowed[self.groups(m)[0]]
-        cands = np.flatnonzero(live)
-        bounds = self.values(fixed + [None] * (K - m), m, cands)
-        self.expanded += len(cands)
-        grouped = None
-        if m == K - 2 and len(cands) and self.last_is_large():  # tighter: the last UAV group by group
-            grouped = self.group_bounds(fixed, m, cands)
-            bounds = np.minimum(bounds, grouped.max(axis=0))
-        keep = bounds >= floor
-        self.pruned_bound += len(static) - int(keep.sum())
-        cands, bounds = cands[keep], bounds[keep]
-        order = np.lexsort((cands, -bounds))  # best bound first, then lowest index
-        cands, bounds = cands[order], bounds[order]
-        if grouped is not None:
-            grouped = grouped[:, keep][:, order]
-        if m == K - 1:  # bounds are exact values here: the first feasible candidate that beats the best wins
-            start, size = 0, 1
-            while start < len(cands):  # growing chunks: the best candidate is usually feasible
-                chunk = cands[start:start + size]
-                live = self.beats_all(bounds[start:start + size], fixed, chunk)
-                stop = not live.all()
-                if stop:
-                    chunk = chunk[:int(np.argmin(live))]
-                feasible = self.separated(fixed, m, chunk) if m > 0 else np.ones(len(chunk), dtype=bool)
-                if feasible.any():
-                    first = int(np.argmax(feasible))
-                    self.pruned_separation += first
-                    self.best_value, self.best = float(bounds[start + first]), tuple(fixed + [int(chunk[first])])
-                    self.pruned_bound += len(cands) - start - first - 1
-                    return
-                self.pruned_separation += len(chunk)
-                if stop:
-                    self.pruned_bound += len(cands) - start - len(chunk)
-                    return
-                start, size = start + size, min(4 * size, 256)
+        if K == 0:
             return
-        feasible = np.ones(len(cands), dtype=bool)
-        checked = 0 if m > 0 else len(cands)
-        for pos, (idx, bound) in enumerate(zip(cands.tolist(), bounds.tolist())):
-            if not self.beats(bound, fixed, idx):
-                # every later candidate is no better, and no earlier in the tie order
-                self.pruned_bound += len(cands) - pos
-                return
-            if pos >= checked:  # check (3) against the fixed UAVs for the next block at once
-                end = min(len(cands), checked + max(8, checked))
-                feasible[checked:end] = self.separated(fixed, m, cands[checked:end])
-                checked = end
-            if not feasible[pos]:
-                self.pruned_separation += 1
-                continue
-            if self.out_of_budget(bound):
-                return
-            if grouped is not None:
-                self.run(fixed + [idx], grouped[:, pos] >= self.best_value - self.eps(self.best_value))
-            else:
-                self.run(fixed + [idx])
-
-    def beats_all(self, bounds: np.ndarray, fixed: list[int], cands: np.ndarray) -> np.ndarray:
-        """``beats`` for many candidates of the next UAV at once."""
-        tie = np.abs(bounds - self.best_value) <= tie_tolerance(bounds)
-        out = bounds > self.best_value
-        out &= ~tie
-        for k in np.flatnonzero(tie):
-            out[k] = self._smaller(fixed + [int(cands[k])])
-        return out
+        S, H = self.trees[0].leaf_qos.shape[1:]
+        groups = [tree_groups(t.leaf_nodes, t.leaf_qos, p, np.asarray(e, dtype=float))
+                  for t, p, e in zip(self.trees, self.pairwise, self.cost)]
+        n_levels = np.array([len(g[0]) for g in groups], dtype=np.intp)
+        maxlev = max(1, int(n_levels.max()))
+        level_off = np.zeros((K, maxlev), dtype=np.intp)
+        parts = {name: [] for name in ("q", "b", "e", "first", "lo", "hi")}
+        total = 0
+        width = 1
+        root_hi = np.zeros(K, dtype=np.intp)
+        for m, (levels, aggs) in enumerate(groups):
+            root_hi[m] = len(levels[0][0]) - 1 if len(levels) else len(self.trees[m].leaf_effort)
+            width = max(width, int(root_hi[m]))
+            for k, ((bounds, lo, hi), (qa, ba, ea)) in enumerate(zip(levels, aggs)):
+                level_off[m, k] = total
+                total += len(ea)
+                parts["q"].append(qa)
+                parts["b"].append(ba)
+                parts["e"].append(ea)
+                parts["first"].append(bounds[:-1])
+                parts["lo"].append(lo)
+                parts["hi"].append(hi)
+                if len(lo):
+                    width = max(width, int((hi - lo).max()))
+        cat = {name: (np.concatenate(v) if v else None) for name, v in parts.items()}
+        if cat["q"] is None:
+            cat = {"q": np.zeros((0, S, H)), "b": np.zeros((0, H)), "e": np.zeros(0),
+                   "first": np.zeros(0, np.intp), "lo": np.zeros(0, np.intp), "hi": np.zeros(0, np.intp)}
+        L = len(self.targets.starts)
+        q_free = np.full((K, S, H), -np.inf)
+        b_free = np.zeros((K, H))
+        e_free = np.zeros(K)
+        alone = np.full((K, L), np.inf)
+        own_free = np.zeros(K)
+        for m in range(K - 1):
+            q_free[m], b_free[m], e_free[m], alone[m], own_free[m] = self._free_terms(tuple(range(m + 1, K)))
+        c = self.problem.constraints
+        have = self.best is not None
+        best = np.array(self.best if have else [0] * K, dtype=np.intp)
+        value, best, open_bound, expanded, checked, pruned_bound, pruned_sep = joint_search(
+            tuple(np.ascontiguousarray(t.leaf_qos) for t in self.trees), tuple(self.pairwise),
+            tuple(np.asarray(x, dtype=float) for x in self.cost),
+            tuple(np.ascontiguousarray(t.leaf_starts) for t in self.trees),
+            tuple(np.ascontiguousarray(t.leaf_inputs) for t in self.trees),
+            np.array([len(t.leaf_effort) for t in self.trees], dtype=np.intp),
+            np.ascontiguousarray(cat["q"]), np.ascontiguousarray(cat["b"]), cat["e"].astype(float),
+            cat["first"].astype(np.intp), cat["lo"].astype(np.intp), cat["hi"].astype(np.intp), level_off,
+            n_levels, root_hi, q_free, b_free, e_free, alone, own_free,
+            np.asarray(self.w, dtype=float), self.targets.starts.astype(np.intp), self.targets.weights.astype(float),
+            self.agg == "worst", self.beta, self.c, self.problem.planner.h, self.n_pair, c.safe_distance,
+            self.best_value if have else -np.inf, best, int(self.budget or 0), int(self.expanded), int(self.checked),
+            width)
+        self.expanded, self.checked = int(expanded), int(checked)
+        self.pruned_bound += int(pruned_bound)
+        self.pruned_separation += int(pruned_sep)
+        if np.isfinite(value) and (not have or value != self.best_value or tuple(best) != self.best):
+            self.best_value, self.best = float(value), tuple(int(x) for x in best)
+        self.open_bound = max(self.open_bound, float(open_bound))
 
     def search_order(self) -> list[int]:
         """UAVs sorted by how many of their sequences survive the root bound against the
@@ -350,10 +272,6 @@ class JointSearch:
         """Values closer than this are ties (absorbs round-off between bound and value):
         ``tie_tolerance`` on one float, in plain Python (the same IEEE operations)."""
         return 1e-12 * (1.0 + abs(value)) if math.isfinite(value) else 0.0
-
-    def _smaller(self, prefix: list[int]) -> bool:
-        return self.best is None or tuple(prefix) < self.best[:len(prefix)]
-
 
 
 

@@ -1,0 +1,285 @@
+"""The compiled joint branch and bound (numba): one call per search, no Python per node.
+
+The search space is the product of the UAVs' trees (``tree.UavTree``: each UAV's
+feasible sequences, numbered lexicographically).  Every tree is seen through its
+*groups*: at each level, the leaves that share their first inputs, with an aggregate
+that dominates every leaf in the group (elementwise maximum of the QoS and of the
+pairwise terms, minimum of the cost: ``tree_groups``).  Because every term of (7) and
+every bound is non-decreasing in each QoS value and non-increasing in cost,
+``kernels.bound_one`` applied to a group's aggregate bounds every joint solution
+through any of its leaves.
+
+The search is depth first with an explicit stack of frames, one per (UAV, level):
+UAV m's tree is walked from its root down to a leaf, that leaf fixed, then UAV m + 1's
+tree from its root, and so on.  A frame holds the children of one node with their
+bounds, sorted best first (ties: lower index first); a child is entered only if its
+bound may beat the best value found (``beats``: above it by more than the tie
+tolerance, or tied and holding a lexicographically smaller index tuple).  The UAVs
+not fixed yet enter every bound through their whole trees (``free`` terms); the last
+UAV's leaves are evaluated exactly (``kernels.exact_one``).  Constraint (3) is checked
+when a leaf is fixed, against every UAV fixed before it.  Memory: the frames, K x
+levels x b numbers; the leaves that cannot win are never evaluated below a group
+whose bound cannot win.
+
+Stopping rules: none (exact) or a work budget (``budget`` > 0: candidates evaluated
+plus checks of (3)); when it is spent, ``open`` is the largest bound of the branches
+left unexplored (the certified gap is ``open`` - best).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .kernels import bound_one, exact_one, leaf_separated
+
+
+@njit(cache=True)
+def _eps(value):
+    """``search.tie_tolerance`` of one float (0 when it is not finite)."""
+    if np.isfinite(value):
+        return 1e-12 * (1.0 + abs(value))
+    return 0.0
+
+
+@njit(cache=True)
+def _smaller(chosen, m, first, best):
+    """Whether (chosen[:m], first) < best[:m + 1] lexicographically."""
+    for i in range(m):
+        if chosen[i] != best[i]:
+            return chosen[i] < best[i]
+    return first < best[m]
+
+
+@njit(cache=True)
+def beats(bound, best_value, chosen, m, first, best, have_best):
+    """Whether a branch with this bound (UAVs 0..m-1 at ``chosen``, UAV m at a node whose
+    first leaf is ``first``) may hold a better solution, or an equal one that wins the
+    tie (``search.JointSearch.beats``)."""
+    if abs(bound - best_value) <= _eps(bound):
+        return (not have_best) or _smaller(chosen, m, first, best)
+    return bound > best_value
+
+
+@njit(cache=True)
+def aggregate_groups(q, b, e, bounds):
+    """Aggregates of groups of consecutive rows (``bounds``: G + 1 row boundaries) of
+    q (n, S, H), b (n, H), e (n,): the elementwise maxima of q and b, the minimum of e."""
+    G = bounds.shape[0] - 1
+    S, H = q.shape[1], q.shape[2]
+    qa = np.empty((G, S, H))
+    ba = np.empty((G, H))
+    ea = np.empty(G)
+    for g in range(G):
+        lo, hi = bounds[g], bounds[g + 1]
+        for s in range(S):
+            for h in range(H):
+                x = q[lo, s, h]
+                for r in range(lo + 1, hi):
+                    if q[r, s, h] > x:
+                        x = q[r, s, h]
+                qa[g, s, h] = x
+        for h in range(H):
+            x = b[lo, h]
+            for r in range(lo + 1, hi):
+                if b[r, h] > x:
+                    x = b[r, h]
+            ba[g, h] = x
+        x = e[lo]
+        for r in range(lo + 1, hi):
+            if e[r] < x:
+                x = e[r]
+        ea[g] = x
+    return qa, ba, ea
+
+
+@njit(cache=True)
+def joint_search(leaf_q, leaf_b, leaf_e, leaf_starts, leaf_inputs, n_leaves,
+                 grp_q, grp_b, grp_e, grp_first, child_lo, child_hi, level_off, n_levels, root_hi,
+                 q_free, b_free, e_free, alone, own_free,
+                 w, starts, hyp_weights, worst, beta, c,
+                 dt, n_pair, safe_distance, best_value, best, budget, expanded, checked, width):
+    """The search (module docstring).
+
+    Per UAV m (in search order; tuples of K arrays): leaf_q (n_m, S, H), leaf_b (n_m, H),
+    leaf_e (n_m,) (its cost), leaf_starts (n_m, N, 4), leaf_inputs (n_m, N, 3).  Groups of all
+    UAVs, flat: grp_q (G, S, H), grp_b (G, H), grp_e (G,), grp_first (G,) first leaf,
+    child_lo/child_hi (G,) children (local indices in the next level, or leaf rows at the
+    deepest group level); level_off (K, maxlev) offset of UAV m's level k groups; n_levels
+    (K,) group levels of UAV m (the leaves are level n_levels[m]); root_hi (K,) number of
+    nodes at the first level.  Free terms per m (UAVs m+1.. free; neutral for the last):
+    q_free (K, S, H), b_free (K, H), e_free (K,), alone (K, L), own_free (K,).
+    ``best``: the incumbent's leaves (K,), ``best_value`` its value (-inf: none).
+    Returns best_value, best, open bound, expanded, checked, pruned by bound, pruned by (3).
+    """
+    K = n_leaves.shape[0]
+    S, H = w.shape[0], hyp_weights.shape[0]
+    have_best = np.isfinite(best_value)
+    best = best.copy()
+    V = np.empty(H)
+    Gw = np.empty(H)
+    # fixed terms of UAVs 0..m-1
+    q_fix = np.empty((K + 1, S, H))
+    b_fix = np.zeros((K + 1, H))
+    e_fix = np.zeros(K + 1)
+    q_fix[0] = -np.inf
+    chosen = np.zeros(K, dtype=np.intp)
+    # frames: (UAV, level) -> depth base[m] + level
+    base = np.zeros(K + 1, dtype=np.intp)
+    for m in range(K):
+        base[m + 1] = base[m] + n_levels[m] + 1
+    D = base[K]
+    f_uav = np.empty(D, dtype=np.intp)
+    f_level = np.empty(D, dtype=np.intp)
+    for m in range(K):
+        for k in range(n_levels[m] + 1):
+            f_uav[base[m] + k] = m
+            f_level[base[m] + k] = k
+    cand = np.empty((D, width), dtype=np.intp)
+    bnd = np.empty((D, width))
+    count = np.zeros(D, dtype=np.intp)
+    pos = np.zeros(D, dtype=np.intp)
+    open_bound = -np.inf
+    pruned_bound = 0
+    pruned_sep = 0
+    stop = False
+
+    d = 0
+    parent = -1
+    while True:
+        # ---- fill frame d: the children of ``parent`` (-1: the root) of UAV m at level k
+        m, k = f_uav[d], f_level[d]
+        last_level = k == n_levels[m]
+        if parent < 0:
+            lo, hi = 0, root_hi[m]
+        else:
+            gid = level_off[m, k - 1] + parent
+            lo, hi = child_lo[gid], child_hi[gid]
+        n = hi - lo
+        for t in range(n):
+            node = lo + t
+            cand[d, t] = node
+            if last_level and m == K - 1:
+                bnd[d, t] = exact_one(q_fix[m], b_fix[m], e_fix[m], leaf_q[m], leaf_b[m], leaf_e[m], node, w, starts,
+                                      hyp_weights, worst, beta, 1.0, V)
+            elif last_level:
+                bnd[d, t] = bound_one(q_fix[m], b_fix[m], e_fix[m], q_free[m], b_free[m], e_free[m], alone[m],
+                                      own_free[m], leaf_q[m], leaf_b[m], leaf_e[m], node, w, starts, hyp_weights,
+                                      worst, beta, 1.0, c, V, Gw)
+            else:
+                bnd[d, t] = bound_one(q_fix[m], b_fix[m], e_fix[m], q_free[m], b_free[m], e_free[m], alone[m],
+                                      own_free[m], grp_q, grp_b, grp_e, level_off[m, k] + node, w, starts,
+                                      hyp_weights, worst, beta, 1.0, c, V, Gw)
+        expanded += n
+        order = np.argsort(-bnd[d, :n], kind="mergesort")  # best first, then lower index
+        tmp_c = cand[d, :n][order]
+        tmp_b = bnd[d, :n][order]
+        cand[d, :n] = tmp_c
+        bnd[d, :n] = tmp_b
+        count[d] = n
+        pos[d] = 0
+        # ---- walk: the next child of the deepest frame with one left
+        parent = -1
+        while d >= 0:
+            if pos[d] >= count[d]:
+                d -= 1
+                continue
+            m, k = f_uav[d], f_level[d]
+            last_level = k == n_levels[m]
+            i = pos[d]
+            pos[d] += 1
+            node, bound = cand[d, i], bnd[d, i]
+            first = node if last_level else grp_first[level_off[m, k] + node]
+            if not beats(bound, best_value, chosen, m, first, best, have_best):
+                pruned_bound += count[d] - i  # every later child is no better, and none earlier in the tie order
+                pos[d] = count[d]
+                continue
+            if last_level and m > 0:  # (3) against the UAVs fixed before
+                ok = True
+                for j in range(m):
+                    checked += 1
+                    if not leaf_separated(leaf_starts[m], leaf_inputs[m], node, leaf_starts[j][chosen[j]],
+                                          leaf_inputs[j][chosen[j]], dt, n_pair, safe_distance):
+                        ok = False
+                        break
+                if not ok:
+                    pruned_sep += 1
+                    continue
+            if last_level and m == K - 1:  # exact and feasible: the best of this frame
+                chosen[m] = node
+                best_value = bound
+                best[:] = chosen
+                have_best = True
+                pruned_bound += count[d] - i - 1
+                pos[d] = count[d]
+                continue
+            if budget > 0 and expanded + checked >= budget:
+                stop = True
+                open_bound = max(open_bound, bound)
+                break
+            if last_level:  # fix UAV m's leaf, enter UAV m + 1's tree at its root
+                chosen[m] = node
+                q_fix[m + 1] = np.maximum(q_fix[m], leaf_q[m][node])
+                b_fix[m + 1] = b_fix[m] + leaf_b[m][node]
+                e_fix[m + 1] = e_fix[m] + leaf_e[m][node]
+                d = base[m + 1]
+                parent = -1
+            else:
+                d += 1
+                parent = node
+            break
+        if stop:
+            # the other open branches: each frame's next child that could still win
+            for dd in range(d + 1):
+                m, k = f_uav[dd], f_level[dd]
+                for i in range(pos[dd], count[dd]):
+                    node = cand[dd, i]
+                    first = node if k == n_levels[m] else grp_first[level_off[m, k] + node]
+                    if beats(bnd[dd, i], best_value, chosen, m, first, best, have_best):
+                        open_bound = max(open_bound, bnd[dd, i])
+                        break
+            break
+        if d < 0:
+            break
+    return best_value, best, open_bound, expanded, checked, pruned_bound, pruned_sep
+
+
+def tree_groups(leaf_nodes: np.ndarray, q: np.ndarray, b: np.ndarray, e: np.ndarray):
+    """One tree's group levels, coarse to fine, for ``joint_search``: per level (row
+    boundaries into the leaves (G + 1,), children lo (G,), children hi (G,)) and the
+    aggregates (``aggregate_groups``: q (G, S, H), b (G, H), e (G,)).
+
+    ``leaf_nodes`` (N, n): each leaf's node index after 1..N inputs (non-decreasing down
+    the leaves, which are in lexicographic order); q, b, e: the leaves' QoS, pairwise
+    terms and cost.  A level is kept when it has more than one group and fewer than the
+    next finer kept level (a level that does not split is skipped), so the deepest kept
+    level's children are leaves.
+    """
+    n = len(e)
+    finer = n
+    kept = []
+    for k in range(leaf_nodes.shape[0] - 2, -1, -1):  # the last row is the leaves themselves
+        row = leaf_nodes[k]
+        bounds = np.concatenate([[0], np.flatnonzero(row[1:] != row[:-1]) + 1, [n]]).astype(np.intp)
+        G = len(bounds) - 1
+        if 1 < G < finer:
+            kept.append(bounds)
+            finer = G
+    kept.reverse()
+    levels, aggs = [], []
+    below = None  # the aggregates of the next finer level
+    for k in range(len(kept) - 1, -1, -1):
+        bounds = kept[k]
+        if k == len(kept) - 1:
+            lo, hi = bounds[:-1], bounds[1:]
+            agg = aggregate_groups(q, b, e, bounds)
+        else:
+            at = np.searchsorted(kept[k + 1], bounds).astype(np.intp)  # boundaries among the finer groups
+            lo, hi = at[:-1], at[1:]
+            agg = aggregate_groups(*below, at)
+        below = agg
+        levels.append((bounds, np.ascontiguousarray(lo), np.ascontiguousarray(hi)))
+        aggs.append(agg)
+    levels.reverse()
+    aggs.reverse()
+    return levels, aggs
