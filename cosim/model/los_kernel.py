@@ -73,3 +73,107 @@ def min_clearance_segments(heights, x0, y0, dx, dy, a, b):
     for m in range(a.shape[0]):
         out[m] = segment_min_clearance(heights, x0, y0, dx, dy, a[m, 0], a[m, 1], a[m, 2], b[m, 0], b[m, 1], b[m, 2])
     return out
+
+
+@njit(cache=True)
+def block_max(heights, block):
+    """The highest node of every block of ``block`` x ``block`` cells: (ceil((ny - 1) / block),
+    ceil((nx - 1) / block)); block (J, I) covers the cells of rows J block .. (J + 1) block - 1
+    and columns I block .. (I + 1) block - 1, so it bounds the bilinear surface there."""
+    ny, nx = heights.shape
+    by = (ny - 2) // block + 1
+    bx = (nx - 2) // block + 1
+    out = np.full((by, bx), -np.inf)
+    for j in range(ny):
+        for i in range(nx):
+            h = heights[j, i]
+            # a node is a corner of the cells on both sides of it
+            for J in (max(j - 1, 0) // block, min(j, ny - 2) // block):
+                for I in (max(i - 1, 0) // block, min(i, nx - 2) // block):
+                    if h > out[J, I]:
+                        out[J, I] = h
+    return out
+
+
+@njit(cache=True)
+def highest_under(blocks, block, x0, y0, dx, dy, nx, ny, xa, ya, xb, yb):
+    """An upper bound [m] of the surface over the box [xa, xb] x [ya, yb] [m] (inside the grid)
+    from ``block_max``."""
+    I0 = min(max(int(math.floor((xa - x0) / dx)), 0), nx - 2) // block
+    I1 = min(max(int(math.floor((xb - x0) / dx)), 0), nx - 2) // block
+    J0 = min(max(int(math.floor((ya - y0) / dy)), 0), ny - 2) // block
+    J1 = min(max(int(math.floor((yb - y0) / dy)), 0), ny - 2) // block
+    top = -np.inf
+    for J in range(J0, J1 + 1):
+        for I in range(I0, I1 + 1):
+            if blocks[J, I] > top:
+                top = blocks[J, I]
+    return top
+
+
+@njit(cache=True)
+def segment_visible(heights, x0, y0, dx, dy, ax, ay, az, bx, by, bz, tolerance):
+    """``segment_min_clearance(...) >= -tolerance`` without its buffer and sort, stopping
+    at the first occluded piece: the grid-line crossings of x and of y are merged in
+    order as they are generated (the same cuts, cells and closed-form minima, so the
+    same decision); False if an end is outside the grid."""
+    ny, nx = heights.shape
+    xmax = x0 + (nx - 1) * dx
+    ymax = y0 + (ny - 1) * dy
+    if not (x0 <= ax <= xmax and y0 <= ay <= ymax and x0 <= bx <= xmax and y0 <= by <= ymax):
+        return False
+    gax, gay = (ax - x0) / dx, (ay - y0) / dy
+    gbx, gby = (bx - x0) / dx, (by - y0) / dy
+    qx, qy = gbx - gax, gby - gay
+    nxc = int(abs(math.floor(gbx) - math.floor(gax)))
+    nyc = int(abs(math.floor(gby) - math.floor(gay)))
+    dz = bz - az
+    tx, kx = _next_cut(gax, gbx, qx, nxc, 1)
+    ty, ky = _next_cut(gay, gby, qy, nyc, 1)
+    t0 = 0.0
+    while True:
+        if tx <= ty:
+            t1 = tx
+        else:
+            t1 = ty
+        last = t1 > 1.0
+        if last:
+            t1 = 1.0
+        tm = 0.5 * (t0 + t1)
+        i = min(max(int(math.floor(gax + qx * tm)), 0), nx - 2)
+        j = min(max(int(math.floor(gay + qy * tm)), 0), ny - 2)
+        A = heights[j, i]
+        B = heights[j, i + 1] - A
+        C = heights[j + 1, i] - A
+        D = heights[j + 1, i + 1] - heights[j, i + 1] - heights[j + 1, i] + A
+        px, py = gax - i, gay - j
+        c0 = az - (A + B * px + C * py + D * px * py)
+        c1 = dz - (B * qx + C * qy + D * (px * qy + py * qx))
+        c2 = -D * qx * qy
+        f = min(c0 + c1 * t0 + c2 * t0 * t0, c0 + c1 * t1 + c2 * t1 * t1)
+        if c2 > 0:
+            tv = -c1 / (2 * c2)
+            if t0 < tv < t1:
+                f = min(f, c0 + c1 * tv + c2 * tv * tv)
+        if f < -tolerance:
+            return False
+        if last:
+            return True
+        if tx <= ty:
+            tx, kx = _next_cut(gax, gbx, qx, nxc, kx + 1)
+        else:
+            ty, ky = _next_cut(gay, gby, qy, nyc, ky + 1)
+        t0 = t1
+
+
+@njit(cache=True)
+def _next_cut(ga, gb, q, count, k):
+    """The k-th (or the next after it) grid-line crossing of one axis strictly inside (0, 1),
+    as ``segment_min_clearance`` computes it, and its k; (2.0, k) when there is none."""
+    while k <= count:
+        line = math.floor(ga) + k if gb > ga else math.ceil(ga) - k
+        t = (line - ga) / q
+        if 0.0 < t < 1.0:
+            return t, k
+        k += 1
+    return 2.0, k

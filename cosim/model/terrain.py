@@ -16,10 +16,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .los_kernel import min_clearance_segments
+from .los_kernel import block_max, min_clearance_segments
 
 #: Depth [m] below the surface a sight line may reach before it counts as occluded (round-off only).
 LOS_TOLERANCE = 1e-6
+#: cells per side of the blocks of ``Terrain.blocks`` (the compiled checks skip pieces above them)
+BLOCK = 4
 
 
 @dataclass(frozen=True, eq=False)
@@ -81,6 +83,12 @@ class Terrain:
         sx = np.abs(np.diff(h, axis=1)).max() / self.dx
         sy = np.abs(np.diff(h, axis=0)).max() / self.dy
         return float(np.hypot(sx, sy))
+
+    @functools.cached_property
+    def blocks(self) -> np.ndarray:
+        """The highest node [m] of every block of ``BLOCK`` x ``BLOCK`` cells
+        (``los_kernel.block_max``): an upper bound of the surface over the block."""
+        return block_max(self.heights, BLOCK)
 
     def contains(self, x, y) -> np.ndarray:
         """True where (x, y) [m] lies inside the covered area."""

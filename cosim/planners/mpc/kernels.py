@@ -15,6 +15,7 @@ from numba import njit
 from ...model.exact_checks import KEPT, certify_clearance, certify_separation
 from ...model.exact_checks import height as _height
 from ...model.exact_checks import position as _position
+from ...model.los_kernel import highest_under
 
 
 @njit(cache=True)
@@ -153,48 +154,71 @@ def pieces_clear_of_terrain(starts, controls, dt, n, heights, x0, y0, dx, dy, ma
     terrain_margin is decided by ``exact_checks.certify_clearance`` (to 1e-6 m); outside
     the DEM fails.
     """
-    M = starts.shape[0]
-    out = np.ones(M, dtype=np.bool_)
+    out = np.ones(starts.shape[0], dtype=np.bool_)
+    for k in range(starts.shape[0]):
+        out[k] = piece_clear_of_terrain(starts[k], controls[k], dt, n, heights, x0, y0, dx, dy, max_slope,
+                                        terrain_margin)
+    return out
+
+
+@njit(cache=True)
+def piece_clear_of_terrain(start, control, dt, n, heights, x0, y0, dx, dy, max_slope, terrain_margin):
+    """``pieces_clear_of_terrain`` of one piece (start (4,), control (3,))."""
     step_t = dt / n
     stride = 8
-    for k in range(M):
-        x, y, z, h = starts[k, 0], starts[k, 1], starts[k, 2], starts[k, 3]
-        v, w, u = controls[k, 0], controls[k, 1], controls[k, 2]
-        rate = abs(u) + max_slope * abs(v)
-        margin = rate * (dt / n) / 2
-        # every stride-th sample first: a failure there fails the piece; clearing the
-        # margin by a further rate * stride * tau / 2 at all of them passes it (Lipschitz)
-        sure = True
-        failed = False
-        i = 0
-        while True:
-            t = dt if i == n else i * step_t
-            px, py, pz = _position(x, y, z, h, v, w, u, t)
-            clearance = pz - _height(heights, x0, y0, dx, dy, px, py) - terrain_margin
-            if not clearance > margin:
-                failed = True
-                sure = False
-                break
-            if not clearance > margin + rate * stride * (dt / n) / 2:
-                sure = False
-            if i == n:
-                break
-            i = min(i + stride, n)
-        if sure:
-            continue
-        if failed and not clearance > 0:  # a sample breaks (4): no refinement can save it
-            out[k] = False
-            continue
-        for i in range(n + 1):
-            t = dt if i == n else i * step_t
-            px, py, pz = _position(x, y, z, h, v, w, u, t)
-            clearance = pz - _height(heights, x0, y0, dx, dy, px, py) - terrain_margin
-            if not clearance > margin:
-                # within the sampling margin but above s_m: decided by refinement
-                out[k] = clearance > 0 and certify_clearance(starts[k], controls[k], dt, n, heights, x0, y0, dx, dy,
-                                                             max_slope, terrain_margin) == KEPT
-                break
-    return out
+    x, y, z, h = start[0], start[1], start[2], start[3]
+    v, w, u = control[0], control[1], control[2]
+    rate = abs(u) + max_slope * abs(v)
+    margin = rate * (dt / n) / 2
+    # every stride-th sample first: a failure there fails the piece; clearing the
+    # margin by a further rate * stride * tau / 2 at all of them passes it (Lipschitz)
+    sure = True
+    failed = False
+    i = 0
+    while True:
+        t = dt if i == n else i * step_t
+        px, py, pz = _position(x, y, z, h, v, w, u, t)
+        clearance = pz - _height(heights, x0, y0, dx, dy, px, py) - terrain_margin
+        if not clearance > margin:
+            failed = True
+            sure = False
+            break
+        if not clearance > margin + rate * stride * (dt / n) / 2:
+            sure = False
+        if i == n:
+            break
+        i = min(i + stride, n)
+    if sure:
+        return True
+    if failed and not clearance > 0:  # a sample breaks (4): no refinement can save it
+        return False
+    for i in range(n + 1):
+        t = dt if i == n else i * step_t
+        px, py, pz = _position(x, y, z, h, v, w, u, t)
+        clearance = pz - _height(heights, x0, y0, dx, dy, px, py) - terrain_margin
+        if not clearance > margin:
+            # within the sampling margin but above s_m: decided by refinement
+            return clearance > 0 and certify_clearance(start, control, dt, n, heights, x0, y0, dx, dy, max_slope,
+                                                       terrain_margin) == KEPT
+    return True
+
+
+@njit(cache=True)
+def piece_clear_fast(start, control, dt, n, heights, blocks, block, x0, y0, dx, dy, max_slope, terrain_margin):
+    """``piece_clear_of_terrain`` with a shortcut: a piece whose lowest altitude is above the
+    highest node under the box it can reach (|v| dt around its start; ``Terrain.blocks``)
+    by more than the sampling margin passes every sample of that check, so it is accepted
+    without them (the same decision)."""
+    ny, nx = heights.shape
+    v, u = control[0], control[2]
+    r = abs(v) * dt + 1e-9
+    x, y, z = start[0], start[1], start[2]
+    if x - r >= x0 and x + r <= x0 + (nx - 1) * dx and y - r >= y0 and y + r <= y0 + (ny - 1) * dy:
+        top = highest_under(blocks, block, x0, y0, dx, dy, nx, ny, x - r, y - r, x + r, y + r)
+        margin = (abs(u) + max_slope * abs(v)) * (dt / n) / 2
+        if min(z, z + u * dt) - top - terrain_margin > margin + 1e-9:
+            return True
+    return piece_clear_of_terrain(start, control, dt, n, heights, x0, y0, dx, dy, max_slope, terrain_margin)
 
 
 @njit(cache=True)
@@ -303,38 +327,43 @@ def reachable_qos(x, y, z, heading, delays, targets, v_max, omega_max, u_max, z_
     F, H = targets.shape[0], targets.shape[1]
     out = np.empty((M, F, H))
     for f in range(F):
-        d = delays[f]
-        radius = v_max * d
-        half = omega_max * d
-        wide = half >= np.pi / 2
         for m in range(M):
-            z_hi = min(z_max, z[m] + u_max * d)
-            z_lo = max(z_min, z[m] - u_max * d)
             for h in range(H):
-                dx = targets[f, h, 0] - x[m]
-                dy = targets[f, h, 1] - y[m]
-                rho = np.hypot(dx, dy)
-                off = abs(np.arctan2(dy, dx) - heading[m]) % (2 * np.pi)
-                if off > np.pi:
-                    off = 2 * np.pi - off
-                if wide or off <= half:
-                    near = max(rho - radius, 0.0)
-                else:
-                    near = np.inf
-                    for sign in (1.0, -1.0):
-                        ux = np.cos(heading[m] + sign * half)
-                        uy = np.sin(heading[m] + sign * half)
-                        along = min(max(dx * ux + dy * uy, 0.0), radius)
-                        e = np.hypot(dx - along * ux, dy - along * uy)
-                        if e < near:
-                            near = e
-                tz = targets[f, h, 2]
-                if near <= (z_hi - tz) * tan_half:
-                    dmin = np.hypot(near, max(z_lo - tz, 0.0))
-                    out[m, f, h] = 1.0 / max(dmin, closest, 1e-9)
-                else:
-                    out[m, f, h] = -c
+                out[m, f, h] = reachable_one(x[m], y[m], z[m], heading[m], delays[f], targets[f, h, 0],
+                                             targets[f, h, 1], targets[f, h, 2], v_max, omega_max, u_max, z_min,
+                                             z_max, tan_half, c, closest)
     return out
+
+
+@njit(cache=True)
+def reachable_one(x, y, z, heading, d, tx, ty, tz, v_max, omega_max, u_max, z_min, z_max, tan_half, c, closest):
+    """``reachable_qos`` of one state towards one target ``d`` [s] later."""
+    radius = v_max * d
+    half = omega_max * d
+    wide = half >= np.pi / 2
+    z_hi = min(z_max, z + u_max * d)
+    z_lo = max(z_min, z - u_max * d)
+    dx = tx - x
+    dy = ty - y
+    rho = np.hypot(dx, dy)
+    off = abs(np.arctan2(dy, dx) - heading) % (2 * np.pi)
+    if off > np.pi:
+        off = 2 * np.pi - off
+    if wide or off <= half:
+        near = max(rho - radius, 0.0)
+    else:
+        near = np.inf
+        for sign in (1.0, -1.0):
+            ux = np.cos(heading + sign * half)
+            uy = np.sin(heading + sign * half)
+            along = min(max(dx * ux + dy * uy, 0.0), radius)
+            e = np.hypot(dx - along * ux, dy - along * uy)
+            if e < near:
+                near = e
+    if near <= (z_hi - tz) * tan_half:
+        dmin = np.hypot(near, max(z_lo - tz, 0.0))
+        return 1.0 / max(dmin, closest, 1e-9)
+    return -c
 
 
 @njit(cache=True)
@@ -345,16 +374,23 @@ def terminal_cost(x, y, z, tau, ends, w, v_max, u_max, z_max, tan_half):
     footprint radius), the radius max(0, min(z_max, z + u_max tau) - ends[h, 2]) tan(alpha/2)
     (no completion gets closer or higher).  ``w`` (H,) [1/m, objective units]: 0 for the
     hypotheses of vehicles another UAV owns.  (n,)."""
-    n = x.shape[0]
-    out = np.zeros(n)
+    out = np.zeros(x.shape[0])
+    for k in range(x.shape[0]):
+        out[k] = terminal_one(x[k], y[k], z[k], tau, ends, w, v_max, u_max, z_max, tan_half)
+    return out
+
+
+@njit(cache=True)
+def terminal_one(x, y, z, tau, ends, w, v_max, u_max, z_max, tan_half):
+    """``terminal_cost`` of one node."""
+    out = 0.0
     reach = v_max * tau
     for h in range(ends.shape[0]):
         if w[h] == 0.0:
             continue
         ex, ey, ez = ends[h, 0], ends[h, 1], ends[h, 2]
-        for k in range(n):
-            radius = max(0.0, min(z_max, z[k] + u_max * tau) - ez) * tan_half
-            e = np.hypot(x[k] - ex, y[k] - ey) - reach - radius
-            if e > 0.0:
-                out[k] += w[h] * e
+        radius = max(0.0, min(z_max, z + u_max * tau) - ez) * tan_half
+        e = np.hypot(x - ex, y - ey) - reach - radius
+        if e > 0.0:
+            out += w[h] * e
     return out

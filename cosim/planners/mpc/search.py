@@ -295,6 +295,18 @@ class NodeBound:
         self.times = np.asarray(sample_times, dtype=float)
         self.others = tuple(i for i in range(len(others.trees)) if i != m)
 
+    def bound_terms(self) -> tuple:
+        """What the compiled tree kernel (``grow.grow_level``) needs to apply this filter:
+        the other UAVs' free terms (neutral without others), the floor, the sample times
+        and weights."""
+        s = self.search
+        S, H = s.targets.positions.shape[:2]
+        if self.others:
+            free = s._free_terms(self.others)
+        else:
+            free = (np.full((S, H), -np.inf), np.zeros(H), 0.0, np.full(len(s.targets.starts), np.inf), 0.0)
+        return (*free, self.floor, self.times, np.asarray(s.w, dtype=float))
+
     def __call__(self, k: int, qos: np.ndarray, cost: np.ndarray, ends: UavState, path=None) -> np.ndarray:
         s = self.search
         qos = optimistic_qos(qos, ends, self.times, s.targets, s.problem)

@@ -19,6 +19,8 @@ from ...model.terrain import Terrain
 from ...model.uav import Control, UavState, altitude_ok, step
 from ...model.visibility import in_cone, lift_to_surface
 from ..base import Observation, PlanningProblem, SearchTooLarge
+from ...model.terrain import BLOCK, LOS_TOLERANCE
+from .grow import grow_level
 from .kernels import pieces_clear_of_terrain, terminal_cost
 
 
@@ -67,6 +69,14 @@ class Targets:
     @property
     def count(self) -> int:
         return len(self.weights)
+
+    def lifted(self, terrain: Terrain) -> np.ndarray:
+        """Every hypothesis' sight-line end point at every sample (S, H, 3) [m] (cached):
+        ``visibility.lift_to_surface`` of ``positions``."""
+        if "lifted" not in self._samples:
+            flat = np.ascontiguousarray(self.positions, dtype=float).reshape(-1, 3)
+            self._samples["lifted"] = np.ascontiguousarray(lift_to_surface(flat, terrain).reshape(self.positions.shape))
+        return self._samples["lifted"]
 
     def sample(self, s: int, terrain: Terrain) -> "TargetSample":
         """The distinct targets of sample s and their sight-line end points (cached)."""
@@ -228,7 +238,8 @@ class TreeBuilder:
     def __init__(self, start: UavState, controls: Control, problem: PlanningProblem, terrain: Terrain,
                  targets: Targets, n_sub: int) -> None:
         self.controls, self.problem, self.terrain, self.targets, self.n_sub = controls, problem, terrain, targets, n_sub
-        self.ends = UavState(*(np.atleast_1d(a).astype(float) for a in (start.x, start.y, start.z, start.heading)))
+        self.ends4 = np.column_stack([np.atleast_1d(a).astype(float) for a in (start.x, start.y, start.z,
+                                                                              start.heading)])
         self.qos = np.zeros((1, 0, targets.count))
         self.effort = np.zeros(1)
         self.path = np.zeros((1, 0), dtype=np.intp)
@@ -241,6 +252,11 @@ class TreeBuilder:
     def level(self) -> int:
         return self.path.shape[1]
 
+    @property
+    def ends(self) -> UavState:
+        """The frontier nodes' end states."""
+        return _state(self.ends4)
+
     def expand(self, node_filter: NodeFilter | None = None) -> None:
         """Add the next level: every input of set (8) from every frontier node, keeping
         the children whose piece keeps (2) and (4) and, when given, that
@@ -248,66 +264,70 @@ class TreeBuilder:
         children's QoS at the samples so far, their ``cost`` so far: gamma effort plus
         the terminal term's lower bound (``terminal_bound``), end states, input indices).
         With a filter, (4) is checked on the children it keeps only (``pruned_terrain``
-        then counts those)."""
+        then counts those).  A filter with ``bound_terms`` (``search.NodeBound``) is
+        evaluated inside the compiled kernel."""
         b = len(self.controls.v)
         ps = self.problem.planner
-        need = len(self.ends.x) * b * ((self.level + 1) * ps.samples_per_step * max(self.targets.count, 1) + 16) * 8
+        n = len(self.ends4)
+        need = n * b * ((self.level + 1) * ps.samples_per_step * max(self.targets.count, 1) + 16) * 8
         if need > ps.max_memory * 1e9:
-            raise SearchTooLarge(f"level {self.level + 1} of a UAV's search tree would hold up to {len(self.ends.x) * b:,} "
+            raise SearchTooLarge(f"level {self.level + 1} of a UAV's search tree would hold up to {n * b:,} "
                                  f"nodes, {need / 1e9:.1f} GB, above planner.max_memory = {ps.max_memory:g} GB: "
                                  f"lower planner.N or the levels, or use planner.mode = \"bounded\"")
         per_chunk = max(1, CHILDREN_PER_CHUNK // b)  # bounded memory: children in chunks of parents
-        parts = [self._children(np.arange(lo, min(lo + per_chunk, len(self.ends.x))), node_filter)
-                 for lo in range(0, len(self.ends.x), per_chunk)]
-        src, ends = (UavState(*(np.concatenate([getattr(part[i], f) for part in parts])
-                                for f in ("x", "y", "z", "heading"))) for i in (0, 2))
-        ctl = Control(*(np.concatenate([getattr(part[1], f) for part in parts]) for f in ("v", "omega", "u")))
-        rows, qos, effort, path = (np.concatenate([part[i] for part in parts]) for i in range(3, 7))
+        parts = [self._children(np.arange(lo, min(lo + per_chunk, n)), node_filter) for lo in range(0, n, per_chunk)]
+        src, inputs, ends, rows, qos, effort, path = (np.concatenate([part[i] for part in parts]) if len(parts) > 1
+                                                      else parts[0][i] for i in range(7))
         self.nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
-        self.level_starts.append(np.column_stack([src.x, src.y, src.z, src.heading]))
-        self.level_controls.append(np.column_stack([ctl.v, ctl.omega, ctl.u]))
-        self.ends, self.qos, self.effort, self.path = ends, qos, effort, path
+        self.level_starts.append(src)
+        self.level_controls.append(inputs)
+        self.ends4, self.qos, self.effort, self.path = ends, qos, effort, path
 
     def _children(self, parents: np.ndarray, node_filter: NodeFilter | None):
-        """The surviving children of some frontier nodes: their piece start states,
-        inputs, end states, parent rows, QoS so far, effort so far, input indices."""
+        """The surviving children of some frontier nodes (``grow.grow_level``, compiled):
+        their piece start states (C, 4), inputs (C, 3), end states (C, 4), parent rows, QoS
+        so far, effort so far, input indices.  Any filter without ``bound_terms`` is applied
+        to the children that keep (2), and (4) checked on those it keeps."""
         sc, terrain, targets = self.problem, self.terrain, self.targets
-        h, sps = sc.planner.h, sc.planner.samples_per_step
+        ps, lim = sc.planner, sc.limits
         k = self.level
-        b = len(self.controls.v)
-        rep = np.repeat(parents, b)
-        ctl_idx = np.tile(np.arange(b), len(parents))
-        src = self.ends[rep]
-        ctl = self.controls[ctl_idx]
-        ends = step(src, ctl, h)
-        alt = altitude_ok(ends, sc.constraints)
-        self.expanded += len(rep)
-        self.pruned_altitude += int((~alt).sum())
-        keep = np.flatnonzero(alt)
-        if node_filter is None:  # (4) first: every survivor's QoS is needed
-            keep = keep[self._clear_of_terrain(src[keep], ctl[keep])]
-        src, ctl, ends = src[keep], ctl[keep], ends[keep]
-        q = np.empty((len(keep), sps, targets.count))
-        for s, off in enumerate(h * np.arange(1, sps + 1) / sps):
-            pos = step(src, ctl, off).position() if s < sps - 1 else ends.position()
-            q[:, s] = node_qos(pos, targets.sample(k * sps + s, terrain), terrain, sc.cone_angle, sc.objective.c,
-                               sc.line_of_sight)
-        rows = rep[keep]
-        qos = np.concatenate([self.qos[rows], q], axis=1)
-        effort = self.effort[rows] + h * ctl.effort()
-        path = np.concatenate([self.path[rows], ctl_idx[keep, None]], axis=1)
-        if node_filter is not None and len(keep):
-            # the bound first, (4) on the nodes it keeps: the same survivors, fewer checks
+        S, H = len(targets.positions), targets.count
+        terms = getattr(node_filter, "bound_terms", None)
+        if terms is not None:
+            q_free, b_free, e_free, alone, own_free, floor, times, w = terms()
+            mode = 1
+        else:
+            q_free, b_free, e_free = np.full((S, H), -np.inf), np.zeros(H), 0.0
+            alone, own_free, floor, times, w = np.full(len(targets.starts), np.inf), 0.0, -np.inf, np.zeros(S), np.zeros(S)
+            mode = 0 if node_filter is None else 2
+        terminal = targets.terminal if targets.terminal is not None else np.zeros(0)
+        ctl = np.column_stack([self.controls.v, self.controls.omega, self.controls.u])
+        src, inputs, ends, rows, qos, effort, path, expanded, n_alt, n_ter, n_bnd = grow_level(
+            self.ends4, self.qos, self.effort, self.path, np.ascontiguousarray(parents, dtype=np.intp), ctl,
+            np.asarray(self.controls.effort(), dtype=float), k, ps.h, ps.samples_per_step,
+            np.ascontiguousarray(targets.positions, dtype=float),
+            targets.lifted(terrain), float(np.tan(sc.cone_angle / 2)), sc.objective.c, sc.line_of_sight,
+            LOS_TOLERANCE, terrain.heights, terrain.blocks, BLOCK, float(terrain.x0), float(terrain.y0), float(terrain.dx),
+            float(terrain.dy), terrain.max_slope, self.n_sub, sc.constraints.terrain_margin, sc.constraints.z_min,
+            sc.constraints.z_max, mode, floor, np.asarray(times, dtype=float), q_free, b_free, float(e_free),
+            np.asarray(alone, dtype=float), float(own_free), np.asarray(w, dtype=float), targets.starts.astype(np.intp),
+            targets.weights.astype(float), sc.objective.aggregation == "worst", sc.objective.beta,
+            sc.objective.gamma, terminal, (ps.N - (k + 1)) * ps.h, lim.v_max, lim.omega_max, lim.u_max,
+            targets.closest)
+        self.expanded += int(expanded)
+        self.pruned_altitude += int(n_alt)
+        self.pruned_terrain += int(n_ter)
+        self.pruned_bound += int(n_bnd)
+        if mode == 2 and len(rows):
             cost = sc.objective.gamma * effort
-            terminal = self.terminal_bound(ends, k + 1)
-            if terminal is not None:
-                cost = cost + terminal
-            alive = np.flatnonzero(node_filter(k, qos, cost, ends, path))
-            self.pruned_bound += len(keep) - len(alive)
-            alive = alive[self._clear_of_terrain(src[alive], ctl[alive])]
-            src, ctl, ends, rows = src[alive], ctl[alive], ends[alive], rows[alive]
-            qos, effort, path = qos[alive], effort[alive], path[alive]
-        return src, ctl, ends, rows, qos, effort, path
+            terminal_lb = self.terminal_bound(_state(ends), k + 1)
+            if terminal_lb is not None:
+                cost = cost + terminal_lb
+            alive = np.flatnonzero(node_filter(k, qos, cost, _state(ends), path))
+            self.pruned_bound += len(rows) - len(alive)
+            alive = alive[self._clear_of_terrain(_state(src[alive]), _control(inputs[alive]))]
+            src, inputs, ends, rows, qos, effort, path = (a[alive] for a in (src, inputs, ends, rows, qos, effort, path))
+        return src, inputs, ends, rows, qos, effort, path
 
     def _clear_of_terrain(self, src: UavState, ctl: Control) -> np.ndarray:
         """(4) along each piece (compiled continuous check); counts the cut ones."""
@@ -342,6 +362,16 @@ class TreeBuilder:
         tau = 0.0 if hovering else (sc.planner.N - level) * sc.planner.h
         return terminal_cost(ends.x, ends.y, ends.z, tau, np.ascontiguousarray(self.targets.positions[-1]), t,
                              sc.limits.v_max, sc.limits.u_max, sc.constraints.z_max, float(np.tan(sc.cone_angle / 2)))
+
+
+def _state(a: np.ndarray) -> UavState:
+    """(n, 4) rows x, y, z, heading as a UavState."""
+    return UavState(a[:, 0], a[:, 1], a[:, 2], a[:, 3])
+
+
+def _control(a: np.ndarray) -> Control:
+    """(n, 3) rows v, omega, u as a Control."""
+    return Control(a[:, 0], a[:, 1], a[:, 2])
 
 
 def reachable_qos_bound(states: UavState, delays: np.ndarray, targets: np.ndarray, v_max: float,

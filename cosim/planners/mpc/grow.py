@@ -1,0 +1,182 @@
+"""One level of a UAV's tree, compiled (numba): ``TreeBuilder.expand``'s inner loop.
+
+For every frontier node and every input of set (8): the piece's end state, (2) at its
+end, the QoS towards every hypothesis at the piece's samples (cone (5), line of sight
+over the DEM, 1/d or -c), its effort, and, with a floor, the node bound of
+``search.NodeBound`` (exact QoS so far, the reachable-set bound at later samples, cost
+so far with the terminal term's lower bound, the other UAVs through their free terms);
+(4) last, on the children the bound keeps (first, without a floor).  The same
+formulas in the same order as the numpy definitions (``uav.step``, ``visibility.in_cone``,
+``Terrain.line_of_sight``, ``objective.qos``, ``kernels``), so the same children survive
+with the same values; the tests compare both.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, types
+from numba.typed import Dict
+
+from ...model.exact_checks import position
+from ...model.los_kernel import segment_visible
+from .kernels import bound_one, piece_clear_fast, reachable_one, terminal_one
+
+#: a node's state (x, y, z, heading) as a dictionary key
+_STATE = types.UniTuple(types.float64, 4)
+
+
+@njit(cache=True)
+def node_qos_one(ox, oy, oz, tx, ty, tz, lx, ly, lz, tan_half, c, los, heights, blocks, block, x0, y0, dx, dy,
+                 tolerance):
+    """Lc of an observer towards one target (lifted end point l for the sight line)."""
+    horizontal = np.hypot(ox - tx, oy - ty)
+    if not horizontal <= (oz - tz) * tan_half:
+        return -c
+    if los and not segment_visible(heights, x0, y0, dx, dy, ox, oy, oz, lx, ly, lz, tolerance):
+        return -c
+    d = np.sqrt((ox - tx) * (ox - tx) + (oy - ty) * (oy - ty) + (oz - tz) * (oz - tz))
+    return 1.0 / max(d, 1e-9)
+
+
+@njit(cache=True)
+def grow_level(ends, qos, effort, path, parents, controls, ctl_effort, level, h, sps, targets, lifted, tan_half, c,
+               los, los_tolerance, heights, blocks, block, x0, y0, dx, dy, max_slope, n_sub, terrain_margin, z_min, z_max,
+               mode, floor, times, q_free, b_free, e_free, alone, own_free, w, starts, hyp_weights, worst, beta,
+               gamma, terminal, tau, v_max, omega_max, u_max, closest):
+    """The surviving children of frontier rows ``parents``.
+
+    ends (n, 4) end states (x, y, z, heading); qos (n, P, H) QoS at the P = level sps
+    samples so far; effort (n,); path (n, level) input indices; controls (b, 3) set (8)
+    (v, omega, u) with ctl_effort (b,); targets, lifted (S, H, 3) hypothesis positions and
+    sight-line end points; terminal (H,) this UAV's terminal weights (empty: none), tau
+    [s] the horizon left after this level.  ``mode`` 0: (2), (4), then QoS; 1: (2), QoS,
+    the node bound >= floor, then (4); 2: (2) and QoS only ((4) is left to the caller,
+    after its own filter).
+
+    Returns piece starts (C, 4), inputs (C, 3), ends (C, 4), parent rows (C,), QoS
+    (C, P + sps, H), effort (C,), paths (C, level + 1) and the counts expanded,
+    cut by (2), cut by (4), cut by the bound.
+    """
+    b = controls.shape[0]
+    P, H = qos.shape[1], qos.shape[2]
+    S = targets.shape[0]
+    M = parents.shape[0] * b
+    out_src = np.empty((M, 4))
+    out_ctl = np.empty((M, 3))
+    out_end = np.empty((M, 4))
+    out_rows = np.empty(M, dtype=np.intp)
+    out_q = np.empty((M, P + sps, H))
+    out_e = np.empty(M)
+    out_path = np.empty((M, level + 1), dtype=np.intp)
+    q_opt = np.empty((1, S, H))
+    b_opt = np.empty((1, H))
+    e_opt = np.empty(1)
+    V = np.empty(H)
+    G = np.empty(H)
+    piece_src = np.empty((1, 4))
+    piece_ctl = np.empty((1, 3))
+    q_none = np.full((S, H), -np.inf)
+    b_none = np.zeros(H)
+    start_t = times[P + sps - 1] if P + sps > 0 else 0.0
+    # parents in the same state (climbs in another order) have the same children but for
+    # their paths and efforts: their pieces' (4) and QoS are computed once
+    seen = Dict.empty(key_type=_STATE, value_type=types.int64)
+    slot = np.empty(parents.shape[0], dtype=np.intp)
+    for pi in range(parents.shape[0]):
+        r = parents[pi]
+        key = (ends[r, 0], ends[r, 1], ends[r, 2], ends[r, 3])
+        if key in seen:
+            slot[pi] = seen[key]
+        else:
+            slot[pi] = len(seen)
+            seen[key] = len(seen)
+    known_q = np.zeros((len(seen), b), dtype=np.bool_)
+    cache_q = np.empty((len(seen), b, sps, H))
+    clear = np.full((len(seen), b), -1, dtype=np.int8)  # (4): -1 not checked yet, 0 broken, 1 kept
+    n_alt = 0
+    n_ter = 0
+    n_bnd = 0
+    C = 0
+    for pi in range(parents.shape[0]):
+        r = parents[pi]
+        sl = slot[pi]
+        x, y, z, hd = ends[r, 0], ends[r, 1], ends[r, 2], ends[r, 3]
+        for k in range(b):
+            v, om, u = controls[k, 0], controls[k, 1], controls[k, 2]
+            ex, ey, ez = position(x, y, z, hd, v, om, u, h)
+            eh = hd + om * h
+            if not (ez >= z_min - 1e-9 and ez <= z_max + 1e-9):
+                n_alt += 1
+                continue
+            piece_src[0, 0], piece_src[0, 1], piece_src[0, 2], piece_src[0, 3] = x, y, z, hd
+            piece_ctl[0, 0], piece_ctl[0, 1], piece_ctl[0, 2] = v, om, u
+            if mode == 0:
+                if clear[sl, k] < 0:
+                    clear[sl, k] = piece_clear_fast(piece_src[0], piece_ctl[0], h, n_sub, heights, blocks, block, x0,
+                                                    y0, dx, dy, max_slope, terrain_margin)
+                if clear[sl, k] == 0:
+                    n_ter += 1
+                    continue
+            # QoS at this piece's samples
+            if not known_q[sl, k]:
+                for s in range(sps):
+                    if s < sps - 1:
+                        px, py, pz = position(x, y, z, hd, v, om, u, h * (s + 1) / sps)
+                    else:
+                        px, py, pz = ex, ey, ez
+                    g = level * sps + s
+                    for j in range(H):
+                        cache_q[sl, k, s, j] = node_qos_one(px, py, pz, targets[g, j, 0], targets[g, j, 1],
+                                                            targets[g, j, 2], lifted[g, j, 0], lifted[g, j, 1],
+                                                            lifted[g, j, 2], tan_half, c, los, heights, blocks,
+                                                            block, x0, y0, dx, dy, los_tolerance)
+                known_q[sl, k] = True
+            for s in range(sps):
+                for j in range(H):
+                    out_q[C, P + s, j] = cache_q[sl, k, s, j]
+            for s in range(P):
+                for j in range(H):
+                    out_q[C, s, j] = qos[r, s, j]
+            eff = effort[r] + h * ctl_effort[k]
+            if mode == 1:
+                cost = gamma * eff
+                if terminal.shape[0]:
+                    cost = cost + terminal_one(ex, ey, ez, tau, targets[S - 1], terminal, v_max, u_max, z_max,
+                                               tan_half)
+                done = P + sps
+                for s in range(S):
+                    for j in range(H):
+                        if s < done:
+                            q_opt[0, s, j] = out_q[C, s, j]
+                        else:
+                            q_opt[0, s, j] = reachable_one(ex, ey, ez, eh, times[s] - start_t, targets[s, j, 0],
+                                                           targets[s, j, 1], targets[s, j, 2], v_max, omega_max, u_max,
+                                                           z_min, z_max, tan_half, c, closest)
+                for j in range(H):
+                    acc = 0.0
+                    for s in range(S):
+                        acc += q_opt[0, s, j] * w[s]
+                    b_opt[0, j] = acc
+                e_opt[0] = cost
+                bound = bound_one(q_none, b_none, 0.0, q_free, b_free, e_free, alone, own_free, q_opt, b_opt, e_opt, 0,
+                                  w, starts, hyp_weights, worst, beta, 1.0, c, V, G)
+                if not bound >= floor:
+                    n_bnd += 1
+                    continue
+                if clear[sl, k] < 0:
+                    clear[sl, k] = piece_clear_fast(piece_src[0], piece_ctl[0], h, n_sub, heights, blocks, block, x0,
+                                                    y0, dx, dy, max_slope, terrain_margin)
+                if clear[sl, k] == 0:
+                    n_ter += 1
+                    continue
+            out_src[C, 0], out_src[C, 1], out_src[C, 2], out_src[C, 3] = x, y, z, hd
+            out_ctl[C, 0], out_ctl[C, 1], out_ctl[C, 2] = v, om, u
+            out_end[C, 0], out_end[C, 1], out_end[C, 2], out_end[C, 3] = ex, ey, ez, eh
+            out_rows[C] = r
+            out_e[C] = eff
+            for i in range(level):
+                out_path[C, i] = path[r, i]
+            out_path[C, level] = k
+            C += 1
+    return (out_src[:C], out_ctl[:C], out_end[:C], out_rows[:C], out_q[:C], out_e[:C], out_path[:C],
+            M, n_alt, n_ter, n_bnd)
