@@ -123,3 +123,55 @@ def search_values_reference(search, assignment: list, m: int, cands: np.ndarray)
         value = np.minimum(value, other)
     return value
 
+
+
+def numpy_tree_builder():
+    """``TreeBuilder`` with its level grown by the plain numpy definition (the code the
+    compiled ``grow.grow_level`` replaced): steps, (2), (4) by the compiled piece check,
+    QoS by ``tree.node_qos`` (distinct observers, ``Terrain.line_of_sight``), and the
+    filter (a ``NodeBound`` called as the numpy bound) on the children that keep (2)."""
+    from cosim.model.uav import Control, UavState, altitude_ok, step
+    from cosim.planners.mpc.tree import TreeBuilder, node_qos
+
+    class NumpyTreeBuilder(TreeBuilder):
+        def _children(self, parents, node_filter):
+            sc, terrain, targets = self.problem, self.terrain, self.targets
+            h, sps = sc.planner.h, sc.planner.samples_per_step
+            k = self.level
+            b = len(self.controls.v)
+            rep = np.repeat(parents, b)
+            ctl_idx = np.tile(np.arange(b), len(parents))
+            e4 = self.ends4[rep]
+            src = UavState(e4[:, 0], e4[:, 1], e4[:, 2], e4[:, 3])
+            ctl = self.controls[ctl_idx]
+            ends = step(src, ctl, h)
+            alt = altitude_ok(ends, sc.constraints)
+            self.expanded += len(rep)
+            self.pruned_altitude += int((~alt).sum())
+            keep = np.flatnonzero(alt)
+            if node_filter is None:
+                keep = keep[self._clear_of_terrain(src[keep], ctl[keep])]
+            src, ctl, ends = src[keep], ctl[keep], ends[keep]
+            q = np.empty((len(keep), sps, targets.count))
+            for s, off in enumerate(h * np.arange(1, sps + 1) / sps):
+                pos = step(src, ctl, off).position() if s < sps - 1 else ends.position()
+                q[:, s] = node_qos(pos, targets.sample(k * sps + s, terrain), terrain, sc.cone_angle, sc.objective.c,
+                                   sc.line_of_sight)
+            rows = rep[keep]
+            qos = np.concatenate([self.qos[rows], q], axis=1)
+            effort = self.effort[rows] + h * ctl.effort()
+            path = np.concatenate([self.path[rows], ctl_idx[keep, None]], axis=1)
+            if node_filter is not None and len(keep):
+                cost = sc.objective.gamma * effort
+                terminal = self.terminal_bound(ends, k + 1)
+                if terminal is not None:
+                    cost = cost + terminal
+                alive = np.flatnonzero(node_filter(k, qos, cost, ends, path))
+                self.pruned_bound += len(keep) - len(alive)
+                alive = alive[self._clear_of_terrain(src[alive], ctl[alive])]
+                src, ctl, ends, rows = src[alive], ctl[alive], ends[alive], rows[alive]
+                qos, effort, path = qos[alive], effort[alive], path[alive]
+            four = lambda s: np.column_stack([s.x, s.y, s.z, s.heading])  # noqa: E731
+            return (four(src), np.column_stack([ctl.v, ctl.omega, ctl.u]), four(ends), rows, qos, effort, path)
+
+    return NumpyTreeBuilder, Control

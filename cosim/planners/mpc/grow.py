@@ -26,8 +26,7 @@ _STATE = types.UniTuple(types.float64, 4)
 
 
 @njit(cache=True)
-def node_qos_one(ox, oy, oz, tx, ty, tz, lx, ly, lz, tan_half, c, los, heights, blocks, block, x0, y0, dx, dy,
-                 tolerance):
+def node_qos_one(ox, oy, oz, tx, ty, tz, lx, ly, lz, tan_half, c, los, heights, x0, y0, dx, dy, tolerance):
     """Lc of an observer towards one target (lifted end point l for the sight line)."""
     horizontal = np.hypot(ox - tx, oy - ty)
     if not horizontal <= (oz - tz) * tan_half:
@@ -36,6 +35,49 @@ def node_qos_one(ox, oy, oz, tx, ty, tz, lx, ly, lz, tan_half, c, los, heights, 
         return -c
     d = np.sqrt((ox - tx) * (ox - tx) + (oy - ty) * (oy - ty) + (oz - tz) * (oz - tz))
     return 1.0 / max(d, 1e-9)
+
+
+@njit(cache=True)
+def _piece_qos(out, sl, k, x, y, z, hd, v, om, u, ex, ey, ez, h, sps, level, targets, lifted, tan_half, c, los,
+               heights, x0, y0, dx, dy, tolerance):
+    """out[sl, k] (sps, H): the QoS at the piece's samples (its end last)."""
+    H = targets.shape[1]
+    for s in range(sps):
+        if s < sps - 1:
+            px, py, pz = position(x, y, z, hd, v, om, u, h * (s + 1) / sps)
+        else:
+            px, py, pz = ex, ey, ez
+        g = level * sps + s
+        for j in range(H):
+            out[sl, k, s, j] = node_qos_one(px, py, pz, targets[g, j, 0], targets[g, j, 1], targets[g, j, 2],
+                                            lifted[g, j, 0], lifted[g, j, 1], lifted[g, j, 2], tan_half, c, los,
+                                            heights, x0, y0, dx, dy, tolerance)
+
+
+@njit(cache=True)
+def _child_bound(qos, r, P, new, later, cost, q_opt, b_opt, e_opt, q_none, b_none, q_free, b_free, e_free, alone,
+                 own_free, w, starts, hyp_weights, worst, beta, c, V, G):
+    """``search.NodeBound`` of one child: its parent's QoS at the P samples so far, ``new``
+    (sps, H) at its piece's samples, ``later`` (S - P - sps, H) the reachable-set bound after,
+    its ``cost``; the other UAVs through their free terms."""
+    S, H = q_opt.shape[1], q_opt.shape[2]
+    sps = new.shape[0]
+    for s in range(S):
+        for j in range(H):
+            if s < P:
+                q_opt[0, s, j] = qos[r, s, j]
+            elif s < P + sps:
+                q_opt[0, s, j] = new[s - P, j]
+            else:
+                q_opt[0, s, j] = later[s - P - sps, j]
+    for j in range(H):
+        acc = 0.0
+        for s in range(S):
+            acc += q_opt[0, s, j] * w[s]
+        b_opt[0, j] = acc
+    e_opt[0] = cost
+    return bound_one(q_none, b_none, 0.0, q_free, b_free, e_free, alone, own_free, q_opt, b_opt, e_opt, 0, w, starts,
+                     hyp_weights, worst, beta, 1.0, c, V, G)
 
 
 @njit(cache=True)
@@ -77,7 +119,7 @@ def grow_level(ends, qos, effort, path, parents, controls, ctl_effort, level, h,
     piece_ctl = np.empty((1, 3))
     q_none = np.full((S, H), -np.inf)
     b_none = np.zeros(H)
-    start_t = times[P + sps - 1] if P + sps > 0 else 0.0
+    start_t = times[P + sps - 1]
     # parents in the same state (climbs in another order) have the same children but for
     # their paths and efforts: their pieces' (4) and QoS are computed once
     seen = Dict.empty(key_type=_STATE, value_type=types.int64)
@@ -90,9 +132,15 @@ def grow_level(ends, qos, effort, path, parents, controls, ctl_effort, level, h,
         else:
             slot[pi] = len(seen)
             seen[key] = len(seen)
-    known_q = np.zeros((len(seen), b), dtype=np.bool_)
-    cache_q = np.empty((len(seen), b, sps, H))
-    clear = np.full((len(seen), b), -1, dtype=np.int8)  # (4): -1 not checked yet, 0 broken, 1 kept
+    U = len(seen)
+    done = P + sps
+    known_q = np.zeros((U, b), dtype=np.bool_)
+    cache_q = np.empty((U, b, sps, H))
+    known_c = np.zeros((U if mode == 1 and los else 0, b), dtype=np.bool_)
+    cache_c = np.empty((U if mode == 1 and los else 0, b, sps, H))
+    known_r = np.zeros((U if mode == 1 else 0, b), dtype=np.bool_)
+    cache_r = np.empty((U if mode == 1 else 0, b, S - done, H))
+    clear = np.full((U, b), -1, dtype=np.int8)  # (4): -1 not checked yet, 0 broken, 1 kept
     n_alt = 0
     n_ter = 0
     n_bnd = 0
@@ -117,49 +165,40 @@ def grow_level(ends, qos, effort, path, parents, controls, ctl_effort, level, h,
                 if clear[sl, k] == 0:
                     n_ter += 1
                     continue
-            # QoS at this piece's samples
-            if not known_q[sl, k]:
-                for s in range(sps):
-                    if s < sps - 1:
-                        px, py, pz = position(x, y, z, hd, v, om, u, h * (s + 1) / sps)
-                    else:
-                        px, py, pz = ex, ey, ez
-                    g = level * sps + s
-                    for j in range(H):
-                        cache_q[sl, k, s, j] = node_qos_one(px, py, pz, targets[g, j, 0], targets[g, j, 1],
-                                                            targets[g, j, 2], lifted[g, j, 0], lifted[g, j, 1],
-                                                            lifted[g, j, 2], tan_half, c, los, heights, blocks,
-                                                            block, x0, y0, dx, dy, los_tolerance)
-                known_q[sl, k] = True
-            for s in range(sps):
-                for j in range(H):
-                    out_q[C, P + s, j] = cache_q[sl, k, s, j]
-            for s in range(P):
-                for j in range(H):
-                    out_q[C, s, j] = qos[r, s, j]
             eff = effort[r] + h * ctl_effort[k]
             if mode == 1:
                 cost = gamma * eff
                 if terminal.shape[0]:
                     cost = cost + terminal_one(ex, ey, ez, tau, targets[S - 1], terminal, v_max, u_max, z_max,
                                                tan_half)
-                done = P + sps
-                for s in range(S):
-                    for j in range(H):
-                        if s < done:
-                            q_opt[0, s, j] = out_q[C, s, j]
-                        else:
-                            q_opt[0, s, j] = reachable_one(ex, ey, ez, eh, times[s] - start_t, targets[s, j, 0],
-                                                           targets[s, j, 1], targets[s, j, 2], v_max, omega_max, u_max,
-                                                           z_min, z_max, tan_half, c, closest)
-                for j in range(H):
-                    acc = 0.0
-                    for s in range(S):
-                        acc += q_opt[0, s, j] * w[s]
-                    b_opt[0, j] = acc
-                e_opt[0] = cost
-                bound = bound_one(q_none, b_none, 0.0, q_free, b_free, e_free, alone, own_free, q_opt, b_opt, e_opt, 0,
-                                  w, starts, hyp_weights, worst, beta, 1.0, c, V, G)
+                if not known_r[sl, k]:  # the reachable-set bound at the later samples
+                    for s in range(done, S):
+                        for j in range(H):
+                            cache_r[sl, k, s - done, j] = reachable_one(
+                                ex, ey, ez, eh, times[s] - start_t, targets[s, j, 0], targets[s, j, 1],
+                                targets[s, j, 2], v_max, omega_max, u_max, z_min, z_max, tan_half, c, closest)
+                    known_r[sl, k] = True
+                if los and not known_q[sl, k]:
+                    # first with every sight line taken as clear (a bound of the bound: no
+                    # sight line is computed for the children it cuts)
+                    if not known_c[sl, k]:
+                        _piece_qos(cache_c, sl, k, x, y, z, hd, v, om, u, ex, ey, ez, h, sps, level, targets, lifted,
+                                   tan_half, c, False, heights, x0, y0, dx, dy, los_tolerance)
+                        known_c[sl, k] = True
+                    bound = _child_bound(qos, r, P, cache_c[sl, k], cache_r[sl, k], cost, q_opt, b_opt, e_opt, q_none,
+                                         b_none, q_free, b_free, e_free, alone, own_free, w, starts, hyp_weights,
+                                         worst, beta, c, V, G)
+                    if not bound >= floor:
+                        n_bnd += 1
+                        continue
+            if not known_q[sl, k]:  # QoS at this piece's samples
+                _piece_qos(cache_q, sl, k, x, y, z, hd, v, om, u, ex, ey, ez, h, sps, level, targets, lifted, tan_half,
+                           c, los, heights, x0, y0, dx, dy, los_tolerance)
+                known_q[sl, k] = True
+            if mode == 1:
+                bound = _child_bound(qos, r, P, cache_q[sl, k], cache_r[sl, k], cost, q_opt, b_opt, e_opt, q_none,
+                                     b_none, q_free, b_free, e_free, alone, own_free, w, starts, hyp_weights, worst,
+                                     beta, c, V, G)
                 if not bound >= floor:
                     n_bnd += 1
                     continue
@@ -169,6 +208,12 @@ def grow_level(ends, qos, effort, path, parents, controls, ctl_effort, level, h,
                 if clear[sl, k] == 0:
                     n_ter += 1
                     continue
+            for s in range(P):
+                for j in range(H):
+                    out_q[C, s, j] = qos[r, s, j]
+            for s in range(sps):
+                for j in range(H):
+                    out_q[C, P + s, j] = cache_q[sl, k, s, j]
             out_src[C, 0], out_src[C, 1], out_src[C, 2], out_src[C, 3] = x, y, z, hd
             out_ctl[C, 0], out_ctl[C, 1], out_ctl[C, 2] = v, om, u
             out_end[C, 0], out_end[C, 1], out_end[C, 2], out_end[C, 3] = ex, ey, ez, eh

@@ -1,0 +1,147 @@
+"""The compiled search core against the plain definitions it replaced.
+
+``grow.grow_level`` (a tree level in one kernel) against the numpy tree builder,
+through whole plans of the exact and the bounded mode (same plans, same counters);
+``los_kernel.segment_visible`` against ``Terrain.line_of_sight``; the (4) shortcut over
+``Terrain.blocks`` against the sampled check.  The joint search itself
+(``core.joint_search``) is held to the exhaustive search in ``test_mpc.py``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import zlib
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from cosim.model.los_kernel import highest_under, segment_visible
+from cosim.model.terrain import BLOCK, LOS_TOLERANCE
+from cosim.model.uav import control_set
+from cosim.planners.mpc import BoundedPlanner, MpcPlanner
+from cosim.planners.mpc.kernels import piece_clear_fast, pieces_clear_of_terrain
+
+from .references import numpy_tree_builder
+from .test_mpc import hilly, random_instance, scenario
+
+
+def _plain_trees(monkeypatch):
+    builder, _ = numpy_tree_builder()
+    for module in ("cosim.planners.mpc.tree", "cosim.planners.mpc.planner", "cosim.planners.mpc.bounded"):
+        monkeypatch.setattr(f"{module}.TreeBuilder", builder)
+
+
+SHAPES = [(K, N, sps, terminal) for (K, N) in [(2, 3), (1, 3), (3, 2)] for sps in (1, 2) for terminal in (0.0, 1.0)]
+
+
+@pytest.mark.parametrize("K,N,sps,terminal", SHAPES)
+@pytest.mark.parametrize("kind", ["free", "ceiling", "close"])
+def test_compiled_tree_levels_give_the_plain_plans_and_counters(K, N, sps, terminal, kind, monkeypatch):
+    """The exact mode with the trees cut against the shorter horizon from N = 2 on (every
+    level is grown with a node bound) and the bounded mode (levels filtered by a Python
+    beam): the same sequences, values and counters as with the numpy tree levels."""
+    rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, terminal, kind)).encode()))
+    terrain = hilly(rng)
+    sc = scenario(N=N, K=K, sps=sps, aggregation=str(rng.choice(["worst", "mean"])), gamma=0.01, terminal=terminal)
+    obs = random_instance(rng, sc, terrain, kind)
+    bounded = dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, mode="bounded"))
+    fast = [MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs),
+            BoundedPlanner(bounded.problem, terrain, exact_leaves=0).plan(obs)]
+    _plain_trees(monkeypatch)
+    plain = [MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs),
+             BoundedPlanner(bounded.problem, terrain, exact_leaves=0).plan(obs)]
+    for a, b in zip(fast, plain):
+        for f in ("v", "omega", "u"):
+            assert np.array_equal(getattr(a.sequence, f), getattr(b.sequence, f))
+        assert a.objective == pytest.approx(b.objective, rel=1e-12, abs=1e-12)
+        for f in ("expanded", "pruned_altitude", "pruned_terrain", "pruned_bound", "pruned_separation"):
+            assert getattr(a.counters, f) == getattr(b.counters, f), f
+    assert fast[0].counters.pruned_bound > 0  # the node bound cut something
+
+
+@settings(max_examples=20, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_compiled_full_trees_equal_the_plain_ones(seed):
+    """Unfiltered trees: the same leaves with the same QoS, effort and piece states."""
+    from cosim.planners.mpc.tree import Targets, build_tree
+
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    sc = scenario(N=2, K=1, sps=int(rng.integers(1, 3)))
+    problem = dataclasses.replace(sc.problem, line_of_sight=bool(rng.uniform() > 0.3))  # else the ablation: cone only
+    obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling"])))
+    planner = MpcPlanner(sc.problem, terrain)
+    targets = Targets.from_observation(obs)
+    fast = build_tree(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
+    builder, _ = numpy_tree_builder()
+    with pytest.MonkeyPatch.context() as m:
+        m.setattr("cosim.planners.mpc.tree.TreeBuilder", builder)
+        plain = build_tree(obs.uavs[0], planner.controls, problem, terrain, Targets.from_observation(obs),
+                           planner.n_sub)
+    assert np.array_equal(fast.leaf_controls, plain.leaf_controls)
+    np.testing.assert_allclose(fast.leaf_qos, plain.leaf_qos, rtol=1e-13, atol=0)
+    assert np.array_equal(fast.leaf_qos > -sc.objective.c, plain.leaf_qos > -sc.objective.c)  # seen alike
+    assert np.array_equal(fast.leaf_effort, plain.leaf_effort)
+    assert np.array_equal(fast.leaf_starts, plain.leaf_starts) and np.array_equal(fast.leaf_nodes, plain.leaf_nodes)
+    assert (fast.expanded, fast.pruned_altitude, fast.pruned_terrain) == \
+        (plain.expanded, plain.pruned_altitude, plain.pruned_terrain)
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_early_exit_sight_lines_decide_like_the_exact_minimum(seed):
+    """Random segments from the air to the ground, along grid lines, through grid nodes,
+    vertical, and leaving the grid."""
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    n = 400
+    a = np.column_stack([rng.uniform(-5, 125, n), rng.uniform(-5, 125, n), rng.uniform(0, 60, n)])
+    b = np.column_stack([rng.uniform(0, 120, n), rng.uniform(0, 120, n), np.zeros(n)])
+    b[:, 2] = terrain.height(b[:, 0], b[:, 1]) + rng.choice([0.0, 0.5, -0.5], n)
+    special = rng.integers(0, 4, n)
+    a[special == 1, 0] = b[special == 1, 0]  # along a grid column when b is on one
+    b[special == 1, 0] = np.round(b[special == 1, 0] / terrain.dx) * terrain.dx
+    a[special == 1, 0] = b[special == 1, 0]
+    a[special == 2, :2] = np.round(a[special == 2, :2] / terrain.dx) * terrain.dx  # through nodes
+    b[special == 2, :2] = np.round(b[special == 2, :2] / terrain.dx) * terrain.dx
+    a[special == 3, :2] = b[special == 3, :2]  # vertical
+    plain = terrain.line_of_sight(a, b)
+    fast = np.array([segment_visible(terrain.heights, float(terrain.x0), float(terrain.y0), float(terrain.dx),
+                                     float(terrain.dy), *a[i], *b[i], LOS_TOLERANCE) for i in range(n)])
+    assert np.array_equal(plain, fast)
+    assert 0 < plain.sum() < n
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_the_terrain_shortcut_decides_like_the_sampled_check(seed):
+    """Pieces high above the hills, grazing them and below them; and the block maxima
+    bound the surface at dense points."""
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    sc = scenario()
+    cs = control_set(sc.limits, sc.planner.levels)
+    m = 500
+    k = rng.integers(len(cs.v), size=m)
+    x, y = rng.uniform(-3, 123, m), rng.uniform(-3, 123, m)
+    inside = (x >= 0) & (x <= 120) & (y >= 0) & (y <= 120)
+    ground = np.where(inside, terrain.height(np.clip(x, 0, 120), np.clip(y, 0, 120)), 0.0)
+    z = ground + sc.constraints.terrain_margin + rng.choice([0.01, 0.5, 3.0, 30.0], m)
+    starts = np.column_stack([x, y, z, rng.uniform(-3, 3, m)])
+    ctl = np.column_stack([cs.v, cs.omega, cs.u])[k]
+    args = (terrain.heights, float(terrain.x0), float(terrain.y0), float(terrain.dx), float(terrain.dy))
+    n = 60
+    plain = pieces_clear_of_terrain(starts, ctl, 1.0, n, *args, terrain.max_slope, sc.constraints.terrain_margin)
+    fast = np.array([piece_clear_fast(starts[i], ctl[i], 1.0, n, terrain.heights, terrain.blocks, BLOCK, *args[1:],
+                                      terrain.max_slope, sc.constraints.terrain_margin) for i in range(m)])
+    assert np.array_equal(plain, fast)
+    assert 0 < plain.sum() < m
+    px, py = rng.uniform(0, 120, 2000), rng.uniform(0, 120, 2000)
+    r = rng.uniform(0, 8, 2000)
+    ny, nx = terrain.heights.shape
+    top = np.array([highest_under(terrain.blocks, BLOCK, 0.0, 0.0, terrain.dx, terrain.dy, nx, ny,
+                                  max(px[i] - r[i], 0.0), max(py[i] - r[i], 0.0), min(px[i] + r[i], 120.0),
+                                  min(py[i] + r[i], 120.0)) for i in range(2000)])
+    assert (terrain.height(px, py) <= top).all()
