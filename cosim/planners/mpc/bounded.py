@@ -128,7 +128,7 @@ class BoundedPlanner:
             bound = min(bound, exact.bound)
             if exact.stop == "optimal":
                 return self._finish(exact, exact.objective, bound, "optimal", started)
-        work = _Work(ps.budget - (exact.counters.expanded if exact is not None else 0), deadline)
+        work = Work(ps.budget - (exact.counters.expanded if exact is not None else 0), deadline)
         sequence, value, counters, fallback = self.best_response(observation, targets, work)
         stop = "deadline" if work.late else "budget"
         if exact is not None and exact.objective >= value:  # the exact search's incumbent is no worse
@@ -178,7 +178,7 @@ class BoundedPlanner:
         return float(combine(Vj, Bj, 0.0, obj.beta, obj.gamma).total) - terminal
 
     # ------------------------------------------------------------------ best response
-    def best_response(self, observation: Observation, targets: Targets, work: "_Work"):
+    def best_response(self, observation: Observation, targets: Targets, work: "Work"):
         """Sequences (K, N indices), their value of (7), the work counters, and whether the
         budget or deadline cut it before every UAV had its first turn (the start, hovering
         or the shifted previous plan, is then returned: a fallback).  Module docstring, 2."""
@@ -305,7 +305,7 @@ class BoundedPlanner:
         return PlanResult(seq, predicted, objective=value, counters=counters)
 
 
-class _Work:
+class Work:
     """Nodes left in the budget, and the deadline [perf_counter s]."""
 
     def __init__(self, nodes: int, deadline: float) -> None:

@@ -65,6 +65,11 @@ DEEPEN_FROM = 3
 #: the known solution is improved to the best one hovering from there on before each of
 #: the last RAISE_LEVELS levels (measured: before earlier levels it costs more than it saves)
 RAISE_LEVELS = 2
+#: from this horizon on, the known solution is also sought by the bounded mode's best
+#: response over beams, and the better one is kept (measured, benchmarks/planner_table.py:
+#: at N = 6 the shorter horizon's plan extended is far below the optimum, 0.081 against
+#: 0.103 on a hills state, and the trees then keep millions of nodes)
+BEAM_FROM = 6
 
 
 class MpcPlanner:
@@ -81,6 +86,8 @@ class MpcPlanner:
         self.controls = control_set(problem.limits, problem.planner.levels)
         self.n_sub = substeps(problem.planner.h, problem.limits, problem.constraints, terrain)
         self._shorter: MpcPlanner | None = None  # the same planner over N - 1 steps
+        self._beam = None  # the bounded mode's best response (BEAM_FROM)
+        self._beam_counters = SearchCounters()
 
     def plan(self, observation: Observation) -> PlanResult:
         started = time.perf_counter()
@@ -180,7 +187,25 @@ class MpcPlanner:
             predictions=tuple(dataclasses.replace(p, positions=p.positions[:, :S + 1]) for p in observation.predictions))
         result = self._shorter.plan(cut)
         prefixes = list(control_indices(self.controls, result.sequence))
-        return self._best_extension(observation, targets, prefixes), result
+        paths, value = self._best_extension(observation, targets, prefixes)
+        self._beam_counters = SearchCounters()
+        if N >= BEAM_FROM:
+            beam_paths, beam_value, self._beam_counters = self._beam_solution(observation, targets)
+            if beam_value > value + tie_tolerance(value):
+                paths, value = beam_paths, beam_value
+        return (paths, value), result
+
+    def _beam_solution(self, observation: Observation, targets: Targets):
+        """A feasible joint solution by the bounded mode's best response over beams (no exact
+        attempt, no warm start: the same instance gives the same solution): the per-UAV
+        paths, their value (7) and the work counters."""
+        from .bounded import BoundedPlanner, Work  # the bounded mode builds on this module
+
+        if self._beam is None:
+            self._beam = BoundedPlanner(self.problem, self.terrain, exact_leaves=0)
+        sequence, value, counters, _ = self._beam.best_response(observation, targets,
+                                                                Work(self.problem.planner.budget, np.inf))
+        return [np.asarray(row, dtype=np.intp) for row in sequence], value, counters
 
     def _best_extension(self, observation: Observation, targets: Targets, prefixes: list[np.ndarray]):
         """The best joint solution that follows the given N - 1 inputs per UAV and then
@@ -230,6 +255,10 @@ class MpcPlanner:
         terminal = sum(float(trees[i].leaf_terminal[leaf]) for i, leaf in enumerate(leaves)
                        if trees[i].leaf_terminal is not None)
         before = shorter.counters if shorter is not None else SearchCounters()
+        beam = self._beam_counters
+        before = SearchCounters(*(getattr(before, f) + getattr(beam, f) for f in
+                                  ("expanded", "pruned_altitude", "pruned_separation", "pruned_terrain",
+                                   "pruned_bound")))
         counters = SearchCounters(
             expanded=sum(t.expanded for t in trees) + search.expanded + before.expanded,
             pruned_altitude=sum(t.pruned_altitude for t in trees) + before.pruned_altitude,
