@@ -29,7 +29,7 @@ from .test_mpc import hilly, random_instance, scenario
 
 def _plain_trees(monkeypatch):
     builder, _ = numpy_tree_builder()
-    for module in ("cosim.planners.mpc.tree", "cosim.planners.mpc.planner", "cosim.planners.mpc.bounded"):
+    for module in ("cosim.planners.mpc.tree", "cosim.planners.mpc.planner", "cosim.planners.mpc.beam"):
         monkeypatch.setattr(f"{module}.TreeBuilder", builder)
 
 

@@ -78,8 +78,8 @@ def min_clearance_segments(heights, x0, y0, dx, dy, a, b):
 @njit(cache=True)
 def block_max(heights, block):
     """The highest node of every block of ``block`` x ``block`` cells: (ceil((ny - 1) / block),
-    ceil((nx - 1) / block)); block (J, I) covers the cells of rows J block .. (J + 1) block - 1
-    and columns I block .. (I + 1) block - 1, so it bounds the bilinear surface there."""
+    ceil((nx - 1) / block)); block (bj, bi) covers the cells of rows bj block .. (bj + 1) block - 1
+    and columns bi block .. (bi + 1) block - 1, so it bounds the bilinear surface there."""
     ny, nx = heights.shape
     by = (ny - 2) // block + 1
     bx = (nx - 2) // block + 1
@@ -88,10 +88,10 @@ def block_max(heights, block):
         for i in range(nx):
             h = heights[j, i]
             # a node is a corner of the cells on both sides of it
-            for J in (max(j - 1, 0) // block, min(j, ny - 2) // block):
-                for I in (max(i - 1, 0) // block, min(i, nx - 2) // block):
-                    if h > out[J, I]:
-                        out[J, I] = h
+            for bj in (max(j - 1, 0) // block, min(j, ny - 2) // block):
+                for bi in (max(i - 1, 0) // block, min(i, nx - 2) // block):
+                    if h > out[bj, bi]:
+                        out[bj, bi] = h
     return out
 
 
@@ -99,15 +99,15 @@ def block_max(heights, block):
 def highest_under(blocks, block, x0, y0, dx, dy, nx, ny, xa, ya, xb, yb):
     """An upper bound [m] of the surface over the box [xa, xb] x [ya, yb] [m] (inside the grid)
     from ``block_max``."""
-    I0 = min(max(int(math.floor((xa - x0) / dx)), 0), nx - 2) // block
-    I1 = min(max(int(math.floor((xb - x0) / dx)), 0), nx - 2) // block
-    J0 = min(max(int(math.floor((ya - y0) / dy)), 0), ny - 2) // block
-    J1 = min(max(int(math.floor((yb - y0) / dy)), 0), ny - 2) // block
+    bi0 = min(max(int(math.floor((xa - x0) / dx)), 0), nx - 2) // block
+    bi1 = min(max(int(math.floor((xb - x0) / dx)), 0), nx - 2) // block
+    bj0 = min(max(int(math.floor((ya - y0) / dy)), 0), ny - 2) // block
+    bj1 = min(max(int(math.floor((yb - y0) / dy)), 0), ny - 2) // block
     top = -np.inf
-    for J in range(J0, J1 + 1):
-        for I in range(I0, I1 + 1):
-            if blocks[J, I] > top:
-                top = blocks[J, I]
+    for bj in range(bj0, bj1 + 1):
+        for bi in range(bi0, bi1 + 1):
+            if blocks[bj, bi] > top:
+                top = blocks[bj, bi]
     return top
 
 

@@ -54,6 +54,7 @@ from ...model.objective import combine
 from ...model.terrain import Terrain
 from ...model.uav import UavState, control_indices, control_set, hover_index, state_violations, step, substeps
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
+from .beam import BestResponse, Work
 from .search import JointSearch, NodeBound, optimistic_frontier, tie_tolerance
 from .tree import Targets, TreeBuilder, UavTree, build_tree, node_qos
 
@@ -199,10 +200,8 @@ class MpcPlanner:
         """A feasible joint solution by the bounded mode's best response over beams (no exact
         attempt, no warm start: the same instance gives the same solution): the per-UAV
         paths, their value (7) and the work counters."""
-        from .bounded import BoundedPlanner, Work  # the bounded mode builds on this module
-
         if self._beam is None:
-            self._beam = BoundedPlanner(self.problem, self.terrain, exact_leaves=0)
+            self._beam = BestResponse(self.problem, self.terrain)
         sequence, value, counters, _ = self._beam.best_response(observation, targets,
                                                                 Work(self.problem.planner.budget, np.inf))
         return [np.asarray(row, dtype=np.intp) for row in sequence], value, counters

@@ -15,11 +15,10 @@ from typing import Callable
 import numpy as np
 
 from ...model.objective import qos
-from ...model.terrain import Terrain
-from ...model.uav import Control, UavState, altitude_ok, step
+from ...model.terrain import BLOCK, LOS_TOLERANCE, Terrain
+from ...model.uav import Control, UavState
 from ...model.visibility import in_cone, lift_to_surface
 from ..base import Observation, PlanningProblem, SearchTooLarge
-from ...model.terrain import BLOCK, LOS_TOLERANCE
 from .grow import grow_level
 from .kernels import pieces_clear_of_terrain, terminal_cost
 
@@ -298,7 +297,8 @@ class TreeBuilder:
             mode = 1
         else:
             q_free, b_free, e_free = np.full((S, H), -np.inf), np.zeros(H), 0.0
-            alone, own_free, floor, times, w = np.full(len(targets.starts), np.inf), 0.0, -np.inf, np.zeros(S), np.zeros(S)
+            alone, own_free, floor = np.full(len(targets.starts), np.inf), 0.0, -np.inf
+            times, w = np.zeros(S), np.zeros(S)
             mode = 0 if node_filter is None else 2
         terminal = targets.terminal if targets.terminal is not None else np.zeros(0)
         ctl = np.column_stack([self.controls.v, self.controls.omega, self.controls.u])
@@ -307,9 +307,9 @@ class TreeBuilder:
             np.asarray(self.controls.effort(), dtype=float), k, ps.h, ps.samples_per_step,
             np.ascontiguousarray(targets.positions, dtype=float),
             targets.lifted(terrain), float(np.tan(sc.cone_angle / 2)), sc.objective.c, sc.line_of_sight,
-            LOS_TOLERANCE, terrain.heights, terrain.blocks, BLOCK, float(terrain.x0), float(terrain.y0), float(terrain.dx),
-            float(terrain.dy), terrain.max_slope, self.n_sub, sc.constraints.terrain_margin, sc.constraints.z_min,
-            sc.constraints.z_max, mode, floor, np.asarray(times, dtype=float), q_free, b_free, float(e_free),
+            LOS_TOLERANCE, terrain.heights, terrain.blocks, BLOCK, float(terrain.x0), float(terrain.y0),
+            float(terrain.dx), float(terrain.dy), terrain.max_slope, self.n_sub, sc.constraints.terrain_margin,
+            sc.constraints.z_min, sc.constraints.z_max, mode, floor, np.asarray(times, dtype=float), q_free, b_free, float(e_free),
             np.asarray(alone, dtype=float), float(own_free), np.asarray(w, dtype=float), targets.starts.astype(np.intp),
             targets.weights.astype(float), sc.objective.aggregation == "worst", sc.objective.beta,
             sc.objective.gamma, terminal, (ps.N - (k + 1)) * ps.h, lim.v_max, lim.omega_max, lim.u_max,
@@ -326,7 +326,8 @@ class TreeBuilder:
             alive = np.flatnonzero(node_filter(k, qos, cost, _state(ends), path))
             self.pruned_bound += len(rows) - len(alive)
             alive = alive[self._clear_of_terrain(_state(src[alive]), _control(inputs[alive]))]
-            src, inputs, ends, rows, qos, effort, path = (a[alive] for a in (src, inputs, ends, rows, qos, effort, path))
+            src, inputs, ends, rows, qos, effort, path = (a[alive] for a in
+                                                          (src, inputs, ends, rows, qos, effort, path))
         return src, inputs, ends, rows, qos, effort, path
 
     def _clear_of_terrain(self, src: UavState, ctl: Control) -> np.ndarray:

@@ -1,0 +1,204 @@
+"""Best response over beams: a good feasible joint plan within a work budget.
+
+The UAVs improve their sequences one at a time given the others' current sequences,
+in rounds until no UAV improves: each UAV's tree is grown level by level keeping the
+``planner.beam`` nodes with the best upper bound of (7) over their completions (the
+other UAVs fixed; the node's exact QoS so far, at later samples the best QoS from
+anywhere it can reach by then, its effort so far), plus the hovering sequence and,
+when given, the previous plan shifted by one step and extended by hovering (warm
+start); its best leaf that keeps (3) against every other UAV's current sequence is
+taken when it beats the current value.  The start is the better of all hovering and
+the shifted previous plan, so every plan keeps (2), (3) and (4) exactly as the exact
+planner checks them.  Used by the bounded mode (``bounded``) and, to seed its cuts at
+long horizons, by the exact mode (``planner.BEAM_FROM``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+
+import numpy as np
+
+from ...model.objective import aggregate_flat, combine
+from ...model.terrain import Terrain
+from ...model.uav import UavState, control_set, hover_index, pair_substeps, substeps
+from ..base import Observation, PlanningProblem, SearchCounters
+from .kernels import leaves_separated
+from .search import optimistic_qos, tie_tolerance
+from .tree import CHILDREN_PER_CHUNK, Targets, TreeBuilder, UavTree
+
+#: best-response rounds at most (each: every UAV once)
+ROUNDS = 4
+#: automatic beam (``planner.beam = 0``): about this many (node, hypothesis) QoS evaluations
+#: per best-response round, i.e. width = BEAM_PAIRS / (K N b H), within BEAM_RANGE.  Measured
+#: (benchmarks/scaling.py): 24 sequences fell 5.7 % short of the optimum on a K = 2, N = 5
+#: state of hills where 200 found it; 2,000,000 pairs took 1.1 s on K = 8, N = 6 with 40
+#: vehicles and 1,200,000 made K = 4, N = 4 with 40 vehicles take 0.16 s (median), where
+#: this value keeps it under 0.1 s.
+BEAM_PAIRS = 400_000
+BEAM_RANGE = (16, 256)
+
+class _OutOfWork(Exception):
+    """The work budget is spent or the wall-clock deadline passed."""
+
+
+
+class BestResponse:
+    """Best response over beams for one planning problem (module docstring).
+    ``previous``: (K, N) control indices of the last plan, the warm start (None: none)."""
+
+    def __init__(self, problem: PlanningProblem, terrain: Terrain) -> None:
+        self.problem, self.terrain = problem, terrain
+        ps = problem.planner
+        self.controls = control_set(problem.limits, ps.levels)
+        self.b = len(self.controls.v)
+        self.hover = hover_index(self.controls)
+        self.n_sub = substeps(ps.h, problem.limits, problem.constraints, terrain)
+        self.n_pair = pair_substeps(ps.h, problem.limits, problem.constraints)
+        self.max_width = max(1, CHILDREN_PER_CHUNK // self.b)
+        self.previous: np.ndarray | None = None
+
+    # ------------------------------------------------------------------ best response
+    def best_response(self, observation: Observation, targets: Targets, work: "Work"):
+        """Sequences (K, N indices), their value of (7), the work counters, and whether the
+        budget or deadline cut it before every UAV had its first turn (the start, hovering
+        or the shifted previous plan, is then returned: a fallback).  Module docstring, 2."""
+        state, N, K = observation.uavs, self.problem.planner.N, len(observation.uavs.x)
+        w = observation.sample_weights
+        hover = np.full(N, self.hover, dtype=np.intp)
+        forced = [[hover] for _ in range(K)]
+        if self.previous is not None and self.previous.shape == (K, N):
+            for i in range(K):
+                forced[i].append(np.append(self.previous[i, 1:], self.hover))
+        counters = SearchCounters()
+        # the start: everyone hovering, or the shifted previous plan if it keeps (2)-(4)
+        current = [self._path_tree(state[i], targets.for_uav(i), hover) for i in range(K)]
+        value = self._value(current, targets, w)
+        if len(forced[0]) > 1:
+            shifted = [self._path_tree(state[i], targets.for_uav(i), forced[i][1]) for i in range(K)]
+            if all(len(t.leaf_effort) for t in shifted) and self._all_separated(shifted):
+                shifted_value = self._value(shifted, targets, w)
+                if shifted_value > value + tie_tolerance(value):
+                    current, value = shifted, shifted_value
+        turns = 0
+        try:
+            for _ in range(ROUNDS):
+                changed = False
+                for m in range(K):
+                    if work.spent():
+                        raise _OutOfWork
+                    others = [current[i] for i in range(K) if i != m]
+                    tree, values = self._beam_tree(state[m], targets.for_uav(m), others, observation.sample_times, w,
+                                                   forced[m], work)
+                    counters = _add(counters, SearchCounters(tree.expanded, tree.pruned_altitude, 0,
+                                                             tree.pruned_terrain, tree.pruned_bound))
+                    for leaf in np.lexsort((np.arange(len(values)), -values)):  # best first, ties: first leaf
+                        if values[leaf] <= value + tie_tolerance(value):
+                            break
+                        if all(self._separated(tree, leaf, o) for o in others):
+                            current[m], value, changed = _leaf(tree, leaf), float(values[leaf]), True
+                            break
+                        counters = dataclasses.replace(counters, pruned_separation=counters.pruned_separation + 1)
+                    turns += 1
+                if not changed:
+                    break
+        except _OutOfWork:
+            pass
+        return np.array([t.leaf_controls[0] for t in current]), value, counters, turns < K
+
+    def width(self, K: int, H: int) -> int:
+        """Sequences kept per level: ``planner.beam``, or automatic (``BEAM_PAIRS``) when 0."""
+        beam = self.problem.planner.beam
+        if beam == 0:
+            lo, hi = BEAM_RANGE
+            beam = int(np.clip(BEAM_PAIRS // (K * self.problem.planner.N * self.b * max(H, 1)), lo, hi))
+        return int(min(beam, self.max_width))
+
+    def _path_tree(self, start: UavState, targets: Targets, path: np.ndarray) -> UavTree:
+        """The one-leaf tree of a given sequence of input indices (no leaf if it breaks (2) or (4))."""
+        builder = TreeBuilder(start, self.controls, self.problem, self.terrain, targets, self.n_sub)
+        for k in range(len(path)):
+            builder.expand(lambda level, qos, effort, ends, p: (p == path[:level + 1]).all(axis=1))
+        return builder.tree()
+
+    def _beam_tree(self, start, targets, others, times, w, forced, work):
+        """UAV's tree grown level by level keeping the ``width`` nodes with the best upper
+        bound of (7) over their completions, ``others`` fixed (exact QoS so far, at later
+        samples the reachable-set bound, cost so far: gamma effort and the terminal term's
+        lower bound), plus the prefixes of the ``forced``
+        sequences; returns the tree and each leaf's value of (7)."""
+        builder = TreeBuilder(start, self.controls, self.problem, self.terrain, targets, self.n_sub)
+        width = self.width(len(others) + 1, targets.count)
+
+        def keep(level, qos, cost, ends, path):
+            work.charge(len(cost))
+            value = self._partial_value(optimistic_qos(qos, ends, times, targets, self.problem), cost, others,
+                                        targets, w)
+            chosen = np.zeros(len(value), dtype=bool)
+            chosen[np.lexsort((np.arange(len(value)), -value))[:width]] = True
+            for f in forced:
+                chosen |= (path == f[:level + 1]).all(axis=1)
+            return chosen
+
+        for _ in range(self.problem.planner.N):
+            builder.expand(keep)
+        tree = builder.tree()
+        return tree, self._partial_value(tree.leaf_qos, tree.cost(self.problem.objective.gamma), others, targets, w)
+
+    def _partial_value(self, qos, cost, others, targets, w) -> np.ndarray:
+        """(7) over the first len(w) samples for nodes (n, s, H) of cost (n,) (gamma effort
+        + terminal term) with the ``others`` fixed."""
+        obj = self.problem.objective
+        s = len(w)
+        q_fix = np.full(qos.shape[1:], -np.inf)
+        b_fix, e_fix = np.zeros(qos.shape[2]), 0.0
+        for t in others:
+            q_fix = np.maximum(q_fix, t.leaf_qos[0, :s])
+            b_fix = b_fix + np.einsum("sh,s->h", t.leaf_qos[0, :s], w)
+            e_fix += float(t.cost(obj.gamma)[0]) if s == len(t.leaf_qos[0]) else 0.0
+        V = np.einsum("nsh,s->nh", np.maximum(qos[:, :s], q_fix), w)
+        B = np.einsum("nsh,s->nh", qos[:, :s], w) + b_fix
+        Vj, Bj = aggregate_flat(V, B, targets.starts, targets.weights, obj.aggregation)
+        return combine(Vj, Bj, cost + e_fix, obj.beta, 1.0).total
+
+    def _value(self, trees: list[UavTree], targets: Targets, w) -> float:
+        """(7) of one leaf per UAV."""
+        if not trees:
+            return 0.0
+        cost = trees[0].cost(self.problem.objective.gamma)[:1]
+        return float(self._partial_value(trees[0].leaf_qos[:1], cost, trees[1:], targets, w)[0])
+
+    def _separated(self, tree: UavTree, leaf: int, other: UavTree) -> bool:
+        c = self.problem.constraints
+        return bool(leaves_separated(tree.leaf_starts, tree.leaf_inputs, np.array([leaf], dtype=np.intp),
+                                     other.leaf_starts[0], other.leaf_inputs[0], self.problem.planner.h,
+                                     self.n_pair, c.safe_distance)[0])
+
+    def _all_separated(self, trees: list[UavTree]) -> bool:
+        return all(self._separated(trees[i], 0, trees[j]) for i in range(len(trees)) for j in range(i))
+
+
+class Work:
+    """Nodes left in the budget, and the deadline [perf_counter s]."""
+
+    def __init__(self, nodes: int, deadline: float) -> None:
+        self.nodes, self.deadline, self.late = nodes, deadline, False
+
+    def charge(self, n: int) -> None:
+        self.nodes -= n
+
+    def spent(self) -> bool:
+        if time.perf_counter() > self.deadline:
+            self.late = True
+        return self.late or self.nodes <= 0
+
+
+def _leaf(tree: UavTree, leaf: int) -> UavTree:
+    """A one-leaf tree of one of ``tree``'s leaves."""
+    return tree.rows(slice(leaf, leaf + 1))
+
+
+def _add(a: SearchCounters, b: SearchCounters) -> SearchCounters:
+    return SearchCounters(*(getattr(a, f.name) + getattr(b, f.name) for f in dataclasses.fields(SearchCounters)))
+
