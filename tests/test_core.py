@@ -145,3 +145,36 @@ def test_the_terrain_shortcut_decides_like_the_sampled_check(seed):
                                   max(px[i] - r[i], 0.0), max(py[i] - r[i], 0.0), min(px[i] + r[i], 120.0),
                                   min(py[i] + r[i], 120.0)) for i in range(2000)])
     assert (terrain.height(px, py) <= top).all()
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 10**6), aggregation=st.sampled_from(["worst", "mean"]))
+def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation):
+    """``core.tree_aggregates`` (what the bounds need of a tree) against the numpy formulas,
+    with hypotheses of weight 0 among them."""
+    from cosim.model.objective import aggregate_flat
+    from cosim.planners.mpc.core import tree_aggregates
+
+    rng = np.random.default_rng(seed)
+    n, S, L = int(rng.integers(1, 60)), int(rng.integers(1, 5)), int(rng.integers(0, 4))
+    counts = rng.integers(1, 4, L)
+    H = int(counts.sum())
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.intp) if L else np.zeros(0, np.intp)
+    weights = rng.uniform(0.1, 1.0, H) * (rng.uniform(size=H) > 0.2)
+    c, beta = 0.1, float(rng.uniform(0, 0.5))
+    q = np.where(rng.uniform(size=(n, S, H)) < 0.6, -c, rng.uniform(0.01, 0.2, (n, S, H)))
+    w = rng.uniform(0.5, 1.5, S)
+    cost = rng.uniform(0, 0.1, n)
+    p = np.einsum("nsh,s->nh", q, w)
+    q_max, b_max, e_min, alone, gain, own = tree_aggregates(q, p, cost, w, starts, weights, aggregation == "worst",
+                                                            beta, c)
+
+    def best(b):
+        return np.maximum.reduceat(b, starts, axis=-1) if L else np.zeros(b.shape[:-1] + (0,))
+
+    np.testing.assert_array_equal(q_max, q.max(axis=0))
+    np.testing.assert_array_equal(b_max, p.max(axis=0))
+    assert e_min == cost.min()
+    np.testing.assert_allclose(alone, aggregate_flat(p, p, starts, weights, aggregation)[0].max(axis=0), rtol=1e-12)
+    np.testing.assert_allclose(gain, best(np.einsum("nsh,s->nh", np.maximum(q + c, 0.0), w)).max(axis=0), rtol=1e-12)
+    assert own == pytest.approx(float((beta * best(p).sum(axis=-1) - cost).max()), rel=1e-12, abs=1e-15)

@@ -283,3 +283,70 @@ def tree_groups(leaf_nodes: np.ndarray, q: np.ndarray, b: np.ndarray, e: np.ndar
     levels.reverse()
     aggs.reverse()
     return levels, aggs
+
+
+@njit(cache=True)
+def tree_aggregates(q, p, cost, w, starts, hyp_weights, worst, beta, c):
+    """What the bounds need of one tree's leaves (``search.JointSearch._aggregate``, its
+    numpy definition, in one pass): q (n, S, H) QoS, p (n, H) pairwise terms, cost (n,).
+    Returns the elementwise maxima of q (S, H) and p (H,), the least cost, per vehicle
+    the best coverage term alone (L,) (its aggregation of p over valid hypotheses, max
+    over leaves) and the most a leaf adds on top of any view (L,) (max over hypotheses
+    of sum_s w_s max(q + c, 0)), and max over leaves of beta sum_j max_r p - cost."""
+    n, S, H = q.shape
+    L = starts.shape[0]
+    q_max = np.full((S, H), -np.inf)
+    b_max = np.full(H, -np.inf)
+    alone = np.full(L, -np.inf)
+    gain = np.full(L, -np.inf)
+    own = -np.inf
+    e_min = np.inf
+    big = np.finfo(np.float64).max
+    for k in range(n):
+        if cost[k] < e_min:
+            e_min = cost[k]
+        for s in range(S):
+            for h in range(H):
+                if q[k, s, h] > q_max[s, h]:
+                    q_max[s, h] = q[k, s, h]
+        for h in range(H):
+            if p[k, h] > b_max[h]:
+                b_max[h] = p[k, h]
+        sep = 0.0
+        for j in range(L):
+            lo = starts[j]
+            hi = starts[j + 1] if j + 1 < L else H
+            if worst:
+                a = big
+                for h in range(lo, hi):
+                    if hyp_weights[h] > 0 and p[k, h] < a:
+                        a = p[k, h]
+            else:
+                total = 0.0
+                a = 0.0
+                for h in range(lo, hi):
+                    if hyp_weights[h] > 0:
+                        total += hyp_weights[h]
+                        a += p[k, h] * hyp_weights[h]
+                a /= max(total, 1e-300)
+            if a > alone[j]:
+                alone[j] = a
+            g = -np.inf
+            top = -np.inf
+            for h in range(lo, hi):
+                acc = 0.0
+                for s in range(S):
+                    x = q[k, s, h] + c
+                    if x > 0.0:
+                        acc += w[s] * x
+                if acc > g:
+                    g = acc
+                if p[k, h] > top:
+                    top = p[k, h]
+            if g > gain[j]:
+                gain[j] = g
+            sep += top
+        value = beta * sep - cost[k]
+        if value > own:
+            own = value
+    return q_max, b_max, e_min, alone, gain, own

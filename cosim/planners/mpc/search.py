@@ -10,7 +10,7 @@ import numpy as np
 from ...model.objective import aggregate_flat
 from ...model.uav import pair_substeps
 from ..base import PlanningProblem
-from .core import joint_search, tree_groups
+from .core import joint_search, tree_aggregates, tree_groups
 from .kernels import bound_values, exact_values, leaves_separated, reachable_qos
 from .tree import Targets, TreeBuilder, UavState, UavTree
 
@@ -55,12 +55,16 @@ class JointSearch:
         vehicle's coverage term (L,); the most it can add to a vehicle's term on top of
         any other view (L,); the best of its own separable part, max over leaves of
         beta sum_j max_r b_i[j, r] - cost_i."""
-        cost = t.cost(self.gamma)
+        cost = np.asarray(t.cost(self.gamma), dtype=float)
         p = np.einsum("nsh,s->nh", t.leaf_qos, self.w)
-        alone = self.per_vehicle(p, p)[0].max(axis=0) if len(p) else np.zeros(0)
-        gain = self.best_per_vehicle(np.einsum("nsh,s->nh", np.maximum(t.leaf_qos + self.c, 0.0), self.w)).max(axis=0)
-        own = float((self.beta * self.best_per_vehicle(p).sum(axis=-1) - cost).max()) if len(cost) else -np.inf
-        return cost, p, t.leaf_qos.max(axis=0), p.max(axis=0), cost.min() if len(cost) else 0.0, alone, gain, own
+        if len(cost) == 0:
+            S, H = t.leaf_qos.shape[1:]
+            L = len(self.targets.starts)
+            return cost, p, np.full((S, H), -np.inf), np.full(H, -np.inf), 0.0, np.zeros(L), np.zeros(L), -np.inf
+        q_max, b_max, e_min, alone, gain, own = tree_aggregates(
+            np.ascontiguousarray(t.leaf_qos), p, cost, np.asarray(self.w, dtype=float), self.targets.starts.astype(np.intp),
+            self.targets.weights.astype(float), self.agg == "worst", self.beta, self.c)
+        return cost, p, q_max, b_max, float(e_min), alone, gain, float(own)
 
     def replace_tree(self, i: int, tree: UavTree) -> None:
         """UAV i's tree replaced (a grown frontier), its aggregates recomputed."""
