@@ -66,6 +66,8 @@ DEEPEN_FROM = 3
 #: the known solution is improved to the best one hovering from there on before each of
 #: the last RAISE_LEVELS levels (measured: before earlier levels it costs more than it saves)
 RAISE_LEVELS = 2
+#: rounds of cutting the frontiers against each other after each level at most
+PRUNE_ROUNDS = 4
 #: from this horizon on, the known solution is also sought by the bounded mode's best
 #: response over beams, and the better one is kept (measured, benchmarks/planner_table.py:
 #: at N = 6 the shorter horizon's plan extended is far below the optimum, 0.081 against
@@ -150,7 +152,21 @@ class MpcPlanner:
             for i, builder in enumerate(builders):
                 builder.expand(NodeBound(frontiers, i, floor, times))
                 frontiers.replace_tree(i, optimistic_frontier(builder, times))
+                self._prune_frontiers(builders, frontiers, floor, times)
         return [b.tree() for b in builders], paths
+
+    def _prune_frontiers(self, builders: list, frontiers: JointSearch, floor: float, times: np.ndarray) -> None:
+        """Every UAV's frontier cut against the others' (``TreeBuilder.prune``), in rounds
+        until none shrinks (at most PRUNE_ROUNDS): a frontier that shrinks tightens the
+        bounds of the others'."""
+        for _ in range(PRUNE_ROUNDS):
+            shrunk = False
+            for j, builder in enumerate(builders):
+                if builder.prune(NodeBound(frontiers, j, floor, times)):
+                    frontiers.replace_tree(j, optimistic_frontier(builder, times))
+                    shrunk = True
+            if not shrunk:
+                break
 
     def _hover_rest(self, builder: TreeBuilder) -> UavTree:
         """A tree grown to some levels, each node followed by hovering to the end: N-step

@@ -12,7 +12,7 @@ from ...model.uav import pair_substeps
 from ..base import PlanningProblem
 from .core import joint_search, tree_aggregates, tree_groups
 from .kernels import bound_values, exact_values, leaves_separated, reachable_qos
-from .tree import Targets, TreeBuilder, UavState, UavTree
+from .tree import Targets, TreeBuilder, UavState, UavTree, optimistic_qos
 
 
 def tie_tolerance(value):
@@ -313,7 +313,11 @@ class NodeBound:
 
     def __call__(self, k: int, qos: np.ndarray, cost: np.ndarray, ends: UavState, path=None) -> np.ndarray:
         s = self.search
-        qos = optimistic_qos(qos, ends, self.times, s.targets, s.problem)
+        return self.keeps(optimistic_qos(qos, ends, self.times, s.targets, s.problem), cost)
+
+    def keeps(self, qos: np.ndarray, cost: np.ndarray) -> np.ndarray:
+        """The filter on nodes whose optimistic QoS at all samples (n, S, H) is given."""
+        s = self.search
         pairwise = np.einsum("nsh,s->nh", qos, s.w)
         cands = np.arange(len(cost), dtype=np.intp)
         S, H = qos.shape[1:]
@@ -328,27 +332,11 @@ class NodeBound:
         return bound >= self.floor
 
 
-def optimistic_qos(qos: np.ndarray, ends: UavState, times: np.ndarray, targets: Targets,
-                   problem: PlanningProblem) -> np.ndarray:
-    """Nodes' QoS at the samples so far (n, P, H), extended to all samples (n, S, H) by
-    ``tree.reachable_qos_bound`` (compiled) from their end states (at the time of sample P)."""
-    done = qos.shape[1]
-    if done == len(times):
-        return qos
-    sc = problem
-    start = times[done - 1] if done else 0.0
-    later = reachable_qos(ends.x, ends.y, ends.z, ends.heading, np.ascontiguousarray(times[done:] - start),
-                          np.ascontiguousarray(targets.positions[done:]), sc.limits.v_max, sc.limits.omega_max,
-                          sc.limits.u_max, sc.constraints.z_min, sc.constraints.z_max, float(np.tan(sc.cone_angle / 2)),
-                          sc.objective.c, targets.closest)
-    return np.concatenate([qos, later], axis=1)
-
-
 def optimistic_frontier(builder: TreeBuilder, times: np.ndarray) -> UavTree:
     """A growing tree's frontier nodes as leaves that dominate every leaf below them:
     QoS extended by ``optimistic_qos``, effort so far (effort only grows) and the terminal
     term's lower bound over their completions."""
-    qos = optimistic_qos(builder.qos, builder.ends, times, builder.targets, builder.problem)
+    qos = builder.optimistic(times)
     n = len(builder.effort)
     # only the QoS and effort enter the bounds; no separation check is run on a frontier
     return UavTree(builder.path, qos, builder.effort, builder.nodes.T, np.zeros((n, 0, 4)), np.zeros((n, 0, 3)),

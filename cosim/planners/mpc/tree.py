@@ -20,7 +20,7 @@ from ...model.uav import Control, UavState
 from ...model.visibility import in_cone, lift_to_surface
 from ..base import Observation, PlanningProblem, SearchTooLarge
 from .grow import grow_level
-from .kernels import pieces_clear_of_terrain, terminal_cost
+from .kernels import pieces_clear_of_terrain, reachable_qos, terminal_cost
 
 
 @dataclass(frozen=True, eq=False)
@@ -246,6 +246,7 @@ class TreeBuilder:
         self.level_starts: list[np.ndarray] = []
         self.level_controls: list[np.ndarray] = []
         self.expanded = self.pruned_altitude = self.pruned_terrain = self.pruned_bound = 0
+        self._optimistic: np.ndarray | None = None  # ``optimistic`` of the frontier as it stands
 
     @property
     def level(self) -> int:
@@ -281,6 +282,38 @@ class TreeBuilder:
         self.level_starts.append(src)
         self.level_controls.append(inputs)
         self.ends4, self.qos, self.effort, self.path = ends, qos, effort, path
+        self._optimistic = None
+
+    def optimistic(self, times: np.ndarray) -> np.ndarray:
+        """The frontier's QoS at the samples so far extended to all ``times`` by
+        ``optimistic_qos`` (n, S, H) (kept until the frontier changes)."""
+        if self._optimistic is None:
+            self._optimistic = optimistic_qos(self.qos, self.ends, times, self.targets, self.problem)
+        return self._optimistic
+
+    def prune(self, node_filter: NodeFilter) -> int:
+        """Drop the frontier nodes that ``node_filter`` (called as in ``expand``, on the frontier
+        as it stands) rejects: after the other UAVs' frontiers shrank, a bound against them
+        may cut nodes it kept before.  Returns how many were dropped (also counted in
+        ``pruned_bound``)."""
+        if self.level == 0 or len(self.effort) == 0:
+            return 0
+        cost = self.problem.objective.gamma * self.effort
+        terminal = self.terminal_bound(self.ends, self.level)
+        if terminal is not None:
+            cost = cost + terminal
+        if hasattr(node_filter, "keeps"):  # a NodeBound: on the optimistic QoS kept for the frontier
+            keep = np.flatnonzero(node_filter.keeps(self.optimistic(node_filter.times), cost))
+        else:
+            keep = np.flatnonzero(node_filter(self.level - 1, self.qos, cost, self.ends, self.path))
+        dropped = len(self.effort) - len(keep)
+        if dropped:
+            self.ends4, self.qos, self.effort, self.path, self.nodes = (
+                a[keep] for a in (self.ends4, self.qos, self.effort, self.path, self.nodes))
+            if self._optimistic is not None:
+                self._optimistic = self._optimistic[keep]
+            self.pruned_bound += dropped
+        return dropped
 
     def _children(self, parents: np.ndarray, node_filter: NodeFilter | None):
         """The surviving children of some frontier nodes (``grow.grow_level``, compiled):
@@ -363,6 +396,22 @@ class TreeBuilder:
         tau = 0.0 if hovering else (sc.planner.N - level) * sc.planner.h
         return terminal_cost(ends.x, ends.y, ends.z, tau, np.ascontiguousarray(self.targets.positions[-1]), t,
                              sc.limits.v_max, sc.limits.u_max, sc.constraints.z_max, float(np.tan(sc.cone_angle / 2)))
+
+
+def optimistic_qos(qos: np.ndarray, ends: UavState, times: np.ndarray, targets: Targets,
+                   problem: PlanningProblem) -> np.ndarray:
+    """Nodes' QoS at the samples so far (n, P, H), extended to all samples (n, S, H) by
+    ``reachable_qos_bound`` (compiled) from their end states (at the time of sample P)."""
+    done = qos.shape[1]
+    if done == len(times):
+        return qos
+    sc = problem
+    start = times[done - 1] if done else 0.0
+    later = reachable_qos(ends.x, ends.y, ends.z, ends.heading, np.ascontiguousarray(times[done:] - start),
+                          np.ascontiguousarray(targets.positions[done:]), sc.limits.v_max, sc.limits.omega_max,
+                          sc.limits.u_max, sc.constraints.z_min, sc.constraints.z_max, float(np.tan(sc.cone_angle / 2)),
+                          sc.objective.c, targets.closest)
+    return np.concatenate([qos, later], axis=1)
 
 
 def _state(a: np.ndarray) -> UavState:
