@@ -19,7 +19,7 @@ from numba.typed import Dict
 
 from ...model.exact_checks import position
 from ...model.los_kernel import segment_visible
-from .kernels import bound_one, piece_clear_fast, reachable_one, terminal_one
+from .kernels import bound_finish, piece_clear_fast, reachable_one, terminal_one
 
 #: a node's state (x, y, z, heading) as a dictionary key
 _STATE = types.UniTuple(types.float64, 4)
@@ -55,29 +55,52 @@ def _piece_qos(out, sl, k, x, y, z, hd, v, om, u, ex, ey, ez, h, sps, level, tar
 
 
 @njit(cache=True)
-def _child_bound(qos, r, P, new, later, cost, q_opt, b_opt, e_opt, q_none, b_none, q_free, b_free, e_free, alone,
-                 own_free, w, starts, hyp_weights, worst, beta, c, V, G):
-    """``search.NodeBound`` of one child: its parent's QoS at the P samples so far, ``new``
-    (sps, H) at its piece's samples, ``later`` (S - P - sps, H) the reachable-set bound after,
-    its ``cost``; the other UAVs through their free terms."""
-    S, H = q_opt.shape[1], q_opt.shape[2]
-    sps = new.shape[0]
-    for s in range(S):
-        for j in range(H):
-            if s < P:
-                q_opt[0, s, j] = qos[r, s, j]
-            elif s < P + sps:
-                q_opt[0, s, j] = new[s - P, j]
-            else:
-                q_opt[0, s, j] = later[s - P - sps, j]
-    for j in range(H):
+def _parent_sums(qos, r, q_free, w, c, Vp, Gp, Bp):
+    """The sums of ``kernels.bound_one`` over a parent's P samples so far (they open every
+    child's sums, in the same order): Vp, Gp, Bp (H,)."""
+    P, H = qos.shape[1], qos.shape[2]
+    for h in range(H):
         acc = 0.0
-        for s in range(S):
-            acc += q_opt[0, s, j] * w[s]
-        b_opt[0, j] = acc
-    e_opt[0] = cost
-    return bound_one(q_none, b_none, 0.0, q_free, b_free, e_free, alone, own_free, q_opt, b_opt, e_opt, 0, w, starts,
-                     hyp_weights, worst, beta, 1.0, c, V, G)
+        gain = 0.0
+        bsum = 0.0
+        for s in range(P):
+            own = qos[r, s, h]
+            best = own if own > q_free[s, h] else q_free[s, h]
+            acc += w[s] * best
+            if own + c > 0.0:
+                gain += w[s] * (own + c)
+            bsum += own * w[s]
+        Vp[h] = acc
+        Gp[h] = gain
+        Bp[h] = bsum
+
+
+@njit(cache=True)
+def _child_bound(Vp, Gp, Bp, P, new, later, cost, b_none, q_free, b_free, e_free, alone, own_free, w, starts,
+                 hyp_weights, worst, beta, c, V, G, B):
+    """``search.NodeBound`` of one child: its parent's sums over the P samples so far
+    (``_parent_sums``), ``new`` (sps, H) its QoS at its piece's samples, ``later``
+    (S - P - sps, H) the reachable-set bound after, its ``cost``; the other UAVs through
+    their free terms (``kernels.bound_one`` on the child's optimistic leaf)."""
+    H = new.shape[1]
+    sps = new.shape[0]
+    S = w.shape[0]
+    for h in range(H):
+        acc = Vp[h]
+        gain = Gp[h]
+        bsum = Bp[h]
+        for s in range(P, S):
+            own = new[s - P, h] if s < P + sps else later[s - P - sps, h]
+            best = own if own > q_free[s, h] else q_free[s, h]
+            acc += w[s] * best
+            if own + c > 0.0:
+                gain += w[s] * (own + c)
+            bsum += own * w[s]
+        V[h] = acc
+        G[h] = gain
+        B[h] = bsum
+    return bound_finish(V, G, b_none, B, 0.0, cost, b_free, e_free, alone, own_free, starts, hyp_weights, worst, beta,
+                        1.0)
 
 
 @njit(cache=True)
@@ -110,14 +133,14 @@ def grow_level(ends, qos, effort, path, parents, controls, ctl_effort, level, h,
     out_q = np.empty((M, P + sps, H))
     out_e = np.empty(M)
     out_path = np.empty((M, level + 1), dtype=np.intp)
-    q_opt = np.empty((1, S, H))
-    b_opt = np.empty((1, H))
-    e_opt = np.empty(1)
+    Vp = np.empty(H)
+    Gp = np.empty(H)
+    Bp = np.empty(H)
+    Bw = np.empty(H)
     V = np.empty(H)
     G = np.empty(H)
     piece_src = np.empty((1, 4))
     piece_ctl = np.empty((1, 3))
-    q_none = np.full((S, H), -np.inf)
     b_none = np.zeros(H)
     start_t = times[P + sps - 1]
     # parents in the same state (climbs in another order) have the same children but for
@@ -149,6 +172,8 @@ def grow_level(ends, qos, effort, path, parents, controls, ctl_effort, level, h,
         r = parents[pi]
         sl = slot[pi]
         x, y, z, hd = ends[r, 0], ends[r, 1], ends[r, 2], ends[r, 3]
+        if mode == 1:
+            _parent_sums(qos, r, q_free, w, c, Vp, Gp, Bp)
         for k in range(b):
             v, om, u = controls[k, 0], controls[k, 1], controls[k, 2]
             ex, ey, ez = position(x, y, z, hd, v, om, u, h)
@@ -185,9 +210,9 @@ def grow_level(ends, qos, effort, path, parents, controls, ctl_effort, level, h,
                         _piece_qos(cache_c, sl, k, x, y, z, hd, v, om, u, ex, ey, ez, h, sps, level, targets, lifted,
                                    tan_half, c, False, heights, x0, y0, dx, dy, los_tolerance)
                         known_c[sl, k] = True
-                    bound = _child_bound(qos, r, P, cache_c[sl, k], cache_r[sl, k], cost, q_opt, b_opt, e_opt, q_none,
-                                         b_none, q_free, b_free, e_free, alone, own_free, w, starts, hyp_weights,
-                                         worst, beta, c, V, G)
+                    bound = _child_bound(Vp, Gp, Bp, P, cache_c[sl, k], cache_r[sl, k], cost, b_none, q_free,
+                                         b_free, e_free, alone, own_free, w, starts, hyp_weights, worst, beta, c, V,
+                                         G, Bw)
                     if not bound >= floor:
                         n_bnd += 1
                         continue
@@ -196,9 +221,8 @@ def grow_level(ends, qos, effort, path, parents, controls, ctl_effort, level, h,
                            c, los, heights, x0, y0, dx, dy, los_tolerance)
                 known_q[sl, k] = True
             if mode == 1:
-                bound = _child_bound(qos, r, P, cache_q[sl, k], cache_r[sl, k], cost, q_opt, b_opt, e_opt, q_none,
-                                     b_none, q_free, b_free, e_free, alone, own_free, w, starts, hyp_weights, worst,
-                                     beta, c, V, G)
+                bound = _child_bound(Vp, Gp, Bp, P, cache_q[sl, k], cache_r[sl, k], cost, b_none, q_free, b_free,
+                                     e_free, alone, own_free, w, starts, hyp_weights, worst, beta, c, V, G, Bw)
                 if not bound >= floor:
                     n_bnd += 1
                     continue

@@ -249,7 +249,6 @@ def bound_one(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, q, b
     dominates some leaves (QoS and pairwise terms at least theirs, cost at most theirs:
     a group's aggregate) gets a bound of all of them (every term is monotone)."""
     S, H = q_fix.shape
-    L = starts.shape[0]
     for h in range(H):
         acc = 0.0
         gain = 0.0
@@ -263,6 +262,18 @@ def bound_one(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, q, b
                 gain += w[s] * (own + c)
         V[h] = acc
         G[h] = gain
+    return bound_finish(V, G, b_fix, b[cd], e_fix, e[cd], b_free, e_free, alone, own_free, starts, hyp_weights, worst,
+                        beta, gamma)
+
+
+@njit(cache=True)
+def bound_finish(V, G, b_fix, b_row, e_fix, e, b_free, e_free, alone, own_free, starts, hyp_weights, worst, beta,
+                 gamma):
+    """``bound_one`` from its sums over the samples: V (H,) the QoS integrals with the free
+    UAVs' maxima, G (H,) the gains over -c; b_row (H,), e the candidate's pairwise terms and
+    cost."""
+    H = V.shape[0]
+    L = starts.shape[0]
     coverage = np.inf
     pairwise = 0.0
     pairwise_own = 0.0
@@ -278,7 +289,7 @@ def bound_one(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, q, b
                 if G[h] > extra:
                     extra = G[h]
                 if hyp_weights[h] > 0:
-                    own_b = b_fix[h] + b[cd, h]
+                    own_b = b_fix[h] + b_row[h]
                     if V[h] < vj:
                         vj = V[h]
                     if own_b + b_free[h] < bj:
@@ -294,7 +305,7 @@ def bound_one(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, q, b
             for h in range(lo, hi):
                 if hyp_weights[h] > 0:
                     wt = hyp_weights[h]
-                    own_b = b_fix[h] + b[cd, h]
+                    own_b = b_fix[h] + b_row[h]
                     total += wt
                     vj += wt * V[h]
                     bj += wt * (own_b + b_free[h])
@@ -313,8 +324,8 @@ def bound_one(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, q, b
         pairwise_own += oj
     if L == 0:
         coverage = 0.0
-    value = coverage + beta * pairwise - gamma * (e_fix + e[cd] + e_free)
-    other = coverage + beta * pairwise_own - gamma * (e_fix + e[cd]) + own_free
+    value = coverage + beta * pairwise - gamma * (e_fix + e + e_free)
+    other = coverage + beta * pairwise_own - gamma * (e_fix + e) + own_free
     return value if value < other else other
 
 
