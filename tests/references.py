@@ -172,6 +172,7 @@ def numpy_tree_builder():
                 src, ctl, ends, rows = src[alive], ctl[alive], ends[alive], rows[alive]
                 qos, effort, path = qos[alive], effort[alive], path[alive]
             four = lambda s: np.column_stack([s.x, s.y, s.z, s.heading])  # noqa: E731
-            return (four(src), np.column_stack([ctl.v, ctl.omega, ctl.u]), four(ends), rows, qos, effort, path)
+            return (four(src), np.column_stack([ctl.v, ctl.omega, ctl.u]), four(ends), rows, qos, effort, path,
+                    np.zeros((0, 0, targets.count)))
 
     return NumpyTreeBuilder, Control

@@ -119,8 +119,9 @@ def grow_level(ends, qos, effort, path, parents, controls, ctl_effort, level, h,
     after its own filter).
 
     Returns piece starts (C, 4), inputs (C, 3), ends (C, 4), parent rows (C,), QoS
-    (C, P + sps, H), effort (C,), paths (C, level + 1) and the counts expanded,
-    cut by (2), cut by (4), cut by the bound.
+    (C, P + sps, H), effort (C,), paths (C, level + 1), in mode 1 the reachable-set
+    bound at the later samples (C, S - P - sps, H) (else (0, ., H)), and the counts
+    expanded, cut by (2), cut by (4), cut by the bound.
     """
     b = controls.shape[0]
     P, H = qos.shape[1], qos.shape[2]
@@ -133,6 +134,7 @@ def grow_level(ends, qos, effort, path, parents, controls, ctl_effort, level, h,
     out_q = np.empty((M, P + sps, H))
     out_e = np.empty(M)
     out_path = np.empty((M, level + 1), dtype=np.intp)
+    out_later = np.empty((M if mode == 1 else 0, S - P - sps, H))
     Vp = np.empty(H)
     Gp = np.empty(H)
     Bp = np.empty(H)
@@ -246,6 +248,8 @@ def grow_level(ends, qos, effort, path, parents, controls, ctl_effort, level, h,
             for i in range(level):
                 out_path[C, i] = path[r, i]
             out_path[C, level] = k
+            if mode == 1:
+                out_later[C] = cache_r[sl, k]
             C += 1
     return (out_src[:C], out_ctl[:C], out_end[:C], out_rows[:C], out_q[:C], out_e[:C], out_path[:C],
-            M, n_alt, n_ter, n_bnd)
+            out_later[:C], M, n_alt, n_ter, n_bnd)

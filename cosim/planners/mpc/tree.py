@@ -276,13 +276,15 @@ class TreeBuilder:
                                  f"lower planner.N or the levels, or use planner.mode = \"bounded\"")
         per_chunk = max(1, CHILDREN_PER_CHUNK // b)  # bounded memory: children in chunks of parents
         parts = [self._children(np.arange(lo, min(lo + per_chunk, n)), node_filter) for lo in range(0, n, per_chunk)]
-        src, inputs, ends, rows, qos, effort, path = (np.concatenate([part[i] for part in parts]) if len(parts) > 1
-                                                      else parts[0][i] for i in range(7))
+        src, inputs, ends, rows, qos, effort, path, later = (np.concatenate([part[i] for part in parts])
+                                                             if len(parts) > 1 else parts[0][i] for i in range(8))
         self.nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
         self.level_starts.append(src)
         self.level_controls.append(inputs)
         self.ends4, self.qos, self.effort, self.path = ends, qos, effort, path
-        self._optimistic = None
+        # the kernel's reachable-set values at the later samples (a NodeBound level): the
+        # frontier's optimistic QoS without computing them again
+        self._optimistic = np.concatenate([qos, later], axis=1) if len(later) == len(qos) and later.shape[1] else None
 
     def optimistic(self, times: np.ndarray) -> np.ndarray:
         """The frontier's QoS at the samples so far extended to all ``times`` by
@@ -335,7 +337,7 @@ class TreeBuilder:
             mode = 0 if node_filter is None else 2
         terminal = targets.terminal if targets.terminal is not None else np.zeros(0)
         ctl = np.column_stack([self.controls.v, self.controls.omega, self.controls.u])
-        src, inputs, ends, rows, qos, effort, path, expanded, n_alt, n_ter, n_bnd = grow_level(
+        src, inputs, ends, rows, qos, effort, path, later, expanded, n_alt, n_ter, n_bnd = grow_level(
             self.ends4, self.qos, self.effort, self.path, np.ascontiguousarray(parents, dtype=np.intp), ctl,
             np.asarray(self.controls.effort(), dtype=float), k, ps.h, ps.samples_per_step,
             np.ascontiguousarray(targets.positions, dtype=float),
@@ -361,7 +363,8 @@ class TreeBuilder:
             alive = alive[self._clear_of_terrain(_state(src[alive]), _control(inputs[alive]))]
             src, inputs, ends, rows, qos, effort, path = (a[alive] for a in
                                                           (src, inputs, ends, rows, qos, effort, path))
-        return src, inputs, ends, rows, qos, effort, path
+            later = later[alive] if len(later) else later
+        return src, inputs, ends, rows, qos, effort, path, later
 
     def _clear_of_terrain(self, src: UavState, ctl: Control) -> np.ndarray:
         """(4) along each piece (compiled continuous check); counts the cut ones."""
