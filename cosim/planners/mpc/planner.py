@@ -152,21 +152,27 @@ class MpcPlanner:
             for i, builder in enumerate(builders):
                 builder.expand(NodeBound(frontiers, i, floor, times))
                 frontiers.replace_tree(i, optimistic_frontier(builder, times))
-                self._prune_frontiers(builders, frontiers, floor, times)
+                self._prune_frontiers(builders, frontiers, floor, times, i)
         return [b.tree() for b in builders], paths
 
-    def _prune_frontiers(self, builders: list, frontiers: JointSearch, floor: float, times: np.ndarray) -> None:
-        """Every UAV's frontier cut against the others' (``TreeBuilder.prune``), in rounds
-        until none shrinks (at most PRUNE_ROUNDS): a frontier that shrinks tightens the
-        bounds of the others'."""
+    def _prune_frontiers(self, builders: list, frontiers: JointSearch, floor: float, times: np.ndarray,
+                         grown: int) -> None:
+        """Every UAV's frontier cut against the others' (``TreeBuilder.prune``) after UAV
+        ``grown`` grew a level, in rounds until none shrinks (at most PRUNE_ROUNDS): a
+        frontier that shrinks tightens the bounds of the others'.  A frontier is cut again
+        only when another one changed since its last cut."""
+        stale = [j != grown for j in range(len(builders))]
         for _ in range(PRUNE_ROUNDS):
-            shrunk = False
-            for j, builder in enumerate(builders):
-                if builder.prune(NodeBound(frontiers, j, floor, times)):
-                    frontiers.replace_tree(j, optimistic_frontier(builder, times))
-                    shrunk = True
-            if not shrunk:
+            if not any(stale):
                 break
+            for j, builder in enumerate(builders):
+                if not stale[j]:
+                    continue
+                stale[j] = False
+                # the frontier search holds this frontier's optimistic leaves and their pairwise terms
+                if builder.prune(NodeBound(frontiers, j, floor, times), frontiers.pairwise[j]):
+                    frontiers.replace_tree(j, optimistic_frontier(builder, times))
+                    stale = [s or i != j for i, s in enumerate(stale)]
 
     def _hover_rest(self, builder: TreeBuilder) -> UavTree:
         """A tree grown to some levels, each node followed by hovering to the end: N-step

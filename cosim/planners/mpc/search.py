@@ -315,10 +315,12 @@ class NodeBound:
         s = self.search
         return self.keeps(optimistic_qos(qos, ends, self.times, s.targets, s.problem), cost)
 
-    def keeps(self, qos: np.ndarray, cost: np.ndarray) -> np.ndarray:
-        """The filter on nodes whose optimistic QoS at all samples (n, S, H) is given."""
+    def keeps(self, qos: np.ndarray, cost: np.ndarray, pairwise: np.ndarray | None = None) -> np.ndarray:
+        """The filter on nodes whose optimistic QoS at all samples (n, S, H) is given (and,
+        when known, its pairwise terms (n, H))."""
         s = self.search
-        pairwise = np.einsum("nsh,s->nh", qos, s.w)
+        if pairwise is None:
+            pairwise = np.einsum("nsh,s->nh", qos, s.w)
         cands = np.arange(len(cost), dtype=np.intp)
         S, H = qos.shape[1:]
         if not self.others:

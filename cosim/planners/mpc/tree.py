@@ -293,11 +293,11 @@ class TreeBuilder:
             self._optimistic = optimistic_qos(self.qos, self.ends, times, self.targets, self.problem)
         return self._optimistic
 
-    def prune(self, node_filter: NodeFilter) -> int:
+    def prune(self, node_filter: NodeFilter, pairwise: np.ndarray | None = None) -> int:
         """Drop the frontier nodes that ``node_filter`` (called as in ``expand``, on the frontier
         as it stands) rejects: after the other UAVs' frontiers shrank, a bound against them
-        may cut nodes it kept before.  Returns how many were dropped (also counted in
-        ``pruned_bound``)."""
+        may cut nodes it kept before.  ``pairwise``: the optimistic QoS's pairwise terms when
+        known (n, H).  Returns how many were dropped (also counted in ``pruned_bound``)."""
         if self.level == 0 or len(self.effort) == 0:
             return 0
         cost = self.problem.objective.gamma * self.effort
@@ -305,7 +305,7 @@ class TreeBuilder:
         if terminal is not None:
             cost = cost + terminal
         if hasattr(node_filter, "keeps"):  # a NodeBound: on the optimistic QoS kept for the frontier
-            keep = np.flatnonzero(node_filter.keeps(self.optimistic(node_filter.times), cost))
+            keep = np.flatnonzero(node_filter.keeps(self.optimistic(node_filter.times), cost, pairwise))
         else:
             keep = np.flatnonzero(node_filter(self.level - 1, self.qos, cost, self.ends, self.path))
         dropped = len(self.effort) - len(keep)
