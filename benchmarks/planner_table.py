@@ -79,9 +79,10 @@ def with_samples(observation, scenario):
 
 #: where the time goes, by function (cumulative, so nested shares overlap: the N - 1
 #: solution contains its own tree growth and search)
-PARTS = {"N-1 solution": ("planner.py", "_known_solution"), "tree growth": ("planner.py", "_grow_against"),
-         "  QoS and sight": ("tree.py", "node_qos"), "  node bounds": ("search.py", "__call__"),
-         "  terrain (4)": ("tree.py", "_clear_of_terrain"), "joint search": ("search.py", "run"),
+PARTS = {"N-1 solution": ("planner.py", "_known_solution"), "beam": ("planner.py", "_beam_solution"),
+         "tree growth": ("planner.py", "_grow_against"), "  tree kernel": ("grow.py", "grow_level"),
+         "  frontier cuts": ("planner.py", "_prune_frontiers"), "  raising the floor": ("planner.py", "_hover_rest"),
+         "  tree aggregates": ("core.py", "tree_aggregates"), "joint search": ("core.py", "joint_search"),
          "incumbent": ("search.py", "incumbent")}
 
 

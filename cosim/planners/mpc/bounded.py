@@ -6,10 +6,11 @@ optionally, before ``planner.deadline`` seconds of wall time):
 1. *Exact, when it is small.*  If one UAV's unpruned tree has at most
    ``EXACT_LEAVES`` sequences (b^N; b = |set (8)|) and the team at most ``EXACT_UAVS``
    UAVs, the exact planner runs with its joint search (its candidates and its checks of
-   (3)) capped at the budget (two UAVs) or 1/``EXACT_SHARE`` of it (three).  When it finishes, its plan is the optimum
+   (3)) capped at the budget (two UAVs) or 1/``EXACT_SHARE`` of it (three).  When it
+   finishes, its plan is the optimum
    (``stop = "optimal"``, gap 0) and nothing else runs: for the committed scenarios
    the bounded mode then flies exactly what the exact mode flies.
-2. *Best response over beams.*  Otherwise (or when the cap bound), the UAVs improve
+2. *Best response over beams* (``beam.BestResponse``).  Otherwise (or when the cap bound), the UAVs improve
    their sequences one at a time given the others' current sequences, in rounds until
    no UAV improves: each UAV's tree is grown level by level keeping the ``planner.beam``
    nodes with the best upper bound of (7) over their completions (the other UAVs
@@ -59,10 +60,9 @@ EXACT_LEAVES = 20_000
 #: shorter horizon's search are not under the cap)
 EXACT_UAVS = 3
 #: with three or more UAVs the exact attempt's joint search gets 1/EXACT_SHARE of the budget.
-#: Measured: with two UAVs the joint search evaluates the last UAV's candidates in compiled
-#: batches (hills: up to 2 million nodes in 0.13 s, and every period solved to optimality);
-#: with three, each branch of the middle UAV is a Python call (up to 3 us a node: the city's
-#: worst period took 37 s with the whole budget, 1.3 s with an eighth)
+#: Measured when each branch of the middle UAV was a Python call (the city's worst period
+#: took 37 s with the whole budget, 1.3 s with an eighth); the joint search is now compiled
+#: (``core``); the share was kept (the committed scenarios' traces are unchanged).
 EXACT_SHARE = 8
 
 

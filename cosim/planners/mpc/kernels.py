@@ -1,10 +1,11 @@
-"""Compiled inner loop of the MPC search (numba).
+"""Compiled pieces of the MPC search (numba), each for one candidate and vectorised.
 
-``exact_values`` evaluates objective (7) for one UAV's candidate sequences with
-every other UAV fixed: the hot path of the branch and bound, where numpy's
-per-operation passes over (candidates x samples x hypotheses) arrays dominated.
-It computes exactly what ``_Search.values`` computes with no free UAV (the
-oracle tests run through it).
+``exact_one`` / ``exact_values``: objective (7) of a UAV's sequence with every other UAV
+fixed; ``bound_one`` / ``bound_values``: its upper bounds with some UAVs free (what
+``tests/references.py: search_values_reference`` computes); ``piece_separated``,
+``piece_clear_of_terrain`` (and ``piece_clear_fast``): (3) and (4) along a piece, exact to
+``exact_checks.EXACT_TOL``; ``reachable_one``: the reachable-set bound of the QoS;
+``terminal_one``: the terminal term.  ``core`` and ``grow`` build the search from them.
 """
 
 from __future__ import annotations

@@ -17,23 +17,31 @@ sequences, as a plain exhaustive search would; the test suite checks this):
 2. *Cutting the trees while they grow* (from N = ``DEEPEN_FROM`` on).  A known
    feasible solution comes first: this planner's optimum over N - 1 steps
    (recursively) followed by the best joint last inputs (hovering last keeps
-   (2)-(4)).  The K trees then grow one level at a time, in turn, and a new node is
-   dropped when an upper bound of every joint solution through it is below the
+   (2)-(4)), and from N = ``BEAM_FROM`` on the better of that and the bounded mode's
+   best response over beams (``beam``).  The K trees then grow one level at a time,
+   in turn, each level in one compiled kernel (``grow.grow_level``), and a new node
+   is dropped when an upper bound of every joint solution through it is below the
    known value: its exact QoS so far, at later samples the best QoS from anywhere it
    can reach by then (``tree.reachable_qos_bound``: a sector of radius v_max t and
    half-angle omega_max t, altitudes within u_max t and (2)), its effort so far, and
-   the other UAVs through their current frontiers bounded the same way.  Before each
-   of the last levels the known solution is raised to the best one that hovers from
-   there on (an exact joint search over the frontiers).  (4) is checked only on the
-   nodes the bound keeps.
-3. *Joint branch and bound* over the trees' leaves (``search.JointSearch``).  UAVs
-   are fixed one at a time.  For a partial assignment, every term of (7) is bounded
+   the other UAVs through their current frontiers bounded the same way (first with
+   every sight line taken as clear, so that no sight line is computed for the nodes
+   that bound cuts).  After each level every frontier is cut again against the
+   others' (``TreeBuilder.prune``), until none shrinks.  Before each of the last
+   levels the known solution is raised to the best one that hovers from there on (an
+   exact joint search over the frontiers).  (4) is checked only on the nodes the
+   bound keeps.
+3. *Joint branch and bound* over the trees (``core.joint_search``, compiled, called
+   once per search).  UAVs are fixed one at a time, each walked from its tree's root
+   through its *groups* (the leaves sharing their first inputs) down to a leaf; a
+   group's aggregate (elementwise maxima of QoS and pairwise terms, least cost)
+   dominates its leaves.  For a partial assignment, every term of (7) is bounded
    from above by replacing the free UAVs' QoS with their elementwise maxima over
    their feasible sequences and their effort with its minimum (each term is
-   non-decreasing in every QoS value).  A branch whose bound is below the best
-   value found is cut; constraint (3) is checked for every pair of UAVs before a
-   branch is extended (and, for the last UAV, in order of value until the first
-   feasible one).
+   non-decreasing in every QoS value).  A group or leaf whose bound is below the best
+   value found is cut with everything below it; constraint (3) is checked for every
+   pair of UAVs when a leaf is fixed (for the last UAV, in order of value until the
+   first feasible one).
 4. *Ties* are broken deterministically: among sequences of equal value (within
    1e-12 relative, which absorbs round-off) the one whose tuple of per-UAV sequence
    indices is lexicographically smallest wins, a UAV's sequences being numbered

@@ -1,4 +1,6 @@
-"""Joint branch and bound over the UAVs' trees (see ``mpc``'s module docstring)."""
+"""Joint branch and bound over the UAVs' trees (see ``mpc``'s module docstring): the bounds' terms
+of each tree, the incumbent, the UAV order, and the call into the compiled ``core.joint_search``;
+``NodeBound``, the filter that cuts the trees while they grow."""
 
 from __future__ import annotations
 
@@ -11,7 +13,7 @@ from ...model.objective import aggregate_flat
 from ...model.uav import pair_substeps
 from ..base import PlanningProblem
 from .core import joint_search, tree_aggregates, tree_groups
-from .kernels import bound_values, exact_values, leaves_separated, reachable_qos
+from .kernels import bound_values, exact_values, leaves_separated
 from .tree import Targets, TreeBuilder, UavState, UavTree, optimistic_qos
 
 
@@ -62,8 +64,9 @@ class JointSearch:
             L = len(self.targets.starts)
             return cost, p, np.full((S, H), -np.inf), np.full(H, -np.inf), 0.0, np.zeros(L), np.zeros(L), -np.inf
         q_max, b_max, e_min, alone, gain, own = tree_aggregates(
-            np.ascontiguousarray(t.leaf_qos), p, cost, np.asarray(self.w, dtype=float), self.targets.starts.astype(np.intp),
-            self.targets.weights.astype(float), self.agg == "worst", self.beta, self.c)
+            np.ascontiguousarray(t.leaf_qos), p, cost, np.asarray(self.w, dtype=float),
+            self.targets.starts.astype(np.intp), self.targets.weights.astype(float), self.agg == "worst", self.beta,
+            self.c)
         return cost, p, q_max, b_max, float(e_min), alone, gain, float(own)
 
     def replace_tree(self, i: int, tree: UavTree) -> None:
@@ -289,7 +292,8 @@ class NodeBound:
     so far, ``reachable_qos_bound`` from its end state at the later ones, its cost
     so far (gamma effort so far and the terminal term's lower bound).  The other UAVs
     enter through ``others``, a search over trees whose leaves dominate theirs (their
-    trees themselves, or the optimistic leaves of their trees cut short).  Every term of (7) and every bound is non-decreasing in the QoS
+    trees themselves, or the optimistic leaves of their trees cut short).  Every term of (7)
+    and every bound is non-decreasing in the QoS
     values and non-increasing in cost, so a node's bound is at least that of every
     leaf below it, which is at least the value of every joint solution through it.
     """
