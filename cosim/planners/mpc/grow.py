@@ -104,15 +104,16 @@ def _child_bound(Vp, Gp, Bp, P, new, later, cost, b_none, q_free, b_free, e_free
 
 
 @njit(cache=True)
-def grow_level(ends, qos, effort, path, parents, controls, ctl_effort, level, h, sps, targets, lifted, tan_half, c,
-               los, los_tolerance, heights, blocks, block, x0, y0, dx, dy, max_slope, n_sub, terrain_margin, z_min,
+def grow_level(ends, qos, effort, path, parents, controls, turn_rates, turn_of, ctl_effort, level, h, sps, targets,
+               lifted, tan_half, c, los, los_tolerance, heights, blocks, block, x0, y0, dx, dy, max_slope, n_sub, terrain_margin, z_min,
                z_max, mode, floor, times, q_free, b_free, e_free, alone, own_free, w, starts, hyp_weights, worst, beta,
                gamma, terminal, tau, v_max, omega_max, u_max, closest):
     """The surviving children of frontier rows ``parents``.
 
     ends (n, 4) end states (x, y, z, heading); qos (n, P, H) QoS at the P = level sps
     samples so far; effort (n,); path (n, level) input indices; controls (b, 3) set (8)
-    (v, omega, u) with ctl_effort (b,); targets, lifted (S, H, 3) hypothesis positions and
+    (v, omega, u) with ctl_effort (b,), its distinct turn rates ``turn_rates`` and each
+    input's index among them ``turn_of`` (b,); targets, lifted (S, H, 3) hypothesis positions and
     sight-line end points; terminal (H,) this UAV's terminal weights (empty: none), tau
     [s] the horizon left after this level.  ``mode`` 0: (2), (4), then QoS; 1: (2), QoS,
     the node bound >= floor, then (4); 2: (2) and QoS only ((4) is left to the caller,
@@ -135,6 +136,8 @@ def grow_level(ends, qos, effort, path, parents, controls, ctl_effort, level, h,
     out_e = np.empty(M)
     out_path = np.empty((M, level + 1), dtype=np.intp)
     out_later = np.empty((M if mode == 1 else 0, S - P - sps, H))
+    sin1 = np.empty(turn_rates.shape[0])
+    cos1 = np.empty(turn_rates.shape[0])
     Vp = np.empty(H)
     Gp = np.empty(H)
     Bp = np.empty(H)
@@ -176,13 +179,25 @@ def grow_level(ends, qos, effort, path, parents, controls, ctl_effort, level, h,
         x, y, z, hd = ends[r, 0], ends[r, 1], ends[r, 2], ends[r, 3]
         if mode == 1:
             _parent_sums(qos, r, q_free, w, c, Vp, Gp, Bp)
+        # exact_checks.position's terms, once per parent and turn rate
+        sin0, cos0 = np.sin(hd), np.cos(hd)
+        for i in range(turn_rates.shape[0]):
+            turned = hd + turn_rates[i] * h
+            sin1[i], cos1[i] = np.sin(turned), np.cos(turned)
         for k in range(b):
             v, om, u = controls[k, 0], controls[k, 1], controls[k, 2]
-            ex, ey, ez = position(x, y, z, hd, v, om, u, h)
-            eh = hd + om * h
+            ez = z + u * h
             if not (ez >= z_min - 1e-9 and ez <= z_max + 1e-9):
                 n_alt += 1
                 continue
+            ti = turn_of[k]
+            if abs(om) > 1e-12:
+                ex = x + v / om * (sin1[ti] - sin0)
+                ey = y + v / om * (cos0 - cos1[ti])
+            else:
+                ex = x + v * h * cos0
+                ey = y + v * h * sin0
+            eh = hd + om * h
             piece_src[0, 0], piece_src[0, 1], piece_src[0, 2], piece_src[0, 3] = x, y, z, hd
             piece_ctl[0, 0], piece_ctl[0, 1], piece_ctl[0, 2] = v, om, u
             if mode == 0:

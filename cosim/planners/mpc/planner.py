@@ -72,8 +72,11 @@ __all__ = ["MpcPlanner", "JointSearch", "Targets", "UavTree", "build_tree"]
 #: (measured, benchmarks/planner_table.py: below it the shorter plan costs more than it saves)
 DEEPEN_FROM = 3
 #: the known solution is improved to the best one hovering from there on before each of
-#: the last RAISE_LEVELS levels (measured: before earlier levels it costs more than it saves)
+#: the last RAISE_LEVELS levels, one level up to RAISE_ONE_UP_TO (measured, benchmarks/
+#: planner_table.py: before earlier levels it costs more than it saves; at N = 3, 4 the
+#: second costs more than it saves, 58 against 53 ms on line 2, at N = 5 it saves 11 %)
 RAISE_LEVELS = 2
+RAISE_ONE_UP_TO = 4
 #: rounds of cutting the frontiers against each other after each level at most
 PRUNE_ROUNDS = 4
 #: from this horizon on, the known solution is also sought by the bounded mode's best
@@ -145,8 +148,9 @@ class MpcPlanner:
                                 observation.sample_weights, sc, [0] * K)
         N = sc.planner.N
         hover = hover_index(self.controls)
+        raising = 1 if N <= RAISE_ONE_UP_TO else RAISE_LEVELS
         for level in range(N):
-            if level >= N - RAISE_LEVELS and level > 0:  # raise the floor: the best solution hovering
+            if level >= N - raising and level > 0:  # raise the floor: the best solution hovering
                 hovering = [self._hover_rest(b) for b in builders]
                 search = JointSearch(hovering, targets, observation.sample_weights, sc,
                                      [self._leaf_of(t, np.append(p[:level], [hover] * (N - level)))

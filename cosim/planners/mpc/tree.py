@@ -337,8 +337,11 @@ class TreeBuilder:
             mode = 0 if node_filter is None else 2
         terminal = targets.terminal if targets.terminal is not None else np.zeros(0)
         ctl = np.column_stack([self.controls.v, self.controls.omega, self.controls.u])
+        turns, turn_of = np.unique(self.controls.omega, return_inverse=True)
+        turn_of = np.ascontiguousarray(turn_of, dtype=np.intp)
         src, inputs, ends, rows, qos, effort, path, later, expanded, n_alt, n_ter, n_bnd = grow_level(
-            self.ends4, self.qos, self.effort, self.path, np.ascontiguousarray(parents, dtype=np.intp), ctl,
+            self.ends4, self.qos, self.effort, self.path, np.ascontiguousarray(parents, dtype=np.intp), ctl, turns,
+            turn_of,
             np.asarray(self.controls.effort(), dtype=float), k, ps.h, ps.samples_per_step,
             np.ascontiguousarray(targets.positions, dtype=float),
             targets.lifted(terrain), float(np.tan(sc.cone_angle / 2)), sc.objective.c, sc.line_of_sight,
