@@ -116,7 +116,8 @@ def segment_visible(heights, x0, y0, dx, dy, ax, ay, az, bx, by, bz, tolerance):
     """``segment_min_clearance(...) >= -tolerance`` without its buffer and sort, stopping
     at the first occluded piece: the grid-line crossings of x and of y are merged in
     order as they are generated (the same cuts, cells and closed-form minima, so the
-    same decision); False if an end is outside the grid."""
+    same decision), and a piece above its cell's highest corner is clear without its
+    minimum; False if an end is outside the grid."""
     ny, nx = heights.shape
     xmax = x0 + (nx - 1) * dx
     ymax = y0 + (ny - 1) * dy
@@ -142,21 +143,24 @@ def segment_visible(heights, x0, y0, dx, dy, ax, ay, az, bx, by, bz, tolerance):
         tm = 0.5 * (t0 + t1)
         i = min(max(int(math.floor(gax + qx * tm)), 0), nx - 2)
         j = min(max(int(math.floor(gay + qy * tm)), 0), ny - 2)
-        A = heights[j, i]
-        B = heights[j, i + 1] - A
-        C = heights[j + 1, i] - A
-        D = heights[j + 1, i + 1] - heights[j, i + 1] - heights[j + 1, i] + A
-        px, py = gax - i, gay - j
-        c0 = az - (A + B * px + C * py + D * px * py)
-        c1 = dz - (B * qx + C * qy + D * (px * qy + py * qx))
-        c2 = -D * qx * qy
-        f = min(c0 + c1 * t0 + c2 * t0 * t0, c0 + c1 * t1 + c2 * t1 * t1)
-        if c2 > 0:
-            tv = -c1 / (2 * c2)
-            if t0 < tv < t1:
-                f = min(f, c0 + c1 * tv + c2 * tv * tv)
-        if f < -tolerance:
-            return False
+        h00, h01, h10, h11 = heights[j, i], heights[j, i + 1], heights[j + 1, i], heights[j + 1, i + 1]
+        # above the cell's highest corner all along the piece: clear, no minimum needed
+        if min(az + dz * t0, az + dz * t1) <= max(max(h00, h01), max(h10, h11)):
+            A = h00
+            B = h01 - A
+            C = h10 - A
+            D = h11 - h01 - h10 + A
+            px, py = gax - i, gay - j
+            c0 = az - (A + B * px + C * py + D * px * py)
+            c1 = dz - (B * qx + C * qy + D * (px * qy + py * qx))
+            c2 = -D * qx * qy
+            f = min(c0 + c1 * t0 + c2 * t0 * t0, c0 + c1 * t1 + c2 * t1 * t1)
+            if c2 > 0:
+                tv = -c1 / (2 * c2)
+                if t0 < tv < t1:
+                    f = min(f, c0 + c1 * tv + c2 * tv * tv)
+            if f < -tolerance:
+                return False
         if last:
             return True
         if tx <= ty:
