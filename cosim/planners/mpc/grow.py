@@ -14,15 +14,11 @@ with the same values; the tests compare both.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, types
-from numba.typed import Dict
+from numba import njit
 
 from ...model.exact_checks import position
 from ...model.los_kernel import segment_visible
 from .kernels import bound_finish, piece_clear_fast, reachable_one, terminal_one
-
-#: a node's state (x, y, z, heading) as a dictionary key
-_STATE = types.UniTuple(types.float64, 4)
 
 
 @njit(cache=True)
@@ -104,11 +100,12 @@ def _child_bound(Vp, Gp, Bp, P, new, later, cost, b_none, q_free, b_free, e_free
 
 
 @njit(cache=True)
-def grow_level(ends, qos, effort, path, parents, controls, turn_rates, turn_of, ctl_effort, level, h, sps, targets,
-               lifted, tan_half, c, los, los_tolerance, heights, blocks, block, x0, y0, dx, dy, max_slope, n_sub,
-               terrain_margin, z_min, z_max, mode, floor, times, q_free, b_free, e_free, alone, own_free, w, starts,
+def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, turn_of, ctl_effort, level, h, sps,
+               targets, lifted, tan_half, c, los, los_tolerance, heights, blocks, block, x0, y0, dx, dy, max_slope,
+               n_sub, terrain_margin, z_min, z_max, mode, floor, times, q_free, b_free, e_free, alone, own_free, w, starts,
                hyp_weights, worst, beta, gamma, terminal, tau, v_max, omega_max, u_max, closest):
-    """The surviving children of frontier rows ``parents``.
+    """The surviving children of frontier rows ``parents``, whose states are numbered by
+    ``slot`` (the same number for the same state).
 
     ends (n, 4) end states (x, y, z, heading); qos (n, P, H) QoS at the P = level sps
     samples so far; effort (n,); path (n, level) input indices; controls (b, 3) set (8)
@@ -149,18 +146,10 @@ def grow_level(ends, qos, effort, path, parents, controls, turn_rates, turn_of, 
     b_none = np.zeros(H)
     start_t = times[P + sps - 1]
     # parents in the same state (climbs in another order) have the same children but for
-    # their paths and efforts: their pieces' (4) and QoS are computed once
-    seen = Dict.empty(key_type=_STATE, value_type=types.int64)
-    slot = np.empty(parents.shape[0], dtype=np.intp)
+    # their paths and efforts: their pieces' (4) and QoS are computed once (per ``slot``)
+    U = 0
     for pi in range(parents.shape[0]):
-        r = parents[pi]
-        key = (ends[r, 0], ends[r, 1], ends[r, 2], ends[r, 3])
-        if key in seen:
-            slot[pi] = seen[key]
-        else:
-            slot[pi] = len(seen)
-            seen[key] = len(seen)
-    U = len(seen)
+        U = max(U, slot[pi] + 1)
     done = P + sps
     known_q = np.zeros((U, b), dtype=np.bool_)
     cache_q = np.empty((U, b, sps, H))

@@ -337,10 +337,12 @@ class TreeBuilder:
             mode = 0 if node_filter is None else 2
         terminal = targets.terminal if targets.terminal is not None else np.zeros(0)
         ctl = np.column_stack([self.controls.v, self.controls.omega, self.controls.u])
+        parents = np.ascontiguousarray(parents, dtype=np.intp)
+        slot = np.ascontiguousarray(unique_rows(self.ends4[parents])[1], dtype=np.intp)  # the same state, the same slot
         turns, turn_of = np.unique(self.controls.omega, return_inverse=True)
         turn_of = np.ascontiguousarray(turn_of, dtype=np.intp)
         src, inputs, ends, rows, qos, effort, path, later, expanded, n_alt, n_ter, n_bnd = grow_level(
-            self.ends4, self.qos, self.effort, self.path, np.ascontiguousarray(parents, dtype=np.intp), ctl, turns,
+            self.ends4, self.qos, self.effort, self.path, parents, slot, ctl, turns,
             turn_of,
             np.asarray(self.controls.effort(), dtype=float), k, ps.h, ps.samples_per_step,
             np.ascontiguousarray(targets.positions, dtype=float),
