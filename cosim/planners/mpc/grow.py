@@ -102,8 +102,8 @@ def _child_bound(Vp, Gp, Bp, P, new, later, cost, b_none, q_free, b_free, e_free
 @njit(cache=True)
 def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, turn_of, ctl_effort, level, h, sps,
                targets, lifted, tan_half, c, los, los_tolerance, heights, blocks, block, x0, y0, dx, dy, max_slope,
-               n_sub, terrain_margin, z_min, z_max, mode, floor, times, q_free, b_free, e_free, alone, own_free, w, starts,
-               hyp_weights, worst, beta, gamma, terminal, tau, v_max, omega_max, u_max, closest):
+               n_sub, terrain_margin, z_min, z_max, mode, floor, times, q_free, b_free, e_free, alone, own_free, w,
+               starts, hyp_weights, worst, beta, gamma, terminal, tau, v_max, omega_max, u_max, closest):
     """The surviving children of frontier rows ``parents``, whose states are numbered by
     ``slot`` (the same number for the same state).
 
