@@ -247,6 +247,7 @@ class TreeBuilder:
         self.level_controls: list[np.ndarray] = []
         self.expanded = self.pruned_altitude = self.pruned_terrain = self.pruned_bound = 0
         self._optimistic: np.ndarray | None = None  # ``optimistic`` of the frontier as it stands
+        self._kernel_args: tuple | None = None
 
     @property
     def level(self) -> int:
@@ -322,7 +323,7 @@ class TreeBuilder:
         their piece start states (C, 4), inputs (C, 3), end states (C, 4), parent rows, QoS
         so far, effort so far, input indices.  Any filter without ``bound_terms`` is applied
         to the children that keep (2), and (4) checked on those it keeps."""
-        sc, terrain, targets = self.problem, self.terrain, self.targets
+        sc, targets = self.problem, self.targets
         ps, lim = sc.planner, sc.limits
         k = self.level
         S, H = len(targets.positions), targets.count
@@ -335,26 +336,14 @@ class TreeBuilder:
             alone, own_free, floor = np.full(len(targets.starts), np.inf), 0.0, -np.inf
             times, w = np.zeros(S), np.zeros(S)
             mode = 0 if node_filter is None else 2
-        terminal = targets.terminal if targets.terminal is not None else np.zeros(0)
-        ctl = np.column_stack([self.controls.v, self.controls.omega, self.controls.u])
         parents = np.ascontiguousarray(parents, dtype=np.intp)
         slot = np.ascontiguousarray(unique_rows(self.ends4[parents])[1], dtype=np.intp)  # the same state, the same slot
-        turns, turn_of = np.unique(self.controls.omega, return_inverse=True)
-        turn_of = np.ascontiguousarray(turn_of, dtype=np.intp)
+        c = self._constants()
         src, inputs, ends, rows, qos, effort, path, later, expanded, n_alt, n_ter, n_bnd = grow_level(
-            self.ends4, self.qos, self.effort, self.path, parents, slot, ctl, turns,
-            turn_of,
-            np.asarray(self.controls.effort(), dtype=float), k, ps.h, ps.samples_per_step,
-            np.ascontiguousarray(targets.positions, dtype=float),
-            targets.lifted(terrain), float(np.tan(sc.cone_angle / 2)), sc.objective.c, sc.line_of_sight,
-            LOS_TOLERANCE, terrain.heights, terrain.blocks, BLOCK, float(terrain.x0), float(terrain.y0),
-            float(terrain.dx), float(terrain.dy), terrain.max_slope, self.n_sub, sc.constraints.terrain_margin,
-            sc.constraints.z_min, sc.constraints.z_max, mode, floor, np.asarray(times, dtype=float), q_free, b_free,
-            float(e_free),
-            np.asarray(alone, dtype=float), float(own_free), np.asarray(w, dtype=float), targets.starts.astype(np.intp),
-            targets.weights.astype(float), sc.objective.aggregation == "worst", sc.objective.beta,
-            sc.objective.gamma, terminal, (ps.N - (k + 1)) * ps.h, lim.v_max, lim.omega_max, lim.u_max,
-            targets.closest)
+            self.ends4, self.qos, self.effort, self.path, parents, slot, *c[:4], k, *c[4:24], mode, floor,
+            np.asarray(times, dtype=float), q_free, b_free, float(e_free), np.asarray(alone, dtype=float),
+            float(own_free), np.asarray(w, dtype=float), *c[24:30], (ps.N - (k + 1)) * ps.h, lim.v_max, lim.omega_max,
+            lim.u_max, targets.closest)
         self.expanded += int(expanded)
         self.pruned_altitude += int(n_alt)
         self.pruned_terrain += int(n_ter)
@@ -371,6 +360,25 @@ class TreeBuilder:
                                                           (src, inputs, ends, rows, qos, effort, path))
             later = later[alive] if len(later) else later
         return src, inputs, ends, rows, qos, effort, path, later
+
+    def _constants(self) -> tuple:
+        """``grow_level``'s arguments that do not change while the tree grows (built once)."""
+        if self._kernel_args is None:
+            sc, terrain, targets = self.problem, self.terrain, self.targets
+            ctl = np.column_stack([self.controls.v, self.controls.omega, self.controls.u])
+            turns, turn_of = np.unique(self.controls.omega, return_inverse=True)
+            terminal = targets.terminal if targets.terminal is not None else np.zeros(0)
+            self._kernel_args = (
+                ctl, turns, np.ascontiguousarray(turn_of, dtype=np.intp),
+                np.asarray(self.controls.effort(), dtype=float),  # 0-3, then the level
+                sc.planner.h, sc.planner.samples_per_step, np.ascontiguousarray(targets.positions, dtype=float),
+                targets.lifted(terrain), float(np.tan(sc.cone_angle / 2)), sc.objective.c, sc.line_of_sight,
+                LOS_TOLERANCE, terrain.heights, terrain.blocks, BLOCK, float(terrain.x0), float(terrain.y0),
+                float(terrain.dx), float(terrain.dy), terrain.max_slope, self.n_sub,
+                sc.constraints.terrain_margin, sc.constraints.z_min, sc.constraints.z_max,  # 4-23, then the filter's
+                targets.starts.astype(np.intp), targets.weights.astype(float), sc.objective.aggregation == "worst",
+                sc.objective.beta, sc.objective.gamma, terminal)  # 24-29
+        return self._kernel_args
 
     def _clear_of_terrain(self, src: UavState, ctl: Control) -> np.ndarray:
         """(4) along each piece (compiled continuous check); counts the cut ones."""
