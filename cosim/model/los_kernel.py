@@ -48,22 +48,31 @@ def segment_min_clearance(heights, x0, y0, dx, dy, ax, ay, az, bx, by, bz):
         tm = 0.5 * (t0 + t1)
         i = min(max(int(math.floor(gax + qx * tm)), 0), nx - 2)
         j = min(max(int(math.floor(gay + qy * tm)), 0), ny - 2)
-        A = heights[j, i]
-        B = heights[j, i + 1] - A
-        C = heights[j + 1, i] - A
-        D = heights[j + 1, i + 1] - heights[j, i + 1] - heights[j + 1, i] + A
-        px, py = gax - i, gay - j
-        c0 = az - (A + B * px + C * py + D * px * py)
-        c1 = dz - (B * qx + C * qy + D * (px * qy + py * qx))
-        c2 = -D * qx * qy
-        f = min(c0 + c1 * t0 + c2 * t0 * t0, c0 + c1 * t1 + c2 * t1 * t1)
-        if c2 > 0:
-            tv = -c1 / (2 * c2)
-            if t0 < tv < t1:
-                f = min(f, c0 + c1 * tv + c2 * tv * tv)
+        f = _piece_min(heights[j, i], heights[j, i + 1], heights[j + 1, i], heights[j + 1, i + 1], gax - i, gay - j,
+                       qx, qy, az, dz, t0, t1)
         if f < best:
             best = f
     return best
+
+
+@njit(cache=True)
+def _piece_min(h00, h01, h10, h11, px, py, qx, qy, az, dz, t0, t1):
+    """The least clearance of the segment over one cell between parameters t0 and t1: the
+    clearance is a quadratic in t there (corner heights h00 .. h11, the segment's start
+    (px, py) in the cell's grid units and direction (qx, qy), height az + dz t)."""
+    A = h00
+    B = h01 - A
+    C = h10 - A
+    D = h11 - h01 - h10 + A
+    c0 = az - (A + B * px + C * py + D * px * py)
+    c1 = dz - (B * qx + C * qy + D * (px * qy + py * qx))
+    c2 = -D * qx * qy
+    f = min(c0 + c1 * t0 + c2 * t0 * t0, c0 + c1 * t1 + c2 * t1 * t1)
+    if c2 > 0:
+        tv = -c1 / (2 * c2)
+        if t0 < tv < t1:
+            f = min(f, c0 + c1 * tv + c2 * tv * tv)
+    return f
 
 
 @njit(cache=True)
@@ -146,20 +155,7 @@ def segment_visible(heights, x0, y0, dx, dy, ax, ay, az, bx, by, bz, tolerance):
         h00, h01, h10, h11 = heights[j, i], heights[j, i + 1], heights[j + 1, i], heights[j + 1, i + 1]
         # above the cell's highest corner all along the piece: clear, no minimum needed
         if min(az + dz * t0, az + dz * t1) <= max(max(h00, h01), max(h10, h11)):
-            A = h00
-            B = h01 - A
-            C = h10 - A
-            D = h11 - h01 - h10 + A
-            px, py = gax - i, gay - j
-            c0 = az - (A + B * px + C * py + D * px * py)
-            c1 = dz - (B * qx + C * qy + D * (px * qy + py * qx))
-            c2 = -D * qx * qy
-            f = min(c0 + c1 * t0 + c2 * t0 * t0, c0 + c1 * t1 + c2 * t1 * t1)
-            if c2 > 0:
-                tv = -c1 / (2 * c2)
-                if t0 < tv < t1:
-                    f = min(f, c0 + c1 * tv + c2 * tv * tv)
-            if f < -tolerance:
+            if _piece_min(h00, h01, h10, h11, gax - i, gay - j, qx, qy, az, dz, t0, t1) < -tolerance:
                 return False
         if last:
             return True

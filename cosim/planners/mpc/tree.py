@@ -1,10 +1,11 @@
 """One UAV's tree of input sequences for the MPC search, and the targets it looks at.
 
-``build_tree`` expands a UAV's sequences from set (8) level by level, cutting the
-nodes whose piece breaks (2) or (4) and, when given a ``NodeFilter``, the nodes
-whose every continuation is provably no better than a known solution; each node's
-QoS towards every hypothesis is computed at its samples.  ``reachable_qos_bound``
-bounds the QoS a UAV can achieve at later samples from where it can fly by then.
+``build_tree`` expands a UAV's sequences from set (8) level by level (``TreeBuilder``,
+each level one call of the compiled ``grow.grow_level``), cutting the nodes whose piece
+breaks (2) or (4) and, when given a ``NodeFilter``, the nodes whose every continuation
+is provably no better than a known solution; each node's QoS towards every hypothesis
+is computed at its samples.  ``reachable_qos_bound`` bounds the QoS a UAV can achieve at
+later samples from where it can fly by then (``optimistic_qos`` extends nodes with it).
 """
 
 from __future__ import annotations
