@@ -581,3 +581,22 @@ def test_the_closest_approach_floor_holds_for_every_point_above_the_margin(seed)
         qz = terrain.height(qx, qy) + c.terrain_margin + rng.uniform(0, 0.2, len(qx)) ** 2
         d = np.sqrt((qx - p[0]) ** 2 + (qy - p[1]) ** 2 + (qz - p[2]) ** 2)
         assert np.nanmin(d) >= targets.closest - 1e-12
+
+
+@pytest.mark.parametrize("K,N,sps,aggregation,kind", [c for c in CASES if c[1] >= 2])
+def test_the_beam_seeded_cuts_keep_the_optimum(K, N, sps, aggregation, kind, monkeypatch):
+    """From ``BEAM_FROM`` on the trees are cut against the better of the shorter horizon's
+    solution and the best response over beams: lowered to N = 2 here, the plan is still
+    the exhaustive optimum."""
+    import cosim.planners.mpc.planner as mpc_planner
+
+    monkeypatch.setattr(mpc_planner, "BEAM_FROM", 2)
+    rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, aggregation, kind, "beam")).encode()))
+    terrain = hilly(rng)
+    sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
+    obs = random_instance(rng, sc, terrain, kind)
+    values, _, _ = brute_force(sc, terrain, obs)
+    planner = MpcPlanner(sc.problem, terrain, deepen_from=2)
+    result = planner.plan(obs)
+    assert planner._beam is not None  # the beam seeded the cuts
+    assert result.objective == pytest.approx(values.max(), abs=1e-9)
