@@ -178,3 +178,42 @@ def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation
     np.testing.assert_allclose(alone, aggregate_flat(p, p, starts, weights, aggregation)[0].max(axis=0), rtol=1e-12)
     np.testing.assert_allclose(gain, best(np.einsum("nsh,s->nh", np.maximum(q + c, 0.0), w)).max(axis=0), rtol=1e-12)
     assert own == pytest.approx(float((beta * best(p).sum(axis=-1) - cost).max()), rel=1e-12, abs=1e-15)
+
+
+@pytest.mark.parametrize("K,n_leaves,seed", [(2, 300, 0), (2, 300, 1), (2, 300, 2), (3, 40, 3), (3, 40, 4)])
+def test_the_compiled_joint_search_equals_a_plain_search_over_every_combination(K, n_leaves, seed):
+    """``core.joint_search`` through trees of three levels (two levels of groups), from no
+    incumbent: the best value over every combination of leaves that keeps (3), and the
+    lexicographically first such combination (every tie among them checked)."""
+    import itertools
+
+    from cosim.planners.mpc.search import JointSearch
+    from cosim.planners.mpc.tree import Targets, build_tree
+
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    sc = scenario(N=3, K=K, aggregation=str(rng.choice(["worst", "mean"])), gamma=float(rng.choice([0.0, 0.01])))
+    obs = random_instance(rng, sc, terrain, "close" if seed % 2 else "free")
+    planner = MpcPlanner(sc.problem, terrain)
+    targets = Targets.from_observation(obs)
+    trees = []
+    for i in range(K):
+        full = build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub)
+        rows = np.sort(rng.choice(len(full.leaf_effort), size=min(n_leaves, len(full.leaf_effort)), replace=False))
+        trees.append(full.rows(rows))
+    search = JointSearch(trees, targets, obs.sample_weights, sc.problem, [0] * K)
+    search.run()
+    # plain: every combination, its exact value (7) and (3) pair by pair
+    best, first = -np.inf, None
+    for combo in itertools.product(*[range(len(t.leaf_effort)) for t in trees]):
+        value = float(search.exact([(i, combo[i]) for i in range(K - 1)], K - 1, np.array([combo[-1]]))[0])
+        if first is not None and value < best - 1e-12 * (1 + abs(best)):
+            continue
+        if not all(search.separated_from([j], [combo[j]], i, np.array([combo[i]]))[0]
+                   for i in range(K) for j in range(i)):
+            continue
+        if first is None or value > best + 1e-12 * (1 + abs(best)):
+            best, first = value, combo
+    assert search.best_value == pytest.approx(best, abs=1e-12)
+    assert search.best == first
+    assert search.expanded < np.prod([len(t.leaf_effort) for t in trees])  # the groups cut something
