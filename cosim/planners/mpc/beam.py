@@ -91,7 +91,7 @@ class BestResponse:
                     others = [current[i] for i in range(K) if i != m]
                     tree, values = self._beam_tree(state[m], targets.for_uav(m), others, observation.sample_times, w,
                                                    forced[m], work)
-                    counters = _add(counters, SearchCounters(tree.expanded, tree.pruned_altitude, 0,
+                    counters = add_counters(counters, SearchCounters(tree.expanded, tree.pruned_altitude, 0,
                                                              tree.pruned_terrain, tree.pruned_bound))
                     for leaf in np.lexsort((np.arange(len(values)), -values)):  # best first, ties: first leaf
                         if values[leaf] <= value + tie_tolerance(value):
@@ -199,6 +199,7 @@ def _leaf(tree: UavTree, leaf: int) -> UavTree:
     return tree.rows(slice(leaf, leaf + 1))
 
 
-def _add(a: SearchCounters, b: SearchCounters) -> SearchCounters:
+def add_counters(a: SearchCounters, b: SearchCounters) -> SearchCounters:
+    """The field-by-field sum of two work counters."""
     return SearchCounters(*(getattr(a, f.name) + getattr(b, f.name) for f in dataclasses.fields(SearchCounters)))
 

@@ -47,7 +47,7 @@ from ...model.objective import aggregate_flat, combine
 from ...model.terrain import Terrain
 from ...model.uav import UavState, control_indices, state_violations, step
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
-from .beam import BestResponse, Work, _add
+from .beam import BestResponse, Work, add_counters
 from .kernels import terminal_cost
 from .planner import MpcPlanner
 from .search import tie_tolerance
@@ -102,10 +102,10 @@ class BoundedPlanner(BestResponse):
         sequence, value, counters, fallback = self.best_response(observation, targets, work)
         stop = "deadline" if work.late else "budget"
         if exact is not None and exact.objective >= value:  # the exact search's incumbent is no worse
-            result = dataclasses.replace(exact, counters=_add(counters, exact.counters))
+            result = dataclasses.replace(exact, counters=add_counters(counters, exact.counters))
             value = exact.objective
         else:
-            result = self._result(state, sequence, value, _add(counters, exact.counters) if exact else counters)
+            result = self._result(state, sequence, value, add_counters(counters, exact.counters) if exact else counters)
             result = dataclasses.replace(result, fallback=fallback)
         if value >= bound - tie_tolerance(bound):
             stop = "optimal"

@@ -51,6 +51,17 @@ def _piece_qos(out, sl, k, x, y, z, hd, v, om, u, ex, ey, ez, h, sps, level, tar
 
 
 @njit(cache=True)
+def _accumulate(own, free, ws, c, acc, gain, bsum):
+    """One sample's terms of ``kernels.bound_one``'s sums (QoS ``own``, the free UAVs' ``free``,
+    sample weight ``ws``), added to acc, gain and bsum in that function's order."""
+    best = own if own > free else free
+    acc += ws * best
+    if own + c > 0.0:
+        gain += ws * (own + c)
+    return acc, gain, bsum + own * ws
+
+
+@njit(cache=True)
 def _parent_sums(qos, r, q_free, w, c, Vp, Gp, Bp):
     """The sums of ``kernels.bound_one`` over a parent's P samples so far (they open every
     child's sums, in the same order): Vp, Gp, Bp (H,)."""
@@ -60,12 +71,7 @@ def _parent_sums(qos, r, q_free, w, c, Vp, Gp, Bp):
         gain = 0.0
         bsum = 0.0
         for s in range(P):
-            own = qos[r, s, h]
-            best = own if own > q_free[s, h] else q_free[s, h]
-            acc += w[s] * best
-            if own + c > 0.0:
-                gain += w[s] * (own + c)
-            bsum += own * w[s]
+            acc, gain, bsum = _accumulate(qos[r, s, h], q_free[s, h], w[s], c, acc, gain, bsum)
         Vp[h] = acc
         Gp[h] = gain
         Bp[h] = bsum
@@ -87,11 +93,7 @@ def _child_bound(Vp, Gp, Bp, P, new, later, cost, b_none, q_free, b_free, e_free
         bsum = Bp[h]
         for s in range(P, S):
             own = new[s - P, h] if s < P + sps else later[s - P - sps, h]
-            best = own if own > q_free[s, h] else q_free[s, h]
-            acc += w[s] * best
-            if own + c > 0.0:
-                gain += w[s] * (own + c)
-            bsum += own * w[s]
+            acc, gain, bsum = _accumulate(own, q_free[s, h], w[s], c, acc, gain, bsum)
         V[h] = acc
         G[h] = gain
         B[h] = bsum
@@ -141,8 +143,6 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
     Bw = np.empty(H)
     V = np.empty(H)
     G = np.empty(H)
-    piece_src = np.empty((1, 4))
-    piece_ctl = np.empty((1, 3))
     b_none = np.zeros(H)
     start_t = times[P + sps - 1]
     # parents in the same state (climbs in another order) have the same children but for
@@ -187,11 +187,9 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                 ex = x + v * h * cos0
                 ey = y + v * h * sin0
             eh = hd + om * h
-            piece_src[0, 0], piece_src[0, 1], piece_src[0, 2], piece_src[0, 3] = x, y, z, hd
-            piece_ctl[0, 0], piece_ctl[0, 1], piece_ctl[0, 2] = v, om, u
             if mode == 0:
                 if clear[sl, k] < 0:
-                    clear[sl, k] = piece_clear_fast(piece_src[0], piece_ctl[0], h, n_sub, heights, blocks, block, x0,
+                    clear[sl, k] = piece_clear_fast(ends[r], controls[k], h, n_sub, heights, blocks, block, x0,
                                                     y0, dx, dy, max_slope, terrain_margin)
                 if clear[sl, k] == 0:
                     n_ter += 1
@@ -233,7 +231,7 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                     n_bnd += 1
                     continue
                 if clear[sl, k] < 0:
-                    clear[sl, k] = piece_clear_fast(piece_src[0], piece_ctl[0], h, n_sub, heights, blocks, block, x0,
+                    clear[sl, k] = piece_clear_fast(ends[r], controls[k], h, n_sub, heights, blocks, block, x0,
                                                     y0, dx, dy, max_slope, terrain_margin)
                 if clear[sl, k] == 0:
                     n_ter += 1

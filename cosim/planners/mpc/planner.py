@@ -62,7 +62,7 @@ from ...model.objective import combine
 from ...model.terrain import Terrain
 from ...model.uav import UavState, control_indices, control_set, hover_index, state_violations, step, substeps
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
-from .beam import BestResponse, Work
+from .beam import BestResponse, Work, add_counters
 from .search import JointSearch, NodeBound, optimistic_frontier, tie_tolerance
 from .tree import Targets, TreeBuilder, UavTree, build_tree, node_qos
 
@@ -288,10 +288,7 @@ class MpcPlanner:
         terminal = sum(float(trees[i].leaf_terminal[leaf]) for i, leaf in enumerate(leaves)
                        if trees[i].leaf_terminal is not None)
         before = shorter.counters if shorter is not None else SearchCounters()
-        beam = self._beam_counters
-        before = SearchCounters(*(getattr(before, f) + getattr(beam, f) for f in
-                                  ("expanded", "pruned_altitude", "pruned_separation", "pruned_terrain",
-                                   "pruned_bound")))
+        before = add_counters(before, self._beam_counters)
         counters = SearchCounters(
             expanded=sum(t.expanded for t in trees) + search.expanded + before.expanded,
             pruned_altitude=sum(t.pruned_altitude for t in trees) + before.pruned_altitude,
