@@ -26,7 +26,7 @@ from ...model.uav import UavState, control_set, hover_index, pair_substeps, subs
 from ..base import Observation, PlanningProblem, SearchCounters
 from .kernels import leaves_separated
 from .search import optimistic_qos, tie_tolerance
-from .tree import CHILDREN_PER_CHUNK, Targets, TreeBuilder, UavTree
+from .tree import CHILDREN_PER_CHUNK, Targets, TreeBuilder, UavTree, pieces_of
 
 #: best-response rounds at most (each: every UAV once)
 ROUNDS = 4
@@ -171,9 +171,8 @@ class BestResponse:
 
     def _separated(self, tree: UavTree, leaf: int, other: UavTree) -> bool:
         c = self.problem.constraints
-        return bool(leaves_separated(tree.leaf_starts, tree.leaf_inputs, np.array([leaf], dtype=np.intp),
-                                     other.leaf_starts[0], other.leaf_inputs[0], self.problem.planner.h,
-                                     self.n_pair, c.safe_distance)[0])
+        return bool(leaves_separated(*pieces_of(tree), np.array([leaf], dtype=np.intp), *pieces_of(other), 0,
+                                     tree.inputs, self.problem.planner.h, self.n_pair, c.safe_distance)[0])
 
     def _all_separated(self, trees: list[UavTree]) -> bool:
         return all(self._separated(trees[i], 0, trees[j]) for i in range(len(trees)) for j in range(i))

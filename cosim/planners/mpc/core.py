@@ -94,7 +94,7 @@ def aggregate_groups(q, b, e, bounds):
 
 
 @njit(cache=True)
-def joint_search(leaf_q, leaf_b, leaf_e, leaf_starts, leaf_inputs, n_leaves,
+def joint_search(leaf_q, leaf_b, leaf_e, pieces, table, n_leaves,
                  grp_q, grp_b, grp_e, grp_first, child_lo, child_hi, level_off, n_levels, root_hi,
                  q_free, b_free, e_free, alone, own_free,
                  w, starts, hyp_weights, worst, beta, c,
@@ -102,7 +102,8 @@ def joint_search(leaf_q, leaf_b, leaf_e, leaf_starts, leaf_inputs, n_leaves,
     """The search (module docstring).
 
     Per UAV m (in search order; tuples of K arrays): leaf_q (n_m, S, H), leaf_b (n_m, H),
-    leaf_e (n_m,) (its cost), leaf_starts (n_m, N, 4), leaf_inputs (n_m, N, 3).  Groups of all
+    leaf_e (n_m,) (its cost), pieces: its ``tree.pieces_of`` (the pieces for (3), by reference;
+    ``table`` (b, 3) the inputs).  Groups of all
     UAVs, flat: grp_q (G, S, H), grp_b (G, H), grp_e (G,), grp_first (G,) first leaf,
     child_lo/child_hi (G,) children (local indices in the next level, or leaf rows at the
     deepest group level); level_off (K, maxlev) offset of UAV m's level k groups; n_levels
@@ -198,8 +199,9 @@ def joint_search(leaf_q, leaf_b, leaf_e, leaf_starts, leaf_inputs, n_leaves,
                 ok = True
                 for j in range(m):
                     checked += 1
-                    if not leaf_separated(leaf_starts[m], leaf_inputs[m], node, leaf_starts[j][chosen[j]],
-                                          leaf_inputs[j][chosen[j]], dt, n_pair, safe_distance):
+                    pm, pj = pieces[m], pieces[j]
+                    if not leaf_separated(pm[0], pm[1], pm[2], pm[3], node, pj[0], pj[1], pj[2], pj[3], chosen[j],
+                                          table, dt, n_pair, safe_distance):
                         ok = False
                         break
                 if not ok:

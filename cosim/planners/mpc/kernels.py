@@ -125,23 +125,27 @@ def piece_separated(start, control, other_start, other_control, dt, n, safe_dist
 
 
 @njit(cache=True)
-def leaf_separated(starts, controls, leaf, other_starts, other_controls, dt, n, safe_distance):
-    """(3) along all N pieces of one leaf (starts (n_leaves, N, 4), controls (n_leaves, N, 3))
-    against one leaf of another UAV (other_* (N, 4), (N, 3))."""
-    for k in range(starts.shape[1]):
-        if not piece_separated(starts[leaf, k], controls[leaf, k], other_starts[k], other_controls[k], dt, n,
+def leaf_separated(pieces, offset, nodes, path, leaf, o_pieces, o_offset, o_nodes, o_path, other, table, dt, n,
+                   safe_distance):
+    """(3) along all N pieces of one leaf against one leaf (``other``) of another UAV.  Each
+    tree's pieces by reference (``tree.UavTree``): start states (P, 4), level offsets (N,),
+    node indices per level (N, n), input indices (n, N); ``table`` (b, 3) the inputs."""
+    for k in range(path.shape[1]):
+        if not piece_separated(pieces[offset[k] + nodes[k, leaf]], table[path[leaf, k]],
+                               o_pieces[o_offset[k] + o_nodes[k, other]], table[o_path[other, k]], dt, n,
                                safe_distance):
             return False
     return True
 
 
 @njit(cache=True)
-def leaves_separated(starts, controls, cands, other_starts, other_controls, dt, n, safe_distance):
-    """(3) along all N pieces for candidate leaves of one UAV (starts (n_leaves, N, 4),
-    controls (n_leaves, N, 3)) against one leaf of another UAV (other_* (N, 4), (N, 3))."""
+def leaves_separated(pieces, offset, nodes, path, cands, o_pieces, o_offset, o_nodes, o_path, other, table, dt, n,
+                     safe_distance):
+    """``leaf_separated`` for candidate leaves ``cands`` of one UAV against one leaf of another."""
     out = np.ones(cands.shape[0], dtype=np.bool_)
     for c in range(cands.shape[0]):
-        out[c] = leaf_separated(starts, controls, cands[c], other_starts, other_controls, dt, n, safe_distance)
+        out[c] = leaf_separated(pieces, offset, nodes, path, cands[c], o_pieces, o_offset, o_nodes, o_path, other,
+                                table, dt, n, safe_distance)
     return out
 
 

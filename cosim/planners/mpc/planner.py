@@ -196,13 +196,13 @@ class MpcPlanner:
         later = np.stack([node_qos(position, builder.targets.sample(s, self.terrain), self.terrain, sc.cone_angle,
                                    sc.objective.c, sc.line_of_sight) for s in range(builder.level * sps, N * sps)],
                          axis=1)
-        ends = np.column_stack([builder.ends.x, builder.ends.y, builder.ends.z, builder.ends.heading])
+        # the hovering pieces all start where the node ends (one block of pieces, used by every later level)
+        pieces = np.concatenate([tree.pieces, builder.ends4])
+        offset = np.append(tree.piece_offset, np.full(rest, len(tree.pieces))).astype(np.intp)
         return UavTree(np.column_stack([tree.leaf_controls, np.full((n, rest), hover_index(self.controls))]),
                        np.concatenate([tree.leaf_qos, later], axis=1), tree.leaf_effort,
-                       np.vstack([tree.leaf_nodes, np.tile(np.arange(n), (rest, 1))]),
-                       np.concatenate([tree.leaf_starts, np.repeat(ends[:, None], rest, axis=1)], axis=1),
-                       np.concatenate([tree.leaf_inputs, np.zeros((n, rest, 3))], axis=1), 0, 0, 0, 0,
-                       builder.terminal_bound(builder.ends, builder.level, hovering=True))
+                       np.vstack([tree.leaf_nodes, np.tile(np.arange(n), (rest, 1))]), pieces, offset, tree.inputs,
+                       0, 0, 0, 0, builder.terminal_bound(builder.ends, builder.level, hovering=True))
 
     def _known_solution(self, observation: Observation, targets: Targets):
         """A feasible joint solution and its value (7), to cut the trees against: the

@@ -14,7 +14,7 @@ from ...model.uav import pair_substeps
 from ..base import PlanningProblem
 from .core import joint_search, tree_aggregates, tree_groups
 from .kernels import bound_values, exact_values, leaves_separated
-from .tree import Targets, TreeBuilder, UavState, UavTree, optimistic_qos
+from .tree import Targets, TreeBuilder, UavState, UavTree, optimistic_qos, pieces_of
 
 
 def tie_tolerance(value):
@@ -180,9 +180,8 @@ class JointSearch:
                 break
             ti = self.trees[i]
             self.checked += len(alive)
-            ok[alive] = leaves_separated(tm.leaf_starts, tm.leaf_inputs, np.asarray(cands[alive], dtype=np.intp),
-                                         ti.leaf_starts[leaf], ti.leaf_inputs[leaf], self.problem.planner.h,
-                                         self.n_pair, c.safe_distance)
+            ok[alive] = leaves_separated(*pieces_of(tm), np.asarray(cands[alive], dtype=np.intp), *pieces_of(ti),
+                                         leaf, tm.inputs, self.problem.planner.h, self.n_pair, c.safe_distance)
         return ok
 
     def permuted(self, order: list[int]) -> "JointSearch":
@@ -251,8 +250,7 @@ class JointSearch:
         value, best, open_bound, expanded, checked, pruned_bound, pruned_sep = joint_search(
             tuple(np.ascontiguousarray(t.leaf_qos) for t in self.trees), tuple(self.pairwise),
             tuple(np.asarray(x, dtype=float) for x in self.cost),
-            tuple(np.ascontiguousarray(t.leaf_starts) for t in self.trees),
-            tuple(np.ascontiguousarray(t.leaf_inputs) for t in self.trees),
+            tuple(pieces_of(t) for t in self.trees), self.trees[0].inputs,
             np.array([len(t.leaf_effort) for t in self.trees], dtype=np.intp),
             np.ascontiguousarray(cat["q"]), np.ascontiguousarray(cat["b"]), cat["e"].astype(float),
             cat["first"].astype(np.intp), cat["lo"].astype(np.intp), cat["hi"].astype(np.intp), level_off,
@@ -345,5 +343,5 @@ def optimistic_frontier(builder: TreeBuilder, times: np.ndarray) -> UavTree:
     qos = builder.optimistic(times)
     n = len(builder.effort)
     # only the QoS and effort enter the bounds; no separation check is run on a frontier
-    return UavTree(builder.path, qos, builder.effort, builder.nodes.T, np.zeros((n, 0, 4)), np.zeros((n, 0, 3)),
-                   0, 0, 0, 0, builder.terminal_bound(builder.ends, builder.level))
+    return UavTree(builder.path, qos, builder.effort, builder.nodes.T, np.zeros((0, 4)), np.zeros(0, np.intp),
+                   builder.inputs_table(), 0, 0, 0, 0, builder.terminal_bound(builder.ends, builder.level))

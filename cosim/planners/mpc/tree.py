@@ -143,18 +143,23 @@ class UavTree:
     Per leaf (a feasible sequence of N inputs): its control indices (n, N), its
     QoS towards every hypothesis at every sample (n, S, H), its integrated effort
     [(m/s + rad/s) s] (n,), and, per level, the index of its node at that level
-    (N, n).  For the checks of (3), each leaf's piece start states (n, N, 4: x, y, z,
-    heading) and inputs (n, N, 3: v, omega, u).  ``leaf_terminal`` (n,): the terminal
-    term's cost [objective units] (of the end state after N levels; a lower bound over
-    the completions of a node cut short); None: 0.
+    (N, n).  For the checks of (3), the pieces' start states (x, y, z, heading) by
+    reference, not per leaf: ``pieces`` (P, 4) holds every node's start state, level
+    after level, level k's from row ``piece_offset[k]`` on, so that leaf l's piece k
+    starts at ``pieces[piece_offset[k] + leaf_nodes[k, l]]`` and its inputs (v, omega,
+    u) are row ``leaf_controls[l, k]`` of ``inputs`` (b, 3), the input set (8).
+    ``leaf_terminal`` (n,): the terminal term's cost [objective units] (of the end
+    state after N levels; a lower bound over the completions of a node cut short);
+    None: 0.
     """
 
     leaf_controls: np.ndarray
     leaf_qos: np.ndarray
     leaf_effort: np.ndarray
     leaf_nodes: np.ndarray
-    leaf_starts: np.ndarray
-    leaf_inputs: np.ndarray
+    pieces: np.ndarray
+    piece_offset: np.ndarray
+    inputs: np.ndarray
     expanded: int
     pruned_altitude: int
     pruned_terrain: int
@@ -166,11 +171,31 @@ class UavTree:
         cost = gamma * self.leaf_effort
         return cost if self.leaf_terminal is None else cost + self.leaf_terminal
 
+    @property
+    def leaf_starts(self) -> np.ndarray:
+        """Each leaf's piece start states (n, N, 4) (built on demand)."""
+        n, N = self.leaf_controls.shape
+        if N == 0:
+            return np.zeros((n, 0, 4))
+        return np.stack([self.pieces[self.piece_offset[k] + self.leaf_nodes[k]] for k in range(N)], axis=1)
+
+    @property
+    def leaf_inputs(self) -> np.ndarray:
+        """Each leaf's inputs (n, N, 3) (built on demand)."""
+        return self.inputs[self.leaf_controls].reshape(*self.leaf_controls.shape, 3)
+
     def rows(self, rows) -> "UavTree":
         """The tree of some of its leaves (``rows``: indices or a slice; no counters)."""
         return UavTree(self.leaf_controls[rows], self.leaf_qos[rows], self.leaf_effort[rows], self.leaf_nodes[:, rows],
-                       self.leaf_starts[rows], self.leaf_inputs[rows], 0, 0, 0, 0,
+                       self.pieces, self.piece_offset, self.inputs, 0, 0, 0, 0,
                        None if self.leaf_terminal is None else self.leaf_terminal[rows])
+
+
+def pieces_of(tree: UavTree) -> tuple:
+    """What the compiled checks of (3) read of a tree's pieces (``UavTree``): piece start
+    states, level offsets, node indices per level, input indices."""
+    return (np.ascontiguousarray(tree.pieces, dtype=float), np.ascontiguousarray(tree.piece_offset, dtype=np.intp),
+            np.ascontiguousarray(tree.leaf_nodes, dtype=np.intp), np.ascontiguousarray(tree.leaf_controls, dtype=np.intp))
 
 
 def node_qos(positions: np.ndarray, sample: "TargetSample", terrain: Terrain, cone_angle: float, c: float,
@@ -244,8 +269,7 @@ class TreeBuilder:
         self.effort = np.zeros(1)
         self.path = np.zeros((1, 0), dtype=np.intp)
         self.nodes = np.zeros((1, 0), dtype=np.intp)
-        self.level_starts: list[np.ndarray] = []
-        self.level_controls: list[np.ndarray] = []
+        self.level_starts: list[np.ndarray] = []  # per level, each node's piece start state (n_k, 4)
         self.expanded = self.pruned_altitude = self.pruned_terrain = self.pruned_bound = 0
         self._optimistic: np.ndarray | None = None  # ``optimistic`` of the frontier as it stands
         self._kernel_args: tuple | None = None
@@ -277,12 +301,11 @@ class TreeBuilder:
                                  f"nodes, {need / 1e9:.1f} GB, above planner.max_memory = {ps.max_memory:g} GB: "
                                  f"lower planner.N or the levels, or use planner.mode = \"bounded\"")
         per_chunk = max(1, CHILDREN_PER_CHUNK // b)  # bounded memory: children in chunks of parents
-        parts = [self._children(np.arange(lo, min(lo + per_chunk, n)), node_filter) for lo in range(0, n, per_chunk)]
-        src, inputs, ends, rows, qos, effort, path, later = (np.concatenate([part[i] for part in parts])
-                                                             if len(parts) > 1 else parts[0][i] for i in range(8))
+        parts = [list(self._children(np.arange(lo, min(lo + per_chunk, n)), node_filter))
+                 for lo in range(0, n, per_chunk)]
+        src, _, ends, rows, qos, effort, path, later = (_joined(parts, i) for i in range(8))
         self.nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
         self.level_starts.append(src)
-        self.level_controls.append(inputs)
         self.ends4, self.qos, self.effort, self.path = ends, qos, effort, path
         # the kernel's reachable-set values at the later samples (a NodeBound level): the
         # frontier's optimistic QoS without computing them again
@@ -299,7 +322,9 @@ class TreeBuilder:
         """Drop the frontier nodes that ``node_filter`` (called as in ``expand``, on the frontier
         as it stands) rejects: after the other UAVs' frontiers shrank, a bound against them
         may cut nodes it kept before.  ``pairwise``: the optimistic QoS's pairwise terms when
-        known (n, H).  Returns how many were dropped (also counted in ``pruned_bound``)."""
+        known (n, H).  Returns how many were dropped (also counted in ``pruned_bound``).  The
+        frontier's arrays are cut in place (``_compact``): a frontier handed out before
+        (``search.optimistic_frontier``) is stale once this drops a node and must be replaced."""
         if self.level == 0 or len(self.effort) == 0:
             return 0
         cost = self.problem.objective.gamma * self.effort
@@ -312,10 +337,11 @@ class TreeBuilder:
             keep = np.flatnonzero(node_filter(self.level - 1, self.qos, cost, self.ends, self.path))
         dropped = len(self.effort) - len(keep)
         if dropped:
+            same = self._optimistic is self.qos  # after the last level: one array
             self.ends4, self.qos, self.effort, self.path, self.nodes = (
-                a[keep] for a in (self.ends4, self.qos, self.effort, self.path, self.nodes))
+                _compact(a, keep) for a in (self.ends4, self.qos, self.effort, self.path, self.nodes))
             if self._optimistic is not None:
-                self._optimistic = self._optimistic[keep]
+                self._optimistic = self.qos if same else _compact(self._optimistic, keep)
             self.pruned_bound += dropped
         return dropped
 
@@ -393,15 +419,16 @@ class TreeBuilder:
 
     def tree(self) -> UavTree:
         """The frontier as leaves (after N levels: the UAV's feasible sequences)."""
-        nodes = self.nodes.T
-        levels = range(self.level)
-        leaf_starts = np.stack([self.level_starts[k][nodes[k]] for k in levels], axis=1) if self.level \
-            else np.zeros((len(self.effort), 0, 4))
-        leaf_inputs = np.stack([self.level_controls[k][nodes[k]] for k in levels], axis=1) if self.level \
-            else np.zeros((len(self.effort), 0, 3))
-        return UavTree(self.path, self.qos, self.effort, nodes.copy(), leaf_starts, leaf_inputs, self.expanded,
-                       self.pruned_altitude, self.pruned_terrain, self.pruned_bound,
-                       self.terminal_bound(self.ends, self.level))
+        sizes = [len(a) for a in self.level_starts]
+        offset = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.intp) if sizes else np.zeros(0, np.intp)
+        pieces = np.concatenate(self.level_starts) if sizes else np.zeros((0, 4))
+        return UavTree(self.path, self.qos, self.effort, np.ascontiguousarray(self.nodes.T), pieces, offset,
+                       self.inputs_table(), self.expanded, self.pruned_altitude, self.pruned_terrain,
+                       self.pruned_bound, self.terminal_bound(self.ends, self.level))
+
+    def inputs_table(self) -> np.ndarray:
+        """The input set (8) as rows (v, omega, u) (b, 3), in the order of its indices."""
+        return self._constants()[0]
 
     def terminal_bound(self, ends: UavState, level: int, hovering: bool = False) -> np.ndarray | None:
         """The terminal term's cost of nodes at ``level`` with end states ``ends``: exact at
@@ -430,6 +457,39 @@ def optimistic_qos(qos: np.ndarray, ends: UavState, times: np.ndarray, targets: 
                           sc.limits.u_max, sc.constraints.z_min, sc.constraints.z_max, float(np.tan(sc.cone_angle / 2)),
                           sc.objective.c, targets.closest)
     return np.concatenate([qos, later], axis=1)
+
+
+#: rows moved at once by ``_compact``
+COMPACT_ROWS = 1 << 16
+
+
+def _compact(a: np.ndarray, keep: np.ndarray) -> np.ndarray:
+    """``a[keep]`` for ascending ``keep``, in place: the kept rows moved to the front of
+    ``a`` in blocks (row keep[i] >= i is read before row i is written), and a view of
+    them returned.  The frontier is not held twice while it is cut; arrays that share
+    ``a`` (an ``optimistic_frontier`` handed out before) see the moved rows."""
+    k = len(keep)
+    for lo in range(0, k, COMPACT_ROWS):
+        hi = min(lo + COMPACT_ROWS, k)
+        if keep[lo] != lo or keep[hi - 1] != hi - 1:
+            a[lo:hi] = a[keep[lo:hi]]
+    return a[:k]
+
+
+def _joined(parts: list[list[np.ndarray]], i: int) -> np.ndarray:
+    """Field i of the chunks' outputs as one array, each chunk's part released once copied
+    (the level is held once, not twice, while it is joined)."""
+    if len(parts) == 1:
+        out, parts[0][i] = parts[0][i], None
+        return out
+    first = parts[0][i]
+    out = np.empty((sum(len(p[i]) for p in parts),) + first.shape[1:], dtype=first.dtype)
+    at = 0
+    for p in parts:
+        out[at:at + len(p[i])] = p[i]
+        at += len(p[i])
+        p[i] = None
+    return out
 
 
 def _state(a: np.ndarray) -> UavState:
