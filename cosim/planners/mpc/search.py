@@ -341,7 +341,6 @@ def optimistic_frontier(builder: TreeBuilder, times: np.ndarray) -> UavTree:
     QoS extended by ``optimistic_qos``, effort so far (effort only grows) and the terminal
     term's lower bound over their completions."""
     qos = builder.optimistic(times)
-    n = len(builder.effort)
     # only the QoS and effort enter the bounds; no separation check is run on a frontier
     return UavTree(builder.path, qos, builder.effort, builder.nodes.T, np.zeros((0, 4)), np.zeros(0, np.intp),
                    builder.inputs_table(), 0, 0, 0, 0, builder.terminal_bound(builder.ends, builder.level))

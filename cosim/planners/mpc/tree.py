@@ -195,7 +195,8 @@ def pieces_of(tree: UavTree) -> tuple:
     """What the compiled checks of (3) read of a tree's pieces (``UavTree``): piece start
     states, level offsets, node indices per level, input indices."""
     return (np.ascontiguousarray(tree.pieces, dtype=float), np.ascontiguousarray(tree.piece_offset, dtype=np.intp),
-            np.ascontiguousarray(tree.leaf_nodes, dtype=np.intp), np.ascontiguousarray(tree.leaf_controls, dtype=np.intp))
+            np.ascontiguousarray(tree.leaf_nodes, dtype=np.intp),
+            np.ascontiguousarray(tree.leaf_controls, dtype=np.intp))
 
 
 def node_qos(positions: np.ndarray, sample: "TargetSample", terrain: Terrain, cone_angle: float, c: float,
