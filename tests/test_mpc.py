@@ -600,3 +600,58 @@ def test_the_beam_seeded_cuts_keep_the_optimum(K, N, sps, aggregation, kind, mon
     result = planner.plan(obs)
     assert planner._beam is not None  # the beam seeded the cuts
     assert result.objective == pytest.approx(values.max(), abs=1e-9)
+
+
+PART_CASES = [c for c in CASES if c[1] >= 2]
+
+
+@pytest.mark.parametrize("parents", [1, 3])
+@pytest.mark.parametrize("K,N,sps,aggregation,kind", PART_CASES)
+def test_the_last_level_searched_in_parts_keeps_the_optimum(K, N, sps, aggregation, kind, parents, monkeypatch):
+    """With the largest tree's last level searched in parts of ``parents`` frontier nodes
+    (``chunks``; lowered from millions of children to every instance here), the plan is
+    still the exhaustive optimum, and the parts were searched."""
+    import cosim.planners.mpc.chunks as chunks
+
+    calls = []
+    real = chunks.search_in_parts
+
+    def spy(*args, **kwargs):
+        calls.append(args[2])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(chunks, "CHUNKED_FROM", 1)
+    monkeypatch.setattr(chunks, "CHILDREN_PER_CHUNK", parents * 18)
+    monkeypatch.setattr("cosim.planners.mpc.planner.search_in_parts", spy)
+    rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, aggregation, kind, "parts")).encode()))
+    terrain = hilly(rng)
+    sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
+    obs = random_instance(rng, sc, terrain, kind)
+    values, combos, seqs = brute_force(sc, terrain, obs)
+    result = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    assert calls, "the last level was not searched in parts"
+    assert result.objective == pytest.approx(values.max(), abs=1e-9)
+    assert values[joint_row(sc, result, combos, seqs)] == pytest.approx(values.max(), abs=1e-9)
+    assert sum(result.terms[:2]) - result.terms[2] == pytest.approx(result.objective, abs=1e-9)
+
+
+def test_in_parts_ties_go_to_the_lexicographically_first_sequence(monkeypatch):
+    """No vehicles and gamma = 0, the last level in parts of one frontier node: every
+    feasible sequence is worth 0 and the first one (the chunked UAV first, here UAV 0)
+    still wins across the parts."""
+    import cosim.planners.mpc.chunks as chunks
+
+    monkeypatch.setattr(chunks, "CHUNKED_FROM", 1)
+    monkeypatch.setattr(chunks, "CHILDREN_PER_CHUNK", 1)
+    rng = np.random.default_rng(3)
+    terrain = hilly(rng)
+    sc = scenario(N=2, K=2, gamma=0.0)
+    obs = dataclasses.replace(random_instance(rng, sc, terrain, "free"), predictions=())
+    values, combos, seqs = brute_force(sc, terrain, obs)
+    first = combos[int(np.flatnonzero(np.isfinite(values))[0])]
+    result = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    controls = control_set(sc.limits, sc.planner.levels)
+    for i in range(2):
+        expect = controls[seqs[first[i]]]
+        assert np.array_equal(result.sequence.v[i], expect.v) and np.array_equal(result.sequence.u[i], expect.u)
+        assert np.array_equal(result.sequence.omega[i], expect.omega)

@@ -63,6 +63,7 @@ from ...model.terrain import Terrain
 from ...model.uav import UavState, control_indices, control_set, hover_index, state_violations, step, substeps
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
 from .beam import BestResponse, Work, add_counters
+from .chunks import chunked_uav, search_in_parts
 from .search import JointSearch, NodeBound, optimistic_frontier, tie_tolerance
 from .tree import Targets, TreeBuilder, UavTree, build_tree, node_qos
 
@@ -118,7 +119,12 @@ class MpcPlanner:
                      for i in range(K)]
             start = [self._hover_leaf(t) for t in trees]
         else:
-            trees, paths = self._grow_against(state, targets, observation, *known)
+            builders, frontiers, paths, value, chunked = self._grow_against(state, targets, observation, *known)
+            if chunked is not None:  # the largest last level in parts (``chunks``)
+                trees, leaves, search = search_in_parts(builders, frontiers, chunked, paths, value, targets,
+                                                        observation, sc)
+                return self._result(trees, search, leaves, state, started, shorter)
+            trees = [b.tree() for b in builders]
             start = [self._leaf_of(t, path) for t, path in zip(trees, paths)]
         search = JointSearch(trees, targets, observation.sample_weights, sc, start)
         search.incumbent()
@@ -136,8 +142,10 @@ class MpcPlanner:
         against the best known solution (``paths``, ``value``), the other UAVs entering
         through their current frontiers.  Before each of the last levels the known
         solution is improved to the best one that hovers from there on (an exact joint
-        search over the frontiers).  Returns the trees and the paths of the best known
-        solution."""
+        search over the frontiers).  When one UAV's last level is to be searched in parts
+        (``chunks.chunked_uav``), the others grow their last level and that UAV does not.
+        Returns the builders, the frontier search, the paths and value of the best known
+        solution, and that UAV (None: every tree is finished)."""
         floor = value - tie_tolerance(value)
         sc = self.problem
         K = len(state.x)
@@ -161,11 +169,14 @@ class MpcPlanner:
                     value = search.best_value
                     floor = value - tie_tolerance(value)
                     paths = [t.leaf_controls[leaf] for t, leaf in zip(hovering, search.best)]
+            chunked = chunked_uav(builders, sc) if level == N - 1 else None
             for i, builder in enumerate(builders):
+                if i == chunked:
+                    continue
                 builder.expand(NodeBound(frontiers, i, floor, times))
                 frontiers.replace_tree(i, optimistic_frontier(builder, times))
                 self._prune_frontiers(builders, frontiers, floor, times, i)
-        return [b.tree() for b in builders], paths
+        return builders, frontiers, paths, value, chunked
 
     def _prune_frontiers(self, builders: list, frontiers: JointSearch, floor: float, times: np.ndarray,
                          grown: int) -> None:

@@ -42,6 +42,7 @@ class JointSearch:
         self.best: tuple[int, ...] | None = None
         self._static: list[np.ndarray] | None = None
         self._free_cache: dict[tuple[int, ...], tuple] = {}
+        self._group_cache: dict[int, tuple] = {}  # ``tree_groups`` per UAV
         self.budget = problem.planner.max_expanded
         self.n_pair = pair_substeps(problem.planner.h, problem.limits, problem.constraints)
         self.checked = 0  # (3) checks of candidate leaves against fixed ones (work, beside expanded)
@@ -77,6 +78,7 @@ class JointSearch:
             getattr(self, name)[i] = value
         self._free_cache = {}
         self._static = None
+        self._group_cache.pop(i, None)
 
     def best_per_vehicle(self, b: np.ndarray) -> np.ndarray:
         """max over each vehicle's hypotheses: (..., H) -> (..., L)."""
@@ -193,6 +195,7 @@ class JointSearch:
         other._static = [self.static_bounds()[i] for i in order]
         other.best = tuple(self.best[i] for i in order)
         other._free_cache = {}
+        other._group_cache = {}
         return other
 
     def static_bounds(self) -> list[np.ndarray]:
@@ -202,6 +205,14 @@ class JointSearch:
             self._static = [self.values([None] * K, i, np.arange(len(t.leaf_effort))) for i, t in enumerate(self.trees)]
         return self._static
 
+    def _groups(self, i: int):
+        """``tree_groups`` of UAV i's tree (kept until the tree is replaced)."""
+        if i not in self._group_cache:
+            t = self.trees[i]
+            self._group_cache[i] = tree_groups(t.leaf_nodes, t.leaf_qos, self.pairwise[i],
+                                               np.asarray(self.cost[i], dtype=float))
+        return self._group_cache[i]
+
     def run(self) -> None:
         """The joint branch and bound from the incumbent (``core.joint_search``: compiled,
         the UAVs in this search's order, each tree through its groups ``tree_groups``)."""
@@ -209,8 +220,7 @@ class JointSearch:
         if K == 0:
             return
         S, H = self.trees[0].leaf_qos.shape[1:]
-        groups = [tree_groups(t.leaf_nodes, t.leaf_qos, p, np.asarray(e, dtype=float))
-                  for t, p, e in zip(self.trees, self.pairwise, self.cost)]
+        groups = [self._groups(i) for i in range(K)]
         n_levels = np.array([len(g[0]) for g in groups], dtype=np.intp)
         maxlev = max(1, int(n_levels.max()))
         level_off = np.zeros((K, maxlev), dtype=np.intp)
@@ -320,6 +330,10 @@ class NodeBound:
     def keeps(self, qos: np.ndarray, cost: np.ndarray, pairwise: np.ndarray | None = None) -> np.ndarray:
         """The filter on nodes whose optimistic QoS at all samples (n, S, H) is given (and,
         when known, its pairwise terms (n, H))."""
+        return self.bounds(qos, cost, pairwise) >= self.floor
+
+    def bounds(self, qos: np.ndarray, cost: np.ndarray, pairwise: np.ndarray | None = None) -> np.ndarray:
+        """The nodes' bounds (n,) (``keeps`` compares them with the floor)."""
         s = self.search
         if pairwise is None:
             pairwise = np.einsum("nsh,s->nh", qos, s.w)
@@ -333,7 +347,7 @@ class NodeBound:
             bound = bound_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, *s._free_terms(self.others), qos,
                                  pairwise, cost, cands, np.asarray(s.w, dtype=float), s.targets.starts,
                                  s.targets.weights, s.agg == "worst", s.beta, 1.0, s.c)
-        return bound >= self.floor
+        return bound
 
 
 def optimistic_frontier(builder: TreeBuilder, times: np.ndarray) -> UavTree:

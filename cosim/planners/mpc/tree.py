@@ -328,10 +328,7 @@ class TreeBuilder:
         (``search.optimistic_frontier``) is stale once this drops a node and must be replaced."""
         if self.level == 0 or len(self.effort) == 0:
             return 0
-        cost = self.problem.objective.gamma * self.effort
-        terminal = self.terminal_bound(self.ends, self.level)
-        if terminal is not None:
-            cost = cost + terminal
+        cost = self.frontier_cost()
         if hasattr(node_filter, "keeps"):  # a NodeBound: on the optimistic QoS kept for the frontier
             keep = np.flatnonzero(node_filter.keeps(self.optimistic(node_filter.times), cost, pairwise))
         else:
@@ -345,6 +342,24 @@ class TreeBuilder:
                 self._optimistic = self.qos if same else _compact(self._optimistic, keep)
             self.pruned_bound += dropped
         return dropped
+
+    def frontier_cost(self) -> np.ndarray:
+        """The frontier nodes' cost so far (n,): gamma effort and the terminal term's lower
+        bound over their completions."""
+        cost = self.problem.objective.gamma * self.effort
+        terminal = self.terminal_bound(self.ends, self.level)
+        return cost if terminal is None else cost + terminal
+
+    def children_tree(self, parents: np.ndarray, node_filter: NodeFilter | None) -> UavTree:
+        """The children of some frontier nodes (``parents``, ascending rows) as the leaves of
+        a tree, the frontier left as it is: ``expand`` then ``tree`` for those nodes only (the
+        last level searched in parts, ``chunks``).  Its counters are the builder's."""
+        src, _, ends, rows, qos, effort, path, _ = self._children(np.asarray(parents, dtype=np.intp), node_filter)
+        nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
+        before = sum(len(a) for a in self.level_starts)
+        offset = np.append(np.cumsum([0] + [len(a) for a in self.level_starts])[:-1], before).astype(np.intp)
+        return UavTree(path, qos, effort, np.ascontiguousarray(nodes.T), np.concatenate(self.level_starts + [src]),
+                       offset, self.inputs_table(), 0, 0, 0, 0, self.terminal_bound(_state(ends), self.level + 1))
 
     def _children(self, parents: np.ndarray, node_filter: NodeFilter | None):
         """The surviving children of some frontier nodes (``grow.grow_level``, compiled):
