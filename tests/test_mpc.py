@@ -637,8 +637,9 @@ def test_the_last_level_searched_in_parts_keeps_the_optimum(K, N, sps, aggregati
 
 def test_in_parts_ties_go_to_the_lexicographically_first_sequence(monkeypatch):
     """No vehicles and gamma = 0, the last level in parts of one frontier node: every
-    feasible sequence is worth 0 and the first one (the chunked UAV first, here UAV 0)
-    still wins across the parts."""
+    feasible sequence is worth 0, and the first one in the search's order wins across
+    the parts.  The trees are alike, so UAV 0's is the one in parts and the search order
+    is UAV 1, then UAV 0 (the one in parts last)."""
     import cosim.planners.mpc.chunks as chunks
 
     monkeypatch.setattr(chunks, "CHUNKED_FROM", 1)
@@ -648,7 +649,8 @@ def test_in_parts_ties_go_to_the_lexicographically_first_sequence(monkeypatch):
     sc = scenario(N=2, K=2, gamma=0.0)
     obs = dataclasses.replace(random_instance(rng, sc, terrain, "free"), predictions=())
     values, combos, seqs = brute_force(sc, terrain, obs)
-    first = combos[int(np.flatnonzero(np.isfinite(values))[0])]
+    feasible = combos[np.isfinite(values)]
+    first = feasible[np.lexsort((feasible[:, 0], feasible[:, 1]))[0]]  # by UAV 1's sequence, then UAV 0's
     result = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
     controls = control_set(sc.limits, sc.planner.levels)
     for i in range(2):

@@ -18,7 +18,9 @@ one level up, N - 1, times b, the size of set (8)), its leaves are never all bui
 Memory: the other trees, this UAV's frontier at N - 1 and one part, not its b times
 larger last level.
 
-Ties: the search order is this UAV first, then the others in index order.  Its
+Ties: the search order is the others in index order, then this UAV (last: each part
+enters the bounds of the others' groups through its own aggregates, so a part that
+cannot win is cut at the others' roots).  Its
 leaves are compared by the key node * b + last input (``node``: the index of the
 leaf's parent at level N - 1, which numbers those nodes lexicographically), which
 orders them as the whole tree's lexicographic numbering does; the best solution so
@@ -80,7 +82,11 @@ def search_in_parts(builders: list[TreeBuilder], frontiers: JointSearch, c: int,
     per = max(1, CHILDREN_PER_CHUNK // b)
     starts = np.arange(0, n, per)
     part_bound = np.maximum.reduceat(bound, starts) if n else np.zeros(0)
-    search: JointSearch | None = None
+    # the joint search over the parts: the others' aggregates are those the frontier search
+    # holds (their frontiers are their finished trees), read through their trees with pieces
+    search = frontiers.permuted(others + [c])
+    search.trees = [trees[i] for i in others] + search.trees[-1:]
+    search.best, search.expanded, search.checked, search.pruned_bound, search.pruned_separation = None, 0, 0, 0, 0
     for j in np.lexsort((starts, -part_bound)):  # best first, then the lower part
         lo, hi = int(starts[j]), int(min(starts[j] + per, n))
         floor = best_value - tie_tolerance(best_value)
@@ -92,18 +98,14 @@ def search_in_parts(builders: list[TreeBuilder], frontiers: JointSearch, c: int,
             continue
         keys = part.leaf_nodes[-2] * b + part.leaf_controls[:, -1]
         local = _position(keys, best_key, int(bc.nodes[lo, -1]) * b, int(bc.nodes[hi - 1, -1]) * b + b)
-        if search is None:
-            search = JointSearch([part] + [trees[i] for i in others], targets, observation.sample_weights, problem,
-                                 [0] * K)
-        else:
-            search.replace_tree(0, part)
-        search.best_value, search.best = best_value, (local, *best_others)
+        search.replace_tree(K - 1, part)
+        search.best_value, search.best = best_value, (*best_others, local)
         search.run()
-        leaf = search.best[0]
+        leaf = search.best[-1]
         if 0 <= leaf < len(keys):
-            best_value, best_key, best_others = search.best_value, int(keys[leaf]), list(search.best[1:])
+            best_value, best_key, best_others = search.best_value, int(keys[leaf]), list(search.best[:-1])
             best_tree = part.rows(slice(leaf, leaf + 1))
-    if best_tree is None or search is None:
+    if best_tree is None:
         raise PlannerError("the known solution was cut from the last level (a bug in the node bound)")
     out = [trees.get(i) for i in range(K)]
     out[c] = dataclasses.replace(best_tree, expanded=bc.expanded, pruned_altitude=bc.pruned_altitude,

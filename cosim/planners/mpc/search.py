@@ -192,8 +192,8 @@ class JointSearch:
         other = copy.copy(self)
         for name in ("trees", "start", "cost", "pairwise", "q_max", "b_max", "e_min", "alone", "gain_max", "own_max"):
             setattr(other, name, [getattr(self, name)[i] for i in order])
-        other._static = [self.static_bounds()[i] for i in order]
-        other.best = tuple(self.best[i] for i in order)
+        other._static = None if self._static is None else [self._static[i] for i in order]
+        other.best = None if self.best is None else tuple(self.best[i] for i in order)
         other._free_cache = {}
         other._group_cache = {}
         return other
