@@ -41,13 +41,17 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    non-decreasing in every QoS value).  A group or leaf whose bound is below the best
    value found is cut with everything below it; constraint (3) is checked for every
    pair of UAVs when a leaf is fixed (for the last UAV, in order of value until the
-   first feasible one).
+   first feasible one).  When the largest tree's last level would hold more than
+   ``chunks.CHUNKED_FROM`` children, that level is never built at once: the other trees
+   are finished first, and it is grown and searched in parts of its frontier, best part
+   first, until the parts left cannot beat the best value found (``chunks``).
 4. *Ties* are broken deterministically: among sequences of equal value (within
    1e-12 relative, which absorbs round-off) the one whose tuple of per-UAV sequence
    indices is lexicographically smallest wins, a UAV's sequences being numbered
    lexicographically by their inputs' indices in set (8) (``uav.control_set``) and the
    tuple taken in the search's UAV order (``JointSearch.search_order``, which depends
-   on the instance: same scenario and seed, same choice).
+   on the instance: same scenario and seed, same choice; with the last level in parts,
+   the other UAVs in index order and that UAV last).
 """
 
 
@@ -168,7 +172,8 @@ class MpcPlanner:
                 if search.best_value > value:
                     value = search.best_value
                     floor = value - tie_tolerance(value)
-                    paths = [t.leaf_controls[leaf] for t, leaf in zip(hovering, search.best)]
+                    paths = [t.leaf_controls[leaf].copy() for t, leaf in zip(hovering, search.best)]
+                del hovering, search  # not held while the next level grows
             chunked = chunked_uav(builders, sc) if level == N - 1 else None
             for i, builder in enumerate(builders):
                 if i == chunked:
