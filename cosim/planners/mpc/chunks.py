@@ -87,6 +87,11 @@ def search_in_parts(builders: list[TreeBuilder], frontiers: JointSearch, c: int,
     search = frontiers.permuted(others + [c])
     search.trees = [trees[i] for i in others] + search.trees[-1:]
     search.best, search.expanded, search.checked, search.pruned_bound, search.pruned_separation = None, 0, 0, 0, 0
+    # UAV c's frontier enters no bound from here on (the parts grow against the others'
+    # aggregates): its optimistic QoS is not held while the parts are searched
+    search.release(K - 1)
+    frontiers.release(c)
+    bc.forget_optimistic()
     for j in np.lexsort((starts, -part_bound)):  # best first, then the lower part
         lo, hi = int(starts[j]), int(min(starts[j] + per, n))
         floor = best_value - tie_tolerance(best_value)
@@ -104,7 +109,9 @@ def search_in_parts(builders: list[TreeBuilder], frontiers: JointSearch, c: int,
         leaf = search.best[-1]
         if 0 <= leaf < len(keys):
             best_value, best_key, best_others = search.best_value, int(keys[leaf]), list(search.best[:-1])
-            best_tree = part.rows(slice(leaf, leaf + 1))
+            best_tree = part.rows(np.array([leaf]))  # a copy: the part itself is not kept
+        search.release(K - 1)  # nor held while the next part grows
+        del part
     if best_tree is None:
         raise PlannerError("the known solution was cut from the last level (a bug in the node bound)")
     out = [trees.get(i) for i in range(K)]

@@ -186,6 +186,15 @@ class JointSearch:
                                          leaf, tm.inputs, self.problem.planner.h, self.n_pair, c.safe_distance)
         return ok
 
+    def release(self, i: int) -> None:
+        """Drop UAV i's tree and the per-leaf arrays computed from it, keeping its aggregates
+        (the other UAVs' bounds stay valid): memory is freed until ``replace_tree(i, ...)``,
+        and nothing may read UAV i's leaves in between."""
+        self.trees[i] = None
+        self.cost[i] = self.pairwise[i] = None
+        self._group_cache.pop(i, None)
+        self._static = None
+
     def permuted(self, order: list[int]) -> "JointSearch":
         """The same search with the UAVs taken in ``order`` (per-UAV data reordered, the
         incumbent and counters kept)."""

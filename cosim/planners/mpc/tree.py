@@ -319,6 +319,10 @@ class TreeBuilder:
             self._optimistic = optimistic_qos(self.qos, self.ends, times, self.targets, self.problem)
         return self._optimistic
 
+    def forget_optimistic(self) -> None:
+        """Release the frontier's optimistic QoS (``optimistic`` computes it again if asked)."""
+        self._optimistic = None
+
     def prune(self, node_filter: NodeFilter, pairwise: np.ndarray | None = None) -> int:
         """Drop the frontier nodes that ``node_filter`` (called as in ``expand``, on the frontier
         as it stands) rejects: after the other UAVs' frontiers shrank, a bound against them
