@@ -71,7 +71,9 @@ class JointSearch:
         return cost, p, q_max, b_max, float(e_min), alone, gain, float(own)
 
     def replace_tree(self, i: int, tree: UavTree) -> None:
-        """UAV i's tree replaced (a grown frontier), its aggregates recomputed."""
+        """UAV i's tree replaced (a grown frontier), its aggregates recomputed (the old
+        tree's per-leaf arrays released first)."""
+        self.release(i)
         self.trees[i] = tree
         for name, value in zip(("cost", "pairwise", "q_max", "b_max", "e_min", "alone", "gain_max", "own_max"),
                                self._aggregate(tree)):
