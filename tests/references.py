@@ -131,7 +131,8 @@ def numpy_tree_builder():
     QoS by ``tree.node_qos`` (distinct observers, ``Terrain.line_of_sight``), and the
     filter (a ``NodeBound`` called as the numpy bound) on the children that keep (2)."""
     from cosim.model.uav import Control, UavState, altitude_ok, step
-    from cosim.planners.mpc.tree import TreeBuilder, node_qos
+    from cosim.planners.mpc.targets import node_qos
+    from cosim.planners.mpc.tree import TreeBuilder
 
     class NumpyTreeBuilder(TreeBuilder):
         def _children(self, parents, node_filter):

@@ -65,7 +65,8 @@ def test_compiled_tree_levels_give_the_plain_plans_and_counters(K, N, sps, termi
 @given(seed=st.integers(0, 10**6))
 def test_compiled_full_trees_equal_the_plain_ones(seed):
     """Unfiltered trees: the same leaves with the same QoS, effort and piece states."""
-    from cosim.planners.mpc.tree import Targets, build_tree
+    from cosim.planners.mpc.targets import Targets
+    from cosim.planners.mpc.tree import build_tree
 
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
@@ -188,7 +189,8 @@ def test_the_compiled_joint_search_equals_a_plain_search_over_every_combination(
     import itertools
 
     from cosim.planners.mpc.search import JointSearch
-    from cosim.planners.mpc.tree import Targets, build_tree
+    from cosim.planners.mpc.targets import Targets
+    from cosim.planners.mpc.tree import build_tree
 
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)

@@ -284,7 +284,8 @@ def test_hover_keeps_the_tree_non_empty(seed):
     terrain = hilly(rng)
     sc = scenario(N=3, K=1)
     obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling"])))
-    from cosim.planners.mpc.tree import Targets, build_tree
+    from cosim.planners.mpc.targets import Targets
+    from cosim.planners.mpc.tree import build_tree
 
     controls = control_set(sc.limits, sc.planner.levels)
     tree = build_tree(obs.uavs[0], controls, sc.problem, terrain, Targets.from_observation(obs),
@@ -408,7 +409,7 @@ def test_compiled_terrain_check_decides_like_the_plain_one(seed):
 
 
 def test_unique_rows_matches_numpy_unique():
-    from cosim.planners.mpc.tree import unique_rows
+    from cosim.planners.mpc.targets import unique_rows
 
     rng = np.random.default_rng(0)
     a = rng.integers(0, 4, (500, 3)).astype(float) * 0.5
@@ -423,7 +424,8 @@ def test_unique_rows_matches_numpy_unique():
 def test_compiled_bounds_equal_the_plain_ones(seed, K, aggregation):
     """The bound kernel computes the numpy definition for every fixed/free pattern."""
     from cosim.planners.mpc.search import JointSearch
-    from cosim.planners.mpc.tree import Targets, build_tree
+    from cosim.planners.mpc.targets import Targets
+    from cosim.planners.mpc.tree import build_tree
 
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
@@ -452,7 +454,7 @@ def test_reachable_qos_bound_dominates_every_reachable_view(seed):
     ignored; -c outside) than the bound, towards random targets and targets just below
     points the UAVs reach (where the bound is tight)."""
     from cosim.model.uav import Control
-    from cosim.planners.mpc.tree import reachable_qos_bound
+    from cosim.planners.mpc.targets import reachable_qos_bound
 
     rng = np.random.default_rng(seed)
     lim, con = BASE.limits, BASE.constraints
@@ -523,7 +525,7 @@ def in_cone_of(observers, targets, cone_angle):
 @given(seed=st.integers(0, 10**6))
 def test_compiled_reachable_bound_equals_the_plain_one(seed):
     from cosim.planners.mpc.kernels import reachable_qos
-    from cosim.planners.mpc.tree import reachable_qos_bound
+    from cosim.planners.mpc.targets import reachable_qos_bound
 
     rng = np.random.default_rng(seed)
     lim, con = BASE.limits, BASE.constraints
@@ -544,7 +546,8 @@ def test_branch_and_bound_alone_finds_the_optimum(K, N, sps, aggregation, kind):
     """The joint search from no incumbent at all (so every bound and cut of the search,
     not a good start, decides the answer) against the exhaustive search."""
     from cosim.planners.mpc.search import JointSearch
-    from cosim.planners.mpc.tree import Targets, build_tree
+    from cosim.planners.mpc.targets import Targets
+    from cosim.planners.mpc.tree import build_tree
 
     rng = np.random.default_rng(hash((K, N, sps, aggregation, kind, "bnb")) % 2**32)
     terrain = hilly(rng)
@@ -564,7 +567,7 @@ def test_the_closest_approach_floor_holds_for_every_point_above_the_margin(seed)
     """``Targets.with_closest``: no point keeping (4) is closer to a target than the floor the
     reachable-set bound uses (dense points around the targets, at s_m above the DEM and
     higher; targets on the DEM and up to 0.5 m above it)."""
-    from cosim.planners.mpc.tree import Targets
+    from cosim.planners.mpc.targets import Targets
 
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)

@@ -12,7 +12,7 @@ import numpy as np
 from cosim.app.run import execute, prepare
 from cosim.model.terrain import Terrain
 from cosim.planners import make_planner
-from cosim.planners.mpc.tree import Targets, node_qos
+from cosim.planners.mpc.targets import Targets, node_qos
 
 from .conftest import NETWORKS, read_csv
 

@@ -26,7 +26,8 @@ from ...model.uav import UavState, control_set, hover_index, pair_substeps, subs
 from ..base import Observation, PlanningProblem, SearchCounters
 from .kernels import leaves_separated
 from .search import optimistic_qos, tie_tolerance
-from .tree import CHILDREN_PER_CHUNK, Targets, TreeBuilder, UavTree, pieces_of
+from .targets import Targets
+from .tree import CHILDREN_PER_CHUNK, TreeBuilder, UavTree, pieces_of
 
 #: best-response rounds at most (each: every UAV once)
 ROUNDS = 4

@@ -24,7 +24,7 @@ optionally, before ``planner.deadline`` seconds of wall time):
    returned keeps (2), (3) and (4) exactly as the exact planner checks them.
 3. *The bound.*  An upper bound of (7) over all feasible sequences: each UAV's QoS
    at each sample replaced by the best QoS from anywhere it can reach by then
-   (``tree.reachable_qos_bound``), efforts by 0 (each term of (7) is non-decreasing
+   (``targets.reachable_qos_bound``), efforts by 0 (each term of (7) is non-decreasing
    in every QoS value); the exact search's own bound when it ran and is tighter.
    ``gap`` = bound - value: certified, and loose where the horizon is long.
 
@@ -51,7 +51,7 @@ from .beam import BestResponse, Work, add_counters
 from .kernels import terminal_cost
 from .planner import MpcPlanner
 from .search import tie_tolerance
-from .tree import Targets, reachable_qos_bound
+from .targets import Targets, reachable_qos_bound
 
 #: the exact search is tried when one UAV's unpruned tree has at most this many sequences
 EXACT_LEAVES = 20_000

@@ -37,7 +37,8 @@ import numpy as np
 
 from ..base import Observation, PlannerError, PlanningProblem
 from .search import JointSearch, NodeBound, tie_tolerance
-from .tree import CHILDREN_PER_CHUNK, Targets, TreeBuilder, UavTree
+from .targets import Targets
+from .tree import CHILDREN_PER_CHUNK, TreeBuilder, UavTree
 
 #: the least number of last-level children (frontier nodes x b) of the largest tree at
 #: which its last level is searched in parts (measured, benchmarks/planner_table.py --extra)

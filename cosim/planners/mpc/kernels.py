@@ -337,7 +337,7 @@ def bound_finish(V, G, b_fix, b_row, e_fix, e, b_free, e_free, alone, own_free, 
 @njit(cache=True)
 def reachable_qos(x, y, z, heading, delays, targets, v_max, omega_max, u_max, z_min, z_max, tan_half, c,
                   closest=1e-9):
-    """``tree.reachable_qos_bound`` (its numpy definition) for states (M,) in one pass:
+    """``targets.reachable_qos_bound`` (its numpy definition) for states (M,) in one pass:
     (M, F, H)."""
     M = x.shape[0]
     F, H = targets.shape[0], targets.shape[1]

@@ -22,7 +22,7 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    in turn, each level in one compiled kernel (``grow.grow_level``), and a new node
    is dropped when an upper bound of every joint solution through it is below the
    known value: its exact QoS so far, at later samples the best QoS from anywhere it
-   can reach by then (``tree.reachable_qos_bound``: a sector of radius v_max t and
+   can reach by then (``targets.reachable_qos_bound``: a sector of radius v_max t and
    half-angle omega_max t, altitudes within u_max t and (2)), its effort so far, and
    the other UAVs through their current frontiers bounded the same way (first with
    every sight line taken as clear, so that no sight line is computed for the nodes
@@ -69,7 +69,8 @@ from ..base import Observation, PlannerError, PlanningProblem, PlanResult, Searc
 from .beam import BestResponse, Work, add_counters
 from .chunks import chunked_uav, search_in_parts
 from .search import JointSearch, NodeBound, optimistic_frontier, tie_tolerance
-from .tree import Targets, TreeBuilder, UavTree, build_tree, node_qos
+from .targets import Targets, node_qos
+from .tree import TreeBuilder, UavTree, build_tree
 
 __all__ = ["MpcPlanner", "JointSearch", "Targets", "UavTree", "build_tree"]
 

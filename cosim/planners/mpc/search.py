@@ -14,7 +14,8 @@ from ...model.uav import pair_substeps
 from ..base import PlanningProblem
 from .core import joint_search, tree_aggregates, tree_groups
 from .kernels import bound_values, exact_values, leaves_separated
-from .tree import Targets, TreeBuilder, UavState, UavTree, optimistic_qos, pieces_of
+from .targets import Targets
+from .tree import TreeBuilder, UavState, UavTree, optimistic_qos, pieces_of
 
 
 def tie_tolerance(value):

@@ -1,139 +1,26 @@
-"""One UAV's tree of input sequences for the MPC search, and the targets it looks at.
+"""One UAV's tree of input sequences for the MPC search.
 
 ``build_tree`` expands a UAV's sequences from set (8) level by level (``TreeBuilder``,
 each level one call of the compiled ``grow.grow_level``), cutting the nodes whose piece
 breaks (2) or (4) and, when given a ``NodeFilter``, the nodes whose every continuation
 is provably no better than a known solution; each node's QoS towards every hypothesis
-is computed at its samples.  ``reachable_qos_bound`` bounds the QoS a UAV can achieve at
-later samples from where it can fly by then (``optimistic_qos`` extends nodes with it).
+(``targets.Targets``) is computed at its samples.  ``optimistic_qos`` extends nodes to
+later samples with the compiled reachable-set bound (``targets.reachable_qos_bound``).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
 
-from ...model.objective import qos
 from ...model.terrain import BLOCK, LOS_TOLERANCE, Terrain
 from ...model.uav import Control, UavState
-from ...model.visibility import in_cone, lift_to_surface
-from ..base import Observation, PlanningProblem, SearchTooLarge
+from ..base import PlanningProblem, SearchTooLarge
 from .grow import grow_level
 from .kernels import pieces_clear_of_terrain, reachable_qos, terminal_cost
-
-
-@dataclass(frozen=True, eq=False)
-class Targets:
-    """All hypotheses of all vehicles at the objective's samples, flat.
-
-    positions (S, H, 3) [m]; weights (H,); vehicle j's hypotheses are the contiguous
-    block starting at ``starts[j]`` (L vehicles, H hypotheses in all).  For the terminal
-    term (``objective`` module docstring): ``owned`` (K, H), each UAV's weights of the
-    hypotheses of the vehicles it owns, kappa c / (Delta1 L) folded in (None: no
-    terminal term); ``terminal`` (H,): the row of the UAV a tree is grown for
-    (``for_uav``).
-    """
-
-    positions: np.ndarray
-    weights: np.ndarray
-    starts: np.ndarray
-    _samples: dict = field(default_factory=dict, repr=False)
-    owned: np.ndarray | None = None
-    terminal: np.ndarray | None = None
-    closest: float = 1e-9
-
-    def with_closest(self, terrain: Terrain, constraints) -> "Targets":
-        """The same targets with ``closest`` [m]: the least distance from any point that keeps
-        (4) to any target.  A UAV r metres (horizontally) from a target at height z_t on a
-        DEM of slope at most L is above p(target) - L r + s_m, and z_t is at most delta above
-        p(target) (delta: the largest height of a target over the DEM, here), so its
-        distance is at least sqrt(r^2 + max(0, s_m - delta - L r)^2) >= (s_m - delta) /
-        sqrt(1 + L^2).  The reachable-set bound uses it for 1/d (instead of 1e-9)."""
-        pts = self.positions.reshape(-1, 3)
-        if len(pts) == 0:
-            return self
-        above = pts[:, 2] - terrain.height(pts[:, 0], pts[:, 1])
-        if not np.isfinite(above).all():
-            return self
-        spare = constraints.terrain_margin - max(float(above.max()), 0.0)
-        if spare <= 0:
-            return self
-        return replace(self, closest=max(1e-9, spare / float(np.hypot(1.0, terrain.max_slope))))
-
-    def for_uav(self, i: int) -> "Targets":
-        """The same targets (sharing the sample cache) with UAV i's terminal weights."""
-        return self if self.owned is None else replace(self, terminal=self.owned[i])
-
-    @property
-    def count(self) -> int:
-        return len(self.weights)
-
-    def lifted(self, terrain: Terrain) -> np.ndarray:
-        """Every hypothesis' sight-line end point at every sample (S, H, 3) [m] (cached):
-        ``visibility.lift_to_surface`` of ``positions``."""
-        if "lifted" not in self._samples:
-            flat = np.ascontiguousarray(self.positions, dtype=float).reshape(-1, 3)
-            self._samples["lifted"] = np.ascontiguousarray(lift_to_surface(flat, terrain).reshape(self.positions.shape))
-        return self._samples["lifted"]
-
-    def sample(self, s: int, terrain: Terrain) -> "TargetSample":
-        """The distinct targets of sample s and their sight-line end points (cached)."""
-        if s not in self._samples:
-            unique, inverse = unique_rows(self.positions[s])
-            self._samples[s] = TargetSample(unique, inverse, lift_to_surface(unique, terrain))
-        return self._samples[s]
-
-    @staticmethod
-    def from_observation(obs: Observation, problem: PlanningProblem | None = None) -> "Targets":
-        """The observation's hypotheses; with a ``problem`` whose terminal weight is > 0,
-        also the owners' terminal weights."""
-        S = len(obs.sample_times)
-        blocks = [np.swapaxes(p.positions[:, 1:], 0, 1) for p in obs.predictions]  # (S, n_j, 3)
-        positions = np.concatenate(blocks, axis=1) if blocks else np.zeros((S, 0, 3))
-        weights = np.concatenate([np.maximum(p.weights, 0.0) for p in obs.predictions]) if blocks else np.zeros(0)
-        counts = [p.count for p in obs.predictions]
-        starts = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.intp) if counts else np.zeros(0, np.intp)
-        owned = None
-        if problem is not None and problem.objective.terminal > 0:
-            owned = terminal_weights(obs, weights, starts, problem)
-        return Targets(positions, weights, starts, owned=owned)
-
-
-def terminal_weights(obs: Observation, weights: np.ndarray, starts: np.ndarray, problem: PlanningProblem):
-    """(K, H): kappa c / (Delta1 L) times each hypothesis' weight normalised over its vehicle,
-    in the row of the vehicle's owner (the UAV horizontally nearest to its estimated
-    position now; ties: the lower index), 0 elsewhere."""
-    K, L = len(obs.uavs.x), len(starts)
-    out = np.zeros((K, len(weights)))
-    if L == 0 or K == 0:
-        return out
-    cars = obs.vehicle_positions()
-    d = np.hypot(obs.uavs.x[:, None] - cars[None, :, 0], obs.uavs.y[:, None] - cars[None, :, 1])
-    owner = np.argmin(d, axis=0)
-    scale = problem.objective.terminal * problem.objective.c / (problem.limits.v_max * L)
-    bounds = np.append(starts, len(weights))
-    for j in range(L):
-        block = slice(bounds[j], bounds[j + 1])
-        total = weights[block].sum()
-        if total > 0:
-            out[owner[j], block] = scale * weights[block] / total
-    return out
-
-
-@dataclass(frozen=True, eq=False)
-class TargetSample:
-    """One sample's distinct target positions (U, 3) [m], the index of each hypothesis'
-    position among them (H,), and the positions lifted onto the DEM (U, 3) [m]."""
-
-    unique: np.ndarray
-    inverse: np.ndarray
-    lifted: np.ndarray
-
-    @property
-    def count(self) -> int:
-        return len(self.inverse)
+from .targets import Targets, unique_rows
 
 
 @dataclass(frozen=True, eq=False)
@@ -197,43 +84,6 @@ def pieces_of(tree: UavTree) -> tuple:
     return (np.ascontiguousarray(tree.pieces, dtype=float), np.ascontiguousarray(tree.piece_offset, dtype=np.intp),
             np.ascontiguousarray(tree.leaf_nodes, dtype=np.intp),
             np.ascontiguousarray(tree.leaf_controls, dtype=np.intp))
-
-
-def node_qos(positions: np.ndarray, sample: "TargetSample", terrain: Terrain, cone_angle: float, c: float,
-             line_of_sight: bool = True):
-    """Lc of observers (M, 3) towards the targets of one sample: (M, H).  Without
-    ``line_of_sight`` a target in the cone counts as seen whatever the terrain (the
-    ablation planner's model).
-
-    Each distinct pair of positions is evaluated once: hypotheses coincide until
-    their routes branch, and tree nodes coincide when their climb inputs differ
-    only in order (same x, y and the same sum of climbs).
-    """
-    if sample.count == 0:
-        return np.zeros((len(positions), 0))
-    observers, back = unique_rows(positions)
-    cone = in_cone(observers, sample.unique, cone_angle)
-    distance = np.linalg.norm(observers[:, None, :] - sample.unique[None, :, :], axis=-1)
-    seen = np.zeros_like(cone)
-    if not line_of_sight:
-        seen = cone
-    elif cone.any():
-        i, j = np.nonzero(cone)
-        seen[i, j] = terrain.line_of_sight(observers[i], sample.lifted[j])
-    return qos(seen, distance, c)[back][:, sample.inverse]
-
-
-def unique_rows(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Distinct rows of a 2D array and, for each row, the index of its distinct row
-    (np.unique(axis=0) without its slow structured sort)."""
-    order = np.lexsort(a.T[::-1])
-    ranked = a[order]
-    new = np.ones(len(a), dtype=bool)
-    new[1:] = np.any(ranked[1:] != ranked[:-1], axis=1)
-    group = np.cumsum(new) - 1
-    inverse = np.empty(len(a), dtype=np.intp)
-    inverse[order] = group
-    return ranked[new], inverse
 
 
 #: children evaluated at once when a level grows (bounds the memory of the widest level)
@@ -520,47 +370,3 @@ def _state(a: np.ndarray) -> UavState:
 def _control(a: np.ndarray) -> Control:
     """(n, 3) rows v, omega, u as a Control."""
     return Control(a[:, 0], a[:, 1], a[:, 2])
-
-
-def reachable_qos_bound(states: UavState, delays: np.ndarray, targets: np.ndarray, v_max: float,
-                        omega_max: float, u_max: float, z_min: float, z_max: float, cone_angle: float,
-                        c: float, closest: float = 1e-9) -> np.ndarray:
-    """Upper bound of Lc over every point a UAV in ``states`` (M) can reach ``delays``
-    (F,) [s] later, towards ``targets`` (F, H, 3): (M, F, H).
-
-    In a time d the UAV's displacement is a positive combination of headings within
-    omega_max d of its heading, at most v_max d long: it lies in the circular sector
-    of that radius and half-angle (the disc once the half-angle reaches pi/2), and its
-    altitude in [max(z_min, z - u_max d), min(z_max, z + u_max d)].  A target that no
-    such point has in its cone (5) gets -c (unseen, exactly); any other gets 1/d_min,
-    d_min being the least distance from that set to the target (no sight line can be
-    closer), at least ``closest`` [m] (``Targets.with_closest``; the floor 1e-9 of
-    ``objective.qos`` by default).
-    """
-    d = np.asarray(delays, dtype=float)[None, :, None]                  # (1, F, 1)
-    x, y, z = (a[:, None, None] for a in (states.x, states.y, states.z))
-    heading = states.heading[:, None, None]
-    tx, ty, tz = targets[None, ..., 0], targets[None, ..., 1], targets[None, ..., 2]
-    radius = v_max * d
-    half = omega_max * d
-    dx, dy = tx - x, ty - y
-    rho = np.hypot(dx, dy)
-    off = np.abs(np.angle(np.exp(1j * (np.arctan2(dy, dx) - heading))))  # angle from the heading, [0, pi]
-    inside = (off <= half) | (half >= np.pi / 2)
-    near = np.where(inside, np.maximum(rho - radius, 0.0), 0.0)
-    if not inside.all():  # distance to the nearer edge of the sector (a segment from the UAV)
-        edge = np.minimum(_segment_distance(dx, dy, heading + half, radius),
-                          _segment_distance(dx, dy, heading - half, radius))
-        near = np.where(inside, near, edge)
-    z_hi = np.minimum(z_max, z + u_max * d)
-    z_lo = np.maximum(z_min, z - u_max * d)
-    possible = near <= (z_hi - tz) * np.tan(cone_angle / 2)
-    d_min = np.hypot(near, np.maximum(z_lo - tz, 0.0))
-    return np.where(possible, 1.0 / np.maximum(d_min, max(closest, 1e-9)), -c)
-
-
-def _segment_distance(px, py, angle, length):
-    """Distance from points (px, py) to the segment from the origin along ``angle``."""
-    ux, uy = np.cos(angle), np.sin(angle)
-    along = np.clip(px * ux + py * uy, 0.0, length)
-    return np.hypot(px - along * ux, py - along * uy)
