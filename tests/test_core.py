@@ -90,6 +90,33 @@ def test_compiled_full_trees_equal_the_plain_ones(seed):
         (plain.expanded, plain.pruned_altitude, plain.pruned_terrain)
 
 
+@settings(max_examples=20, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_compiled_standing_qos_equals_the_plain_one(seed):
+    """The QoS of frontier nodes that hover from their end states (raising the floor) is
+    ``targets.node_qos`` of those positions at each later sample."""
+    from cosim.planners.mpc.targets import Targets, node_qos
+    from cosim.planners.mpc.tree import TreeBuilder
+
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    sc = scenario(N=3, K=1, sps=int(rng.integers(1, 3)))
+    problem = dataclasses.replace(sc.problem, line_of_sight=bool(rng.uniform() > 0.3))
+    obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling"])))
+    planner = MpcPlanner(sc.problem, terrain)
+    targets = Targets.from_observation(obs)
+    builder = TreeBuilder(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
+    builder.expand()
+    first = builder.level * sc.planner.samples_per_step
+    fast = builder.standing_qos(first)
+    S = len(targets.positions)
+    plain = np.stack([node_qos(builder.ends.position(), targets.sample(s, terrain), terrain, problem.cone_angle,
+                               sc.objective.c, problem.line_of_sight) for s in range(first, S)], axis=1)
+    assert fast.shape == plain.shape == (len(builder.effort), S - first, targets.count)
+    np.testing.assert_allclose(fast, plain, rtol=1e-13, atol=0)
+    assert np.array_equal(fast > -sc.objective.c, plain > -sc.objective.c)  # seen alike
+
+
 @settings(max_examples=30, deadline=None)
 @given(seed=st.integers(0, 10**6))
 def test_early_exit_sight_lines_decide_like_the_exact_minimum(seed):

@@ -36,6 +36,25 @@ def test_the_ablation_model_counts_an_occluded_target_as_seen():
     assert with_los[1, 0] == cone_only[1, 0] == -0.1  # out of the cone either way
 
 
+def test_the_compiled_standing_qos_sees_the_wall_as_the_plain_one_does():
+    """``grow.standing_qos`` (hovering nodes' QoS, raising the MPC's floor) on the wall: the
+    UAV behind it does not see the target with the line of sight, and does without."""
+    from cosim.model.terrain import LOS_TOLERANCE
+    from cosim.planners.mpc.grow import standing_qos
+
+    terrain = wall_terrain()
+    uav = np.array([[14.0, 20.0, 25.0], [30.0, 20.0, 25.0]])
+    target = np.array([[[5.0, 20.0, 0.0]]])
+    sample = Targets(target, np.ones(1), np.zeros(1, dtype=np.intp)).sample(0, terrain)
+    ends = np.column_stack([uav, np.zeros(2)])
+    for los in (True, False):
+        fast = standing_qos(ends, 0, target, target.copy(), float(np.tan(np.pi / 4)), 0.1, los, terrain.heights,
+                            float(terrain.x0), float(terrain.y0), float(terrain.dx), float(terrain.dy), LOS_TOLERANCE)
+        plain = node_qos(uav, sample, terrain, np.pi / 2, 0.1, line_of_sight=los)
+        assert np.array_equal(fast[:, 0, :], plain)
+    assert fast[0, 0, 0] > 0 and plain[0, 0] > 0  # without the line of sight: seen through the wall
+
+
 def test_the_ablation_planner_is_the_mpc_with_the_cone_only():
     scenario, terrain = prepare(NETWORKS / "canyon" / "scenario.toml", planner="mpc-nolos")
     planner = make_planner(scenario.problem, terrain)

@@ -34,6 +34,22 @@ def node_qos_one(ox, oy, oz, tx, ty, tz, lx, ly, lz, tan_half, c, los, heights, 
 
 
 @njit(cache=True)
+def standing_qos(ends, first, targets, lifted, tan_half, c, los, heights, x0, y0, dx, dy, tolerance):
+    """The QoS of UAVs that stay at their end states ``ends`` (n, 4) at the samples from
+    ``first`` on: (n, S - first, H) (``node_qos_one`` at every sample and hypothesis)."""
+    n, S, H = ends.shape[0], targets.shape[0], targets.shape[1]
+    out = np.empty((n, S - first, H))
+    for r in range(n):
+        for g in range(first, S):
+            for j in range(H):
+                out[r, g - first, j] = node_qos_one(ends[r, 0], ends[r, 1], ends[r, 2], targets[g, j, 0],
+                                                    targets[g, j, 1], targets[g, j, 2], lifted[g, j, 0],
+                                                    lifted[g, j, 1], lifted[g, j, 2], tan_half, c, los, heights, x0,
+                                                    y0, dx, dy, tolerance)
+    return out
+
+
+@njit(cache=True)
 def _piece_qos(out, sl, k, x, y, z, hd, v, om, u, ex, ey, ez, h, sps, level, targets, lifted, tan_half, c, los,
                heights, x0, y0, dx, dy, tolerance):
     """out[sl, k] (sps, H): the QoS at the piece's samples (its end last)."""

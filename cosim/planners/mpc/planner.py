@@ -69,7 +69,7 @@ from ..base import Observation, PlannerError, PlanningProblem, PlanResult, Searc
 from .beam import BestResponse, Work, add_counters
 from .chunks import chunked_uav, search_in_parts
 from .search import JointSearch, NodeBound, optimistic_frontier, tie_tolerance
-from .targets import Targets, node_qos
+from .targets import Targets
 from .tree import TreeBuilder, UavTree, build_tree
 
 __all__ = ["MpcPlanner", "JointSearch", "Targets", "UavTree", "build_tree"]
@@ -209,10 +209,7 @@ class MpcPlanner:
         sc, tree = self.problem, builder.tree()
         N, sps = sc.planner.N, sc.planner.samples_per_step
         n, rest = len(tree.leaf_effort), N - builder.level
-        position = builder.ends.position()
-        later = np.stack([node_qos(position, builder.targets.sample(s, self.terrain), self.terrain, sc.cone_angle,
-                                   sc.objective.c, sc.line_of_sight) for s in range(builder.level * sps, N * sps)],
-                         axis=1)
+        later = builder.standing_qos(builder.level * sps)
         # the hovering pieces all start where the node ends (one block of pieces, used by every later level)
         pieces = np.concatenate([tree.pieces, builder.ends4])
         offset = np.append(tree.piece_offset, np.full(rest, len(tree.pieces))).astype(np.intp)

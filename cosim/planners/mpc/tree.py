@@ -18,7 +18,7 @@ import numpy as np
 from ...model.terrain import BLOCK, LOS_TOLERANCE, Terrain
 from ...model.uav import Control, UavState
 from ..base import PlanningProblem, SearchTooLarge
-from .grow import grow_level
+from .grow import grow_level, standing_qos
 from .kernels import pieces_clear_of_terrain, reachable_qos, terminal_cost
 from .targets import Targets, unique_rows
 
@@ -295,6 +295,14 @@ class TreeBuilder:
         return UavTree(self.path, self.qos, self.effort, np.ascontiguousarray(self.nodes.T), pieces, offset,
                        self.inputs_table(), self.expanded, self.pruned_altitude, self.pruned_terrain,
                        self.pruned_bound, self.terminal_bound(self.ends, self.level))
+
+    def standing_qos(self, first: int) -> np.ndarray:
+        """The QoS of the frontier nodes if each stays at its end state (hovering), at the
+        samples from ``first`` on: (n, S - first, H) (compiled ``grow.standing_qos``; the
+        same values as ``targets.node_qos`` of the end positions at each sample)."""
+        k = self._constants()
+        return standing_qos(self.ends4, first, k[6], k[7], k[8], k[9], k[10], k[12], k[15], k[16], k[17], k[18],
+                            k[11])
 
     def inputs_table(self) -> np.ndarray:
         """The input set (8) as rows (v, omega, u) (b, 3), in the order of its indices."""
