@@ -35,9 +35,8 @@ import dataclasses
 
 import numpy as np
 
-from ..base import Observation, PlannerError, PlanningProblem
+from ..base import PlannerError, PlanningProblem
 from .search import JointSearch, NodeBound, tie_tolerance
-from .targets import Targets
 from .tree import CHILDREN_PER_CHUNK, TreeBuilder, UavTree
 
 #: the least number of last-level children (frontier nodes x b) of the largest tree at
@@ -58,10 +57,11 @@ def chunked_uav(builders: list[TreeBuilder], problem: PlanningProblem) -> int | 
 
 
 def search_in_parts(builders: list[TreeBuilder], frontiers: JointSearch, c: int, paths: list, value: float,
-                    targets: Targets, observation: Observation, problem: PlanningProblem):
+                    sample_times: np.ndarray):
     """The exact joint optimum with UAV c's last level searched in parts (module
     docstring); the other builders hold finished trees, UAV c's is at level N - 1, and
-    ``paths`` with ``value`` is a feasible joint solution.
+    ``paths`` with ``value`` is a feasible joint solution; ``frontiers`` is the search
+    over the frontiers the trees were grown against (``sample_times``: the objective's [s]).
 
     Returns per UAV the tree to read the result from (UAV c's: its best leaf alone, with
     its builder's counters), the chosen leaf of each, and the last part's search (its
@@ -70,7 +70,7 @@ def search_in_parts(builders: list[TreeBuilder], frontiers: JointSearch, c: int,
     others = [i for i in range(K) if i != c]
     bc = builders[c]
     b = len(bc.controls.v)
-    times = observation.sample_times
+    times = np.asarray(sample_times, dtype=float)
     trees = {i: builders[i].tree() for i in others}
     best_value = value
     best_key = _key(bc, paths[c], b)

@@ -126,8 +126,8 @@ class MpcPlanner:
         else:
             builders, frontiers, paths, value, chunked = self._grow_against(state, targets, observation, *known)
             if chunked is not None:  # the largest last level in parts (``chunks``)
-                trees, leaves, search = search_in_parts(builders, frontiers, chunked, paths, value, targets,
-                                                        observation, sc)
+                trees, leaves, search = search_in_parts(builders, frontiers, chunked, paths, value,
+                                                        observation.sample_times)
                 return self._result(trees, search, leaves, state, started, shorter)
             trees = [b.tree() for b in builders]
             start = [self._leaf_of(t, path) for t, path in zip(trees, paths)]
@@ -233,7 +233,8 @@ class MpcPlanner:
         S = (N - 1) * sps
         cut = dataclasses.replace(
             observation, sample_times=observation.sample_times[:S], sample_weights=observation.sample_weights[:S],
-            predictions=tuple(dataclasses.replace(p, positions=p.positions[:, :S + 1]) for p in observation.predictions))
+            predictions=tuple(dataclasses.replace(p, positions=p.positions[:, :S + 1])
+                              for p in observation.predictions))
         result = self._shorter.plan(cut)
         prefixes = list(control_indices(self.controls, result.sequence))
         paths, value = self._best_extension(observation, targets, prefixes)
