@@ -660,3 +660,27 @@ def test_in_parts_ties_go_to_the_lexicographically_first_sequence(monkeypatch):
         expect = controls[seqs[first[i]]]
         assert np.array_equal(result.sequence.v[i], expect.v) and np.array_equal(result.sequence.u[i], expect.u)
         assert np.array_equal(result.sequence.omega[i], expect.omega)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_three_uavs_with_the_last_level_in_parts_reach_the_whole_search_optimum(seed, monkeypatch):
+    """K = 3 (two finished trees beside the one in parts; too large for the exhaustive
+    table): the value with the last level in parts of 2 frontier nodes equals the exact
+    planner's without parts (itself checked against the exhaustive search above)."""
+    import cosim.planners.mpc.chunks as chunks
+
+    rng = np.random.default_rng(zlib.crc32(repr(("parts K=3", seed)).encode()))
+    terrain = hilly(rng)
+    sc = scenario(N=2, K=3, gamma=float(rng.choice([0.0, 0.001, 0.05])))
+    obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling", "close"])))
+    whole = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    monkeypatch.setattr(chunks, "CHUNKED_FROM", 1)
+    monkeypatch.setattr(chunks, "CHILDREN_PER_CHUNK", 2 * 18)
+    calls = []
+    real = chunks.search_in_parts
+    monkeypatch.setattr("cosim.planners.mpc.planner.search_in_parts",
+                        lambda *a, **k: calls.append(a[2]) or real(*a, **k))
+    parts = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    assert calls, "the last level was not searched in parts"
+    assert parts.objective == pytest.approx(whole.objective, abs=1e-9)
+    assert sum(parts.terms[:2]) - parts.terms[2] == pytest.approx(parts.objective, abs=1e-9)
