@@ -74,7 +74,7 @@ def search_in_parts(builders: list[TreeBuilder], frontiers: JointSearch, c: int,
     trees = {i: builders[i].tree() for i in others}
     best_value = value
     best_key = _key(bc, paths[c], b)
-    best_others = [_leaf(trees[i], paths[i]) for i in others]
+    best_others = [trees[i].leaf_of(paths[i]) for i in others]
     best_tree: UavTree | None = None
     floor = best_value - tie_tolerance(best_value)
     bound = NodeBound(frontiers, c, floor, times).bounds(bc.optimistic(times), bc.frontier_cost(),
@@ -137,13 +137,6 @@ def _key(builder: TreeBuilder, path: np.ndarray, b: int) -> int:
     if len(rows) == 0:
         raise PlannerError("the known solution was cut from the tree (a bug in the node bound)")
     return int(builder.nodes[rows[0], -1]) * b + int(path[-1])
-
-
-def _leaf(tree: UavTree, path: np.ndarray) -> int:
-    rows = np.flatnonzero((tree.leaf_controls == path).all(axis=1))
-    if len(rows) == 0:
-        raise PlannerError("the known solution was cut from the tree (a bug in the node bound)")
-    return int(rows[0])
 
 
 def _position(keys: np.ndarray, key: int, lo: int, hi: int) -> int:

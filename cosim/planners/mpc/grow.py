@@ -50,6 +50,17 @@ def standing_qos(ends, first, targets, lifted, tan_half, c, los, heights, x0, y0
 
 
 @njit(cache=True)
+def _clear_once(clear, sl, k, start, control, h, n_sub, heights, blocks, block, x0, y0, dx, dy, max_slope,
+                terrain_margin):
+    """(4) along the piece of input k from parent slot sl, decided once per slot and input
+    (``clear``: -1 not yet, 0 cut, 1 clear) by ``kernels.piece_clear_fast``."""
+    if clear[sl, k] < 0:
+        clear[sl, k] = piece_clear_fast(start, control, h, n_sub, heights, blocks, block, x0, y0, dx, dy,
+                                        max_slope, terrain_margin)
+    return clear[sl, k] != 0
+
+
+@njit(cache=True)
 def _piece_qos(out, sl, k, x, y, z, hd, v, om, u, ex, ey, ez, h, sps, level, targets, lifted, tan_half, c, los,
                heights, x0, y0, dx, dy, tolerance):
     """out[sl, k] (sps, H): the QoS at the piece's samples (its end last)."""
@@ -204,10 +215,8 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                 ey = y + v * h * sin0
             eh = hd + om * h
             if mode == 0:
-                if clear[sl, k] < 0:
-                    clear[sl, k] = piece_clear_fast(ends[r], controls[k], h, n_sub, heights, blocks, block, x0,
-                                                    y0, dx, dy, max_slope, terrain_margin)
-                if clear[sl, k] == 0:
+                if not _clear_once(clear, sl, k, ends[r], controls[k], h, n_sub, heights, blocks, block, x0, y0,
+                                   dx, dy, max_slope, terrain_margin):
                     n_ter += 1
                     continue
             eff = effort[r] + h * ctl_effort[k]
@@ -246,10 +255,8 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                 if not bound >= floor:
                     n_bnd += 1
                     continue
-                if clear[sl, k] < 0:
-                    clear[sl, k] = piece_clear_fast(ends[r], controls[k], h, n_sub, heights, blocks, block, x0,
-                                                    y0, dx, dy, max_slope, terrain_margin)
-                if clear[sl, k] == 0:
+                if not _clear_once(clear, sl, k, ends[r], controls[k], h, n_sub, heights, blocks, block, x0, y0,
+                                   dx, dy, max_slope, terrain_margin):
                     n_ter += 1
                     continue
             for s in range(P):

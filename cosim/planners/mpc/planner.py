@@ -130,7 +130,7 @@ class MpcPlanner:
                                                         observation.sample_times)
                 return self._result(trees, search, leaves, state, started, shorter)
             trees = [b.tree() for b in builders]
-            start = [self._leaf_of(t, path) for t, path in zip(trees, paths)]
+            start = [t.leaf_of(path) for t, path in zip(trees, paths)]
         search = JointSearch(trees, targets, observation.sample_weights, sc, start)
         search.incumbent()
         order = search.search_order()
@@ -166,7 +166,7 @@ class MpcPlanner:
             if level >= N - raising and level > 0:  # raise the floor: the best solution hovering
                 hovering = [self._hover_rest(b) for b in builders]
                 search = JointSearch(hovering, targets, observation.sample_weights, sc,
-                                     [self._leaf_of(t, np.append(p[:level], [hover] * (N - level)))
+                                     [t.leaf_of(np.append(p[:level], [hover] * (N - level)))
                                       for t, p in zip(hovering, paths)])
                 search.incumbent()
                 search.run()
@@ -269,18 +269,12 @@ class MpcPlanner:
         trees = [build_tree(observation.uavs[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub,
                             on_prefix(prefix)) for i, prefix in enumerate(prefixes)]
         hover = hover_index(self.controls)
-        start = [self._leaf_of(t, np.append(prefix, hover)) for t, prefix in zip(trees, prefixes)]
+        start = [t.leaf_of(np.append(prefix, hover)) for t, prefix in zip(trees, prefixes)]
         search = JointSearch(trees, targets, observation.sample_weights, sc, start)
         search.incumbent()
         search.run()
         paths = [trees[i].leaf_controls[leaf] for i, leaf in enumerate(search.best)]
         return paths, search.best_value
-
-    def _leaf_of(self, tree: UavTree, path: np.ndarray) -> int:
-        rows = np.flatnonzero((tree.leaf_controls == path).all(axis=1))
-        if len(rows) == 0:
-            raise PlannerError("the known solution was cut from the tree (a bug in the node bound)")
-        return int(rows[0])
 
     def _hover_leaf(self, tree: UavTree) -> int:
         """The leaf that hovers for all N steps (feasible whenever the start is)."""

@@ -17,7 +17,7 @@ import numpy as np
 
 from ...model.terrain import BLOCK, LOS_TOLERANCE, Terrain
 from ...model.uav import Control, UavState
-from ..base import PlanningProblem, SearchTooLarge
+from ..base import PlannerError, PlanningProblem, SearchTooLarge
 from .grow import grow_level, standing_qos
 from .kernels import pieces_clear_of_terrain, reachable_qos, terminal_cost
 from .targets import Targets, unique_rows
@@ -70,6 +70,14 @@ class UavTree:
     def leaf_inputs(self) -> np.ndarray:
         """Each leaf's inputs (n, N, 3) (built on demand)."""
         return self.inputs[self.leaf_controls].reshape(*self.leaf_controls.shape, 3)
+
+    def leaf_of(self, path: np.ndarray) -> int:
+        """The leaf whose input indices are ``path`` (N,) (a known solution must be in the
+        tree: the node bound never cuts it)."""
+        rows = np.flatnonzero((self.leaf_controls == path).all(axis=1))
+        if len(rows) == 0:
+            raise PlannerError("the known solution was cut from the tree (a bug in the node bound)")
+        return int(rows[0])
 
     def rows(self, rows) -> "UavTree":
         """The tree of some of its leaves (``rows``: indices or a slice; no counters)."""
