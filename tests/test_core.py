@@ -92,6 +92,60 @@ def test_compiled_full_trees_equal_the_plain_ones(seed):
 
 @settings(max_examples=20, deadline=None)
 @given(seed=st.integers(0, 10**6))
+def test_following_a_shorter_horizons_leaf_grows_what_the_whole_tree_holds(seed):
+    """The best extension of the N - 1 step optimum grows on from that leaf of the shorter
+    tree (``TreeBuilder.following``, its end state by ``grow.piece_end``): its children are,
+    bit for bit, the leaves of the whole N-level tree below that leaf."""
+    from cosim.planners.mpc.targets import Targets
+    from cosim.planners.mpc.tree import TreeBuilder, build_tree
+
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    sc = scenario(N=3, K=1, sps=int(rng.integers(1, 3)))
+    problem = dataclasses.replace(sc.problem, line_of_sight=bool(rng.uniform() > 0.3))
+    obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling"])))
+    planner = MpcPlanner(sc.problem, terrain)
+    targets = Targets.from_observation(obs)
+    whole = build_tree(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
+    S = 2 * sc.planner.samples_per_step
+    cut = dataclasses.replace(obs, sample_times=obs.sample_times[:S], sample_weights=obs.sample_weights[:S],
+                              predictions=tuple(dataclasses.replace(p, positions=p.positions[:, :S + 1])
+                                                for p in obs.predictions))
+    shorter = build_tree(obs.uavs[0], planner.controls, problem.with_horizon(2), terrain,
+                         Targets.from_observation(cut), planner.n_sub)
+    for leaf in rng.choice(len(shorter.leaf_effort), size=min(4, len(shorter.leaf_effort)), replace=False):
+        builder = TreeBuilder.following(shorter, int(leaf), planner.controls, problem, terrain, targets,
+                                        planner.n_sub)
+        builder.expand()
+        grown = builder.tree()
+        below = np.flatnonzero((whole.leaf_controls[:, :2] == shorter.leaf_controls[leaf]).all(axis=1))
+        assert len(below) > 0  # hovering last keeps (2)-(4)
+        assert np.array_equal(grown.leaf_controls, whole.leaf_controls[below])
+        assert np.array_equal(grown.leaf_qos, whole.leaf_qos[below])
+        assert np.array_equal(grown.leaf_effort, whole.leaf_effort[below])
+        assert np.array_equal(grown.leaf_starts, whole.leaf_starts[below])  # piece_end: the same bits
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 10**6), share=st.floats(0.0, 1.0))
+def test_state_slots_number_states_as_unique_rows_groups_them(seed, share):
+    """Parents in the same state share a slot, others do not (-0.0 is 0.0, as for
+    ``targets.unique_rows``)."""
+    from cosim.planners.mpc.grow import state_slots
+    from cosim.planners.mpc.targets import unique_rows
+
+    rng = np.random.default_rng(seed)
+    ends = rng.integers(0, 3, (60, 4)).astype(float)
+    ends[rng.uniform(size=ends.shape) < share * 0.3] = -0.0
+    parents = np.sort(rng.choice(60, size=30, replace=False)).astype(np.intp)
+    slots = state_slots(ends, parents)
+    groups = unique_rows(ends[parents])[1]
+    assert np.array_equal(slots[:, None] == slots[None, :], groups[:, None] == groups[None, :])
+    assert slots.max() + 1 == groups.max() + 1 and slots[0] == 0
+
+
+@settings(max_examples=20, deadline=None)
+@given(seed=st.integers(0, 10**6))
 def test_compiled_standing_qos_equals_the_plain_one(seed):
     """The QoS of frontier nodes that hover from their end states (raising the floor) is
     ``targets.node_qos`` of those positions at each later sample."""

@@ -14,7 +14,8 @@ with the same values; the tests compare both.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from numba import njit, types
+from numba.typed import Dict
 
 from ...model.exact_checks import position
 from ...model.los_kernel import segment_visible
@@ -46,6 +47,48 @@ def standing_qos(ends, first, targets, lifted, tan_half, c, los, heights, x0, y0
                                                     targets[g, j, 1], targets[g, j, 2], lifted[g, j, 0],
                                                     lifted[g, j, 1], lifted[g, j, 2], tan_half, c, los, heights, x0,
                                                     y0, dx, dy, tolerance)
+    return out
+
+
+_STATE = types.UniTuple(types.float64, 4)
+
+
+@njit(cache=True)
+def piece_end(start, control, h):
+    """The end state (4,) of the piece from ``start`` (x, y, z, heading) under ``control``
+    (v, omega, u) for h [s]: ``grow_level``'s formulas, operation for operation (the
+    same bits)."""
+    x, y, z, hd = start[0], start[1], start[2], start[3]
+    v, om, u = control[0], control[1], control[2]
+    out = np.empty(4)
+    sin0, cos0 = np.sin(hd), np.cos(hd)
+    if abs(om) > 1e-12:
+        turned = hd + om * h
+        out[0] = x + v / om * (np.sin(turned) - sin0)
+        out[1] = y + v / om * (cos0 - np.cos(turned))
+    else:
+        out[0] = x + v * h * cos0
+        out[1] = y + v * h * sin0
+    out[2] = z + u * h
+    out[3] = hd + om * h
+    return out
+
+
+@njit(cache=True)
+def state_slots(ends, parents):
+    """A number per row ``parents`` of ``ends`` (n, 4), the same for the same state and
+    distinct otherwise (0, 1, ... in order of first appearance; -0.0 is 0.0, as for
+    ``targets.unique_rows``): ``grow_level``'s ``slot``."""
+    seen = Dict.empty(key_type=_STATE, value_type=types.intp)
+    out = np.empty(parents.shape[0], dtype=np.intp)
+    for i in range(parents.shape[0]):
+        r = parents[i]
+        key = (ends[r, 0] + 0.0, ends[r, 1] + 0.0, ends[r, 2] + 0.0, ends[r, 3] + 0.0)  # -0.0 + 0.0 is 0.0
+        s = seen.get(key, -1)
+        if s < 0:
+            s = len(seen)
+            seen[key] = s
+        out[i] = s
     return out
 
 

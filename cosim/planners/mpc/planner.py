@@ -64,7 +64,7 @@ import numpy as np
 
 from ...model.objective import combine
 from ...model.terrain import Terrain
-from ...model.uav import UavState, control_indices, control_set, hover_index, state_violations, step, substeps
+from ...model.uav import UavState, control_set, hover_index, state_violations, step, substeps
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
 from .beam import BestResponse, Work, add_counters
 from .chunks import chunked_uav, search_in_parts
@@ -107,7 +107,6 @@ class MpcPlanner:
         self.n_sub = substeps(problem.planner.h, problem.limits, problem.constraints, terrain)
         self._shorter: MpcPlanner | None = None  # the same planner over N - 1 steps
         self._beam = None  # the bounded mode's best response (BEAM_FROM)
-        self._beam_counters = SearchCounters()
 
     def plan(self, observation: Observation) -> PlanResult:
         started = time.perf_counter()
@@ -116,9 +115,17 @@ class MpcPlanner:
         broken = state_violations(state, self.terrain, sc.constraints)
         if broken:
             raise PlannerError(f"t={observation.time:.2f} s: current state infeasible: {broken[0]}")
+        trees, search, leaves, before = self._solve(observation)
+        return self._result(trees, search, leaves, state, started, before)
+
+    def _solve(self, observation: Observation):
+        """OS on a feasible state: the trees, the search, each UAV's chosen leaf and the
+        counters of the work done before the last search (the shorter horizon's, the beam's)."""
+        sc = self.problem
+        state = observation.uavs
         targets = Targets.from_observation(observation, sc).with_closest(self.terrain, sc.constraints)
         K = len(state.x)
-        known, shorter = self._known_solution(observation, targets)
+        known, before = self._known_solution(observation, targets)
         if known is None:
             trees = [build_tree(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
                      for i in range(K)]
@@ -128,7 +135,7 @@ class MpcPlanner:
             if chunked is not None:  # the largest last level in parts (``chunks``)
                 trees, leaves, search = search_in_parts(builders, frontiers, chunked, paths, value,
                                                         observation.sample_times)
-                return self._result(trees, search, leaves, state, started, shorter)
+                return trees, search, leaves, before
             trees = [b.tree() for b in builders]
             start = [t.leaf_of(path) for t, path in zip(trees, paths)]
         search = JointSearch(trees, targets, observation.sample_weights, sc, start)
@@ -140,7 +147,7 @@ class MpcPlanner:
         leaves = [0] * len(order)
         for pos, i in enumerate(order):
             leaves[i] = search.best[pos]
-        return self._result(trees, search, tuple(leaves), state, started, shorter)
+        return trees, search, tuple(leaves), before
 
     def _grow_against(self, state: UavState, targets: Targets, observation: Observation, paths: list, value: float):
         """All UAVs' trees grown level by level, each new level cut by ``NodeBound``
@@ -220,13 +227,13 @@ class MpcPlanner:
 
     def _known_solution(self, observation: Observation, targets: Targets):
         """A feasible joint solution and its value (7), to cut the trees against: the
-        optimum over N - 1 steps (this planner, recursively) followed by the best last
-        inputs (hovering last keeps (2)-(4), so one exists).  None below ``deepen_from``.
-        Also returns the shorter plan's result (for its counters)."""
+        optimum over N - 1 steps (this planner, recursively, from the same feasible state)
+        followed by the best last inputs (hovering last keeps (2)-(4), so one exists).
+        None below ``deepen_from``.  Also returns the counters of the work it took."""
         sc = self.problem
         N, sps = sc.planner.N, sc.planner.samples_per_step
         if N < self.deepen_from:
-            return None, None
+            return None, SearchCounters()
         if self._shorter is None:
             self._shorter = MpcPlanner(sc.with_horizon(N - 1),
                                        self.terrain, self.deepen_from)
@@ -235,15 +242,16 @@ class MpcPlanner:
             observation, sample_times=observation.sample_times[:S], sample_weights=observation.sample_weights[:S],
             predictions=tuple(dataclasses.replace(p, positions=p.positions[:, :S + 1])
                               for p in observation.predictions))
-        result = self._shorter.plan(cut)
-        prefixes = list(control_indices(self.controls, result.sequence))
-        paths, value = self._best_extension(observation, targets, prefixes)
-        self._beam_counters = SearchCounters()
+        trees, search, leaves, before = self._shorter._solve(cut)
+        counters = add_counters(before, self._shorter._counters(trees, search))
+        paths, value = self._best_extension(observation, targets, [t.rows([leaf]) for t, leaf in zip(trees, leaves)])
+        del trees, search  # not held while this horizon's trees grow
         if N >= BEAM_FROM:
-            beam_paths, beam_value, self._beam_counters = self._beam_solution(observation, targets)
+            beam_paths, beam_value, beam_counters = self._beam_solution(observation, targets)
+            counters = add_counters(counters, beam_counters)
             if beam_value > value + tie_tolerance(value):
                 paths, value = beam_paths, beam_value
-        return (paths, value), result
+        return (paths, value), counters
 
     def _beam_solution(self, observation: Observation, targets: Targets):
         """A feasible joint solution by the bounded mode's best response over beams (no exact
@@ -255,21 +263,19 @@ class MpcPlanner:
                                                                 Work(self.problem.planner.budget, np.inf))
         return [np.asarray(row, dtype=np.intp) for row in sequence], value, counters
 
-    def _best_extension(self, observation: Observation, targets: Targets, prefixes: list[np.ndarray]):
-        """The best joint solution that follows the given N - 1 inputs per UAV and then
-        any last input (an exact search over those b^K sequences; hovering last is one of
-        them and feasible).  Returns the per-UAV input paths and the value (7)."""
+    def _best_extension(self, observation: Observation, targets: Targets, prefixes: list[UavTree]):
+        """The best joint solution that follows each UAV's leaf of the N - 1 step optimum
+        (``prefixes``: its tree of that one leaf) with any last input (an exact search over
+        those b^K sequences; hovering last is one of them and feasible).  Returns the
+        per-UAV input paths and the value (7)."""
         sc = self.problem
-        N = sc.planner.N
-
-        def on_prefix(prefix):
-            return lambda k, qos, cost, ends, path: (np.ones(len(cost), dtype=bool) if k == N - 1
-                                                        else path[:, k] == prefix[k])
-
-        trees = [build_tree(observation.uavs[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub,
-                            on_prefix(prefix)) for i, prefix in enumerate(prefixes)]
+        builders = [TreeBuilder.following(prefix, 0, self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
+                    for i, prefix in enumerate(prefixes)]
+        for builder in builders:
+            builder.expand()
+        trees = [b.tree() for b in builders]
         hover = hover_index(self.controls)
-        start = [t.leaf_of(np.append(prefix, hover)) for t, prefix in zip(trees, prefixes)]
+        start = [t.leaf_of(np.append(prefix.leaf_controls[0], hover)) for t, prefix in zip(trees, prefixes)]
         search = JointSearch(trees, targets, observation.sample_weights, sc, start)
         search.incumbent()
         search.run()
@@ -285,7 +291,7 @@ class MpcPlanner:
         return int(rows[0])
 
     def _result(self, trees, search: JointSearch, leaves: tuple[int, ...], state: UavState,
-                started: float, shorter: PlanResult | None) -> PlanResult:
+                started: float, before: SearchCounters) -> PlanResult:
         sc = self.problem
         idx = np.array([trees[i].leaf_controls[leaf] for i, leaf in enumerate(leaves)])  # (K, N)
         seq = self.controls[idx]
@@ -296,20 +302,23 @@ class MpcPlanner:
         terms = self._terms(trees, search, leaves)
         terminal = sum(float(trees[i].leaf_terminal[leaf]) for i, leaf in enumerate(leaves)
                        if trees[i].leaf_terminal is not None)
-        before = shorter.counters if shorter is not None else SearchCounters()
-        before = add_counters(before, self._beam_counters)
-        counters = SearchCounters(
-            expanded=sum(t.expanded for t in trees) + search.expanded + before.expanded,
-            pruned_altitude=sum(t.pruned_altitude for t in trees) + before.pruned_altitude,
-            pruned_separation=search.pruned_separation + before.pruned_separation,
-            pruned_terrain=sum(t.pruned_terrain for t in trees) + before.pruned_terrain,
-            pruned_bound=search.pruned_bound + sum(t.pruned_bound for t in trees) + before.pruned_bound,
-            wall_time=time.perf_counter() - started)
+        counters = dataclasses.replace(add_counters(before, self._counters(trees, search)),
+                                       wall_time=time.perf_counter() - started)
         gap = max(0.0, search.open_bound - search.best_value)
         # the shorter horizon's plan only seeds the cuts (any feasible value is valid there):
         # this plan is optimal unless its own search ran out of budget
         return PlanResult(seq, predicted, objective=search.best_value, terms=terms, counters=counters, gap=gap,
                           stop="budget" if np.isfinite(search.open_bound) else "optimal", terminal=terminal)
+
+    @staticmethod
+    def _counters(trees, search: JointSearch) -> SearchCounters:
+        """The work of one horizon's trees and joint search (no wall time)."""
+        return SearchCounters(
+            expanded=sum(t.expanded for t in trees) + search.expanded,
+            pruned_altitude=sum(t.pruned_altitude for t in trees),
+            pruned_separation=search.pruned_separation,
+            pruned_terrain=sum(t.pruned_terrain for t in trees),
+            pruned_bound=search.pruned_bound + sum(t.pruned_bound for t in trees))
 
     def _terms(self, trees, search: JointSearch, leaves) -> tuple[float, float, float]:
         q = np.max([trees[i].leaf_qos[leaf] for i, leaf in enumerate(leaves)], axis=0)

@@ -120,6 +120,12 @@ class JointSearch:
     def _free_terms(self, free: tuple[int, ...]):
         """What a set of free UAVs contributes to the bounds (cached: the search asks for
         few distinct sets)."""
+        if free not in self._free_cache and len(free) == 1:  # the same values as below, without the lists
+            (f,) = free
+            gains = 0 + self.gain_max[f]
+            alone = self.alone[f] + gains - self.gain_max[f] if len(self.targets.starts) else np.zeros(0)
+            self._free_cache[free] = (self.q_max[f], self.b_max[f].copy(), float(0 + self.e_min[f]),
+                                      np.asarray(alone, dtype=float), float(0 + self.own_max[f]))
         if free not in self._free_cache:
             q_free = np.max([self.q_max[i] for i in free], axis=0)
             b_free = np.sum([self.b_max[i] for i in free], axis=0)

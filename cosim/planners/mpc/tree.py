@@ -18,9 +18,9 @@ import numpy as np
 from ...model.terrain import BLOCK, LOS_TOLERANCE, Terrain
 from ...model.uav import Control, UavState
 from ..base import PlannerError, PlanningProblem, SearchTooLarge
-from .grow import grow_level, standing_qos
+from .grow import grow_level, piece_end, standing_qos, state_slots
 from .kernels import pieces_clear_of_terrain, reachable_qos, terminal_cost
-from .targets import Targets, unique_rows
+from .targets import Targets
 
 
 @dataclass(frozen=True, eq=False)
@@ -133,6 +133,26 @@ class TreeBuilder:
         self._optimistic: np.ndarray | None = None  # ``optimistic`` of the frontier as it stands
         self._kernel_args: tuple | None = None
 
+    @classmethod
+    def following(cls, tree: UavTree, leaf: int, controls: Control, problem: PlanningProblem, terrain: Terrain,
+                  targets: Targets, n_sub: int) -> "TreeBuilder":
+        """A builder whose frontier is one leaf of a shorter horizon's tree over the same
+        first samples (its inputs, pieces, QoS and effort so far), to grow on from there:
+        what growing this problem's tree along that leaf's inputs would hold."""
+        N = tree.leaf_controls.shape[1]
+        if N == 0:
+            raise ValueError("a leaf of a tree of no levels has nothing to follow")
+        starts = tree.pieces[tree.piece_offset + tree.leaf_nodes[:, leaf]]  # (N, 4)
+        path = tree.leaf_controls[leaf]
+        builder = cls(_state(starts[:1]), controls, problem, terrain, targets, n_sub)
+        builder.ends4 = piece_end(np.ascontiguousarray(starts[-1]), tree.inputs[path[-1]], problem.planner.h)[None]
+        builder.qos = tree.leaf_qos[leaf][None].copy()
+        builder.effort = tree.leaf_effort[leaf:leaf + 1].copy()
+        builder.path = path[None].astype(np.intp)
+        builder.nodes = np.zeros((1, N), dtype=np.intp)
+        builder.level_starts = [starts[k:k + 1].copy() for k in range(N)]
+        return builder
+
     @property
     def level(self) -> int:
         return self.path.shape[1]
@@ -242,7 +262,7 @@ class TreeBuilder:
             times, w = np.zeros(S), np.zeros(S)
             mode = 0 if node_filter is None else 2
         parents = np.ascontiguousarray(parents, dtype=np.intp)
-        slot = np.ascontiguousarray(unique_rows(self.ends4[parents])[1], dtype=np.intp)  # the same state, the same slot
+        slot = state_slots(self.ends4, parents)  # the same state, the same slot
         c = self._constants()
         src, inputs, ends, rows, qos, effort, path, later, expanded, n_alt, n_ter, n_bnd = grow_level(
             self.ends4, self.qos, self.effort, self.path, parents, slot, *c[:4], k, *c[4:24], mode, floor,
@@ -271,7 +291,8 @@ class TreeBuilder:
         if self._kernel_args is None:
             sc, terrain, targets = self.problem, self.terrain, self.targets
             ctl = np.column_stack([self.controls.v, self.controls.omega, self.controls.u])
-            turns, turn_of = np.unique(self.controls.omega, return_inverse=True)
+            turns = np.array(sorted(set(np.asarray(self.controls.omega, dtype=float).tolist())))  # np.unique's
+            turn_of = np.searchsorted(turns, self.controls.omega)
             terminal = targets.terminal if targets.terminal is not None else np.zeros(0)
             self._kernel_args = (
                 ctl, turns, np.ascontiguousarray(turn_of, dtype=np.intp),
