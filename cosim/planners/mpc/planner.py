@@ -27,7 +27,7 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    the other UAVs through their current frontiers bounded the same way (first with
    every sight line taken as clear, so that no sight line is computed for the nodes
    that bound cuts).  After each level every frontier is cut again against the
-   others' (``TreeBuilder.prune``), until none shrinks.  Before each of the last
+   others' (``TreeBuilder.prune``, ``PRUNE_ROUNDS``).  Before each of the last
    levels the known solution is raised to the best one that hovers from there on (an
    exact joint search over the frontiers).  (4) is checked only on the nodes the
    bound keeps.
@@ -83,8 +83,10 @@ DEEPEN_FROM = 3
 #: second costs more than it saves, 58 against 53 ms on line 2, at N = 5 it saves 11 %)
 RAISE_LEVELS = 2
 RAISE_ONE_UP_TO = 4
-#: rounds of cutting the frontiers against each other after each level at most
-PRUNE_ROUNDS = 4
+#: rounds of cutting the frontiers against each other after each level at most (measured,
+#: 2026-12-17, the same plans: 1 round against 4 was 1-10 % faster on lines 2, 3 and 8, K = 4
+#: and the N = 6 states, never slower; the later rounds cut too little to pay for their bounds)
+PRUNE_ROUNDS = 1
 #: from this horizon on, the known solution is also sought by the bounded mode's best
 #: response over beams, and the better one is kept (measured, benchmarks/planner_table.py:
 #: at N = 6 the shorter horizon's plan extended is far below the optimum, 0.081 against
@@ -136,7 +138,12 @@ class MpcPlanner:
                 trees, leaves, search = search_in_parts(builders, frontiers, chunked, paths, value,
                                                         observation.sample_times)
                 return trees, search, leaves, before
-            trees = [b.tree() for b in builders]
+            del frontiers  # the frontiers' per-leaf terms: the search computes its own
+            trees = []
+            for i, builder in enumerate(builders):
+                trees.append(builder.tree())
+                builders[i] = None  # its frontier arrays not held beside the tree's copies
+            del builder
             start = [t.leaf_of(path) for t, path in zip(trees, paths)]
         search = JointSearch(trees, targets, observation.sample_weights, sc, start)
         search.incumbent()

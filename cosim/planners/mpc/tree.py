@@ -182,7 +182,9 @@ class TreeBuilder:
         per_chunk = max(1, CHILDREN_PER_CHUNK // b)  # bounded memory: children in chunks of parents
         parts = [list(self._children(np.arange(lo, min(lo + per_chunk, n)), node_filter))
                  for lo in range(0, n, per_chunk)]
-        src, _, ends, rows, qos, effort, path, later = (_joined(parts, i) for i in range(8))
+        for part in parts:
+            part[1] = None  # the children's inputs: the path holds their indices
+        src, ends, rows, qos, effort, path, later = (_joined(parts, i) for i in (0, 2, 3, 4, 5, 6, 7))
         self.nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
         self.level_starts.append(src)
         self.ends4, self.qos, self.effort, self.path = ends, qos, effort, path
