@@ -126,6 +126,25 @@ def test_following_a_shorter_horizons_leaf_grows_what_the_whole_tree_holds(seed)
         assert np.array_equal(grown.leaf_starts, whole.leaf_starts[below])  # piece_end: the same bits
 
 
+@settings(max_examples=50, deadline=None)
+@given(bounds=st.lists(st.one_of(st.sampled_from([-np.inf, -1.0, -0.0, 0.0, 0.5, np.inf, np.nan]),
+                                 st.floats(-2, 2)), max_size=90))
+def test_a_frame_is_sorted_as_a_stable_argsort_would(bounds):
+    """``core._sort_best_first`` (insertion sort in place up to 64 children) orders a frame's
+    children as ``np.argsort(-bounds, kind="mergesort")``: best first, ties in index order."""
+    from cosim.planners.mpc.core import _sort_best_first
+
+    b = np.array(bounds, dtype=float)
+    n = len(b)
+    cand = np.arange(7, 7 + n + 3, dtype=np.intp)
+    bnd = np.concatenate([b, np.zeros(3)])
+    order = np.argsort(-b, kind="mergesort")
+    _sort_best_first(cand, bnd, n)
+    assert np.array_equal(cand[:n], (7 + np.arange(n))[order])
+    assert np.array_equal(bnd[:n], b[order], equal_nan=True)
+    assert np.array_equal(cand[n:], 7 + np.arange(n, n + 3))  # the rest of the frame untouched
+
+
 @settings(max_examples=30, deadline=None)
 @given(seed=st.integers(0, 10**6), share=st.floats(0.0, 1.0))
 def test_state_slots_number_states_as_unique_rows_groups_them(seed, share):

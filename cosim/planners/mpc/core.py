@@ -61,6 +61,38 @@ def beats(bound, best_value, chosen, m, first, best, have_best):
     return bound > best_value
 
 
+#: frames with more children than this are sorted by ``np.argsort`` (insertion sort below)
+SORT_IN_PLACE_UP_TO = 64
+
+
+@njit(cache=True)
+def _sort_best_first(cand, bnd, n):
+    """The first n entries of ``bnd`` (bounds) and ``cand`` (their nodes) sorted by bound,
+    best first, ties in their order (a stable sort of -bnd: the order of
+    ``np.argsort(-bnd, kind="mergesort")``), in place: an insertion sort for small frames,
+    without allocating; argsort for large ones or when a bound is NaN."""
+    small = n <= SORT_IN_PLACE_UP_TO
+    for t in range(n):
+        if np.isnan(bnd[t]):
+            small = False
+    if not small:
+        order = np.argsort(-bnd[:n], kind="mergesort")
+        tmp_c = cand[:n][order]
+        tmp_b = bnd[:n][order]
+        cand[:n] = tmp_c
+        bnd[:n] = tmp_b
+        return
+    for t in range(1, n):
+        b, c = bnd[t], cand[t]
+        u = t
+        while u > 0 and -bnd[u - 1] > -b:  # strictly worse moves back: equal bounds keep their order
+            bnd[u] = bnd[u - 1]
+            cand[u] = cand[u - 1]
+            u -= 1
+        bnd[u] = b
+        cand[u] = c
+
+
 @njit(cache=True)
 def aggregate_groups(q, b, e, bounds):
     """Aggregates of groups of consecutive rows (``bounds``: G + 1 row boundaries) of
@@ -172,11 +204,7 @@ def joint_search(leaf_q, leaf_b, leaf_e, pieces, table, n_leaves,
                                       own_free[m], grp_q, grp_b, grp_e, level_off[m, k] + node, w, starts,
                                       hyp_weights, worst, beta, 1.0, c, V, Gw)
         expanded += n
-        order = np.argsort(-bnd[d, :n], kind="mergesort")  # best first, then lower index
-        tmp_c = cand[d, :n][order]
-        tmp_b = bnd[d, :n][order]
-        cand[d, :n] = tmp_c
-        bnd[d, :n] = tmp_b
+        _sort_best_first(cand[d], bnd[d], n)
         count[d] = n
         pos[d] = 0
         # ---- walk: the next child of the deepest frame with one left
