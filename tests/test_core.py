@@ -61,6 +61,21 @@ def test_compiled_tree_levels_give_the_plain_plans_and_counters(K, N, sps, termi
     assert fast[0].counters.pruned_bound > 0  # the node bound cut something
 
 
+def _one_uav_case(seed: int, N: int):
+    """A random one-UAV instance on hilly ground (free or under a ceiling), with or without
+    the sight line (else the ablation: cone only): rng, terrain, scenario, problem, observation,
+    planner, targets."""
+    from cosim.planners.mpc.targets import Targets
+
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    sc = scenario(N=N, K=1, sps=int(rng.integers(1, 3)))
+    problem = dataclasses.replace(sc.problem, line_of_sight=bool(rng.uniform() > 0.3))
+    obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling"])))
+    planner = MpcPlanner(sc.problem, terrain)
+    return rng, terrain, sc, problem, obs, planner, Targets.from_observation(obs)
+
+
 @settings(max_examples=20, deadline=None)
 @given(seed=st.integers(0, 10**6))
 def test_compiled_full_trees_equal_the_plain_ones(seed):
@@ -68,13 +83,7 @@ def test_compiled_full_trees_equal_the_plain_ones(seed):
     from cosim.planners.mpc.targets import Targets
     from cosim.planners.mpc.tree import build_tree
 
-    rng = np.random.default_rng(seed)
-    terrain = hilly(rng)
-    sc = scenario(N=2, K=1, sps=int(rng.integers(1, 3)))
-    problem = dataclasses.replace(sc.problem, line_of_sight=bool(rng.uniform() > 0.3))  # else the ablation: cone only
-    obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling"])))
-    planner = MpcPlanner(sc.problem, terrain)
-    targets = Targets.from_observation(obs)
+    rng, terrain, sc, problem, obs, planner, targets = _one_uav_case(seed, N=2)
     fast = build_tree(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
     builder, _ = numpy_tree_builder()
     with pytest.MonkeyPatch.context() as m:
@@ -99,13 +108,7 @@ def test_following_a_shorter_horizons_leaf_grows_what_the_whole_tree_holds(seed)
     from cosim.planners.mpc.targets import Targets
     from cosim.planners.mpc.tree import TreeBuilder, build_tree
 
-    rng = np.random.default_rng(seed)
-    terrain = hilly(rng)
-    sc = scenario(N=3, K=1, sps=int(rng.integers(1, 3)))
-    problem = dataclasses.replace(sc.problem, line_of_sight=bool(rng.uniform() > 0.3))
-    obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling"])))
-    planner = MpcPlanner(sc.problem, terrain)
-    targets = Targets.from_observation(obs)
+    rng, terrain, sc, problem, obs, planner, targets = _one_uav_case(seed, N=3)
     whole = build_tree(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
     S = 2 * sc.planner.samples_per_step
     cut = dataclasses.replace(obs, sample_times=obs.sample_times[:S], sample_weights=obs.sample_weights[:S],
@@ -168,16 +171,10 @@ def test_state_slots_number_states_as_unique_rows_groups_them(seed, share):
 def test_compiled_standing_qos_equals_the_plain_one(seed):
     """The QoS of frontier nodes that hover from their end states (raising the floor) is
     ``targets.node_qos`` of those positions at each later sample."""
-    from cosim.planners.mpc.targets import Targets, node_qos
+    from cosim.planners.mpc.targets import node_qos
     from cosim.planners.mpc.tree import TreeBuilder
 
-    rng = np.random.default_rng(seed)
-    terrain = hilly(rng)
-    sc = scenario(N=3, K=1, sps=int(rng.integers(1, 3)))
-    problem = dataclasses.replace(sc.problem, line_of_sight=bool(rng.uniform() > 0.3))
-    obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling"])))
-    planner = MpcPlanner(sc.problem, terrain)
-    targets = Targets.from_observation(obs)
+    rng, terrain, sc, problem, obs, planner, targets = _one_uav_case(seed, N=3)
     builder = TreeBuilder(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
     builder.expand()
     first = builder.level * sc.planner.samples_per_step
