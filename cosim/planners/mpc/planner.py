@@ -140,10 +140,8 @@ class MpcPlanner:
                 return trees, search, leaves, before
             del frontiers  # the frontiers' per-leaf terms: the search computes its own
             trees = []
-            for i, builder in enumerate(builders):
-                trees.append(builder.tree())
-                builders[i] = None  # its frontier arrays not held beside the tree's copies
-            del builder
+            while builders:  # each builder's frontier arrays released once its tree is made
+                trees.append(builders.pop(0).tree())
             start = [t.leaf_of(path) for t, path in zip(trees, paths)]
         search = JointSearch(trees, targets, observation.sample_weights, sc, start)
         search.incumbent()
@@ -251,7 +249,7 @@ class MpcPlanner:
                               for p in observation.predictions))
         trees, search, leaves, before = self._shorter._solve(cut)
         counters = add_counters(before, self._shorter._counters(trees, search))
-        paths, value = self._best_extension(observation, targets, [t.rows([leaf]) for t, leaf in zip(trees, leaves)])
+        paths, value = self._best_extension(observation, targets, trees, leaves)
         del trees, search  # not held while this horizon's trees grow
         if N >= BEAM_FROM:
             beam_paths, beam_value, beam_counters = self._beam_solution(observation, targets)
@@ -270,19 +268,20 @@ class MpcPlanner:
                                                                 Work(self.problem.planner.budget, np.inf))
         return [np.asarray(row, dtype=np.intp) for row in sequence], value, counters
 
-    def _best_extension(self, observation: Observation, targets: Targets, prefixes: list[UavTree]):
+    def _best_extension(self, observation: Observation, targets: Targets, shorter: list[UavTree],
+                        leaves: tuple[int, ...]):
         """The best joint solution that follows each UAV's leaf of the N - 1 step optimum
-        (``prefixes``: its tree of that one leaf) with any last input (an exact search over
-        those b^K sequences; hovering last is one of them and feasible).  Returns the
-        per-UAV input paths and the value (7)."""
+        (``leaves`` of the ``shorter`` trees) with any last input (an exact search over those
+        b^K sequences; hovering last is one of them and feasible).  Returns the per-UAV
+        input paths and the value (7)."""
         sc = self.problem
-        builders = [TreeBuilder.following(prefix, 0, self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
-                    for i, prefix in enumerate(prefixes)]
+        builders = [TreeBuilder.following(t, leaf, self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
+                    for i, (t, leaf) in enumerate(zip(shorter, leaves))]
         for builder in builders:
             builder.expand()
         trees = [b.tree() for b in builders]
         hover = hover_index(self.controls)
-        start = [t.leaf_of(np.append(prefix.leaf_controls[0], hover)) for t, prefix in zip(trees, prefixes)]
+        start = [t.leaf_of(np.append(s.leaf_controls[leaf], hover)) for t, s, leaf in zip(trees, shorter, leaves)]
         search = JointSearch(trees, targets, observation.sample_weights, sc, start)
         search.incumbent()
         search.run()
