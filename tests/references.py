@@ -92,11 +92,11 @@ def search_values_reference(search, assignment: list, m: int, cands: np.ndarray)
     free = [i for i, leaf in enumerate(assignment) if i != m and leaf is None]
     if not free:
         return search.exact(fixed, m, cands)
-    q_own = trees[m].leaf_qos[cands]                                   # (M, S, H)
+    q_own = trees[m].leaf_qos.full(cands)                                   # (M, S, H)
     b_own = search.pairwise[m][cands]
     e_own = trees[m].leaf_effort[cands]
     for i, leaf in fixed:
-        q_own = np.maximum(q_own, trees[i].leaf_qos[leaf])
+        q_own = np.maximum(q_own, trees[i].leaf_qos.row(leaf))
         b_own = b_own + search.pairwise[i][leaf]
         e_own = e_own + trees[i].leaf_effort[leaf]
     q = q_own
@@ -159,7 +159,7 @@ def numpy_tree_builder():
                 q[:, s] = node_qos(pos, targets.sample(k * sps + s, terrain), terrain, sc.cone_angle, sc.objective.c,
                                    sc.line_of_sight)
             rows = rep[keep]
-            qos = np.concatenate([self.qos[rows], q], axis=1)
+            qos = np.concatenate([self.qos.own[rows], q], axis=1)
             effort = self.effort[rows] + h * ctl.effort()
             path = np.concatenate([self.path[rows], ctl_idx[keep, None]], axis=1)
             if node_filter is not None and len(keep):
@@ -171,9 +171,11 @@ def numpy_tree_builder():
                 self.pruned_bound += len(keep) - len(alive)
                 alive = alive[self._clear_of_terrain(src[alive], ctl[alive])]
                 src, ctl, ends, rows = src[alive], ctl[alive], ends[alive], rows[alive]
-                qos, effort, path = qos[alive], effort[alive], path[alive]
+                qos, q, effort, path = qos[alive], q[alive], effort[alive], path[alive]
             four = lambda s: np.column_stack([s.x, s.y, s.z, s.heading])  # noqa: E731
-            return (four(src), np.column_stack([ctl.v, ctl.omega, ctl.u]), four(ends), rows, qos, effort, path,
+            # the last level's children hold their own piece's QoS (``targets.QosTable``)
+            return (four(src), np.column_stack([ctl.v, ctl.omega, ctl.u]), four(ends), rows,
+                    q if self._own_only() else qos, effort, path,
                     np.zeros((0, 0, targets.count)))
 
     return NumpyTreeBuilder, Control

@@ -91,8 +91,8 @@ def test_compiled_full_trees_equal_the_plain_ones(seed):
         plain = build_tree(obs.uavs[0], planner.controls, problem, terrain, Targets.from_observation(obs),
                            planner.n_sub)
     assert np.array_equal(fast.leaf_controls, plain.leaf_controls)
-    np.testing.assert_allclose(fast.leaf_qos, plain.leaf_qos, rtol=1e-13, atol=0)
-    assert np.array_equal(fast.leaf_qos > -sc.objective.c, plain.leaf_qos > -sc.objective.c)  # seen alike
+    np.testing.assert_allclose(fast.leaf_qos.full(), plain.leaf_qos.full(), rtol=1e-13, atol=0)
+    assert np.array_equal(fast.leaf_qos.full() > -sc.objective.c, plain.leaf_qos.full() > -sc.objective.c)  # seen alike
     assert np.array_equal(fast.leaf_effort, plain.leaf_effort)
     assert np.array_equal(fast.leaf_starts, plain.leaf_starts) and np.array_equal(fast.leaf_nodes, plain.leaf_nodes)
     assert (fast.expanded, fast.pruned_altitude, fast.pruned_terrain) == \
@@ -124,7 +124,7 @@ def test_following_a_shorter_horizons_leaf_grows_what_the_whole_tree_holds(seed)
         below = np.flatnonzero((whole.leaf_controls[:, :2] == shorter.leaf_controls[leaf]).all(axis=1))
         assert len(below) > 0  # hovering last keeps (2)-(4)
         assert np.array_equal(grown.leaf_controls, whole.leaf_controls[below])
-        assert np.array_equal(grown.leaf_qos, whole.leaf_qos[below])
+        assert np.array_equal(grown.leaf_qos.full(), whole.leaf_qos.full(below))
         assert np.array_equal(grown.leaf_effort, whole.leaf_effort[below])
         assert np.array_equal(grown.leaf_starts, whole.leaf_starts[below])  # piece_end: the same bits
 
@@ -249,9 +249,11 @@ def test_the_terrain_shortcut_decides_like_the_sampled_check(seed):
 @given(seed=st.integers(0, 10**6), aggregation=st.sampled_from(["worst", "mean"]))
 def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation):
     """``core.tree_aggregates`` (what the bounds need of a tree) against the numpy formulas,
-    with hypotheses of weight 0 among them."""
+    with hypotheses of weight 0 among them, on a table of one tier and on the same QoS held
+    by reference to parents (``targets.QosTable``, a tree's last level)."""
     from cosim.model.objective import aggregate_flat
     from cosim.planners.mpc.core import tree_aggregates
+    from cosim.planners.mpc.targets import QosTable
 
     rng = np.random.default_rng(seed)
     n, S, L = int(rng.integers(1, 60)), int(rng.integers(1, 5)), int(rng.integers(0, 4))
@@ -263,9 +265,20 @@ def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation
     q = np.where(rng.uniform(size=(n, S, H)) < 0.6, -c, rng.uniform(0.01, 0.2, (n, S, H)))
     w = rng.uniform(0.5, 1.5, S)
     cost = rng.uniform(0, 0.1, n)
+    P = int(rng.integers(0, S))  # the first P samples by reference to one of m parents
+    m = int(rng.integers(1, 6))
+    prefix = np.where(rng.uniform(size=(m, P, H)) < 0.6, -c, rng.uniform(0.01, 0.2, (m, P, H)))
+    parent = rng.integers(0, m, n).astype(np.intp)
+    table = QosTable.below(prefix, parent, q[:, P:])
+    q[:, :P] = prefix[parent]
+    np.testing.assert_array_equal(table.full(), q)
     p = np.einsum("nsh,s->nh", q, w)
-    q_max, b_max, e_min, alone, gain, own = tree_aggregates(q, p, cost, w, starts, weights, aggregation == "worst",
-                                                            beta, c)
+    np.testing.assert_array_equal(table.weighted(w), p)  # the same sums, bit for bit
+    out = [tree_aggregates(*t.args, p, cost, w, starts, weights, aggregation == "worst", beta, c)
+           for t in (QosTable.whole(q), table)]
+    for a, b in zip(*out):
+        np.testing.assert_array_equal(a, b)
+    q_max, b_max, e_min, alone, gain, own = out[1]
 
     def best(b):
         return np.maximum.reduceat(b, starts, axis=-1) if L else np.zeros(b.shape[:-1] + (0,))

@@ -26,7 +26,7 @@ from ...model.uav import UavState, control_set, hover_index, pair_substeps, subs
 from ..base import Observation, PlanningProblem, SearchCounters
 from .kernels import leaves_separated
 from .search import optimistic_qos, tie_tolerance
-from .targets import Targets
+from .targets import QosTable, Targets
 from .tree import CHILDREN_PER_CHUNK, TreeBuilder, UavTree, pieces_of
 
 #: best-response rounds at most (each: every UAV once)
@@ -134,8 +134,8 @@ class BestResponse:
 
         def keep(level, qos, cost, ends, path):
             work.charge(len(cost))
-            value = self._partial_value(optimistic_qos(qos, ends, times, targets, self.problem), cost, others,
-                                        targets, w)
+            optimistic = optimistic_qos(QosTable.whole(qos), ends, times, targets, self.problem).full()
+            value = self._partial_value(optimistic, cost, others, targets, w)
             chosen = np.zeros(len(value), dtype=bool)
             chosen[np.lexsort((np.arange(len(value)), -value))[:width]] = True
             for f in forced:
@@ -145,7 +145,7 @@ class BestResponse:
         for _ in range(self.problem.planner.N):
             builder.expand(keep)
         tree = builder.tree()
-        return tree, self._partial_value(tree.leaf_qos, tree.cost(self.problem.objective.gamma), others, targets, w)
+        return tree, self._partial_value(tree.leaf_qos.full(), tree.cost(self.problem.objective.gamma), others, targets, w)
 
     def _partial_value(self, qos, cost, others, targets, w) -> np.ndarray:
         """(7) over the first len(w) samples for nodes (n, s, H) of cost (n,) (gamma effort
@@ -155,9 +155,9 @@ class BestResponse:
         q_fix = np.full(qos.shape[1:], -np.inf)
         b_fix, e_fix = np.zeros(qos.shape[2]), 0.0
         for t in others:
-            q_fix = np.maximum(q_fix, t.leaf_qos[0, :s])
-            b_fix = b_fix + np.einsum("sh,s->h", t.leaf_qos[0, :s], w)
-            e_fix += float(t.cost(obj.gamma)[0]) if s == len(t.leaf_qos[0]) else 0.0
+            q_fix = np.maximum(q_fix, t.leaf_qos.row(0)[:s])
+            b_fix = b_fix + np.einsum("sh,s->h", t.leaf_qos.row(0)[:s], w)
+            e_fix += float(t.cost(obj.gamma)[0]) if s == t.leaf_qos.shape[1] else 0.0
         V = np.einsum("nsh,s->nh", np.maximum(qos[:, :s], q_fix), w)
         B = np.einsum("nsh,s->nh", qos[:, :s], w) + b_fix
         Vj, Bj = aggregate_flat(V, B, targets.starts, targets.weights, obj.aggregation)
@@ -168,7 +168,7 @@ class BestResponse:
         if not trees:
             return 0.0
         cost = trees[0].cost(self.problem.objective.gamma)[:1]
-        return float(self._partial_value(trees[0].leaf_qos[:1], cost, trees[1:], targets, w)[0])
+        return float(self._partial_value(trees[0].leaf_qos.full(slice(0, 1)), cost, trees[1:], targets, w)[0])
 
     def _separated(self, tree: UavTree, leaf: int, other: UavTree) -> bool:
         c = self.problem.constraints

@@ -32,6 +32,7 @@ import numpy as np
 from numba import njit
 
 from .kernels import bound_one, exact_one, leaf_separated
+from .targets import QosTable
 
 
 @njit(cache=True)
@@ -94,11 +95,13 @@ def _sort_best_first(cand, bnd, n):
 
 
 @njit(cache=True)
-def aggregate_groups(q, b, e, bounds):
+def aggregate_groups(qp, par, q, b, e, bounds):
     """Aggregates of groups of consecutive rows (``bounds``: G + 1 row boundaries) of
-    q (n, S, H), b (n, H), e (n,): the elementwise maxima of q and b, the minimum of e."""
+    the QoS qp, par, q (n, S, H) (``targets.QosTable.args``), b (n, H), e (n,): the
+    elementwise maxima of the QoS and b, the minimum of e."""
     G = bounds.shape[0] - 1
-    S, H = q.shape[1], q.shape[2]
+    P = qp.shape[1]
+    S, H = P + q.shape[1], q.shape[2]
     qa = np.empty((G, S, H))
     ba = np.empty((G, H))
     ea = np.empty(G)
@@ -106,10 +109,11 @@ def aggregate_groups(q, b, e, bounds):
         lo, hi = bounds[g], bounds[g + 1]
         for s in range(S):
             for h in range(H):
-                x = q[lo, s, h]
+                x = qp[par[lo], s, h] if s < P else q[lo, s - P, h]
                 for r in range(lo + 1, hi):
-                    if q[r, s, h] > x:
-                        x = q[r, s, h]
+                    y = qp[par[r], s, h] if s < P else q[r, s - P, h]
+                    if y > x:
+                        x = y
                 qa[g, s, h] = x
         for h in range(H):
             x = b[lo, h]
@@ -126,14 +130,15 @@ def aggregate_groups(q, b, e, bounds):
 
 
 @njit(cache=True)
-def joint_search(leaf_q, leaf_b, leaf_e, pieces, table, n_leaves,
+def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leaves,
                  grp_q, grp_b, grp_e, grp_first, child_lo, child_hi, level_off, n_levels, root_hi,
                  q_free, b_free, e_free, alone, own_free,
                  w, starts, hyp_weights, worst, beta, c,
                  dt, n_pair, safe_distance, best_value, best, budget, expanded, checked, width):
     """The search (module docstring).
 
-    Per UAV m (in search order; tuples of K arrays): leaf_q (n_m, S, H), leaf_b (n_m, H),
+    Per UAV m (in search order; tuples of K arrays): its leaves' QoS leaf_qp, leaf_par,
+    leaf_q (``targets.QosTable.args``: (n_m, S, H) by reference), leaf_b (n_m, H),
     leaf_e (n_m,) (its cost), pieces: its ``tree.pieces_of`` (the pieces for (3), by reference;
     ``table`` (b, 3) the inputs).  Groups of all
     UAVs, flat: grp_q (G, S, H), grp_b (G, H), grp_e (G,), grp_first (G,) first leaf,
@@ -156,6 +161,8 @@ def joint_search(leaf_q, leaf_b, leaf_e, pieces, table, n_leaves,
     b_fix = np.zeros((K + 1, H))
     e_fix = np.zeros(K + 1)
     q_fix[0] = -np.inf
+    no_qp = np.zeros((0, 0, H))  # the groups' aggregates: QoS of one tier
+    no_par = np.zeros(0, dtype=np.intp)
     chosen = np.zeros(K, dtype=np.intp)
     # frames: (UAV, level) -> depth base[m] + level
     base = np.zeros(K + 1, dtype=np.intp)
@@ -193,16 +200,16 @@ def joint_search(leaf_q, leaf_b, leaf_e, pieces, table, n_leaves,
             node = lo + t
             cand[d, t] = node
             if last_level and m == K - 1:
-                bnd[d, t] = exact_one(q_fix[m], b_fix[m], e_fix[m], leaf_q[m], leaf_b[m], leaf_e[m], node, w, starts,
-                                      hyp_weights, worst, beta, 1.0, V)
+                bnd[d, t] = exact_one(q_fix[m], b_fix[m], e_fix[m], leaf_qp[m], leaf_par[m], leaf_q[m], leaf_b[m],
+                                      leaf_e[m], node, w, starts, hyp_weights, worst, beta, 1.0, V)
             elif last_level:
                 bnd[d, t] = bound_one(q_fix[m], b_fix[m], e_fix[m], q_free[m], b_free[m], e_free[m], alone[m],
-                                      own_free[m], leaf_q[m], leaf_b[m], leaf_e[m], node, w, starts, hyp_weights,
-                                      worst, beta, 1.0, c, V, Gw)
+                                      own_free[m], leaf_qp[m], leaf_par[m], leaf_q[m], leaf_b[m], leaf_e[m], node,
+                                      w, starts, hyp_weights, worst, beta, 1.0, c, V, Gw)
             else:
                 bnd[d, t] = bound_one(q_fix[m], b_fix[m], e_fix[m], q_free[m], b_free[m], e_free[m], alone[m],
-                                      own_free[m], grp_q, grp_b, grp_e, level_off[m, k] + node, w, starts,
-                                      hyp_weights, worst, beta, 1.0, c, V, Gw)
+                                      own_free[m], no_qp, no_par, grp_q, grp_b, grp_e, level_off[m, k] + node, w,
+                                      starts, hyp_weights, worst, beta, 1.0, c, V, Gw)
         expanded += n
         _sort_best_first(cand[d], bnd[d], n)
         count[d] = n
@@ -249,7 +256,7 @@ def joint_search(leaf_q, leaf_b, leaf_e, pieces, table, n_leaves,
                 break
             if last_level:  # fix UAV m's leaf, enter UAV m + 1's tree at its root
                 chosen[m] = node
-                q_fix[m + 1] = np.maximum(q_fix[m], leaf_q[m][node])
+                _fix_row(q_fix, m, leaf_qp[m], leaf_par[m], leaf_q[m], node)
                 b_fix[m + 1] = b_fix[m] + leaf_b[m][node]
                 e_fix[m + 1] = e_fix[m] + leaf_e[m][node]
                 d = base[m + 1]
@@ -274,14 +281,26 @@ def joint_search(leaf_q, leaf_b, leaf_e, pieces, table, n_leaves,
     return best_value, best, open_bound, expanded, checked, pruned_bound, pruned_sep
 
 
-def tree_groups(leaf_nodes: np.ndarray, q: np.ndarray, b: np.ndarray, e: np.ndarray):
+@njit(cache=True)
+def _fix_row(q_fix, m, qp, par, q, node):
+    """q_fix[m + 1] = max(q_fix[m], QoS of leaf ``node``) elementwise (np.maximum's values)."""
+    S, H = q_fix.shape[1], q_fix.shape[2]
+    P = qp.shape[1]
+    for s in range(S):
+        for h in range(H):
+            x = qp[par[node], s, h] if s < P else q[node, s - P, h]
+            a = q_fix[m, s, h]
+            q_fix[m + 1, s, h] = a if a >= x else x
+
+
+def tree_groups(leaf_nodes: np.ndarray, q: QosTable, b: np.ndarray, e: np.ndarray):
     """One tree's group levels, coarse to fine, for ``joint_search``: per level (row
     boundaries into the leaves (G + 1,), children lo (G,), children hi (G,)) and the
     aggregates (``aggregate_groups``: q (G, S, H), b (G, H), e (G,)).
 
     ``leaf_nodes`` (N, n): each leaf's node index after 1..N inputs (non-decreasing down
-    the leaves, which are in lexicographic order); q, b, e: the leaves' QoS, pairwise
-    terms and cost.  A level is kept when it has more than one group and fewer than the
+    the leaves, which are in lexicographic order); q, b, e: the leaves' QoS (a
+    ``targets.QosTable``), pairwise terms and cost.  A level is kept when it has more than one group and fewer than the
     next finer kept level (a level that does not split is skipped), so the deepest kept
     level's children are leaves.
     """
@@ -302,11 +321,11 @@ def tree_groups(leaf_nodes: np.ndarray, q: np.ndarray, b: np.ndarray, e: np.ndar
         bounds = kept[k]
         if k == len(kept) - 1:
             lo, hi = bounds[:-1], bounds[1:]
-            agg = aggregate_groups(q, b, e, bounds)
+            agg = aggregate_groups(*q.args, b, e, bounds)
         else:
             at = np.searchsorted(kept[k + 1], bounds).astype(np.intp)  # boundaries among the finer groups
             lo, hi = at[:-1], at[1:]
-            agg = aggregate_groups(*below, at)
+            agg = aggregate_groups(*QosTable.whole(below[0]).args, *below[1:], at)
         below = agg
         levels.append((bounds, np.ascontiguousarray(lo), np.ascontiguousarray(hi)))
         aggs.append(agg)
@@ -316,14 +335,16 @@ def tree_groups(leaf_nodes: np.ndarray, q: np.ndarray, b: np.ndarray, e: np.ndar
 
 
 @njit(cache=True)
-def tree_aggregates(q, p, cost, w, starts, hyp_weights, worst, beta, c):
+def tree_aggregates(qp, par, q, p, cost, w, starts, hyp_weights, worst, beta, c):
     """What the bounds need of one tree's leaves (``search.JointSearch._aggregate``, its
-    numpy definition, in one pass): q (n, S, H) QoS, p (n, H) pairwise terms, cost (n,).
+    numpy definition, in one pass): qp, par, q (n, S, H) QoS (``targets.QosTable.args``),
+    p (n, H) pairwise terms, cost (n,).
     Returns the elementwise maxima of q (S, H) and p (H,), the least cost, per vehicle
     the best coverage term alone (L,) (its aggregation of p over valid hypotheses, max
     over leaves) and the most a leaf adds on top of any view (L,) (max over hypotheses
     of sum_s w_s max(q + c, 0)), and max over leaves of beta sum_j max_r p - cost."""
-    n, S, H = q.shape
+    P = qp.shape[1]
+    n, S, H = q.shape[0], P + q.shape[1], q.shape[2]
     L = starts.shape[0]
     q_max = np.full((S, H), -np.inf)
     b_max = np.full(H, -np.inf)
@@ -337,8 +358,9 @@ def tree_aggregates(q, p, cost, w, starts, hyp_weights, worst, beta, c):
             e_min = cost[k]
         for s in range(S):
             for h in range(H):
-                if q[k, s, h] > q_max[s, h]:
-                    q_max[s, h] = q[k, s, h]
+                x = qp[par[k], s, h] if s < P else q[k, s - P, h]
+                if x > q_max[s, h]:
+                    q_max[s, h] = x
         for h in range(H):
             if p[k, h] > b_max[h]:
                 b_max[h] = p[k, h]
@@ -366,7 +388,7 @@ def tree_aggregates(q, p, cost, w, starts, hyp_weights, worst, beta, c):
             for h in range(lo, hi):
                 acc = 0.0
                 for s in range(S):
-                    x = q[k, s, h] + c
+                    x = (qp[par[k], s, h] if s < P else q[k, s - P, h]) + c
                     if x > 0.0:
                         acc += w[s] * x
                 if acc > g:

@@ -175,7 +175,7 @@ def _child_bound(Vp, Gp, Bp, P, new, later, cost, b_none, q_free, b_free, e_free
 def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, turn_of, ctl_effort, level, h, sps,
                targets, lifted, tan_half, c, los, los_tolerance, heights, blocks, block, x0, y0, dx, dy, max_slope,
                n_sub, terrain_margin, z_min, z_max, mode, floor, times, q_free, b_free, e_free, alone, own_free, w,
-               starts, hyp_weights, worst, beta, gamma, terminal, tau, v_max, omega_max, u_max, closest):
+               starts, hyp_weights, worst, beta, gamma, terminal, tau, v_max, omega_max, u_max, closest, own_only):
     """The surviving children of frontier rows ``parents``, whose states are numbered by
     ``slot`` (the same number for the same state).
 
@@ -189,7 +189,8 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
     after its own filter).
 
     Returns piece starts (C, 4), inputs (C, 3), ends (C, 4), parent rows (C,), QoS
-    (C, P + sps, H), effort (C,), paths (C, level + 1), in mode 1 the reachable-set
+    (C, P + sps, H) (``own_only``: this piece's samples only, (C, sps, H): the parents'
+    are theirs, ``targets.QosTable``), effort (C,), paths (C, level + 1), in mode 1 the reachable-set
     bound at the later samples (C, S - P - sps, H) (else (0, ., H)), and the counts
     expanded, cut by (2), cut by (4), cut by the bound.
     """
@@ -201,7 +202,8 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
     out_ctl = np.empty((M, 3))
     out_end = np.empty((M, 4))
     out_rows = np.empty(M, dtype=np.intp)
-    out_q = np.empty((M, P + sps, H))
+    first = 0 if own_only else P  # where this piece's samples go in out_q
+    out_q = np.empty((M, first + sps, H))
     out_e = np.empty(M)
     out_path = np.empty((M, level + 1), dtype=np.intp)
     out_later = np.empty((M if mode == 1 else 0, S - P - sps, H))
@@ -302,12 +304,12 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                                    dx, dy, max_slope, terrain_margin):
                     n_ter += 1
                     continue
-            for s in range(P):
+            for s in range(first):
                 for j in range(H):
                     out_q[C, s, j] = qos[r, s, j]
             for s in range(sps):
                 for j in range(H):
-                    out_q[C, P + s, j] = cache_q[sl, k, s, j]
+                    out_q[C, first + s, j] = cache_q[sl, k, s, j]
             out_src[C, 0], out_src[C, 1], out_src[C, 2], out_src[C, 3] = x, y, z, hd
             out_ctl[C, 0], out_ctl[C, 1], out_ctl[C, 2] = v, om, u
             out_end[C, 0], out_end[C, 1], out_end[C, 2], out_end[C, 3] = ex, ey, ez, eh

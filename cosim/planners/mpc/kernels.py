@@ -20,31 +20,35 @@ from ...model.los_kernel import highest_under
 
 
 @njit(cache=True)
-def exact_values(q_fix, b_fix, e_fix, q, b, e, cands, w, starts, hyp_weights, worst, beta, gamma):
+def exact_values(q_fix, b_fix, e_fix, qp, par, q, b, e, cands, w, starts, hyp_weights, worst, beta, gamma):
     """(7) for candidates ``cands`` of one UAV.
 
     q_fix (S, H), b_fix (H,), e_fix: the other UAVs' max QoS, summed pairwise terms,
-    summed effort; q (n, S, H), b (n, H), e (n,): the candidate UAV's leaves;
+    summed effort; qp, par, q: the candidate UAV's leaves' QoS (``targets.QosTable.args``:
+    sample s < P of leaf l is qp[par[l], s], later ones q[l, s - P]), b (n, H), e (n,)
+    their pairwise terms and costs;
     w (S,) sample weights; starts (L,) first hypothesis of each vehicle; hyp_weights
     (H,) (<= 0: ignored); worst: aggregation "worst" (else "mean").
     """
     out = np.empty(cands.shape[0])
     V = np.empty(q_fix.shape[1])
     for k in range(cands.shape[0]):
-        out[k] = exact_one(q_fix, b_fix, e_fix, q, b, e, cands[k], w, starts, hyp_weights, worst, beta, gamma, V)
+        out[k] = exact_one(q_fix, b_fix, e_fix, qp, par, q, b, e, cands[k], w, starts, hyp_weights, worst, beta,
+                           gamma, V)
     return out
 
 
 @njit(cache=True)
-def exact_one(q_fix, b_fix, e_fix, q, b, e, c, w, starts, hyp_weights, worst, beta, gamma, V):
+def exact_one(q_fix, b_fix, e_fix, qp, par, q, b, e, c, w, starts, hyp_weights, worst, beta, gamma, V):
     """``exact_values`` of one candidate row ``c`` (V: a work array (H,))."""
     S, H = q_fix.shape
+    P = qp.shape[1]
     L = starts.shape[0]
     for h in range(H):
         acc = 0.0
         for s in range(S):
             a = q_fix[s, h]
-            x = q[c, s, h]
+            x = qp[par[c], s, h] if s < P else q[c, s - P, h]
             acc += w[s] * (a if a > x else x)
         V[h] = acc
     coverage = np.inf
@@ -227,7 +231,7 @@ def piece_clear_fast(start, control, dt, n, heights, blocks, block, x0, y0, dx, 
 
 
 @njit(cache=True)
-def bound_values(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, q, b, e, cands, w, starts,
+def bound_values(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, qp, par, q, b, e, cands, w, starts,
                  hyp_weights, worst, beta, gamma, c):
     """Upper bounds (a), (b), (c) of (7) for candidates ``cands`` of one UAV with some
     other UAVs free: what ``_Search.values_reference`` computes, in one pass.
@@ -236,29 +240,31 @@ def bound_values(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, q
     terms (H,), summed effort; q_free (S, H), b_free (H,), e_free: the free UAVs'
     elementwise QoS maxima, summed pairwise maxima, summed effort minima; alone (L,):
     bound (b)'s per-vehicle term of the free UAVs; own_free: bound (c)'s sum of the free
-    UAVs' best separable parts; q (n, S, H), b (n, H), e (n,): the candidate UAV's leaves.
+    UAVs' best separable parts; qp, par, q (QoS as in ``exact_values``), b (n, H), e (n,):
+    the candidate UAV's leaves.
     """
     out = np.empty(cands.shape[0])
     V = np.empty(q_fix.shape[1])
     G = np.empty(q_fix.shape[1])
     for k in range(cands.shape[0]):
-        out[k] = bound_one(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, q, b, e, cands[k], w, starts,
-                           hyp_weights, worst, beta, gamma, c, V, G)
+        out[k] = bound_one(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, qp, par, q, b, e, cands[k], w,
+                           starts, hyp_weights, worst, beta, gamma, c, V, G)
     return out
 
 
 @njit(cache=True)
-def bound_one(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, q, b, e, cd, w, starts, hyp_weights,
-              worst, beta, gamma, c, V, G):
+def bound_one(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, qp, par, q, b, e, cd, w, starts,
+              hyp_weights, worst, beta, gamma, c, V, G):
     """``bound_values`` of one candidate row ``cd`` (V, G: work arrays (H,)).  A row that
     dominates some leaves (QoS and pairwise terms at least theirs, cost at most theirs:
     a group's aggregate) gets a bound of all of them (every term is monotone)."""
     S, H = q_fix.shape
+    P = qp.shape[1]
     for h in range(H):
         acc = 0.0
         gain = 0.0
         for s in range(S):
-            own = q[cd, s, h]
+            own = qp[par[cd], s, h] if s < P else q[cd, s - P, h]
             if q_fix[s, h] > own:
                 own = q_fix[s, h]
             best = own if own > q_free[s, h] else q_free[s, h]

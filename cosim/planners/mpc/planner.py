@@ -226,7 +226,7 @@ class MpcPlanner:
         pieces = np.concatenate([tree.pieces, builder.ends4])
         offset = np.append(tree.piece_offset, np.full(rest, len(tree.pieces))).astype(np.intp)
         return UavTree(np.column_stack([tree.leaf_controls, np.full((n, rest), hover_index(self.controls))]),
-                       np.concatenate([tree.leaf_qos, later], axis=1), tree.leaf_effort,
+                       tree.leaf_qos.extended(later), tree.leaf_effort,
                        np.vstack([tree.leaf_nodes, np.tile(np.arange(n), (rest, 1))]), pieces, offset, tree.inputs,
                        0, 0, 0, 0, builder.terminal_bound(builder.ends, builder.level, hovering=True))
 
@@ -327,9 +327,10 @@ class MpcPlanner:
             pruned_bound=search.pruned_bound + sum(t.pruned_bound for t in trees))
 
     def _terms(self, trees, search: JointSearch, leaves) -> tuple[float, float, float]:
-        q = np.max([trees[i].leaf_qos[leaf] for i, leaf in enumerate(leaves)], axis=0)
+        rows = [trees[i].leaf_qos.row(leaf) for i, leaf in enumerate(leaves)]
+        q = np.max(rows, axis=0)
         V = np.einsum("sh,s->h", q, search.w)
-        B = np.sum([np.einsum("sh,s->h", trees[i].leaf_qos[leaf], search.w) for i, leaf in enumerate(leaves)], axis=0)
+        B = np.sum([np.einsum("sh,s->h", row, search.w) for row in rows], axis=0)
         Vj, Bj = search.per_vehicle(V, B)
         effort = sum(trees[i].leaf_effort[leaf] for i, leaf in enumerate(leaves))
         t = combine(Vj, Bj, effort, search.beta, search.gamma)

@@ -14,7 +14,7 @@ from ...model.uav import pair_substeps
 from ..base import PlanningProblem
 from .core import joint_search, tree_aggregates, tree_groups
 from .kernels import bound_values, exact_values, leaves_separated
-from .targets import Targets
+from .targets import QosTable, Targets
 from .tree import TreeBuilder, UavState, UavTree, optimistic_qos, pieces_of
 
 
@@ -60,13 +60,13 @@ class JointSearch:
         any other view (L,); the best of its own separable part, max over leaves of
         beta sum_j max_r b_i[j, r] - cost_i."""
         cost = np.asarray(t.cost(self.gamma), dtype=float)
-        p = np.einsum("nsh,s->nh", t.leaf_qos, self.w)
+        p = t.leaf_qos.weighted(self.w)
         if len(cost) == 0:
             S, H = t.leaf_qos.shape[1:]
             L = len(self.targets.starts)
             return cost, p, np.full((S, H), -np.inf), np.full(H, -np.inf), 0.0, np.zeros(L), np.zeros(L), -np.inf
         q_max, b_max, e_min, alone, gain, own = tree_aggregates(
-            np.ascontiguousarray(t.leaf_qos), p, cost, np.asarray(self.w, dtype=float),
+            *t.leaf_qos.args, p, cost, np.asarray(self.w, dtype=float),
             self.targets.starts.astype(np.intp), self.targets.weights.astype(float), self.agg == "worst", self.beta,
             self.c)
         return cost, p, q_max, b_max, float(e_min), alone, gain, float(own)
@@ -101,7 +101,7 @@ class JointSearch:
         if not free:
             return self.exact(fixed, m, cands)
         tm = self.trees[m]
-        return bound_values(*self._fixed_terms(fixed), *self._free_terms(tuple(free)), tm.leaf_qos,
+        return bound_values(*self._fixed_terms(fixed), *self._free_terms(tuple(free)), *tm.leaf_qos.args,
                             self.pairwise[m], self.cost[m], np.asarray(cands, dtype=np.intp),
                             np.asarray(self.w, dtype=float), self.targets.starts, self.targets.weights,
                             self.agg == "worst", self.beta, 1.0, self.c)
@@ -112,7 +112,7 @@ class JointSearch:
         S, H = self.trees[0].leaf_qos.shape[1:]
         q_fix, b_fix, e_fix = np.full((S, H), -np.inf), np.zeros(H), 0.0
         for i, leaf in fixed:
-            q_fix = np.maximum(q_fix, self.trees[i].leaf_qos[leaf])
+            q_fix = np.maximum(q_fix, self.trees[i].leaf_qos.row(leaf))
             b_fix = b_fix + self.pairwise[i][leaf]
             e_fix += float(self.cost[i][leaf])
         return q_fix, b_fix, e_fix
@@ -142,7 +142,7 @@ class JointSearch:
     def exact(self, fixed: list, m: int, cands: np.ndarray) -> np.ndarray:
         """(7) for candidates of UAV m with every other UAV fixed (compiled kernel)."""
         tm = self.trees[m]
-        return exact_values(*self._fixed_terms(fixed), tm.leaf_qos, self.pairwise[m], self.cost[m],
+        return exact_values(*self._fixed_terms(fixed), *tm.leaf_qos.args, self.pairwise[m], self.cost[m],
                             np.asarray(cands, dtype=np.intp), np.asarray(self.w, dtype=float),
                             self.targets.starts, self.targets.weights, self.agg == "worst", self.beta, 1.0)
 
@@ -275,8 +275,9 @@ class JointSearch:
         c = self.problem.constraints
         have = self.best is not None
         best = np.array(self.best if have else [0] * K, dtype=np.intp)
+        tables = [t.leaf_qos.args for t in self.trees]
         value, best, open_bound, expanded, checked, pruned_bound, pruned_sep = joint_search(
-            tuple(np.ascontiguousarray(t.leaf_qos) for t in self.trees), tuple(self.pairwise),
+            *(tuple(a[i] for a in tables) for i in range(3)), tuple(self.pairwise),
             tuple(np.asarray(x, dtype=float) for x in self.cost),
             tuple(pieces_of(t) for t in self.trees), self.trees[0].inputs,
             np.array([len(t.leaf_effort) for t in self.trees], dtype=np.intp),
@@ -343,26 +344,26 @@ class NodeBound:
 
     def __call__(self, k: int, qos: np.ndarray, cost: np.ndarray, ends: UavState, path=None) -> np.ndarray:
         s = self.search
-        return self.keeps(optimistic_qos(qos, ends, self.times, s.targets, s.problem), cost)
+        return self.keeps(optimistic_qos(QosTable.whole(qos), ends, self.times, s.targets, s.problem), cost)
 
-    def keeps(self, qos: np.ndarray, cost: np.ndarray, pairwise: np.ndarray | None = None) -> np.ndarray:
+    def keeps(self, qos: QosTable, cost: np.ndarray, pairwise: np.ndarray | None = None) -> np.ndarray:
         """The filter on nodes whose optimistic QoS at all samples (n, S, H) is given (and,
         when known, its pairwise terms (n, H))."""
         return self.bounds(qos, cost, pairwise) >= self.floor
 
-    def bounds(self, qos: np.ndarray, cost: np.ndarray, pairwise: np.ndarray | None = None) -> np.ndarray:
+    def bounds(self, qos: QosTable, cost: np.ndarray, pairwise: np.ndarray | None = None) -> np.ndarray:
         """The nodes' bounds (n,) (``keeps`` compares them with the floor)."""
         s = self.search
         if pairwise is None:
-            pairwise = np.einsum("nsh,s->nh", qos, s.w)
+            pairwise = qos.weighted(s.w)
         cands = np.arange(len(cost), dtype=np.intp)
         S, H = qos.shape[1:]
         if not self.others:
-            bound = exact_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, qos, pairwise, cost, cands,
+            bound = exact_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, *qos.args, pairwise, cost, cands,
                                  np.asarray(s.w, dtype=float), s.targets.starts, s.targets.weights,
                                  s.agg == "worst", s.beta, 1.0)
         else:
-            bound = bound_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, *s._free_terms(self.others), qos,
+            bound = bound_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, *s._free_terms(self.others), *qos.args,
                                  pairwise, cost, cands, np.asarray(s.w, dtype=float), s.targets.starts,
                                  s.targets.weights, s.agg == "worst", s.beta, 1.0, s.c)
         return bound

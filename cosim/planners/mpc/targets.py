@@ -208,3 +208,89 @@ def _segment_distance(px, py, angle, length):
     ux, uy = np.cos(angle), np.sin(angle)
     along = np.clip(px * ux + py * uy, 0.0, length)
     return np.hypot(px - along * ux, py - along * uy)
+
+
+#: leaves materialised at once by ``QosTable.weighted`` (bounds its temporary memory)
+WEIGHTED_ROWS = 1 << 14
+
+
+@dataclass(frozen=True, eq=False)
+class QosTable:
+    """The QoS of n nodes towards H hypotheses at S samples [1/m, or -c where not seen],
+    held by reference: node l's first P samples are row ``parent[l]`` of ``prefix``
+    (m, P, H) (the nodes one level up, shared by their children), its later ones
+    ``own[l]`` (n, S - P, H).  A tree's last level is held so (``TreeBuilder.expand``):
+    a leaf stores its last piece's samples, not its whole sequence's.  With P = 0
+    (``whole``) ``own`` is the whole table.
+
+    The compiled kernels take ``args`` (prefix, parent, own) and read sample s of node l
+    as ``prefix[parent[l], s]`` for s < P, else ``own[l, s - P]``."""
+
+    prefix: np.ndarray
+    parent: np.ndarray
+    own: np.ndarray
+
+    @classmethod
+    def whole(cls, q: np.ndarray) -> "QosTable":
+        """A table of one tier (n, S, H)."""
+        return cls(np.zeros((0, 0, q.shape[2])), np.zeros(0, dtype=np.intp), q)
+
+    @classmethod
+    def below(cls, prefix: np.ndarray, parent: np.ndarray, own: np.ndarray) -> "QosTable":
+        """Children's table: their parents' QoS ``prefix`` (m, P, H) (of one tier), each
+        child's parent row ``parent`` (n,) and its own samples ``own`` (n, S - P, H)."""
+        if prefix.shape[1] == 0:
+            return cls.whole(own)
+        return cls(prefix, np.asarray(parent, dtype=np.intp), own)
+
+    @property
+    def shape(self) -> tuple[int, int, int]:
+        n, later, H = self.own.shape
+        return n, self.prefix.shape[1] + later, H
+
+    def __len__(self) -> int:
+        return len(self.own)
+
+    @property
+    def args(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """What the compiled kernels read: prefix, parent, own (contiguous)."""
+        return (np.ascontiguousarray(self.prefix, dtype=float), np.ascontiguousarray(self.parent, dtype=np.intp),
+                np.ascontiguousarray(self.own, dtype=float))
+
+    def row(self, l: int) -> np.ndarray:
+        """Node l's QoS (S, H) (a copy)."""
+        if self.prefix.shape[1] == 0:
+            return self.own[l].copy()
+        return np.concatenate([self.prefix[self.parent[l]], self.own[l]])
+
+    def full(self, rows=slice(None)) -> np.ndarray:
+        """Some nodes' QoS as one array (n, S, H) (materialised: for small tables and tests)."""
+        if self.prefix.shape[1] == 0:
+            return self.own[rows]
+        return np.concatenate([self.prefix[self.parent[rows]], self.own[rows]], axis=1)
+
+    def rows(self, rows) -> "QosTable":
+        """The table of some of its nodes (indices or a slice), the prefix shared."""
+        if self.prefix.shape[1] == 0:
+            return QosTable(self.prefix, self.parent, self.own[rows])
+        return QosTable(self.prefix, self.parent[rows], self.own[rows])
+
+    def extended(self, later: np.ndarray) -> "QosTable":
+        """The same nodes with QoS at further samples appended (n, S', H)."""
+        if later.shape[1] == 0:
+            return self
+        if self.prefix.shape[1] == 0:
+            return QosTable.whole(np.concatenate([self.own, later], axis=1))
+        return QosTable(self.prefix, self.parent, np.concatenate([self.own, later], axis=1))
+
+    def weighted(self, w: np.ndarray) -> np.ndarray:
+        """sum_s w_s q[l, s, h] per node (n, H), as ``np.einsum("nsh,s->nh")`` of the whole
+        table computes it (the same sums, bit for bit), a block of rows at a time."""
+        if self.prefix.shape[1] == 0:
+            return np.einsum("nsh,s->nh", self.own, w)
+        n, _, H = self.shape
+        out = np.empty((n, H))
+        for lo in range(0, n, WEIGHTED_ROWS):
+            hi = min(lo + WEIGHTED_ROWS, n)
+            out[lo:hi] = np.einsum("nsh,s->nh", self.full(slice(lo, hi)), w)
+        return out

@@ -20,7 +20,7 @@ from ...model.uav import Control, UavState
 from ..base import PlannerError, PlanningProblem, SearchTooLarge
 from .grow import grow_level, piece_end, standing_qos, state_slots
 from .kernels import pieces_clear_of_terrain, reachable_qos, terminal_cost
-from .targets import Targets
+from .targets import QosTable, Targets
 
 
 @dataclass(frozen=True, eq=False)
@@ -28,7 +28,9 @@ class UavTree:
     """The feasible part of one UAV's tree after N levels.
 
     Per leaf (a feasible sequence of N inputs): its control indices (n, N), its
-    QoS towards every hypothesis at every sample (n, S, H), its integrated effort
+    QoS towards every hypothesis at every sample (n, S, H) (a ``targets.QosTable``: after
+    N levels the first N - 1 pieces' samples by reference to the leaf's parent), its
+    integrated effort
     [(m/s + rad/s) s] (n,), and, per level, the index of its node at that level
     (N, n).  For the checks of (3), the pieces' start states (x, y, z, heading) by
     reference, not per leaf: ``pieces`` (P, 4) holds every node's start state, level
@@ -41,7 +43,7 @@ class UavTree:
     """
 
     leaf_controls: np.ndarray
-    leaf_qos: np.ndarray
+    leaf_qos: QosTable
     leaf_effort: np.ndarray
     leaf_nodes: np.ndarray
     pieces: np.ndarray
@@ -81,7 +83,7 @@ class UavTree:
 
     def rows(self, rows) -> "UavTree":
         """The tree of some of its leaves (``rows``: indices or a slice; no counters)."""
-        return UavTree(self.leaf_controls[rows], self.leaf_qos[rows], self.leaf_effort[rows], self.leaf_nodes[:, rows],
+        return UavTree(self.leaf_controls[rows], self.leaf_qos.rows(rows), self.leaf_effort[rows], self.leaf_nodes[:, rows],
                        self.pieces, self.piece_offset, self.inputs, 0, 0, 0, 0,
                        None if self.leaf_terminal is None else self.leaf_terminal[rows])
 
@@ -115,7 +117,9 @@ class TreeBuilder:
     all UAVs can be cut against each other's frontiers as they grow.
 
     State: the frontier nodes (the ``level`` deepest, all feasible so far) with their
-    end states, QoS at the samples so far (n, level sps, H), effort so far (n,), input
+    end states, QoS at the samples so far (n, level sps, H) (a ``targets.QosTable``: of one
+    tier below the last level, by reference to the parents once every sample is
+    covered), effort so far (n,), input
     indices (n, level) and, per level, each node's index at that level.
     """
 
@@ -124,7 +128,7 @@ class TreeBuilder:
         self.controls, self.problem, self.terrain, self.targets, self.n_sub = controls, problem, terrain, targets, n_sub
         self.ends4 = np.column_stack([np.atleast_1d(a).astype(float) for a in (start.x, start.y, start.z,
                                                                               start.heading)])
-        self.qos = np.zeros((1, 0, targets.count))
+        self.qos = QosTable.whole(np.zeros((1, 0, targets.count)))
         self.effort = np.zeros(1)
         self.path = np.zeros((1, 0), dtype=np.intp)
         self.nodes = np.zeros((1, 0), dtype=np.intp)
@@ -146,7 +150,7 @@ class TreeBuilder:
         path = tree.leaf_controls[leaf]
         builder = cls(_state(starts[:1]), controls, problem, terrain, targets, n_sub)
         builder.ends4 = piece_end(np.ascontiguousarray(starts[-1]), tree.inputs[path[-1]], problem.planner.h)[None]
-        builder.qos = tree.leaf_qos[leaf][None].copy()
+        builder.qos = QosTable.whole(tree.leaf_qos.row(leaf)[None])
         builder.effort = tree.leaf_effort[leaf:leaf + 1].copy()
         builder.path = path[None].astype(np.intp)
         builder.nodes = np.zeros((1, N), dtype=np.intp)
@@ -174,7 +178,8 @@ class TreeBuilder:
         b = len(self.controls.v)
         ps = self.problem.planner
         n = len(self.ends4)
-        need = n * b * ((self.level + 1) * ps.samples_per_step * max(self.targets.count, 1) + 16) * 8
+        samples = ps.samples_per_step if self._own_only() else (self.level + 1) * ps.samples_per_step
+        need = n * b * (samples * max(self.targets.count, 1) + 16) * 8
         if need > ps.max_memory * 1e9:
             raise SearchTooLarge(f"level {self.level + 1} of a UAV's search tree would hold up to {n * b:,} "
                                  f"nodes, {need / 1e9:.1f} GB, above planner.max_memory = {ps.max_memory:g} GB: "
@@ -187,12 +192,18 @@ class TreeBuilder:
         src, ends, rows, qos, effort, path, later = (_joined(parts, i) for i in (0, 2, 3, 4, 5, 6, 7))
         self.nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
         self.level_starts.append(src)
-        self.ends4, self.qos, self.effort, self.path = ends, qos, effort, path
+        table = QosTable.below(self.qos.own, rows, qos) if self._own_only() else QosTable.whole(qos)
+        self.ends4, self.qos, self.effort, self.path = ends, table, effort, path
         # the kernel's reachable-set values at the later samples (a NodeBound level): the
         # frontier's optimistic QoS without computing them again
-        self._optimistic = np.concatenate([qos, later], axis=1) if len(later) == len(qos) and later.shape[1] else None
+        self._optimistic = table.extended(later) if len(later) == len(qos) and later.shape[1] else None
 
-    def optimistic(self, times: np.ndarray) -> np.ndarray:
+    def _own_only(self) -> bool:
+        """Whether the next level covers the last samples: its children then hold their own
+        piece's QoS only, their parents' by reference (``targets.QosTable``)."""
+        return (self.level + 1) * self.problem.planner.samples_per_step == len(self.targets.positions)
+
+    def optimistic(self, times: np.ndarray) -> QosTable:
         """The frontier's QoS at the samples so far extended to all ``times`` by
         ``optimistic_qos`` (n, S, H) (kept until the frontier changes)."""
         if self._optimistic is None:
@@ -216,14 +227,15 @@ class TreeBuilder:
         if hasattr(node_filter, "keeps"):  # a NodeBound: on the optimistic QoS kept for the frontier
             keep = np.flatnonzero(node_filter.keeps(self.optimistic(node_filter.times), cost, pairwise))
         else:
-            keep = np.flatnonzero(node_filter(self.level - 1, self.qos, cost, self.ends, self.path))
+            keep = np.flatnonzero(node_filter(self.level - 1, self.qos.full(), cost, self.ends, self.path))
         dropped = len(self.effort) - len(keep)
         if dropped:
-            same = self._optimistic is self.qos  # after the last level: one array
-            self.ends4, self.qos, self.effort, self.path, self.nodes = (
-                _compact(a, keep) for a in (self.ends4, self.qos, self.effort, self.path, self.nodes))
+            same = self._optimistic is self.qos  # after the last level: one table
+            self.ends4, self.effort, self.path, self.nodes = (
+                _compact(a, keep) for a in (self.ends4, self.effort, self.path, self.nodes))
+            self.qos = _compact_table(self.qos, keep)
             if self._optimistic is not None:
-                self._optimistic = self.qos if same else _compact(self._optimistic, keep)
+                self._optimistic = self.qos if same else _compact_table(self._optimistic, keep)
             self.pruned_bound += dropped
         return dropped
 
@@ -239,6 +251,7 @@ class TreeBuilder:
         a tree, the frontier left as it is: ``expand`` then ``tree`` for those nodes only (the
         last level searched in parts, ``chunks``).  Its counters are the builder's."""
         src, _, ends, rows, qos, effort, path, _ = self._children(np.asarray(parents, dtype=np.intp), node_filter)
+        qos = QosTable.below(self.qos.own, rows, qos) if self._own_only() else QosTable.whole(qos)
         nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
         before = sum(len(a) for a in self.level_starts)
         offset = np.append(np.cumsum([0] + [len(a) for a in self.level_starts])[:-1], before).astype(np.intp)
@@ -248,8 +261,9 @@ class TreeBuilder:
     def _children(self, parents: np.ndarray, node_filter: NodeFilter | None):
         """The surviving children of some frontier nodes (``grow.grow_level``, compiled):
         their piece start states (C, 4), inputs (C, 3), end states (C, 4), parent rows, QoS
-        so far, effort so far, input indices.  Any filter without ``bound_terms`` is applied
-        to the children that keep (2), and (4) checked on those it keeps."""
+        so far (this piece's only when it covers the last samples, ``_own_only``), effort so
+        far, input indices.  Any filter without ``bound_terms`` is applied to the children
+        that keep (2) (given their whole QoS), and (4) checked on those it keeps."""
         sc, targets = self.problem, self.targets
         ps, lim = sc.planner, sc.limits
         k = self.level
@@ -266,11 +280,14 @@ class TreeBuilder:
         parents = np.ascontiguousarray(parents, dtype=np.intp)
         slot = state_slots(self.ends4, parents)  # the same state, the same slot
         c = self._constants()
+        if self.qos.prefix.shape[1]:
+            raise ValueError("a frontier that covers every sample has no next level")
+        own_only = self._own_only()
         src, inputs, ends, rows, qos, effort, path, later, expanded, n_alt, n_ter, n_bnd = grow_level(
-            self.ends4, self.qos, self.effort, self.path, parents, slot, *c[:4], k, *c[4:24], mode, floor,
+            self.ends4, self.qos.own, self.effort, self.path, parents, slot, *c[:4], k, *c[4:24], mode, floor,
             np.asarray(times, dtype=float), q_free, b_free, float(e_free), np.asarray(alone, dtype=float),
             float(own_free), np.asarray(w, dtype=float), *c[24:30], (ps.N - (k + 1)) * ps.h, lim.v_max, lim.omega_max,
-            lim.u_max, targets.closest)
+            lim.u_max, targets.closest, own_only)
         self.expanded += int(expanded)
         self.pruned_altitude += int(n_alt)
         self.pruned_terrain += int(n_ter)
@@ -280,7 +297,8 @@ class TreeBuilder:
             terminal_lb = self.terminal_bound(_state(ends), k + 1)
             if terminal_lb is not None:
                 cost = cost + terminal_lb
-            alive = np.flatnonzero(node_filter(k, qos, cost, _state(ends), path))
+            whole = QosTable.below(self.qos.own, rows, qos).full() if own_only else qos
+            alive = np.flatnonzero(node_filter(k, whole, cost, _state(ends), path))
             self.pruned_bound += len(rows) - len(alive)
             alive = alive[self._clear_of_terrain(_state(src[alive]), _control(inputs[alive]))]
             src, inputs, ends, rows, qos, effort, path = (a[alive] for a in
@@ -352,8 +370,8 @@ class TreeBuilder:
                              sc.limits.v_max, sc.limits.u_max, sc.constraints.z_max, float(np.tan(sc.cone_angle / 2)))
 
 
-def optimistic_qos(qos: np.ndarray, ends: UavState, times: np.ndarray, targets: Targets,
-                   problem: PlanningProblem) -> np.ndarray:
+def optimistic_qos(qos: QosTable, ends: UavState, times: np.ndarray, targets: Targets,
+                   problem: PlanningProblem) -> QosTable:
     """Nodes' QoS at the samples so far (n, P, H), extended to all samples (n, S, H) by
     ``reachable_qos_bound`` (compiled) from their end states (at the time of sample P)."""
     done = qos.shape[1]
@@ -365,7 +383,7 @@ def optimistic_qos(qos: np.ndarray, ends: UavState, times: np.ndarray, targets: 
                           np.ascontiguousarray(targets.positions[done:]), sc.limits.v_max, sc.limits.omega_max,
                           sc.limits.u_max, sc.constraints.z_min, sc.constraints.z_max, float(np.tan(sc.cone_angle / 2)),
                           sc.objective.c, targets.closest)
-    return np.concatenate([qos, later], axis=1)
+    return qos.extended(later)
 
 
 #: rows moved at once by ``_compact``
@@ -383,6 +401,12 @@ def _compact(a: np.ndarray, keep: np.ndarray) -> np.ndarray:
         if keep[lo] != lo or keep[hi - 1] != hi - 1:
             a[lo:hi] = a[keep[lo:hi]]
     return a[:k]
+
+
+def _compact_table(t: QosTable, keep: np.ndarray) -> QosTable:
+    """``_compact`` of a table's rows (its prefix shared, not cut)."""
+    parent = _compact(t.parent, keep) if len(t.parent) else t.parent
+    return QosTable(t.prefix, parent, _compact(t.own, keep))
 
 
 def _joined(parts: list[list[np.ndarray]], i: int) -> np.ndarray:
