@@ -252,7 +252,8 @@ def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation
     with hypotheses of weight 0 among them, on a table of one tier and on the same QoS held
     by reference to parents (``targets.QosTable``, a tree's last level)."""
     from cosim.model.objective import aggregate_flat
-    from cosim.planners.mpc.core import tree_aggregates
+    from cosim.planners.mpc.core import aggregate_groups, tree_aggregates
+    from cosim.planners.mpc.kernels import bound_values, exact_values
     from cosim.planners.mpc.targets import QosTable
 
     rng = np.random.default_rng(seed)
@@ -274,10 +275,24 @@ def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation
     np.testing.assert_array_equal(table.full(), q)
     p = np.einsum("nsh,s->nh", q, w)
     np.testing.assert_array_equal(table.weighted(w), p)  # the same sums, bit for bit
-    out = [tree_aggregates(*t.args, p, cost, w, starts, weights, aggregation == "worst", beta, c)
+    out = [tree_aggregates(*t.kernel, p, cost, w, starts, weights, aggregation == "worst", beta, c)
            for t in (QosTable.whole(q), table)]
     for a, b in zip(*out):
         np.testing.assert_array_equal(a, b)
+    # the kernels that read a table give the same bits for both forms
+    cands = rng.permutation(n).astype(np.intp)
+    q_fix = np.where(rng.uniform(size=(S, H)) < 0.5, -np.inf, rng.uniform(0.01, 0.2, (S, H)))
+    b_fix, q_free = rng.uniform(0, 0.1, H), rng.uniform(0.01, 0.2, (S, H))
+    free = (q_free, rng.uniform(0, 0.1, H), 0.01, rng.uniform(0, 1, L), 0.02)
+    common = (cands, w, starts, weights, aggregation == "worst", beta, 1.0)
+    for t in (table, QosTable.whole(q)):
+        np.testing.assert_array_equal(exact_values(q_fix, b_fix, 0.01, *t.kernel, p, cost, *common),
+                                      exact_values(q_fix, b_fix, 0.01, None, None, q, p, cost, *common))
+        np.testing.assert_array_equal(bound_values(q_fix, b_fix, 0.01, *free, *t.kernel, p, cost, *common, c),
+                                      bound_values(q_fix, b_fix, 0.01, *free, None, None, q, p, cost, *common, c))
+        bounds = np.unique(np.concatenate([[0, n], rng.integers(0, n, 3)])).astype(np.intp)
+        for a, b in zip(aggregate_groups(*t.kernel, p, cost, bounds), aggregate_groups(None, None, q, p, cost, bounds)):
+            np.testing.assert_array_equal(a, b)
     q_max, b_max, e_min, alone, gain, own = out[1]
 
     def best(b):

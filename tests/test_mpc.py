@@ -257,9 +257,13 @@ def test_optimum_equals_exhaustive_search_property(seed, paths):
     assert MpcPlanner(sc.problem, terrain, *paths).plan(obs).objective == pytest.approx(values.max(), abs=1e-9)
 
 
+@pytest.mark.parametrize("tiered", [False, True])
 @pytest.mark.parametrize("paths", PATHS)
-def test_ties_go_to_the_lexicographically_first_sequence(paths):
-    """No vehicles and gamma = 0: every feasible sequence is worth 0; the first one wins."""
+def test_ties_go_to_the_lexicographically_first_sequence(paths, tiered, monkeypatch):
+    """No vehicles and gamma = 0: every feasible sequence is worth 0; the first one wins
+    (also with the last levels held by reference, ``tree.TIERED_FROM``)."""
+    if tiered:
+        monkeypatch.setattr("cosim.planners.mpc.tree.TIERED_FROM", 0)
     rng = np.random.default_rng(3)
     terrain = hilly(rng)
     sc = scenario(N=2, K=2, gamma=0.0)
@@ -275,6 +279,47 @@ def test_ties_go_to_the_lexicographically_first_sequence(paths):
         assert np.array_equal(result.sequence.omega[i], expect.omega)
     again = MpcPlanner(sc.problem, terrain).plan(obs)
     assert np.array_equal(again.sequence.v, result.sequence.v)
+
+
+#: the exhaustive cases with every last level held by reference (``tree.TIERED_FROM`` = 0),
+#: and half of the cases with two levels or more again with that level searched in parts
+TIERED_CASES = [(c, False) for c in CASES] + [(c, True) for c in [c for c in CASES if c[1] >= 2][::2]]
+
+
+@pytest.mark.parametrize("case,parts", TIERED_CASES)
+def test_with_the_last_levels_held_by_reference_the_optimum_is_the_exhaustive_one(case, parts, monkeypatch):
+    """Leaves holding their last piece's QoS only, the rest through their parents
+    (``targets.QosTable``; lowered from 500 k children to every tree here): the plan is the
+    exhaustive optimum, also with the last level in parts, and such tables were searched."""
+    import cosim.planners.mpc.chunks as chunks
+    from cosim.planners.mpc.targets import QosTable
+
+    K, N, sps, aggregation, kind = case
+    monkeypatch.setattr("cosim.planners.mpc.tree.TIERED_FROM", 0)
+    if parts:
+        monkeypatch.setattr(chunks, "CHUNKED_FROM", 1)
+        monkeypatch.setattr(chunks, "CHILDREN_PER_CHUNK", 2 * 18)
+    made = []
+    real = QosTable.below.__func__
+
+    def spy(cls, prefix, parent, own):
+        table = real(cls, prefix, parent, own)
+        made.append(table.tiered)
+        return table
+
+    monkeypatch.setattr(QosTable, "below", classmethod(spy))
+    rng = np.random.default_rng(zlib.crc32(repr((case, parts, "tiered")).encode()))
+    terrain = hilly(rng)
+    sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
+    obs = random_instance(rng, sc, terrain, kind)
+    values, combos, seqs = brute_force(sc, terrain, obs)
+    # the parts need a known solution (the cuts against the shorter horizon); without them
+    # the whole trees (N = 2) keep every frontier node, so the leaves' parents differ
+    result = MpcPlanner(sc.problem, terrain, *((2,) if parts else ())).plan(obs)
+    assert any(made) == (N > 1)  # one level: no samples before it to refer to
+    assert result.objective == pytest.approx(values.max(), abs=1e-9)
+    assert values[joint_row(sc, result, combos, seqs)] == pytest.approx(values.max(), abs=1e-9)
+    assert sum(result.terms[:2]) - result.terms[2] == pytest.approx(result.objective, abs=1e-9)
 
 
 @settings(max_examples=25, deadline=None)

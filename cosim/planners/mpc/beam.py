@@ -145,7 +145,8 @@ class BestResponse:
         for _ in range(self.problem.planner.N):
             builder.expand(keep)
         tree = builder.tree()
-        return tree, self._partial_value(tree.leaf_qos.full(), tree.cost(self.problem.objective.gamma), others, targets, w)
+        cost = tree.cost(self.problem.objective.gamma)
+        return tree, self._partial_value(tree.leaf_qos.full(), cost, others, targets, w)
 
     def _partial_value(self, qos, cost, others, targets, w) -> np.ndarray:
         """(7) over the first len(w) samples for nodes (n, s, H) of cost (n,) (gamma effort

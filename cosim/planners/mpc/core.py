@@ -97,24 +97,33 @@ def _sort_best_first(cand, bnd, n):
 @njit(cache=True)
 def aggregate_groups(qp, par, q, b, e, bounds):
     """Aggregates of groups of consecutive rows (``bounds``: G + 1 row boundaries) of
-    the QoS qp, par, q (n, S, H) (``targets.QosTable.args``), b (n, H), e (n,): the
+    the QoS qp, par, q (n, S, H) (``targets.QosTable.kernel``), b (n, H), e (n,): the
     elementwise maxima of the QoS and b, the minimum of e."""
     G = bounds.shape[0] - 1
-    P = qp.shape[1]
+    P = 0 if qp is None else qp.shape[1]
     S, H = P + q.shape[1], q.shape[2]
     qa = np.empty((G, S, H))
     ba = np.empty((G, H))
     ea = np.empty(G)
     for g in range(G):
         lo, hi = bounds[g], bounds[g + 1]
-        for s in range(S):
-            for h in range(H):
-                x = qp[par[lo], s, h] if s < P else q[lo, s - P, h]
-                for r in range(lo + 1, hi):
-                    y = qp[par[r], s, h] if s < P else q[r, s - P, h]
-                    if y > x:
-                        x = y
-                qa[g, s, h] = x
+        if qp is None:  # the table's two forms (``kernels.exact_one``)
+            for s in range(S):
+                for h in range(H):
+                    x = q[lo, s, h]
+                    for r in range(lo + 1, hi):
+                        if q[r, s, h] > x:
+                            x = q[r, s, h]
+                    qa[g, s, h] = x
+        else:
+            for s in range(S):
+                for h in range(H):
+                    x = qp[par[lo], s, h] if s < P else q[lo, s - P, h]
+                    for r in range(lo + 1, hi):
+                        y = qp[par[r], s, h] if s < P else q[r, s - P, h]
+                        if y > x:
+                            x = y
+                    qa[g, s, h] = x
         for h in range(H):
             x = b[lo, h]
             for r in range(lo + 1, hi):
@@ -138,7 +147,7 @@ def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_lea
     """The search (module docstring).
 
     Per UAV m (in search order; tuples of K arrays): its leaves' QoS leaf_qp, leaf_par,
-    leaf_q (``targets.QosTable.args``: (n_m, S, H) by reference), leaf_b (n_m, H),
+    leaf_q (``targets.QosTable.kernel``, every UAV's of the same form), leaf_b (n_m, H),
     leaf_e (n_m,) (its cost), pieces: its ``tree.pieces_of`` (the pieces for (3), by reference;
     ``table`` (b, 3) the inputs).  Groups of all
     UAVs, flat: grp_q (G, S, H), grp_b (G, H), grp_e (G,), grp_first (G,) first leaf,
@@ -161,8 +170,6 @@ def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_lea
     b_fix = np.zeros((K + 1, H))
     e_fix = np.zeros(K + 1)
     q_fix[0] = -np.inf
-    no_qp = np.zeros((0, 0, H))  # the groups' aggregates: QoS of one tier
-    no_par = np.zeros(0, dtype=np.intp)
     chosen = np.zeros(K, dtype=np.intp)
     # frames: (UAV, level) -> depth base[m] + level
     base = np.zeros(K + 1, dtype=np.intp)
@@ -208,7 +215,7 @@ def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_lea
                                       w, starts, hyp_weights, worst, beta, 1.0, c, V, Gw)
             else:
                 bnd[d, t] = bound_one(q_fix[m], b_fix[m], e_fix[m], q_free[m], b_free[m], e_free[m], alone[m],
-                                      own_free[m], no_qp, no_par, grp_q, grp_b, grp_e, level_off[m, k] + node, w,
+                                      own_free[m], None, None, grp_q, grp_b, grp_e, level_off[m, k] + node, w,
                                       starts, hyp_weights, worst, beta, 1.0, c, V, Gw)
         expanded += n
         _sort_best_first(cand[d], bnd[d], n)
@@ -285,12 +292,19 @@ def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_lea
 def _fix_row(q_fix, m, qp, par, q, node):
     """q_fix[m + 1] = max(q_fix[m], QoS of leaf ``node``) elementwise (np.maximum's values)."""
     S, H = q_fix.shape[1], q_fix.shape[2]
-    P = qp.shape[1]
-    for s in range(S):
-        for h in range(H):
-            x = qp[par[node], s, h] if s < P else q[node, s - P, h]
-            a = q_fix[m, s, h]
-            q_fix[m + 1, s, h] = a if a >= x else x
+    if qp is None:
+        for s in range(S):
+            for h in range(H):
+                x = q[node, s, h]
+                a = q_fix[m, s, h]
+                q_fix[m + 1, s, h] = a if a >= x else x
+    else:
+        P = qp.shape[1]
+        for s in range(S):
+            for h in range(H):
+                x = qp[par[node], s, h] if s < P else q[node, s - P, h]
+                a = q_fix[m, s, h]
+                q_fix[m + 1, s, h] = a if a >= x else x
 
 
 def tree_groups(leaf_nodes: np.ndarray, q: QosTable, b: np.ndarray, e: np.ndarray):
@@ -300,9 +314,9 @@ def tree_groups(leaf_nodes: np.ndarray, q: QosTable, b: np.ndarray, e: np.ndarra
 
     ``leaf_nodes`` (N, n): each leaf's node index after 1..N inputs (non-decreasing down
     the leaves, which are in lexicographic order); q, b, e: the leaves' QoS (a
-    ``targets.QosTable``), pairwise terms and cost.  A level is kept when it has more than one group and fewer than the
-    next finer kept level (a level that does not split is skipped), so the deepest kept
-    level's children are leaves.
+    ``targets.QosTable``), pairwise terms and cost.  A level is kept when it has more
+    than one group and fewer than the next finer kept level (a level that does not split
+    is skipped), so the deepest kept level's children are leaves.
     """
     n = len(e)
     finer = n
@@ -321,11 +335,11 @@ def tree_groups(leaf_nodes: np.ndarray, q: QosTable, b: np.ndarray, e: np.ndarra
         bounds = kept[k]
         if k == len(kept) - 1:
             lo, hi = bounds[:-1], bounds[1:]
-            agg = aggregate_groups(*q.args, b, e, bounds)
+            agg = aggregate_groups(*q.kernel, b, e, bounds)
         else:
             at = np.searchsorted(kept[k + 1], bounds).astype(np.intp)  # boundaries among the finer groups
             lo, hi = at[:-1], at[1:]
-            agg = aggregate_groups(*QosTable.whole(below[0]).args, *below[1:], at)
+            agg = aggregate_groups(None, None, *below, at)
         below = agg
         levels.append((bounds, np.ascontiguousarray(lo), np.ascontiguousarray(hi)))
         aggs.append(agg)
@@ -337,13 +351,13 @@ def tree_groups(leaf_nodes: np.ndarray, q: QosTable, b: np.ndarray, e: np.ndarra
 @njit(cache=True)
 def tree_aggregates(qp, par, q, p, cost, w, starts, hyp_weights, worst, beta, c):
     """What the bounds need of one tree's leaves (``search.JointSearch._aggregate``, its
-    numpy definition, in one pass): qp, par, q (n, S, H) QoS (``targets.QosTable.args``),
+    numpy definition, in one pass): qp, par, q (n, S, H) QoS (``targets.QosTable.kernel``),
     p (n, H) pairwise terms, cost (n,).
     Returns the elementwise maxima of q (S, H) and p (H,), the least cost, per vehicle
     the best coverage term alone (L,) (its aggregation of p over valid hypotheses, max
     over leaves) and the most a leaf adds on top of any view (L,) (max over hypotheses
     of sum_s w_s max(q + c, 0)), and max over leaves of beta sum_j max_r p - cost."""
-    P = qp.shape[1]
+    P = 0 if qp is None else qp.shape[1]
     n, S, H = q.shape[0], P + q.shape[1], q.shape[2]
     L = starts.shape[0]
     q_max = np.full((S, H), -np.inf)
@@ -356,11 +370,18 @@ def tree_aggregates(qp, par, q, p, cost, w, starts, hyp_weights, worst, beta, c)
     for k in range(n):
         if cost[k] < e_min:
             e_min = cost[k]
-        for s in range(S):
-            for h in range(H):
-                x = qp[par[k], s, h] if s < P else q[k, s - P, h]
-                if x > q_max[s, h]:
-                    q_max[s, h] = x
+        if qp is None:  # the table's two forms (``kernels.exact_one``)
+            for s in range(S):
+                for h in range(H):
+                    if q[k, s, h] > q_max[s, h]:
+                        q_max[s, h] = q[k, s, h]
+        else:
+            pr = par[k]
+            for s in range(S):
+                for h in range(H):
+                    x = qp[pr, s, h] if s < P else q[k, s - P, h]
+                    if x > q_max[s, h]:
+                        q_max[s, h] = x
         for h in range(H):
             if p[k, h] > b_max[h]:
                 b_max[h] = p[k, h]
@@ -388,7 +409,10 @@ def tree_aggregates(qp, par, q, p, cost, w, starts, hyp_weights, worst, beta, c)
             for h in range(lo, hi):
                 acc = 0.0
                 for s in range(S):
-                    x = (qp[par[k], s, h] if s < P else q[k, s - P, h]) + c
+                    if qp is None:
+                        x = q[k, s, h] + c
+                    else:
+                        x = (qp[par[k], s, h] if s < P else q[k, s - P, h]) + c
                     if x > 0.0:
                         acc += w[s] * x
                 if acc > g:

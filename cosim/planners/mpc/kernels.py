@@ -24,9 +24,9 @@ def exact_values(q_fix, b_fix, e_fix, qp, par, q, b, e, cands, w, starts, hyp_we
     """(7) for candidates ``cands`` of one UAV.
 
     q_fix (S, H), b_fix (H,), e_fix: the other UAVs' max QoS, summed pairwise terms,
-    summed effort; qp, par, q: the candidate UAV's leaves' QoS (``targets.QosTable.args``:
-    sample s < P of leaf l is qp[par[l], s], later ones q[l, s - P]), b (n, H), e (n,)
-    their pairwise terms and costs;
+    summed effort; qp, par, q: the candidate UAV's leaves' QoS (``targets.QosTable.kernel``:
+    q (n, S, H) with qp and par None, or by reference: sample s < P of leaf l is
+    qp[par[l], s], later ones q[l, s - P]), b (n, H), e (n,) their pairwise terms and costs;
     w (S,) sample weights; starts (L,) first hypothesis of each vehicle; hyp_weights
     (H,) (<= 0: ignored); worst: aggregation "worst" (else "mean").
     """
@@ -42,15 +42,27 @@ def exact_values(q_fix, b_fix, e_fix, qp, par, q, b, e, cands, w, starts, hyp_we
 def exact_one(q_fix, b_fix, e_fix, qp, par, q, b, e, c, w, starts, hyp_weights, worst, beta, gamma, V):
     """``exact_values`` of one candidate row ``c`` (V: a work array (H,))."""
     S, H = q_fix.shape
-    P = qp.shape[1]
     L = starts.shape[0]
-    for h in range(H):
-        acc = 0.0
-        for s in range(S):
-            a = q_fix[s, h]
-            x = qp[par[c], s, h] if s < P else q[c, s - P, h]
-            acc += w[s] * (a if a > x else x)
-        V[h] = acc
+    # the same sums for both forms of the table; numba compiles the branch of the form it
+    # is given only (qp None: the (n, S, H) array, as fast as before the form by reference)
+    if qp is None:
+        for h in range(H):
+            acc = 0.0
+            for s in range(S):
+                a = q_fix[s, h]
+                x = q[c, s, h]
+                acc += w[s] * (a if a > x else x)
+            V[h] = acc
+    else:
+        P = qp.shape[1]
+        pr = par[c]
+        for h in range(H):
+            acc = 0.0
+            for s in range(S):
+                a = q_fix[s, h]
+                x = qp[pr, s, h] if s < P else q[c, s - P, h]
+                acc += w[s] * (a if a > x else x)
+            V[h] = acc
     coverage = np.inf
     pairwise = 0.0
     for j in range(L):
@@ -259,22 +271,57 @@ def bound_one(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, qp, 
     dominates some leaves (QoS and pairwise terms at least theirs, cost at most theirs:
     a group's aggregate) gets a bound of all of them (every term is monotone)."""
     S, H = q_fix.shape
-    P = qp.shape[1]
-    for h in range(H):
-        acc = 0.0
-        gain = 0.0
-        for s in range(S):
-            own = qp[par[cd], s, h] if s < P else q[cd, s - P, h]
-            if q_fix[s, h] > own:
-                own = q_fix[s, h]
-            best = own if own > q_free[s, h] else q_free[s, h]
-            acc += w[s] * best
-            if own + c > 0.0:
-                gain += w[s] * (own + c)
-        V[h] = acc
-        G[h] = gain
+    if qp is None:  # the table's two forms, as in ``exact_one``
+        for h in range(H):
+            acc = 0.0
+            gain = 0.0
+            for s in range(S):
+                own = q[cd, s, h]
+                if q_fix[s, h] > own:
+                    own = q_fix[s, h]
+                best = own if own > q_free[s, h] else q_free[s, h]
+                acc += w[s] * best
+                if own + c > 0.0:
+                    gain += w[s] * (own + c)
+            V[h] = acc
+            G[h] = gain
+    else:
+        P = qp.shape[1]
+        pr = par[cd]
+        for h in range(H):
+            acc = 0.0
+            gain = 0.0
+            for s in range(S):
+                own = qp[pr, s, h] if s < P else q[cd, s - P, h]
+                if q_fix[s, h] > own:
+                    own = q_fix[s, h]
+                best = own if own > q_free[s, h] else q_free[s, h]
+                acc += w[s] * best
+                if own + c > 0.0:
+                    gain += w[s] * (own + c)
+            V[h] = acc
+            G[h] = gain
     return bound_finish(V, G, b_fix, b[cd], e_fix, e[cd], b_free, e_free, alone, own_free, starts, hyp_weights, worst,
                         beta, gamma)
+
+
+@njit(cache=True)
+def weighted_sums(qp, par, q, w):
+    """sum_s w_s Lc[l, s, h] (n, H) of a table by reference (qp, par, q as in
+    ``exact_values``), each sum in the order of the samples (as ``np.einsum("nsh,s->nh")``
+    adds them when H > 1)."""
+    n, H = q.shape[0], q.shape[2]
+    P = qp.shape[1]
+    S = P + q.shape[1]
+    out = np.empty((n, H))
+    for k in range(n):
+        pr = par[k]
+        for h in range(H):
+            acc = 0.0
+            for s in range(S):
+                acc += (qp[pr, s, h] if s < P else q[k, s - P, h]) * w[s]
+            out[k, h] = acc
+    return out
 
 
 @njit(cache=True)

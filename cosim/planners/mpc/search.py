@@ -66,7 +66,7 @@ class JointSearch:
             L = len(self.targets.starts)
             return cost, p, np.full((S, H), -np.inf), np.full(H, -np.inf), 0.0, np.zeros(L), np.zeros(L), -np.inf
         q_max, b_max, e_min, alone, gain, own = tree_aggregates(
-            *t.leaf_qos.args, p, cost, np.asarray(self.w, dtype=float),
+            *t.leaf_qos.kernel, p, cost, np.asarray(self.w, dtype=float),
             self.targets.starts.astype(np.intp), self.targets.weights.astype(float), self.agg == "worst", self.beta,
             self.c)
         return cost, p, q_max, b_max, float(e_min), alone, gain, float(own)
@@ -101,7 +101,7 @@ class JointSearch:
         if not free:
             return self.exact(fixed, m, cands)
         tm = self.trees[m]
-        return bound_values(*self._fixed_terms(fixed), *self._free_terms(tuple(free)), *tm.leaf_qos.args,
+        return bound_values(*self._fixed_terms(fixed), *self._free_terms(tuple(free)), *tm.leaf_qos.kernel,
                             self.pairwise[m], self.cost[m], np.asarray(cands, dtype=np.intp),
                             np.asarray(self.w, dtype=float), self.targets.starts, self.targets.weights,
                             self.agg == "worst", self.beta, 1.0, self.c)
@@ -142,7 +142,7 @@ class JointSearch:
     def exact(self, fixed: list, m: int, cands: np.ndarray) -> np.ndarray:
         """(7) for candidates of UAV m with every other UAV fixed (compiled kernel)."""
         tm = self.trees[m]
-        return exact_values(*self._fixed_terms(fixed), *tm.leaf_qos.args, self.pairwise[m], self.cost[m],
+        return exact_values(*self._fixed_terms(fixed), *tm.leaf_qos.kernel, self.pairwise[m], self.cost[m],
                             np.asarray(cands, dtype=np.intp), np.asarray(self.w, dtype=float),
                             self.targets.starts, self.targets.weights, self.agg == "worst", self.beta, 1.0)
 
@@ -275,7 +275,9 @@ class JointSearch:
         c = self.problem.constraints
         have = self.best is not None
         best = np.array(self.best if have else [0] * K, dtype=np.intp)
-        tables = [t.leaf_qos.args for t in self.trees]
+        # one form for every UAV's leaves (the tuples are indexed by UAV in the compiled search)
+        tiered = any(t.leaf_qos.tiered for t in self.trees)
+        tables = [t.leaf_qos.kernel_as_tiered() if tiered else t.leaf_qos.kernel for t in self.trees]
         value, best, open_bound, expanded, checked, pruned_bound, pruned_sep = joint_search(
             *(tuple(a[i] for a in tables) for i in range(3)), tuple(self.pairwise),
             tuple(np.asarray(x, dtype=float) for x in self.cost),
@@ -359,11 +361,11 @@ class NodeBound:
         cands = np.arange(len(cost), dtype=np.intp)
         S, H = qos.shape[1:]
         if not self.others:
-            bound = exact_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, *qos.args, pairwise, cost, cands,
+            bound = exact_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, *qos.kernel, pairwise, cost, cands,
                                  np.asarray(s.w, dtype=float), s.targets.starts, s.targets.weights,
                                  s.agg == "worst", s.beta, 1.0)
         else:
-            bound = bound_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, *s._free_terms(self.others), *qos.args,
+            bound = bound_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, *s._free_terms(self.others), *qos.kernel,
                                  pairwise, cost, cands, np.asarray(s.w, dtype=float), s.targets.starts,
                                  s.targets.weights, s.agg == "worst", s.beta, 1.0, s.c)
         return bound

@@ -7,6 +7,7 @@ the QoS at later samples (``reachable_qos_bound``, likewise).
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -15,6 +16,7 @@ from ...model.terrain import Terrain
 from ...model.uav import UavState
 from ...model.visibility import in_cone, lift_to_surface
 from ..base import Observation, PlanningProblem
+from .kernels import weighted_sums
 
 
 @dataclass(frozen=True, eq=False)
@@ -219,12 +221,13 @@ class QosTable:
     """The QoS of n nodes towards H hypotheses at S samples [1/m, or -c where not seen],
     held by reference: node l's first P samples are row ``parent[l]`` of ``prefix``
     (m, P, H) (the nodes one level up, shared by their children), its later ones
-    ``own[l]`` (n, S - P, H).  A tree's last level is held so (``TreeBuilder.expand``):
-    a leaf stores its last piece's samples, not its whole sequence's.  With P = 0
-    (``whole``) ``own`` is the whole table.
+    ``own[l]`` (n, S - P, H).  A large last level of a tree is held so
+    (``tree.TIERED_FROM``): a leaf stores its last piece's samples, not its whole
+    sequence's.  With P = 0 (``whole``) ``own`` is the whole table.
 
-    The compiled kernels take ``args`` (prefix, parent, own) and read sample s of node l
-    as ``prefix[parent[l], s]`` for s < P, else ``own[l, s - P]``."""
+    The compiled kernels take ``kernel``: (None, None, own) for a whole table, else
+    (prefix, parent, own), read as ``prefix[parent[l], s]`` for s < P and
+    ``own[l, s - P]`` after; numba compiles each kernel once for each form."""
 
     prefix: np.ndarray
     parent: np.ndarray
@@ -252,26 +255,40 @@ class QosTable:
         return len(self.own)
 
     @property
-    def args(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """What the compiled kernels read: prefix, parent, own (contiguous)."""
-        return (np.ascontiguousarray(self.prefix, dtype=float), np.ascontiguousarray(self.parent, dtype=np.intp),
-                np.ascontiguousarray(self.own, dtype=float))
+    def tiered(self) -> bool:
+        """Whether the table holds samples by reference (P > 0)."""
+        return self.prefix.shape[1] > 0
 
-    def row(self, l: int) -> np.ndarray:
-        """Node l's QoS (S, H) (a copy)."""
-        if self.prefix.shape[1] == 0:
-            return self.own[l].copy()
-        return np.concatenate([self.prefix[self.parent[l]], self.own[l]])
+    @cached_property
+    def kernel(self) -> tuple:
+        """What the compiled kernels read (class docstring; contiguous arrays)."""
+        own = np.ascontiguousarray(self.own, dtype=float)
+        if not self.tiered:
+            return None, None, own
+        return np.ascontiguousarray(self.prefix, dtype=float), np.ascontiguousarray(self.parent, dtype=np.intp), own
+
+    def kernel_as_tiered(self) -> tuple:
+        """``kernel`` in the form by reference, also for a whole table (no sample held by
+        the parents; for searches over several tables, which take one form)."""
+        if self.tiered:
+            return self.kernel
+        return np.zeros((1, 0, self.own.shape[2])), np.zeros(len(self.own), dtype=np.intp), self.kernel[2]
+
+    def row(self, node: int) -> np.ndarray:
+        """One node's QoS (S, H) (a copy)."""
+        if not self.tiered:
+            return self.own[node].copy()
+        return np.concatenate([self.prefix[self.parent[node]], self.own[node]])
 
     def full(self, rows=slice(None)) -> np.ndarray:
         """Some nodes' QoS as one array (n, S, H) (materialised: for small tables and tests)."""
-        if self.prefix.shape[1] == 0:
+        if not self.tiered:
             return self.own[rows]
         return np.concatenate([self.prefix[self.parent[rows]], self.own[rows]], axis=1)
 
     def rows(self, rows) -> "QosTable":
         """The table of some of its nodes (indices or a slice), the prefix shared."""
-        if self.prefix.shape[1] == 0:
+        if not self.tiered:
             return QosTable(self.prefix, self.parent, self.own[rows])
         return QosTable(self.prefix, self.parent[rows], self.own[rows])
 
@@ -279,16 +296,18 @@ class QosTable:
         """The same nodes with QoS at further samples appended (n, S', H)."""
         if later.shape[1] == 0:
             return self
-        if self.prefix.shape[1] == 0:
+        if not self.tiered:
             return QosTable.whole(np.concatenate([self.own, later], axis=1))
         return QosTable(self.prefix, self.parent, np.concatenate([self.own, later], axis=1))
 
     def weighted(self, w: np.ndarray) -> np.ndarray:
         """sum_s w_s q[l, s, h] per node (n, H), as ``np.einsum("nsh,s->nh")`` of the whole
         table computes it (the same sums, bit for bit), a block of rows at a time."""
-        if self.prefix.shape[1] == 0:
+        if not self.tiered:
             return np.einsum("nsh,s->nh", self.own, w)
         n, _, H = self.shape
+        if H > 1:  # einsum adds the samples in order for each (l, h) then: the compiled sums do too
+            return weighted_sums(*self.kernel, np.asarray(w, dtype=float))
         out = np.empty((n, H))
         for lo in range(0, n, WEIGHTED_ROWS):
             hi = min(lo + WEIGHTED_ROWS, n)

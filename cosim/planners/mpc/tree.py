@@ -83,8 +83,8 @@ class UavTree:
 
     def rows(self, rows) -> "UavTree":
         """The tree of some of its leaves (``rows``: indices or a slice; no counters)."""
-        return UavTree(self.leaf_controls[rows], self.leaf_qos.rows(rows), self.leaf_effort[rows], self.leaf_nodes[:, rows],
-                       self.pieces, self.piece_offset, self.inputs, 0, 0, 0, 0,
+        return UavTree(self.leaf_controls[rows], self.leaf_qos.rows(rows), self.leaf_effort[rows],
+                       self.leaf_nodes[:, rows], self.pieces, self.piece_offset, self.inputs, 0, 0, 0, 0,
                        None if self.leaf_terminal is None else self.leaf_terminal[rows])
 
 
@@ -98,6 +98,11 @@ def pieces_of(tree: UavTree) -> tuple:
 
 #: children evaluated at once when a level grows (bounds the memory of the widest level)
 CHILDREN_PER_CHUNK = 200_000
+#: the least last level (frontier nodes x b, before cuts) whose leaves hold their own piece's
+#: QoS only (``targets.QosTable``; smaller ones hold it whole, which the kernels read
+#: faster: measured, 2026-12-17, benchmarks/planner_table.py, 6-17 % on the N = 3 lines
+#: with every last level by reference; N = 6's peak went from 2.5 to 1.9 GB)
+TIERED_FROM = 500_000
 
 NodeFilter = Callable[[int, np.ndarray, np.ndarray, UavState, np.ndarray], np.ndarray]
 
@@ -199,9 +204,11 @@ class TreeBuilder:
         self._optimistic = table.extended(later) if len(later) == len(qos) and later.shape[1] else None
 
     def _own_only(self) -> bool:
-        """Whether the next level covers the last samples: its children then hold their own
-        piece's QoS only, their parents' by reference (``targets.QosTable``)."""
-        return (self.level + 1) * self.problem.planner.samples_per_step == len(self.targets.positions)
+        """Whether the next level's children hold their own piece's QoS only, their parents'
+        by reference (``targets.QosTable``): when it covers the last samples and would hold
+        at least ``TIERED_FROM`` children."""
+        last = (self.level + 1) * self.problem.planner.samples_per_step == len(self.targets.positions)
+        return last and len(self.ends4) * len(self.controls.v) >= TIERED_FROM
 
     def optimistic(self, times: np.ndarray) -> QosTable:
         """The frontier's QoS at the samples so far extended to all ``times`` by
