@@ -44,7 +44,9 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    first feasible one).  When the largest tree's last level would hold more than
    ``chunks.CHUNKED_FROM`` children, that level is never built at once: the other trees
    are finished first, and it is grown and searched in parts of its frontier, best part
-   first, until the parts left cannot beat the best value found (``chunks``).
+   first, until the parts left cannot beat the best value found (``chunks``).  A last
+   level of at least ``tree.TIERED_FROM`` children holds each leaf's QoS at its last
+   piece's samples only, the earlier ones through its parent (``targets.QosTable``).
 4. *Ties* are broken deterministically: among sequences of equal value (within
    1e-12 relative, which absorbs round-off) the one whose tuple of per-UAV sequence
    indices is lexicographically smallest wins, a UAV's sequences being numbered
