@@ -281,9 +281,10 @@ def test_ties_go_to_the_lexicographically_first_sequence(paths, tiered, monkeypa
     assert np.array_equal(again.sequence.v, result.sequence.v)
 
 
-#: the exhaustive cases with every last level held by reference (``tree.TIERED_FROM`` = 0),
-#: and half of the cases with two levels or more again with that level searched in parts
-TIERED_CASES = [(c, False) for c in CASES] + [(c, True) for c in [c for c in CASES if c[1] >= 2][::2]]
+#: the exhaustive cases of two levels or more (one level has no earlier samples to refer to)
+#: with every last level held by reference (``tree.TIERED_FROM`` = 0), half of them again
+#: with that level searched in parts
+TIERED_CASES = [(c, parts) for parts in (False, True) for c in [c for c in CASES if c[1] >= 2][::1 + parts]]
 
 
 @pytest.mark.parametrize("case,parts", TIERED_CASES)
@@ -316,7 +317,7 @@ def test_with_the_last_levels_held_by_reference_the_optimum_is_the_exhaustive_on
     # the parts need a known solution (the cuts against the shorter horizon); without them
     # the whole trees (N = 2) keep every frontier node, so the leaves' parents differ
     result = MpcPlanner(sc.problem, terrain, *((2,) if parts else ())).plan(obs)
-    assert any(made) == (N > 1)  # one level: no samples before it to refer to
+    assert any(made)
     assert result.objective == pytest.approx(values.max(), abs=1e-9)
     assert values[joint_row(sc, result, combos, seqs)] == pytest.approx(values.max(), abs=1e-9)
     assert sum(result.terms[:2]) - result.terms[2] == pytest.approx(result.objective, abs=1e-9)

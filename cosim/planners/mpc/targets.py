@@ -251,9 +251,6 @@ class QosTable:
         n, later, H = self.own.shape
         return n, self.prefix.shape[1] + later, H
 
-    def __len__(self) -> int:
-        return len(self.own)
-
     @property
     def tiered(self) -> bool:
         """Whether the table holds samples by reference (P > 0)."""
@@ -293,12 +290,11 @@ class QosTable:
         return QosTable(self.prefix, self.parent[rows], self.own[rows])
 
     def extended(self, later: np.ndarray) -> "QosTable":
-        """The same nodes with QoS at further samples appended (n, S', H)."""
+        """The same nodes with QoS at further samples appended (n, S', H), whole (a table by
+        reference covers every sample: nothing is appended to it)."""
         if later.shape[1] == 0:
             return self
-        if not self.tiered:
-            return QosTable.whole(np.concatenate([self.own, later], axis=1))
-        return QosTable(self.prefix, self.parent, np.concatenate([self.own, later], axis=1))
+        return QosTable.whole(np.concatenate([self.full(), later], axis=1))
 
     def weighted(self, w: np.ndarray) -> np.ndarray:
         """sum_s w_s q[l, s, h] per node (n, H), as ``np.einsum("nsh,s->nh")`` of the whole
