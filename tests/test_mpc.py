@@ -684,23 +684,28 @@ def test_the_last_level_searched_in_parts_keeps_the_optimum(K, N, sps, aggregati
     assert sum(result.terms[:2]) - result.terms[2] == pytest.approx(result.objective, abs=1e-9)
 
 
-def test_in_parts_ties_go_to_the_lexicographically_first_sequence(monkeypatch):
+@pytest.mark.parametrize("order", [(0, 1), (1, 0)])
+def test_in_parts_ties_go_to_the_lexicographically_first_sequence(monkeypatch, order):
     """No vehicles and gamma = 0, the last level in parts of one frontier node: every
     feasible sequence is worth 0, and the first one in the search's order wins across
-    the parts.  The trees are alike, so UAV 0's is the one in parts and the search order
-    is UAV 1, then UAV 0 (the one in parts last)."""
+    the parts.  The trees are alike, so UAV 0's is the one in parts; the search order
+    (``chunks.parts_order``, one for all parts) is forced to each of the two, the parts'
+    UAV first or last."""
     import cosim.planners.mpc.chunks as chunks
 
     monkeypatch.setattr(chunks, "CHUNKED_FROM", 1)
     monkeypatch.setattr(chunks, "CHILDREN_PER_CHUNK", 1)
+    used = []
+    monkeypatch.setattr(chunks, "parts_order", lambda frontiers, c, *a: used.append(c) or list(order))
     rng = np.random.default_rng(3)
     terrain = hilly(rng)
     sc = scenario(N=2, K=2, gamma=0.0)
     obs = dataclasses.replace(random_instance(rng, sc, terrain, "free"), predictions=())
     values, combos, seqs = brute_force(sc, terrain, obs)
     feasible = combos[np.isfinite(values)]
-    first = feasible[np.lexsort((feasible[:, 0], feasible[:, 1]))[0]]  # by UAV 1's sequence, then UAV 0's
+    first = feasible[np.lexsort((feasible[:, order[1]], feasible[:, order[0]]))[0]]
     result = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    assert used == [0]
     controls = control_set(sc.limits, sc.planner.levels)
     for i in range(2):
         expect = controls[seqs[first[i]]]

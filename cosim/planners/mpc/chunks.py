@@ -18,9 +18,12 @@ one level up, N - 1, times b, the size of set (8)), its leaves are never all bui
 Memory: the other trees, this UAV's frontier at N - 1 and one part, not its b times
 larger last level.
 
-Ties: the search order is the others in index order, then this UAV (last: each part
-enters the bounds of the others' groups through its own aggregates, so a part that
-cannot win is cut at the others' roots).  Its
+Ties: the search order is one for all parts (``parts_order``): as in the search without
+parts, fewest sequences surviving the root bound first, this UAV counted as its
+surviving frontier nodes times b.  (Always taking this UAV last, as an earlier version did,
+made one K = 3 instance 150x slower than the search without parts: with two other trees
+above it, the pairs of their leaves were bounded with the part free, which ignores (3),
+and almost every pair was expanded.)  Its
 leaves are compared by the key node * b + last input (``node``: the index of the
 leaf's parent at level N - 1, which numbers those nodes lexicographically), which
 orders them as the whole tree's lexicographic numbering does; the best solution so
@@ -74,7 +77,7 @@ def search_in_parts(builders: list[TreeBuilder], frontiers: JointSearch, c: int,
     trees = {i: builders[i].tree() for i in others}
     best_value = value
     best_key = _key(bc, paths[c], b)
-    best_others = [trees[i].leaf_of(paths[i]) for i in others]
+    best = {i: trees[i].leaf_of(paths[i]) for i in others}  # the best solution's leaves of the others
     best_tree: UavTree | None = None
     floor = best_value - tie_tolerance(best_value)
     bound = NodeBound(frontiers, c, floor, times).bounds(bc.optimistic(times), bc.frontier_cost(),
@@ -83,14 +86,18 @@ def search_in_parts(builders: list[TreeBuilder], frontiers: JointSearch, c: int,
     per = max(1, CHILDREN_PER_CHUNK // b)
     starts = np.arange(0, n, per)
     part_bound = np.maximum.reduceat(bound, starts) if n else np.zeros(0)
+    order = parts_order(frontiers, c, int((bound >= floor).sum()) * b, floor)
+    pos = order.index(c)  # the parts' place in the search order
     # the joint search over the parts: the others' aggregates are those the frontier search
     # holds (their frontiers are their finished trees), read through their trees with pieces
-    search = frontiers.permuted(others + [c])
-    search.trees = [trees[i] for i in others] + search.trees[-1:]
+    search = frontiers.permuted(order)
+    for k, i in enumerate(order):
+        if i != c:
+            search.trees[k] = trees[i]
     search.best, search.expanded, search.checked, search.pruned_bound, search.pruned_separation = None, 0, 0, 0, 0
     # UAV c's frontier enters no bound from here on (the parts grow against the others'
     # aggregates): its optimistic QoS is not held while the parts are searched
-    search.release(K - 1)
+    search.release(pos)
     frontiers.release(c)
     bc.forget_optimistic()
     for j in np.lexsort((starts, -part_bound)):  # best first, then the lower part
@@ -104,14 +111,15 @@ def search_in_parts(builders: list[TreeBuilder], frontiers: JointSearch, c: int,
             continue
         keys = part.leaf_nodes[-2] * b + part.leaf_controls[:, -1]
         local = _position(keys, best_key, int(bc.nodes[lo, -1]) * b, int(bc.nodes[hi - 1, -1]) * b + b)
-        search.replace_tree(K - 1, part)
-        search.best_value, search.best = best_value, (*best_others, local)
+        search.replace_tree(pos, part)
+        search.best_value, search.best = best_value, tuple(local if i == c else best[i] for i in order)
         search.run()
-        leaf = search.best[-1]
+        leaf = search.best[pos]
         if 0 <= leaf < len(keys):
-            best_value, best_key, best_others = search.best_value, int(keys[leaf]), list(search.best[:-1])
+            best_value, best_key = search.best_value, int(keys[leaf])
+            best = {i: int(search.best[k]) for k, i in enumerate(order) if i != c}
             best_tree = part.rows(np.array([leaf]))  # a copy: the part itself is not kept
-        search.release(K - 1)  # nor held while the next part grows
+        search.release(pos)  # nor held while the next part grows
         del part
     if best_tree is None:
         raise PlannerError("the known solution was cut from the last level (a bug in the node bound)")
@@ -119,10 +127,22 @@ def search_in_parts(builders: list[TreeBuilder], frontiers: JointSearch, c: int,
     out[c] = dataclasses.replace(best_tree, expanded=bc.expanded, pruned_altitude=bc.pruned_altitude,
                                  pruned_terrain=bc.pruned_terrain, pruned_bound=bc.pruned_bound)
     leaves = [0] * K
-    for i, leaf in zip(others, best_others):
+    for i, leaf in best.items():
         leaves[i] = int(leaf)
     search.best_value = best_value
     return out, tuple(leaves), search
+
+
+def parts_order(frontiers: JointSearch, c: int, c_count: int, floor: float) -> list[int]:
+    """The UAVs' order in the search over the parts, the same for every part (ties are
+    decided in it): as ``JointSearch.search_order``, fewest sequences that survive the
+    root bound (every other UAV free) against ``floor`` first, ties by UAV index; UAV c's
+    count is ``c_count`` (its surviving frontier nodes times b: its leaves are not built)."""
+    K = len(frontiers.trees)
+    free = [None] * K
+    counts = [c_count if i == c else int((frontiers.values(free, i, np.arange(len(t.leaf_effort))) >= floor).sum())
+              for i, t in enumerate(frontiers.trees)]
+    return sorted(range(K), key=lambda i: (counts[i], i))
 
 
 def _skipped(part_bound: np.ndarray, floor: float, starts: np.ndarray, per: int, n: int) -> int:

@@ -53,7 +53,7 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    lexicographically by their inputs' indices in set (8) (``uav.control_set``) and the
    tuple taken in the search's UAV order (``JointSearch.search_order``, which depends
    on the instance: same scenario and seed, same choice; with the last level in parts,
-   the other UAVs in index order and that UAV last).
+   one order for all the parts, ``chunks.parts_order``).
 """
 
 
