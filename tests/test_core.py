@@ -187,6 +187,42 @@ def test_compiled_standing_qos_equals_the_plain_one(seed):
     assert np.array_equal(fast > -sc.objective.c, plain > -sc.objective.c)  # seen alike
 
 
+@settings(max_examples=20, deadline=None)
+@given(seed=st.integers(0, 10**6), large=st.booleans(), rounds=st.integers(1, 3))
+def test_a_frontiers_optimistic_qos_is_its_qos_then_the_reachable_bound_across_cuts(seed, large, rounds):
+    """A frontier's optimistic QoS (``TreeBuilder.optimistic``), by reference through the
+    frontier's own table when large (``TIERED_FROM`` lowered to every frontier) or whole:
+    after each cut of the frontier (``prune``, in place) it is the frontier's QoS so far
+    followed by the reachable-set bound from its end states, row for row, and a cut keeps
+    the rows it had for the nodes kept."""
+    import cosim.planners.mpc.tree as tree
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(tree, "TIERED_FROM", 0 if large else 10**12)
+        _optimistic_across_cuts(seed, large, rounds)
+
+
+def _optimistic_across_cuts(seed, large, rounds):
+    import cosim.planners.mpc.tree as tree
+
+    rng, terrain, sc, problem, obs, planner, targets = _one_uav_case(seed, N=3)
+    builder = tree.TreeBuilder(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
+    builder.expand()
+    builder.expand()
+    times = obs.sample_times
+    for _ in range(rounds):
+        opt = builder.optimistic(times)
+        assert opt.tiered == large
+        before = opt.full().copy()
+        plain = tree.optimistic_qos(builder.qos, builder.ends, times, targets, problem).full()
+        assert np.array_equal(before, plain)
+        keep = rng.uniform(size=len(builder.effort)) < 0.6
+        builder.prune(lambda k, qos, cost, ends, path, keep=keep: keep)
+        after = builder.optimistic(times)
+        assert after.tiered == large and len(builder.effort) == int(keep.sum())
+        assert np.array_equal(after.full(), before[keep])
+
+
 @settings(max_examples=30, deadline=None)
 @given(seed=st.integers(0, 10**6))
 def test_early_exit_sight_lines_decide_like_the_exact_minimum(seed):

@@ -289,7 +289,8 @@ TIERED_CASES = [(c, parts) for parts in (False, True) for c in [c for c in CASES
 
 @pytest.mark.parametrize("case,parts", TIERED_CASES)
 def test_with_the_last_levels_held_by_reference_the_optimum_is_the_exhaustive_one(case, parts, monkeypatch):
-    """Leaves holding their last piece's QoS only, the rest through their parents
+    """Leaves holding their last piece's QoS only, the rest through their parents, and
+    frontiers their optimistic QoS at the later samples through their own table
     (``targets.QosTable``; lowered from 500 k children to every tree here): the plan is the
     exhaustive optimum, also with the last level in parts, and such tables were searched."""
     import cosim.planners.mpc.chunks as chunks
@@ -309,6 +310,9 @@ def test_with_the_last_levels_held_by_reference_the_optimum_is_the_exhaustive_on
         return table
 
     monkeypatch.setattr(QosTable, "below", classmethod(spy))
+    followed = []
+    real_followed = QosTable.followed_by
+    monkeypatch.setattr(QosTable, "followed_by", lambda self, later: followed.append(1) or real_followed(self, later))
     rng = np.random.default_rng(zlib.crc32(repr((case, parts, "tiered")).encode()))
     terrain = hilly(rng)
     sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
@@ -318,6 +322,8 @@ def test_with_the_last_levels_held_by_reference_the_optimum_is_the_exhaustive_on
     # the whole trees (N = 2) keep every frontier node, so the leaves' parents differ
     result = MpcPlanner(sc.problem, terrain, *((2,) if parts else ())).plan(obs)
     assert any(made)
+    # growing against a known solution, the frontiers' optimistic QoS is held by reference too
+    assert bool(followed) == (parts or N >= DEEPEN_FROM)
     assert result.objective == pytest.approx(values.max(), abs=1e-9)
     assert values[joint_row(sc, result, combos, seqs)] == pytest.approx(values.max(), abs=1e-9)
     assert sum(result.terms[:2]) - result.terms[2] == pytest.approx(result.objective, abs=1e-9)

@@ -223,7 +223,9 @@ class QosTable:
     (m, P, H) (the nodes one level up, shared by their children), its later ones
     ``own[l]`` (n, S - P, H).  A large last level of a tree is held so
     (``tree.TIERED_FROM``): a leaf stores its last piece's samples, not its whole
-    sequence's.  With P = 0 (``whole``) ``own`` is the whole table.
+    sequence's; so is a large frontier's optimistic extension to the later samples
+    (``followed_by``: the frontier's own table is the prefix).  With P = 0 (``whole``)
+    ``own`` is the whole table.
 
     The compiled kernels take ``kernel``: (None, None, own) for a whole table, else
     (prefix, parent, own), read as ``prefix[parent[l], s]`` for s < P and
@@ -295,6 +297,16 @@ class QosTable:
         if later.shape[1] == 0:
             return self
         return QosTable.whole(np.concatenate([self.full(), later], axis=1))
+
+    def followed_by(self, later: np.ndarray) -> "QosTable":
+        """The same nodes with QoS at further samples ``later`` (n, S', H) appended, by
+        reference: this table (whole) is the prefix and each node its own parent, so that
+        its samples are not copied."""
+        if later.shape[1] == 0:
+            return self
+        if self.tiered:
+            raise ValueError("a table by reference covers every sample: nothing follows it")
+        return QosTable(self.own, np.arange(len(self.own), dtype=np.intp), later)
 
     def weighted(self, w: np.ndarray) -> np.ndarray:
         """sum_s w_s q[l, s, h] per node (n, H), as ``np.einsum("nsh,s->nh")`` of the whole

@@ -101,7 +101,8 @@ CHILDREN_PER_CHUNK = 200_000
 #: the least last level (frontier nodes x b, before cuts) whose leaves hold their own piece's
 #: QoS only (``targets.QosTable``; smaller ones hold it whole, which the kernels read
 #: faster: measured, 2026-12-17, benchmarks/planner_table.py, 6-17 % on the N = 3 lines
-#: with every last level by reference; N = 6's peak went from 2.5 to 1.9 GB)
+#: with every last level by reference; N = 6's peak went from 2.5 to 1.9 GB); a frontier
+#: of that many children holds its optimistic QoS at the later samples by reference too
 TIERED_FROM = 500_000
 
 NodeFilter = Callable[[int, np.ndarray, np.ndarray, UavState, np.ndarray], np.ndarray]
@@ -190,10 +191,14 @@ class TreeBuilder:
                                  f"nodes, {need / 1e9:.1f} GB, above planner.max_memory = {ps.max_memory:g} GB: "
                                  f"lower planner.N or the levels, or use planner.mode = \"bounded\"")
         per_chunk = max(1, CHILDREN_PER_CHUNK // b)  # bounded memory: children in chunks of parents
-        parts = [list(self._children(np.arange(lo, min(lo + per_chunk, n)), node_filter))
-                 for lo in range(0, n, per_chunk)]
-        for part in parts:
+        parts = []
+        for lo in range(0, n, per_chunk):
+            part = list(self._children(np.arange(lo, min(lo + per_chunk, n)), node_filter))
             part[1] = None  # the children's inputs: the path holds their indices
+            if n > per_chunk:  # several chunks: each held at its children's size until joined (the
+                # kernel's outputs are views of buffers sized for every child of the chunk)
+                part = [None if a is None else a.copy() for a in part]
+            parts.append(part)
         src, ends, rows, qos, effort, path, later = (_joined(parts, i) for i in (0, 2, 3, 4, 5, 6, 7))
         self.nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
         self.level_starts.append(src)
@@ -201,20 +206,36 @@ class TreeBuilder:
         self.ends4, self.qos, self.effort, self.path = ends, table, effort, path
         # the kernel's reachable-set values at the later samples (a NodeBound level): the
         # frontier's optimistic QoS without computing them again
-        self._optimistic = table.extended(later) if len(later) == len(qos) and later.shape[1] else None
+        self._optimistic = self._extension(later) if len(later) == len(qos) and later.shape[1] else None
+
+    def _large(self) -> bool:
+        """Whether the frontier's children would be at least ``TIERED_FROM``."""
+        return len(self.ends4) * len(self.controls.v) >= TIERED_FROM
 
     def _own_only(self) -> bool:
         """Whether the next level's children hold their own piece's QoS only, their parents'
         by reference (``targets.QosTable``): when it covers the last samples and would hold
         at least ``TIERED_FROM`` children."""
         last = (self.level + 1) * self.problem.planner.samples_per_step == len(self.targets.positions)
-        return last and len(self.ends4) * len(self.controls.v) >= TIERED_FROM
+        return last and self._large()
+
+    def _extension(self, later: np.ndarray) -> QosTable:
+        """The frontier's QoS followed by ``later`` (n, S - P, H): by reference for a large
+        frontier (``_large``; ``QosTable.followed_by``), else whole."""
+        if self._large() and not self.qos.tiered:
+            return self.qos.followed_by(later)
+        return self.qos.extended(later)
 
     def optimistic(self, times: np.ndarray) -> QosTable:
         """The frontier's QoS at the samples so far extended to all ``times`` by
-        ``optimistic_qos`` (n, S, H) (kept until the frontier changes)."""
+        ``optimistic_qos`` (n, S, H) (kept until the frontier changes; by reference for a
+        large frontier, ``_extension``)."""
         if self._optimistic is None:
-            self._optimistic = optimistic_qos(self.qos, self.ends, times, self.targets, self.problem)
+            if self.qos.shape[1] == len(times):
+                self._optimistic = self.qos
+            else:
+                self._optimistic = self._extension(later_qos(self.qos.shape[1], self.ends, times, self.targets,
+                                                             self.problem))
         return self._optimistic
 
     def forget_optimistic(self) -> None:
@@ -237,12 +258,16 @@ class TreeBuilder:
             keep = np.flatnonzero(node_filter(self.level - 1, self.qos.full(), cost, self.ends, self.path))
         dropped = len(self.effort) - len(keep)
         if dropped:
-            same = self._optimistic is self.qos  # after the last level: one table
+            opt = self._optimistic
+            same = opt is self.qos  # after the last level: one table
+            by_reference = opt is not None and opt.tiered and opt.prefix is self.qos.own  # ``_extension``
             self.ends4, self.effort, self.path, self.nodes = (
                 _compact(a, keep) for a in (self.ends4, self.effort, self.path, self.nodes))
             self.qos = _compact_table(self.qos, keep)
-            if self._optimistic is not None:
-                self._optimistic = self.qos if same else _compact_table(self._optimistic, keep)
+            if by_reference:  # its prefix, the frontier's table, was cut in place: row i is node i
+                self._optimistic = QosTable(self.qos.own, np.arange(len(keep), dtype=np.intp), _compact(opt.own, keep))
+            elif opt is not None:
+                self._optimistic = self.qos if same else _compact_table(opt, keep)
             self.pruned_bound += dropped
         return dropped
 
@@ -380,17 +405,21 @@ class TreeBuilder:
 def optimistic_qos(qos: QosTable, ends: UavState, times: np.ndarray, targets: Targets,
                    problem: PlanningProblem) -> QosTable:
     """Nodes' QoS at the samples so far (n, P, H), extended to all samples (n, S, H) by
-    ``reachable_qos_bound`` (compiled) from their end states (at the time of sample P)."""
-    done = qos.shape[1]
-    if done == len(times):
+    ``later_qos`` (whole)."""
+    if qos.shape[1] == len(times):
         return qos
+    return qos.extended(later_qos(qos.shape[1], ends, times, targets, problem))
+
+
+def later_qos(done: int, ends: UavState, times: np.ndarray, targets: Targets, problem: PlanningProblem) -> np.ndarray:
+    """``reachable_qos_bound`` (compiled) at the samples after the first ``done`` (n, S - done,
+    H), from nodes' end states (at the time of sample ``done``)."""
     sc = problem
     start = times[done - 1] if done else 0.0
-    later = reachable_qos(ends.x, ends.y, ends.z, ends.heading, np.ascontiguousarray(times[done:] - start),
-                          np.ascontiguousarray(targets.positions[done:]), sc.limits.v_max, sc.limits.omega_max,
-                          sc.limits.u_max, sc.constraints.z_min, sc.constraints.z_max, float(np.tan(sc.cone_angle / 2)),
-                          sc.objective.c, targets.closest)
-    return qos.extended(later)
+    return reachable_qos(ends.x, ends.y, ends.z, ends.heading, np.ascontiguousarray(times[done:] - start),
+                         np.ascontiguousarray(targets.positions[done:]), sc.limits.v_max, sc.limits.omega_max,
+                         sc.limits.u_max, sc.constraints.z_min, sc.constraints.z_max, float(np.tan(sc.cone_angle / 2)),
+                         sc.objective.c, targets.closest)
 
 
 #: rows moved at once by ``_compact``
