@@ -46,7 +46,8 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    are finished first, and it is grown and searched in parts of its frontier, best part
    first, until the parts left cannot beat the best value found (``chunks``).  A last
    level of at least ``tree.TIERED_FROM`` children holds each leaf's QoS at its last
-   piece's samples only, the earlier ones through its parent (``targets.QosTable``).
+   piece's samples only, the earlier ones through its parent (``targets.QosTable``), and a
+   frontier that large its optimistic QoS at the later samples beside its own table.
 4. *Ties* are broken deterministically: among sequences of equal value (within
    1e-12 relative, which absorbs round-off) the one whose tuple of per-UAV sequence
    indices is lexicographically smallest wins, a UAV's sequences being numbered
