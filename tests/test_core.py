@@ -197,30 +197,24 @@ def test_a_frontiers_optimistic_qos_is_its_qos_then_the_reachable_bound_across_c
     the rows it had for the nodes kept."""
     import cosim.planners.mpc.tree as tree
 
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(tree, "TIERED_FROM", 0 if large else 10**12)
-        _optimistic_across_cuts(seed, large, rounds)
-
-
-def _optimistic_across_cuts(seed, large, rounds):
-    import cosim.planners.mpc.tree as tree
-
     rng, terrain, sc, problem, obs, planner, targets = _one_uav_case(seed, N=3)
-    builder = tree.TreeBuilder(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
-    builder.expand()
-    builder.expand()
     times = obs.sample_times
-    for _ in range(rounds):
-        opt = builder.optimistic(times)
-        assert opt.tiered == large
-        before = opt.full().copy()
-        plain = tree.optimistic_qos(builder.qos, builder.ends, times, targets, problem).full()
-        assert np.array_equal(before, plain)
-        keep = rng.uniform(size=len(builder.effort)) < 0.6
-        builder.prune(lambda k, qos, cost, ends, path, keep=keep: keep)
-        after = builder.optimistic(times)
-        assert after.tiered == large and len(builder.effort) == int(keep.sum())
-        assert np.array_equal(after.full(), before[keep])
+    with pytest.MonkeyPatch.context() as mp:  # the builder reads TIERED_FROM as it grows and cuts
+        mp.setattr(tree, "TIERED_FROM", 0 if large else 10**12)
+        builder = tree.TreeBuilder(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
+        builder.expand()
+        builder.expand()
+        for _ in range(rounds):
+            opt = builder.optimistic(times)
+            assert opt.tiered == large
+            before = opt.full().copy()
+            plain = tree.optimistic_qos(builder.qos, builder.ends, times, targets, problem).full()
+            assert np.array_equal(before, plain)
+            keep = rng.uniform(size=len(builder.effort)) < 0.6
+            builder.prune(lambda k, qos, cost, ends, path, keep=keep: keep)
+            after = builder.optimistic(times)
+            assert after.tiered == large and len(builder.effort) == int(keep.sum())
+            assert np.array_equal(after.full(), before[keep])
 
 
 @settings(max_examples=30, deadline=None)
