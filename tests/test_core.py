@@ -374,3 +374,49 @@ def test_the_compiled_joint_search_equals_a_plain_search_over_every_combination(
     assert search.best_value == pytest.approx(best, abs=1e-12)
     assert search.best == first
     assert search.expanded < np.prod([len(t.leaf_effort) for t in trees])  # the groups cut something
+
+
+@pytest.mark.parametrize("K,seed", [(2, 0), (2, 5), (3, 0), (3, 7), (4, 0), (4, 8)])
+def test_the_incumbent_checks_candidates_in_blocks_as_if_one_at_a_time(K, seed):
+    """``JointSearch.incumbent`` checks (3) on blocks of ranked candidates: the same
+    solution, value and ``checked`` counter as taking the candidates one at a time (each
+    against the other UAVs until one fails), on UAVs that start close together, so that
+    (3) rejects candidates."""
+    from cosim.planners.mpc.search import JointSearch
+    from cosim.planners.mpc.targets import Targets
+    from cosim.planners.mpc.tree import build_tree
+
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    sc = scenario(N=2, K=K, gamma=0.0)
+    obs = random_instance(rng, sc, terrain, "close")
+    planner = MpcPlanner(sc.problem, terrain)
+    targets = Targets.from_observation(obs)
+    trees = [build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub) for i in range(K)]
+    start = [planner._hover_leaf(t) for t in trees]
+    search = JointSearch(trees, targets, obs.sample_weights, sc.problem, start)
+    search.incumbent()
+    # plain: the loop one candidate at a time, with its own counter
+    plain = JointSearch(trees, targets, obs.sample_weights, sc.problem, start)
+    current = list(start)
+    value = float(plain.values(current, 0, np.array([current[0]]))[0])
+    rejected = 0
+    for _ in range(4):
+        changed = False
+        for m in range(K):
+            cands = np.arange(len(trees[m].leaf_effort))
+            vals = plain.values(current, m, cands)
+            for idx in np.lexsort((cands, -vals)):
+                if vals[idx] <= value + plain.eps(value):
+                    break
+                order = [i for i in range(K) if i != m]
+                if plain.separated_from(order, [current[i] for i in order], m, np.array([idx]))[0]:
+                    current[m], value, changed = int(idx), float(vals[idx]), True
+                    break
+                rejected += 1
+        if not changed:
+            break
+    assert rejected > 0  # (3) rejected candidates, so blocks of several were checked
+    assert search.best == tuple(current)
+    assert search.best_value == value
+    assert search.checked == plain.checked

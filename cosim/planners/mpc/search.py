@@ -163,17 +163,49 @@ class JointSearch:
                 cands = np.arange(len(self.trees[m].leaf_effort))
                 vals = self.values(current, m, cands)
                 self.expanded += len(cands)
-                for idx in np.lexsort((cands, -vals)):
-                    if vals[idx] <= value + self.eps(value):
-                        break
-                    others = [current[i] for i in range(K) if i != m]
-                    order = [i for i in range(K) if i != m]
-                    if self.separated_from(order, others, m, np.array([idx]))[0]:
-                        current[m], value, changed = int(idx), float(vals[idx]), True
-                        break
+                ranked = np.lexsort((cands, -vals))
+                better = ~(vals[ranked] <= value + self.eps(value))
+                ranked = ranked[:len(ranked) if better.all() else int(np.argmin(better))]
+                order = [i for i in range(K) if i != m]
+                hit = self._first_separated(order, [current[i] for i in order], m, ranked)
+                if hit is not None:
+                    current[m], value, changed = hit, float(vals[hit]), True
             if not changed:
                 break
         self.best_value, self.best = value, tuple(current)
+
+    def _first_separated(self, uavs: list[int], leaves: list[int], m: int, ranked: np.ndarray) -> int | None:
+        """The first of the candidate leaves ``ranked`` of UAV m that keeps (3) against UAVs
+        ``uavs`` at ``leaves`` (None: none), checked in blocks of growing size with the
+        counter ``checked`` as if one candidate at a time (each one against those UAVs
+        until one fails), up to the one returned."""
+        start, size = 0, 1
+        while start < len(ranked):
+            block = ranked[start:start + size]
+            ok, checks = self._separated_counted(uavs, leaves, m, block)
+            first = int(np.argmax(ok)) if ok.any() else len(block) - 1
+            self.checked += int(checks[:first + 1].sum())
+            if ok[first]:
+                return int(block[first])
+            start, size = start + size, 4 * size
+        return None
+
+    def _separated_counted(self, uavs: list[int], leaves: list[int], m: int, cands: np.ndarray):
+        """``separated_from`` without touching the counter: the decision per candidate and
+        the number of UAVs it was checked against (up to its first failure)."""
+        ok = np.ones(len(cands), dtype=bool)
+        checks = np.zeros(len(cands), dtype=np.intp)
+        c = self.problem.constraints
+        tm = self.trees[m]
+        for i, leaf in zip(uavs, leaves):
+            alive = np.flatnonzero(ok)
+            if len(alive) == 0:
+                break
+            checks[alive] += 1
+            ok[alive] = leaves_separated(*pieces_of(tm), np.asarray(cands[alive], dtype=np.intp),
+                                         *pieces_of(self.trees[i]), leaf, tm.inputs, self.problem.planner.h,
+                                         self.n_pair, c.safe_distance)
+        return ok, checks
 
     def separated(self, fixed: list[int], m: int, cands: np.ndarray) -> np.ndarray:
         """(3) between candidates of UAV m and the fixed UAVs 0..m-1."""
@@ -182,17 +214,8 @@ class JointSearch:
     def separated_from(self, uavs: list[int], leaves: list[int], m: int, cands: np.ndarray) -> np.ndarray:
         """(3) between candidate leaves of UAV m and UAVs ``uavs`` at ``leaves``, along all N pieces
         (compiled kernel, the same decision as ``uav.separation_ok``)."""
-        ok = np.ones(len(cands), dtype=bool)
-        c = self.problem.constraints
-        tm = self.trees[m]
-        for i, leaf in zip(uavs, leaves):
-            alive = np.flatnonzero(ok)
-            if len(alive) == 0:
-                break
-            ti = self.trees[i]
-            self.checked += len(alive)
-            ok[alive] = leaves_separated(*pieces_of(tm), np.asarray(cands[alive], dtype=np.intp), *pieces_of(ti),
-                                         leaf, tm.inputs, self.problem.planner.h, self.n_pair, c.safe_distance)
+        ok, checks = self._separated_counted(uavs, leaves, m, cands)
+        self.checked += int(checks.sum())
         return ok
 
     def release(self, i: int) -> None:

@@ -382,8 +382,11 @@ class TreeBuilder:
         samples from ``first`` on: (n, S - first, H) (compiled ``grow.standing_qos``; the
         same values as ``targets.node_qos`` of the end positions at each sample)."""
         k = self._constants()
-        return standing_qos(self.ends4, first, k[6], k[7], k[8], k[9], k[10], k[12], k[15], k[16], k[17], k[18],
-                            k[11])
+        ends = self.ends4
+        slot = state_slots(ends, np.arange(len(ends)))  # nodes in the same state (climbs in another order)
+        rows = np.unique(slot, return_index=True)[1]
+        qos = standing_qos(ends[rows], first, k[6], k[7], k[8], k[9], k[10], k[12], k[15], k[16], k[17], k[18], k[11])
+        return qos if len(rows) == len(ends) else qos[slot]
 
     def inputs_table(self) -> np.ndarray:
         """The input set (8) as rows (v, omega, u) (b, 3), in the order of its indices."""
