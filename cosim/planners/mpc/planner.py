@@ -90,6 +90,7 @@ RAISE_ONE_UP_TO = 4
 #: 2026-12-17, the same plans: 1 round against 4 was 1-10 % faster on lines 2, 3 and 8, K = 4
 #: and the N = 6 states, never slower; the later rounds cut too little to pay for their bounds)
 PRUNE_ROUNDS = 1
+PRUNE_FROM = 0
 #: from this horizon on, the known solution is also sought by the bounded mode's best
 #: response over beams, and the better one is kept (measured, benchmarks/planner_table.py:
 #: at N = 6 the shorter horizon's plan extended is far below the optimum, 0.081 against
@@ -213,6 +214,8 @@ class MpcPlanner:
                 if not stale[j]:
                     continue
                 stale[j] = False
+                if len(builder.effort) < PRUNE_FROM:
+                    continue
                 # the frontier search holds this frontier's optimistic leaves and their pairwise terms
                 if builder.prune(NodeBound(frontiers, j, floor, times), frontiers.pairwise[j]):
                     frontiers.replace_tree(j, optimistic_frontier(builder, times))

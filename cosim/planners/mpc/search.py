@@ -5,6 +5,7 @@ of each tree, the incumbent, the UAV order, and the call into the compiled ``cor
 from __future__ import annotations
 
 import copy
+import functools
 import math
 
 import numpy as np
@@ -126,13 +127,13 @@ class JointSearch:
             alone = self.alone[f] + gains - self.gain_max[f] if len(self.targets.starts) else np.zeros(0)
             self._free_cache[free] = (self.q_max[f], self.b_max[f].copy(), float(0 + self.e_min[f]),
                                       np.asarray(alone, dtype=float), float(0 + self.own_max[f]))
-        if free not in self._free_cache:
-            q_free = np.max([self.q_max[i] for i in free], axis=0)
-            b_free = np.sum([self.b_max[i] for i in free], axis=0)
+        if free not in self._free_cache:  # elementwise in the order of ``free`` (np.max's and np.sum's values)
+            q_free = functools.reduce(np.maximum, [self.q_max[i] for i in free])
+            b_free = functools.reduce(np.add, [self.b_max[i] for i in free])
             e_free = float(sum(self.e_min[i] for i in free))
             if len(self.targets.starts):
                 gains = sum(self.gain_max[i] for i in free)
-                alone = np.min([self.alone[f] + gains - self.gain_max[f] for f in free], axis=0)
+                alone = functools.reduce(np.minimum, [self.alone[f] + gains - self.gain_max[f] for f in free])
             else:
                 alone = np.zeros(0)
             own_free = float(sum(self.own_max[i] for i in free))

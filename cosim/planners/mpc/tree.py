@@ -104,6 +104,7 @@ CHILDREN_PER_CHUNK = 200_000
 #: with every last level by reference; N = 6's peak went from 2.5 to 1.9 GB); a frontier
 #: of that many children holds its optimistic QoS at the later samples by reference too
 TIERED_FROM = 500_000
+STANDING_ONCE_FROM = 1000
 
 NodeFilter = Callable[[int, np.ndarray, np.ndarray, UavState, np.ndarray], np.ndarray]
 
@@ -383,6 +384,8 @@ class TreeBuilder:
         same values as ``targets.node_qos`` of the end positions at each sample)."""
         k = self._constants()
         ends = self.ends4
+        if len(ends) < STANDING_ONCE_FROM:
+            return standing_qos(ends, first, k[6], k[7], k[8], k[9], k[10], k[12], k[15], k[16], k[17], k[18], k[11])
         slot = state_slots(ends, np.arange(len(ends)))  # nodes in the same state (climbs in another order)
         rows = np.unique(slot, return_index=True)[1]
         qos = standing_qos(ends[rows], first, k[6], k[7], k[8], k[9], k[10], k[12], k[15], k[16], k[17], k[18], k[11])
