@@ -90,7 +90,18 @@ RAISE_ONE_UP_TO = 4
 #: 2026-12-17, the same plans: 1 round against 4 was 1-10 % faster on lines 2, 3 and 8, K = 4
 #: and the N = 6 states, never slower; the later rounds cut too little to pay for their bounds)
 PRUNE_ROUNDS = 1
-PRUNE_FROM = 0
+#: a frontier of fewer nodes is not cut against the others (measured, 2026-12-18, interleaved
+#: runs of benchmarks/planner_table.py's states: the first level's 18-node frontiers lost
+#: 1.7 % of their nodes for 0.1 ms a cut; K = 4 2-3 % faster, K = 2 not distinguishable)
+PRUNE_FROM = 100
+#: best-response rounds of the incumbent (``JointSearch.incumbent``) where the search starts
+#: from a known solution: the last search, raising the floor, and the best extension of the
+#: N - 1 optimum (which starts from hovering last).  The joint search is exact from any
+#: feasible incumbent, so they change the work only (measured, 2026-12-18, interleaved runs:
+#: the default 4 rounds everywhere against these, K = 4 median 5-10 % slower, line 1 2-5 %)
+FINAL_ROUNDS = 1
+RAISE_ROUNDS = 1
+EXTEND_ROUNDS = 0
 #: from this horizon on, the known solution is also sought by the bounded mode's best
 #: response over beams, and the better one is kept (measured, benchmarks/planner_table.py:
 #: at N = 6 the shorter horizon's plan extended is far below the optimum, 0.081 against
@@ -148,7 +159,7 @@ class MpcPlanner:
                 trees.append(builders.pop(0).tree())
             start = [t.leaf_of(path) for t, path in zip(trees, paths)]
         search = JointSearch(trees, targets, observation.sample_weights, sc, start)
-        search.incumbent()
+        search.incumbent(rounds=FINAL_ROUNDS if known is not None else 4)
         order = search.search_order()
         if order != sorted(order):
             search = search.permuted(order)
@@ -184,7 +195,7 @@ class MpcPlanner:
                 search = JointSearch(hovering, targets, observation.sample_weights, sc,
                                      [t.leaf_of(np.append(p[:level], [hover] * (N - level)))
                                       for t, p in zip(hovering, paths)])
-                search.incumbent()
+                search.incumbent(rounds=RAISE_ROUNDS)
                 search.run()
                 if search.best_value > value:
                     value = search.best_value
@@ -289,7 +300,7 @@ class MpcPlanner:
         hover = hover_index(self.controls)
         start = [t.leaf_of(np.append(s.leaf_controls[leaf], hover)) for t, s, leaf in zip(trees, shorter, leaves)]
         search = JointSearch(trees, targets, observation.sample_weights, sc, start)
-        search.incumbent()
+        search.incumbent(rounds=EXTEND_ROUNDS)
         search.run()
         paths = [trees[i].leaf_controls[leaf] for i, leaf in enumerate(search.best)]
         return paths, search.best_value
