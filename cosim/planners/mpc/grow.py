@@ -19,7 +19,7 @@ from numba.typed import Dict
 
 from ...model.exact_checks import position
 from ...model.los_kernel import segment_visible
-from .kernels import bound_finish, piece_clear_fast, reachable_one, terminal_one
+from .kernels import bound_finish, piece_clear_fast, reachable_row, terminal_one
 
 
 @njit(cache=True)
@@ -272,10 +272,8 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                                                tan_half)
                 if not known_r[sl, k]:  # the reachable-set bound at the later samples
                     for s in range(done, S):
-                        for j in range(H):
-                            cache_r[sl, k, s - done, j] = reachable_one(
-                                ex, ey, ez, eh, times[s] - start_t, targets[s, j, 0], targets[s, j, 1],
-                                targets[s, j, 2], v_max, omega_max, u_max, z_min, z_max, tan_half, c, closest)
+                        reachable_row(ex, ey, ez, eh, times[s] - start_t, targets[s], v_max, omega_max, u_max, z_min,
+                                      z_max, tan_half, c, closest, cache_r[sl, k, s - done])
                     known_r[sl, k] = True
                 if los and not known_q[sl, k]:
                     # first with every sight line taken as clear (a bound of the bound: no

@@ -397,11 +397,50 @@ def reachable_qos(x, y, z, heading, delays, targets, v_max, omega_max, u_max, z_
     out = np.empty((M, F, H))
     for f in range(F):
         for m in range(M):
-            for h in range(H):
-                out[m, f, h] = reachable_one(x[m], y[m], z[m], heading[m], delays[f], targets[f, h, 0],
-                                             targets[f, h, 1], targets[f, h, 2], v_max, omega_max, u_max, z_min,
-                                             z_max, tan_half, c, closest)
+            reachable_row(x[m], y[m], z[m], heading[m], delays[f], targets[f], v_max, omega_max, u_max, z_min, z_max,
+                          tan_half, c, closest, out[m, f])
     return out
+
+
+@njit(cache=True)
+def reachable_row(x, y, z, heading, d, targets, v_max, omega_max, u_max, z_min, z_max, tan_half, c, closest, out):
+    """``reachable_one`` of one state towards every target ``targets`` (H, 3) ``d`` [s]
+    later, into ``out`` (H,): the same operations, with the terms that do not depend on the
+    target (the reach, the altitude band, the directions of the turn's edges) computed once."""
+    radius = v_max * d
+    half = omega_max * d
+    wide = half >= np.pi / 2
+    z_hi = min(z_max, z + u_max * d)
+    z_lo = max(z_min, z - u_max * d)
+    edges = False  # the turn's edge directions, computed when first needed
+    ux1 = uy1 = ux2 = uy2 = 0.0
+    for h in range(targets.shape[0]):
+        tx, ty, tz = targets[h, 0], targets[h, 1], targets[h, 2]
+        dx = tx - x
+        dy = ty - y
+        rho = np.hypot(dx, dy)
+        off = abs(np.arctan2(dy, dx) - heading) % (2 * np.pi)
+        if off > np.pi:
+            off = 2 * np.pi - off
+        if wide or off <= half:
+            near = max(rho - radius, 0.0)
+        else:
+            near = np.inf
+            if not edges:
+                ux1, uy1 = np.cos(heading + 1.0 * half), np.sin(heading + 1.0 * half)
+                ux2, uy2 = np.cos(heading + -1.0 * half), np.sin(heading + -1.0 * half)
+                edges = True
+            for side in range(2):
+                ux, uy = (ux1, uy1) if side == 0 else (ux2, uy2)
+                along = min(max(dx * ux + dy * uy, 0.0), radius)
+                e = np.hypot(dx - along * ux, dy - along * uy)
+                if e < near:
+                    near = e
+        if near <= (z_hi - tz) * tan_half:
+            dmin = np.hypot(near, max(z_lo - tz, 0.0))
+            out[h] = 1.0 / max(dmin, closest, 1e-9)
+        else:
+            out[h] = -c
 
 
 @njit(cache=True)
