@@ -27,13 +27,15 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    the other UAVs through their current frontiers bounded the same way (first with
    every sight line taken as clear, so that no sight line is computed for the nodes
    that bound cuts).  After each level every frontier is cut again against the
-   others' (``TreeBuilder.prune``, ``PRUNE_ROUNDS``).  Before each of the last
-   levels the known solution is raised to the best one that hovers from there on (an
-   exact joint search over the frontiers).  (4) is checked only on the nodes the
-   bound keeps.
+   others' (``TreeBuilder.prune``, ``PRUNE_ROUNDS``; frontiers of ``PRUNE_FROM`` nodes
+   or more).  Before each of the last levels the known solution is raised to the best
+   one that hovers from there on (an exact joint search over the frontiers).  (4) is
+   checked only on the nodes the bound keeps.
 3. *Joint branch and bound* over the trees (``core.joint_search``, compiled, called
-   once per search).  UAVs are fixed one at a time, each walked from its tree's root
-   through its *groups* (the leaves sharing their first inputs) down to a leaf; a
+   once per search), from an incumbent: best responses from a feasible start
+   (``JointSearch.incumbent``; one round where the start is a known solution,
+   ``FINAL_ROUNDS``, ``RAISE_ROUNDS``, ``EXTEND_ROUNDS``).  UAVs are fixed one at a
+   time, each walked from its tree's root through its *groups* (the leaves sharing their first inputs) down to a leaf; a
    group's aggregate (elementwise maxima of QoS and pairwise terms, least cost)
    dominates its leaves.  For a partial assignment, every term of (7) is bounded
    from above by replacing the free UAVs' QoS with their elementwise maxima over
