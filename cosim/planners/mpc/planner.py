@@ -19,14 +19,15 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    (recursively) followed by the best joint last inputs (hovering last keeps
    (2)-(4)), and from N = ``BEAM_FROM`` on the better of that and the bounded mode's
    best response over beams (``beam``).  The K trees then grow one level at a time,
-   in turn, each level in one compiled kernel (``grow.grow_level``), and a new node
-   is dropped when an upper bound of every joint solution through it is below the
-   known value: its exact QoS so far, at later samples the best QoS from anywhere it
-   can reach by then (``targets.reachable_qos_bound``: a sector of radius v_max t and
-   half-angle omega_max t, altitudes within u_max t and (2)), its effort so far, and
-   the other UAVs through their current frontiers bounded the same way (first with
-   every sight line taken as clear, so that no sight line is computed for the nodes
-   that bound cuts).  After each level every frontier is cut again against the
+   in turn (smallest frontier first, ``GROW_SMALLEST_FIRST``), each level in one
+   compiled kernel (``grow.grow_level``), and a new node is dropped when an upper
+   bound of every joint solution through it is below the known value: its exact QoS
+   so far, at later samples the best QoS from anywhere it can reach by then
+   (``targets.reachable_qos_bound``: a sector of radius v_max t and half-angle
+   omega_max t, altitudes within u_max t and (2)), its effort so far, and the other
+   UAVs through their current frontiers bounded the same way (first with every sight
+   line taken as clear, so that no sight line is computed for the nodes that bound
+   cuts).  After each level every frontier is cut again against the
    others' (``TreeBuilder.prune``, ``PRUNE_ROUNDS``; frontiers of ``PRUNE_FROM`` nodes
    or more).  Before each of the last levels the known solution is raised to the best
    one that hovers from there on (an exact joint search over the frontiers).  (4) is
@@ -96,6 +97,10 @@ PRUNE_ROUNDS = 1
 #: runs of benchmarks/planner_table.py's states: the first level's 18-node frontiers lost
 #: 1.7 % of their nodes for 0.1 ms a cut; K = 4 2-3 % faster, K = 2 not distinguishable)
 PRUNE_FROM = 100
+#: each level is grown smallest frontier first, not in index order (measured, 2026-12-18,
+#: interleaved runs: K = 3 and K = 4 medians 0.93x, line 3 0.87x in sum, line 2 0.99x;
+#: largest first was 1.23x on K = 4)
+GROW_SMALLEST_FIRST = True
 #: best-response rounds of the incumbent (``JointSearch.incumbent``) where the search starts
 #: from a known solution: the last search, raising the floor, and the best extension of the
 #: N - 1 optimum (which starts from hovering last).  The joint search is exact from any
@@ -205,7 +210,11 @@ class MpcPlanner:
                     paths = [t.leaf_controls[leaf].copy() for t, leaf in zip(hovering, search.best)]
                 del hovering, search  # not held while the next level grows
             chunked = chunked_uav(builders, sc) if level == N - 1 else None
-            for i, builder in enumerate(builders):
+            # the smallest frontier grows first (ties by index): its children's cuts then tighten
+            # the bounds of the larger ones' children
+            order = sorted(range(K), key=lambda i: len(builders[i].effort)) if GROW_SMALLEST_FIRST else range(K)
+            for i in order:
+                builder = builders[i]
                 if i == chunked:
                     continue
                 builder.expand(NodeBound(frontiers, i, floor, times))
