@@ -591,12 +591,16 @@ def test_compiled_reachable_bound_equals_the_plain_one(seed):
     fast = reachable_qos(states.x, states.y, states.z, states.heading, delays, targets, lim.v_max, lim.omega_max,
                          lim.u_max, con.z_min, con.z_max, np.tan(BASE.cone_angle / 2), BASE.objective.c)
     np.testing.assert_allclose(fast, plain, rtol=1e-9, atol=1e-12)
-    # per state and delay over all targets at once: the bits of the one-target kernel
-    from cosim.planners.mpc.kernels import reachable_one
-    one = np.array([[[reachable_one(states.x[m], states.y[m], states.z[m], states.heading[m], delays[f],
-                                    *targets[f, h], lim.v_max, lim.omega_max, lim.u_max, con.z_min, con.z_max,
-                                    np.tan(BASE.cone_angle / 2), BASE.objective.c, 1e-9)
-                      for h in range(targets.shape[1])] for f in range(len(delays))] for m in range(M)])
+    # all targets of a state and delay at once (the turn's edges shared): the bits of one target at a time
+    from cosim.planners.mpc.kernels import reachable_row
+    one = np.empty_like(fast)
+    for m in range(M):
+        for f in range(len(delays)):
+            for h in range(targets.shape[1]):
+                reachable_row(states.x[m], states.y[m], states.z[m], states.heading[m], delays[f],
+                              np.ascontiguousarray(targets[f, h:h + 1]), lim.v_max, lim.omega_max, lim.u_max,
+                              con.z_min, con.z_max, np.tan(BASE.cone_angle / 2), BASE.objective.c, 1e-9,
+                              one[m, f, h:h + 1])
     assert np.array_equal(fast, one)
     assert (fast > 0).any() and (fast < 0).any()
 

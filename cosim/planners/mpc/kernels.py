@@ -4,7 +4,7 @@
 fixed; ``bound_one`` / ``bound_values``: its upper bounds with some UAVs free (what
 ``tests/references.py: search_values_reference`` computes); ``piece_separated``,
 ``piece_clear_of_terrain`` (and ``piece_clear_fast``): (3) and (4) along a piece, exact to
-``exact_checks.EXACT_TOL``; ``reachable_one``: the reachable-set bound of the QoS;
+``exact_checks.EXACT_TOL``; ``reachable_row``: the reachable-set bound of the QoS;
 ``terminal_one``: the terminal term.  ``core`` and ``grow`` build the search from them.
 """
 
@@ -404,9 +404,9 @@ def reachable_qos(x, y, z, heading, delays, targets, v_max, omega_max, u_max, z_
 
 @njit(cache=True)
 def reachable_row(x, y, z, heading, d, targets, v_max, omega_max, u_max, z_min, z_max, tan_half, c, closest, out):
-    """``reachable_one`` of one state towards every target ``targets`` (H, 3) ``d`` [s]
-    later, into ``out`` (H,): the same operations, with the terms that do not depend on the
-    target (the reach, the altitude band, the directions of the turn's edges) computed once."""
+    """``reachable_qos`` of one state towards every target ``targets`` (H, 3) ``d`` [s]
+    later, into ``out`` (H,); the terms that do not depend on the target (the reach, the
+    altitude band, the directions of the turn's edges) computed once."""
     radius = v_max * d
     half = omega_max * d
     wide = half >= np.pi / 2
@@ -441,37 +441,6 @@ def reachable_row(x, y, z, heading, d, targets, v_max, omega_max, u_max, z_min, 
             out[h] = 1.0 / max(dmin, closest, 1e-9)
         else:
             out[h] = -c
-
-
-@njit(cache=True)
-def reachable_one(x, y, z, heading, d, tx, ty, tz, v_max, omega_max, u_max, z_min, z_max, tan_half, c, closest):
-    """``reachable_qos`` of one state towards one target ``d`` [s] later."""
-    radius = v_max * d
-    half = omega_max * d
-    wide = half >= np.pi / 2
-    z_hi = min(z_max, z + u_max * d)
-    z_lo = max(z_min, z - u_max * d)
-    dx = tx - x
-    dy = ty - y
-    rho = np.hypot(dx, dy)
-    off = abs(np.arctan2(dy, dx) - heading) % (2 * np.pi)
-    if off > np.pi:
-        off = 2 * np.pi - off
-    if wide or off <= half:
-        near = max(rho - radius, 0.0)
-    else:
-        near = np.inf
-        for sign in (1.0, -1.0):
-            ux = np.cos(heading + sign * half)
-            uy = np.sin(heading + sign * half)
-            along = min(max(dx * ux + dy * uy, 0.0), radius)
-            e = np.hypot(dx - along * ux, dy - along * uy)
-            if e < near:
-                near = e
-    if near <= (z_hi - tz) * tan_half:
-        dmin = np.hypot(near, max(z_lo - tz, 0.0))
-        return 1.0 / max(dmin, closest, 1e-9)
-    return -c
 
 
 @njit(cache=True)
