@@ -104,6 +104,9 @@ CHILDREN_PER_CHUNK = 200_000
 #: with every last level by reference; N = 6's peak went from 2.5 to 1.9 GB); a frontier
 #: of that many children holds its optimistic QoS at the later samples by reference too
 TIERED_FROM = 500_000
+#: from this many frontier nodes, ``standing_qos`` is computed once per distinct end state
+#: (nodes whose climbs came in another order share it; 2026-12-18: line 3's hovering QoS
+#: 1.27 -> 0.37 s over its states; below it the numbering costs about what it saves)
 STANDING_ONCE_FROM = 1000
 
 NodeFilter = Callable[[int, np.ndarray, np.ndarray, UavState, np.ndarray], np.ndarray]
