@@ -138,11 +138,7 @@ def parts_order(frontiers: JointSearch, c: int, c_count: int, floor: float) -> l
     decided in it): as ``JointSearch.search_order``, fewest sequences that survive the
     root bound (every other UAV free) against ``floor`` first, ties by UAV index; UAV c's
     count is ``c_count`` (its surviving frontier nodes times b: its leaves are not built)."""
-    K = len(frontiers.trees)
-    free = [None] * K
-    counts = [c_count if i == c else int((frontiers.values(free, i, np.arange(len(t.leaf_effort))) >= floor).sum())
-              for i, t in enumerate(frontiers.trees)]
-    return sorted(range(K), key=lambda i: (counts[i], i))
+    return frontiers.search_order(floor, {c: c_count})
 
 
 def _skipped(part_bound: np.ndarray, floor: float, starts: np.ndarray, per: int, n: int) -> int:

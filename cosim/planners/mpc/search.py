@@ -42,7 +42,7 @@ class JointSearch:
             [list(x) for x in zip(*[self._aggregate(t) for t in trees])] if trees else [[] for _ in range(8)])
         self.best_value = -np.inf
         self.best: tuple[int, ...] | None = None
-        self._static: list[np.ndarray] | None = None
+        self._static: list[np.ndarray | None] | None = None  # ``static_bounds`` per UAV
         self._free_cache: dict[tuple[int, ...], tuple] = {}
         self._group_cache: dict[int, tuple] = {}  # ``tree_groups`` per UAV
         self.budget = problem.planner.max_expanded
@@ -240,12 +240,15 @@ class JointSearch:
         other._group_cache = {}
         return other
 
-    def static_bounds(self) -> list[np.ndarray]:
-        """Per UAV, the bound of each of its sequences with every other UAV free."""
+    def static_bounds(self, i: int) -> np.ndarray:
+        """The bound of each of UAV i's sequences with every other UAV free (kept until a tree
+        changes)."""
+        K = len(self.trees)
         if self._static is None:
-            K = len(self.trees)
-            self._static = [self.values([None] * K, i, np.arange(len(t.leaf_effort))) for i, t in enumerate(self.trees)]
-        return self._static
+            self._static = [None] * K
+        if self._static[i] is None:
+            self._static[i] = self.values([None] * K, i, np.arange(len(self.trees[i].leaf_effort)))
+        return self._static[i]
 
     def _groups(self, i: int):
         """``tree_groups`` of UAV i's tree (kept until the tree is replaced)."""
@@ -321,11 +324,16 @@ class JointSearch:
             self.best_value, self.best = float(value), tuple(int(x) for x in best)
         self.open_bound = max(self.open_bound, float(open_bound))
 
-    def search_order(self) -> list[int]:
-        """UAVs sorted by how many of their sequences survive the root bound against the
-        incumbent when they are fixed first (fewest first; ties by UAV index)."""
-        floor = self.best_value - self.eps(self.best_value)
-        counts = [int((b >= floor).sum()) for b in self.static_bounds()]
+    def search_order(self, floor: float | None = None, given: dict[int, int] | None = None) -> list[int]:
+        """UAVs sorted by how many of their sequences survive the root bound (every other UAV
+        free) against ``floor`` (default: the incumbent's value less the tie tolerance)
+        when they are fixed first: fewest first, ties by UAV index.  ``given``: the counts of
+        UAVs whose sequences are not built (their bounds are not computed)."""
+        if floor is None:
+            floor = self.best_value - self.eps(self.best_value)
+        given = given or {}
+        counts = [given[i] if i in given else int((self.static_bounds(i) >= floor).sum())
+                  for i in range(len(self.trees))]
         return sorted(range(len(self.trees)), key=lambda i: (counts[i], i))
 
     def eps(self, value: float) -> float:
