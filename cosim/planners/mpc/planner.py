@@ -15,9 +15,11 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    b + b^2 + ... + b^N nodes, not b^(NK).  Each node's QoS Lc_ijr towards every
    hypothesis r of every vehicle j is computed at the node's samples.
 2. *Cutting the trees while they grow* (from N = ``DEEPEN_FROM`` on).  A known
-   feasible solution comes first: this planner's optimum over N - 1 steps
-   (recursively) followed by the best joint last inputs (hovering last keeps
-   (2)-(4)), and from N = ``BEAM_FROM`` on the better of that and the bounded mode's
+   feasible solution comes first: this planner's solution over N - 1 steps
+   (recursively: its trees grown against its own shorter solution, and the best
+   responses over them, without the search that would prove them optimal; any
+   feasible solution serves, ``_known_solution``) followed by the best joint last
+   inputs (hovering last keeps (2)-(4)), and from N = ``BEAM_FROM`` on the better of that and the bounded mode's
    best response over beams (``beam``).  The K trees then grow one level at a time,
    in turn (smallest frontier first, ``GROW_SMALLEST_FIRST``), each level in one
    compiled kernel (``grow.grow_level``), and a new node is dropped when an upper
@@ -103,7 +105,7 @@ PRUNE_FROM = 100
 GROW_SMALLEST_FIRST = True
 #: best-response rounds of the incumbent (``JointSearch.incumbent``) where the search starts
 #: from a known solution: the last search, raising the floor, and the best extension of the
-#: N - 1 optimum (which starts from hovering last).  The joint search is exact from any
+#: N - 1 solution (which starts from hovering last).  The joint search is exact from any
 #: feasible incumbent, so they change the work only (measured, 2026-12-18, interleaved runs:
 #: the default 4 rounds everywhere against these, K = 4 median 5-10 % slower, line 1 2-5 %)
 FINAL_ROUNDS = 1
@@ -142,9 +144,11 @@ class MpcPlanner:
         trees, search, leaves, before = self._solve(observation)
         return self._result(trees, search, leaves, state, started, before)
 
-    def _solve(self, observation: Observation):
+    def _solve(self, observation: Observation, prove: bool = True):
         """OS on a feasible state: the trees, the search, each UAV's chosen leaf and the
-        counters of the work done before the last search (the shorter horizon's, the beam's)."""
+        counters of the work done before the last search (the shorter horizon's, the beam's).
+        ``prove=False``: the leaves are the incumbent's (best responses, ``JointSearch.incumbent``),
+        feasible but not searched for optimality (a known solution for a longer horizon)."""
         sc = self.problem
         state = observation.uavs
         targets = Targets.from_observation(observation, sc).with_closest(self.terrain, sc.constraints)
@@ -167,6 +171,8 @@ class MpcPlanner:
             start = [t.leaf_of(path) for t, path in zip(trees, paths)]
         search = JointSearch(trees, targets, observation.sample_weights, sc, start)
         search.incumbent(rounds=FINAL_ROUNDS if known is not None else 4)
+        if not prove:
+            return trees, search, tuple(search.best), before
         order = search.search_order()
         if order != sorted(order):
             search = search.permuted(order)
@@ -259,9 +265,14 @@ class MpcPlanner:
                        0, 0, 0, 0, builder.terminal_bound(builder.ends, builder.level, hovering=True))
 
     def _known_solution(self, observation: Observation, targets: Targets):
-        """A feasible joint solution and its value (7), to cut the trees against: the
-        optimum over N - 1 steps (this planner, recursively, from the same feasible state)
-        followed by the best last inputs (hovering last keeps (2)-(4), so one exists).
+        """A feasible joint solution and its value (7), to cut the trees against: a
+        solution over N - 1 steps (this planner, recursively, from the same feasible state:
+        its trees and the best responses over them, ``_solve(prove=False)``) followed by
+        the best last inputs (hovering last keeps (2)-(4), so one exists).  Its optimality
+        is not proved: the cuts need a feasible value only, and the search that would
+        prove it cost more than the cuts it sharpened (measured, 2026-12-18, interleaved
+        runs of benchmarks/planner_table.py's states, the same plans: K = 4 median 0.94x,
+        sum 0.85x; K = 3 0.96x; lines 1 and 3 0.97x; lines 2 and 9 not distinguishable).
         None below ``deepen_from``.  Also returns the counters of the work it took."""
         sc = self.problem
         N, sps = sc.planner.N, sc.planner.samples_per_step
@@ -275,7 +286,7 @@ class MpcPlanner:
             observation, sample_times=observation.sample_times[:S], sample_weights=observation.sample_weights[:S],
             predictions=tuple(dataclasses.replace(p, positions=p.positions[:, :S + 1])
                               for p in observation.predictions))
-        trees, search, leaves, before = self._shorter._solve(cut)
+        trees, search, leaves, before = self._shorter._solve(cut, prove=False)
         counters = add_counters(before, self._shorter._counters(trees, search))
         paths, value = self._best_extension(observation, targets, trees, leaves)
         del trees, search  # not held while this horizon's trees grow
@@ -298,7 +309,7 @@ class MpcPlanner:
 
     def _best_extension(self, observation: Observation, targets: Targets, shorter: list[UavTree],
                         leaves: tuple[int, ...]):
-        """The best joint solution that follows each UAV's leaf of the N - 1 step optimum
+        """The best joint solution that follows each UAV's leaf of the N - 1 step solution
         (``leaves`` of the ``shorter`` trees) with any last input (an exact search over those
         b^K sequences; hovering last is one of them and feasible).  Returns the per-UAV
         input paths and the value (7)."""
