@@ -61,6 +61,36 @@ def test_compiled_tree_levels_give_the_plain_plans_and_counters(K, N, sps, termi
     assert fast[0].counters.pruned_bound > 0  # the node bound cut something
 
 
+
+def _walled(size=120.0, cell=3.0, height=25.0):
+    """Flat ground with a wall 25 m tall across x = 60 m: sight lines over it are blocked."""
+    from cosim.model.terrain import Terrain
+
+    xs = np.arange(0.0, size + cell / 2, cell)
+    X, _ = np.meshgrid(xs, xs)
+    return Terrain(np.where(np.abs(X - 60.0) <= cell, height, 0.0), 0.0, 0.0, cell, cell)
+
+
+@pytest.mark.parametrize("seed", [0, 2])
+def test_compiled_tree_levels_give_the_plain_plans_where_the_terrain_hides_vehicles(seed, monkeypatch):
+    """Behind a wall the kernel's node bound, taken first with clear sight lines, is taken
+    again where a sight line was blocked (and only there): the same plans and counters as
+    the numpy tree levels, and the sight lines matter (the cone-only model plans otherwise)."""
+    rng = np.random.default_rng(seed)
+    terrain = _walled()
+    sc = scenario(N=3, K=2)
+    obs = random_instance(rng, sc, terrain, "free")
+    fast = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    blind = MpcPlanner(dataclasses.replace(sc.problem, line_of_sight=False), terrain, deepen_from=2).plan(obs)
+    _plain_trees(monkeypatch)
+    plain = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    for f in ("v", "omega", "u"):
+        assert np.array_equal(getattr(fast.sequence, f), getattr(plain.sequence, f))
+    assert fast.objective == pytest.approx(plain.objective, rel=1e-12, abs=1e-12)
+    for f in ("expanded", "pruned_altitude", "pruned_terrain", "pruned_bound", "pruned_separation"):
+        assert getattr(fast.counters, f) == getattr(plain.counters, f), f
+    assert blind.objective > fast.objective + 1e-3  # the wall hides some views the cone alone would count
+
 def _one_uav_case(seed: int, N: int):
     """A random one-UAV instance on hilly ground (free or under a ceiling), with or without
     the sight line (else the ablation: cone only): rng, terrain, scenario, problem, observation,

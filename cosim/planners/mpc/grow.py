@@ -4,8 +4,9 @@ For every frontier node and every input of set (8): the piece's end state, (2) a
 end, the QoS towards every hypothesis at the piece's samples (cone (5), line of sight
 over the DEM, 1/d or -c), its effort, and, with a floor, the node bound of
 ``search.NodeBound`` (exact QoS so far, the reachable-set bound at later samples, cost
-so far with the terminal term's lower bound, the other UAVs through their free terms);
-(4) last, on the children the bound keeps (first, without a floor).  The same
+so far with the terminal term's lower bound, the other UAVs through their free terms:
+first with every sight line taken as clear, then, unless no sight line was blocked, with
+them traced); (4) last, on the children the bound keeps (first, without a floor).  The same
 formulas in the same order as the numpy definitions (``uav.step``, ``visibility.in_cone``,
 ``Terrain.line_of_sight``, ``objective.qos``, ``kernels``), so the same children survive
 with the same values; the tests compare both.
@@ -172,6 +173,16 @@ def _child_bound(Vp, Gp, Bp, P, new, later, cost, b_none, q_free, b_free, e_free
 
 
 @njit(cache=True)
+def _same_rows(a, b, sl, k):
+    """Whether a[sl, k] and b[sl, k] (sps, H) hold the same values."""
+    for s in range(a.shape[2]):
+        for j in range(a.shape[3]):
+            if a[sl, k, s, j] != b[sl, k, s, j]:
+                return False
+    return True
+
+
+@njit(cache=True)
 def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, turn_of, ctl_effort, level, h, sps,
                targets, lifted, tan_half, c, los, los_tolerance, heights, blocks, block, x0, y0, dx, dy, max_slope,
                n_sub, terrain_margin, z_min, z_max, mode, floor, times, q_free, b_free, e_free, alone, own_free, w,
@@ -275,9 +286,11 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                         reachable_row(ex, ey, ez, eh, times[s] - start_t, targets[s], v_max, omega_max, u_max, z_min,
                                       z_max, tan_half, c, closest, cache_r[sl, k, s - done])
                     known_r[sl, k] = True
+                cleared = False  # whether ``bound`` holds this child's bound with clear sight lines
                 if los and not known_q[sl, k]:
                     # first with every sight line taken as clear (a bound of the bound: no
                     # sight line is computed for the children it cuts)
+                    cleared = True
                     if not known_c[sl, k]:
                         _piece_qos(cache_c, sl, k, x, y, z, hd, v, om, u, ex, ey, ez, h, sps, level, targets, lifted,
                                    tan_half, c, False, heights, x0, y0, dx, dy, los_tolerance)
@@ -293,8 +306,11 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                            c, los, heights, x0, y0, dx, dy, los_tolerance)
                 known_q[sl, k] = True
             if mode == 1:
-                bound = _child_bound(Vp, Gp, Bp, P, cache_q[sl, k], cache_r[sl, k], cost, b_none, q_free, b_free,
-                                     e_free, alone, own_free, w, starts, hyp_weights, worst, beta, c, V, G, Bw)
+                # the bound again with the sight lines traced, unless none of them was blocked:
+                # then its QoS are the clear ones and so is its bound, bit for bit
+                if not (cleared and _same_rows(cache_q, cache_c, sl, k)):
+                    bound = _child_bound(Vp, Gp, Bp, P, cache_q[sl, k], cache_r[sl, k], cost, b_none, q_free, b_free,
+                                         e_free, alone, own_free, w, starts, hyp_weights, worst, beta, c, V, G, Bw)
                 if not bound >= floor:
                     n_bnd += 1
                     continue
