@@ -272,7 +272,7 @@ class MpcPlanner:
         is not proved: the cuts need a feasible value only, and the search that would
         prove it cost more than the cuts it sharpened (measured, 2026-12-18, interleaved
         runs of benchmarks/planner_table.py's states, the same plans: K = 4 median 0.94x,
-        sum 0.85x; K = 3 0.96x; lines 1 and 3 0.97x; lines 2 and 9 not distinguishable).
+        sum 0.85x; K = 3 0.96x; lines 1 and 3 0.97x; lines 2 and 9 and N = 6 not distinguishable).
         None below ``deepen_from``.  Also returns the counters of the work it took."""
         sc = self.problem
         N, sps = sc.planner.N, sc.planner.samples_per_step
