@@ -125,6 +125,21 @@ def measure(label, scenario, terrain, observations, paper=None, profile=False) -
     return row
 
 
+def line_scenario(base, line: int):
+    """The scenario of Table I line ``line`` (its levels and horizon on ``base``)."""
+    lu, lv, lw, N, _ = TABLE_I[line]
+    return dataclasses.replace(base, planner=dataclasses.replace(base.planner, N=N,
+                                                                 levels=QuantisationLevels(lv=lv, lw=lw, lu=lu)))
+
+
+def extra_scenario(base, label: str):
+    """The scenario of an ``EXTRA`` line: K UAVs (the added ones 30 m apart), its levels and horizon."""
+    K, lu, lv, lw, N = EXTRA[label]
+    initial = base.initial + tuple(InitialUav(121.0 + 30.0 * k, 121.0, 20.0, 0.0) for k in range(K - 2))
+    return dataclasses.replace(base, initial=initial[:K], planner=dataclasses.replace(
+        base.planner, N=N, levels=QuantisationLevels(lv=lv, lw=lw, lu=lu)))
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=10, help="MPC steps per line")
@@ -145,15 +160,11 @@ def main() -> None:
           "| nodes expanded | pruned | peak RSS [MB] |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for line in [int(x) for x in args.lines.split(",") if x]:
-        lu, lv, lw, N, paper = TABLE_I[line]
-        sc = dataclasses.replace(base, planner=dataclasses.replace(base.planner, N=N,
-                                                                   levels=QuantisationLevels(lv=lv, lw=lw, lu=lu)))
-        print(measure(str(line), sc, terrain, observations, paper, args.profile), flush=True)
+        print(measure(str(line), line_scenario(base, line), terrain, observations, TABLE_I[line][4], args.profile),
+              flush=True)
     if args.extra:
-        for label, (K, lu, lv, lw, N) in EXTRA.items():
-            initial = base.initial + tuple(InitialUav(121.0 + 30.0 * k, 121.0, 20.0, 0.0) for k in range(K - 2))
-            sc = dataclasses.replace(base, initial=initial[:K], planner=dataclasses.replace(
-                base.planner, N=N, levels=QuantisationLevels(lv=lv, lw=lw, lu=lu)))
+        for label in EXTRA:
+            sc = extra_scenario(base, label)
             try:
                 print(measure(label, sc, terrain, instances(sc, terrain, args.steps), None, args.profile), flush=True)
             except SearchTooLarge as exc:  # the planner's memory bound, not the OS's kill

@@ -35,11 +35,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from planner_table import EXTRA, ROOT, TABLE_I, instances, with_samples  # noqa: E402
+from planner_table import EXTRA, ROOT, TABLE_I, extra_scenario, instances, line_scenario, with_samples  # noqa: E402
 
 from cosim.app.run import prepare  # noqa: E402
-from cosim.config.scenario import InitialUav  # noqa: E402
-from cosim.model.uav import QuantisationLevels  # noqa: E402
 from cosim.planners.mpc import MpcPlanner  # noqa: E402
 
 
@@ -103,16 +101,11 @@ def main() -> None:
           "| median per-state ratio |")
     print("|---|---|---|---|---|---|")
     for line in [int(x) for x in args.lines.split(",") if x]:
-        lu, lv, lw, N, _ = TABLE_I[line]
-        sc = dataclasses.replace(base, planner=dataclasses.replace(base.planner, N=N,
-                                                                   levels=QuantisationLevels(lv=lv, lw=lw, lu=lu)))
-        print(compare(str(line), sc, terrain, observations, other, args.reps), flush=True)
+        print(compare(str(line), line_scenario(base, line), terrain, observations, other, args.reps), flush=True)
     if args.extra:
-        for label, (K, lu, lv, lw, N) in EXTRA.items():
-            initial = base.initial + tuple(InitialUav(121.0 + 30.0 * k, 121.0, 20.0, 0.0) for k in range(K - 2))
-            sc = dataclasses.replace(base, initial=initial[:K], planner=dataclasses.replace(
-                base.planner, N=N, levels=QuantisationLevels(lv=lv, lw=lw, lu=lu)))
-            reps = 1 if N >= 6 else args.reps
+        for label in EXTRA:
+            sc = extra_scenario(base, label)
+            reps = 1 if sc.planner.N >= 6 else args.reps
             print(compare(label, sc, terrain, instances(sc, terrain, args.steps), other, reps), flush=True)
 
 
