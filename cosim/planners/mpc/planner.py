@@ -19,8 +19,8 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    (recursively: its trees grown against its own shorter solution, and the best
    responses over them, without the search that would prove them optimal; any
    feasible solution serves, ``_known_solution``) followed by the best joint last
-   inputs (hovering last keeps (2)-(4)), and from N = ``BEAM_FROM`` on the better of that and the bounded mode's
-   best response over beams (``beam``).  The K trees then grow one level at a time,
+   inputs (hovering last keeps (2)-(4)), and from N = ``BEAM_FROM`` on the better of
+   that and the bounded mode's best response over beams (``beam``).  The K trees then grow one level at a time,
    in turn (smallest frontier first, ``GROW_SMALLEST_FIRST``), each level in one
    compiled kernel (``grow.grow_level``), and a new node is dropped when an upper
    bound of every joint solution through it is below the known value: its exact QoS
@@ -148,7 +148,8 @@ class MpcPlanner:
         """OS on a feasible state: the trees, the search, each UAV's chosen leaf and the
         counters of the work done before the last search (the shorter horizon's, the beam's).
         ``prove=False``: the leaves are the incumbent's (best responses, ``JointSearch.incumbent``),
-        feasible but not searched for optimality (a known solution for a longer horizon)."""
+        feasible but not searched for optimality (a known solution for a longer horizon);
+        a last level searched in parts (``chunks``) is searched all the same."""
         sc = self.problem
         state = observation.uavs
         targets = Targets.from_observation(observation, sc).with_closest(self.terrain, sc.constraints)
