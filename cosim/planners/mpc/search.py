@@ -153,7 +153,7 @@ class JointSearch:
         Each UAV in turn takes its best sequence given the others' (feasible for (3)
         against them); repeated until nothing changes, at most ``rounds`` times (0: the
         start itself).  ``start`` is feasible (hovering for all, or a shorter horizon's
-        optimum followed by hovering), so this always yields a solution.
+        solution followed by hovering), so this always yields a solution.
         """
         K = len(self.trees)
         current = [self.start[i] for i in range(K)]
