@@ -55,7 +55,7 @@ def segment_min_clearance(heights, x0, y0, dx, dy, ax, ay, az, bx, by, bz):
     return best
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _piece_min(h00, h01, h10, h11, px, py, qx, qy, az, dz, t0, t1):
     """The least clearance of the segment over one cell between parameters t0 and t1: the
     clearance is a quadratic in t there (corner heights h00 .. h11, the segment's start
@@ -104,7 +104,7 @@ def block_max(heights, block):
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def highest_under(blocks, block, x0, y0, dx, dy, nx, ny, xa, ya, xb, yb):
     """An upper bound [m] of the surface over the box [xa, xb] x [ya, yb] [m] (inside the grid)
     from ``block_max``."""
@@ -120,7 +120,7 @@ def highest_under(blocks, block, x0, y0, dx, dy, nx, ny, xa, ya, xb, yb):
     return top
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def segment_visible(heights, x0, y0, dx, dy, ax, ay, az, bx, by, bz, tolerance):
     """``segment_min_clearance(...) >= -tolerance`` without its buffer and sort, stopping
     at the first occluded piece: the grid-line crossings of x and of y are merged in
@@ -166,7 +166,7 @@ def segment_visible(heights, x0, y0, dx, dy, ax, ay, az, bx, by, bz, tolerance):
         t0 = t1
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _next_cut(ga, gb, q, count, k):
     """The k-th (or the next after it) grid-line crossing of one axis strictly inside (0, 1),
     as ``segment_min_clearance`` computes it, and its k; (2.0, k) when there is none."""

@@ -35,7 +35,7 @@ from .kernels import bound_one, exact_one, leaf_separated
 from .targets import QosTable
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _eps(value):
     """``search.tie_tolerance`` of one float (0 when it is not finite)."""
     if np.isfinite(value):
@@ -43,7 +43,7 @@ def _eps(value):
     return 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _smaller(chosen, m, first, best):
     """Whether (chosen[:m], first) < best[:m + 1] lexicographically."""
     for i in range(m):
@@ -52,7 +52,7 @@ def _smaller(chosen, m, first, best):
     return first < best[m]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def beats(bound, best_value, chosen, m, first, best, have_best):
     """Whether a branch with this bound (UAVs 0..m-1 at ``chosen``, UAV m at a node whose
     first leaf is ``first``) may hold a better solution, or an equal one that wins the

@@ -20,10 +20,10 @@ from numba.typed import Dict
 
 from ...model.exact_checks import position
 from ...model.los_kernel import segment_visible
-from .kernels import bound_finish, piece_clear_fast, reachable_row, terminal_one
+from .kernels import bound_finish, piece_clear_fast, reachable_finish, reachable_near, terminal_one
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def node_qos_one(ox, oy, oz, tx, ty, tz, lx, ly, lz, tan_half, c, los, heights, x0, y0, dx, dy, tolerance):
     """Lc of an observer towards one target (lifted end point l for the sight line)."""
     horizontal = np.hypot(ox - tx, oy - ty)
@@ -93,7 +93,7 @@ def state_slots(ends, parents):
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _clear_once(clear, sl, k, start, control, h, n_sub, heights, blocks, block, x0, y0, dx, dy, max_slope,
                 terrain_margin):
     """(4) along the piece of input k from parent slot sl, decided once per slot and input
@@ -122,6 +122,89 @@ def _piece_qos(out, sl, k, x, y, z, hd, v, om, u, ex, ey, ez, h, sps, level, tar
 
 
 @njit(cache=True)
+def _motions(controls):
+    """Each input's number among the distinct (v, omega) pairs of set (8) (b,) and their count:
+    inputs that differ in u only share their horizontal path."""
+    b = controls.shape[0]
+    out = np.empty(b, dtype=np.intp)
+    n = 0
+    for k in range(b):
+        out[k] = -1
+        for q in range(k):
+            if controls[q, 0] == controls[k, 0] and controls[q, 1] == controls[k, 1]:
+                out[k] = out[q]
+                break
+        if out[k] < 0:
+            out[k] = n
+            n += 1
+    return out, n
+
+
+@njit(cache=True, inline="always")
+def _motion_terms(mi, x, y, hd, v, om, ex, ey, h, sps, level, targets, mpx, mpy, mhyp, mhsq):
+    """The horizontal part of a piece's samples, shared by the inputs of motion ``mi``:
+    positions mpx, mpy [mi, s] (``exact_checks.position``'s, the end last), and towards
+    every target the horizontal distance (hypot) and its square's two terms summed."""
+    H = targets.shape[1]
+    for s in range(sps):
+        if s < sps - 1:
+            px, py, _ = position(x, y, 0.0, hd, v, om, 0.0, h * (s + 1) / sps)
+        else:
+            px, py = ex, ey
+        mpx[mi, s] = px
+        mpy[mi, s] = py
+        g = level * sps + s
+        for j in range(H):
+            ddx = px - targets[g, j, 0]
+            ddy = py - targets[g, j, 1]
+            mhyp[mi, s, j] = np.hypot(ddx, ddy)
+            mhsq[mi, s, j] = ddx * ddx + ddy * ddy
+
+
+@njit(cache=True, inline="always")
+def _piece_qos_m(out, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, tan_half, c, los, heights, x0, y0, dx,
+                 dy, tolerance, mpx, mpy, mhyp, mhsq):
+    """``_piece_qos`` from the motion's horizontal terms (``_motion_terms``): the same
+    formulas, so the same bits."""
+    H = targets.shape[1]
+    for s in range(sps):
+        pz = z + u * (h * (s + 1) / sps) if s < sps - 1 else ez
+        px, py = mpx[mi, s], mpy[mi, s]
+        g = level * sps + s
+        for j in range(H):
+            tz = targets[g, j, 2]
+            if not mhyp[mi, s, j] <= (pz - tz) * tan_half:
+                out[sl, k, s, j] = -c
+                continue
+            if los and not segment_visible(heights, x0, y0, dx, dy, px, py, pz, lifted[g, j, 0], lifted[g, j, 1],
+                                           lifted[g, j, 2], tolerance):
+                out[sl, k, s, j] = -c
+                continue
+            d = np.sqrt(mhsq[mi, s, j] + (pz - tz) * (pz - tz))
+            out[sl, k, s, j] = 1.0 / max(d, 1e-9)
+
+
+@njit(cache=True, inline="always")
+def _traced_from_clear(out, clear_q, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, c, heights, x0, y0, dx,
+                       dy, tolerance, mpx, mpy):
+    """The traced QoS from the clear ones (``_piece_qos_m`` with and without sight lines):
+    -c where the clear one is (outside the cone), -c where the sight line is blocked, the
+    clear value elsewhere."""
+    H = targets.shape[1]
+    for s in range(sps):
+        pz = z + u * (h * (s + 1) / sps) if s < sps - 1 else ez
+        px, py = mpx[mi, s], mpy[mi, s]
+        g = level * sps + s
+        for j in range(H):
+            q = clear_q[sl, k, s, j]
+            if q == -c or not segment_visible(heights, x0, y0, dx, dy, px, py, pz, lifted[g, j, 0], lifted[g, j, 1],
+                                              lifted[g, j, 2], tolerance):
+                out[sl, k, s, j] = -c
+            else:
+                out[sl, k, s, j] = q
+
+
+@njit(cache=True, inline="always")
 def _accumulate(own, free, ws, c, acc, gain, bsum):
     """One sample's terms of ``kernels.bound_one``'s sums (QoS ``own``, the free UAVs' ``free``,
     sample weight ``ws``), added to acc, gain and bsum in that function's order."""
@@ -132,7 +215,7 @@ def _accumulate(own, free, ws, c, acc, gain, bsum):
     return acc, gain, bsum + own * ws
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _parent_sums(qos, r, q_free, w, c, Vp, Gp, Bp):
     """The sums of ``kernels.bound_one`` over a parent's P samples so far (they open every
     child's sums, in the same order): Vp, Gp, Bp (H,)."""
@@ -148,7 +231,7 @@ def _parent_sums(qos, r, q_free, w, c, Vp, Gp, Bp):
         Bp[h] = bsum
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _child_bound(Vp, Gp, Bp, P, new, later, cost, b_none, q_free, b_free, e_free, alone, own_free, w, starts,
                  hyp_weights, worst, beta, c, V, G, B):
     """``search.NodeBound`` of one child: its parent's sums over the P samples so far
@@ -172,7 +255,7 @@ def _child_bound(Vp, Gp, Bp, P, new, later, cost, b_none, q_free, b_free, e_free
                         1.0)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _same_rows(a, b, sl, k):
     """Whether a[sl, k] and b[sl, k] (sps, H) hold the same values."""
     for s in range(a.shape[2]):
@@ -241,6 +324,14 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
     known_r = np.zeros((U if mode == 1 else 0, b), dtype=np.bool_)
     cache_r = np.empty((U if mode == 1 else 0, b, S - done, H))
     clear = np.full((U, b), -1, dtype=np.int8)  # (4): -1 not checked yet, 0 broken, 1 kept
+    motion_of, n_mot = _motions(controls)
+    mpx = np.empty((n_mot, sps))
+    mpy = np.empty((n_mot, sps))
+    mhyp = np.empty((n_mot, sps, H))
+    mhsq = np.empty((n_mot, sps, H))
+    mdone = np.zeros(n_mot, dtype=np.bool_)
+    mnear = np.empty((n_mot if mode == 1 else 0, S - done, H))
+    rdone = np.zeros(n_mot, dtype=np.bool_)
     n_alt = 0
     n_ter = 0
     n_bnd = 0
@@ -256,6 +347,8 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
         for i in range(turn_rates.shape[0]):
             turned = hd + turn_rates[i] * h
             sin1[i], cos1[i] = np.sin(turned), np.cos(turned)
+        mdone[:] = False
+        rdone[:] = False
         for k in range(b):
             v, om, u = controls[k, 0], controls[k, 1], controls[k, 2]
             ez = z + u * h
@@ -282,9 +375,15 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                     cost = cost + terminal_one(ex, ey, ez, tau, targets[S - 1], terminal, v_max, u_max, z_max,
                                                tan_half)
                 if not known_r[sl, k]:  # the reachable-set bound at the later samples
+                    mi = motion_of[k]
+                    if not rdone[mi]:
+                        for s in range(done, S):
+                            reachable_near(ex, ey, eh, times[s] - start_t, targets[s], v_max, omega_max,
+                                           mnear[mi, s - done])
+                        rdone[mi] = True
                     for s in range(done, S):
-                        reachable_row(ex, ey, ez, eh, times[s] - start_t, targets[s], v_max, omega_max, u_max, z_min,
-                                      z_max, tan_half, c, closest, cache_r[sl, k, s - done])
+                        reachable_finish(mnear[mi, s - done], ez, times[s] - start_t, targets[s], u_max, z_min, z_max,
+                                      tan_half, c, closest, cache_r[sl, k, s - done])
                     known_r[sl, k] = True
                 cleared = False  # whether ``bound`` holds this child's bound with clear sight lines
                 if los and not known_q[sl, k]:
@@ -292,8 +391,12 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                     # sight line is computed for the children it cuts)
                     cleared = True
                     if not known_c[sl, k]:
-                        _piece_qos(cache_c, sl, k, x, y, z, hd, v, om, u, ex, ey, ez, h, sps, level, targets, lifted,
-                                   tan_half, c, False, heights, x0, y0, dx, dy, los_tolerance)
+                        mi = motion_of[k]
+                        if not mdone[mi]:
+                            _motion_terms(mi, x, y, hd, v, om, ex, ey, h, sps, level, targets, mpx, mpy, mhyp, mhsq)
+                            mdone[mi] = True
+                        _piece_qos_m(cache_c, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, tan_half, c, False,
+                                     heights, x0, y0, dx, dy, los_tolerance, mpx, mpy, mhyp, mhsq)
                         known_c[sl, k] = True
                     bound = _child_bound(Vp, Gp, Bp, P, cache_c[sl, k], cache_r[sl, k], cost, b_none, q_free,
                                          b_free, e_free, alone, own_free, w, starts, hyp_weights, worst, beta, c, V,
@@ -302,8 +405,16 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                         n_bnd += 1
                         continue
             if not known_q[sl, k]:  # QoS at this piece's samples
-                _piece_qos(cache_q, sl, k, x, y, z, hd, v, om, u, ex, ey, ez, h, sps, level, targets, lifted, tan_half,
-                           c, los, heights, x0, y0, dx, dy, los_tolerance)
+                mi = motion_of[k]
+                if not mdone[mi]:
+                    _motion_terms(mi, x, y, hd, v, om, ex, ey, h, sps, level, targets, mpx, mpy, mhyp, mhsq)
+                    mdone[mi] = True
+                if los and known_c.shape[0] and known_c[sl, k]:
+                    _traced_from_clear(cache_q, cache_c, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, c,
+                                       heights, x0, y0, dx, dy, los_tolerance, mpx, mpy)
+                else:
+                    _piece_qos_m(cache_q, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, tan_half, c, los,
+                                 heights, x0, y0, dx, dy, los_tolerance, mpx, mpy, mhyp, mhsq)
                 known_q[sl, k] = True
             if mode == 1:
                 # the bound again with the sight lines traced, unless none of them was blocked:

@@ -115,7 +115,7 @@ def pieces_separated(starts, controls, other_start, other_control, dt, n, safe_d
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def piece_separated(start, control, other_start, other_control, dt, n, safe_distance):
     """``pieces_separated`` of one piece (start (4,), control (3,))."""
     xb, yb, zb, hb = other_start[0], other_start[1], other_start[2], other_start[3]
@@ -140,7 +140,7 @@ def piece_separated(start, control, other_start, other_control, dt, n, safe_dist
     return True
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def leaf_separated(pieces, offset, nodes, path, leaf, o_pieces, o_offset, o_nodes, o_path, other, table, dt, n,
                    safe_distance):
     """(3) along all N pieces of one leaf against one leaf (``other``) of another UAV.  Each
@@ -324,7 +324,7 @@ def weighted_sums(qp, par, q, w):
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def bound_finish(V, G, b_fix, b_row, e_fix, e, b_free, e_free, alone, own_free, starts, hyp_weights, worst, beta,
                  gamma):
     """``bound_one`` from its sums over the samples: V (H,) the QoS integrals with the free
@@ -402,22 +402,29 @@ def reachable_qos(x, y, z, heading, delays, targets, v_max, omega_max, u_max, z_
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def reachable_row(x, y, z, heading, d, targets, v_max, omega_max, u_max, z_min, z_max, tan_half, c, closest, out):
     """``reachable_qos`` of one state towards every target ``targets`` (H, 3) ``d`` [s]
-    later, into ``out`` (H,); the terms that do not depend on the target (the reach, the
-    altitude band, the directions of the turn's edges) computed once."""
+    later, into ``out`` (H,): its horizontal part (``reachable_near``), then the altitude's
+    (``reachable_finish``)."""
+    reachable_near(x, y, heading, d, targets, v_max, omega_max, out)
+    reachable_finish(out, z, d, targets, u_max, z_min, z_max, tan_half, c, closest, out)
+
+
+@njit(cache=True, inline="always")
+def reachable_near(x, y, heading, d, targets, v_max, omega_max, out):
+    """The least horizontal distance [m] to every target (H, 3) from the sector a UAV at
+    (x, y, heading) can reach in d [s] (radius v_max d, half-angle omega_max d), into out
+    (H,); the turn's edge directions computed once, when first needed.  It depends on the
+    horizontal state only, so inputs that differ in u share it (``grow_level``)."""
     radius = v_max * d
     half = omega_max * d
     wide = half >= np.pi / 2
-    z_hi = min(z_max, z + u_max * d)
-    z_lo = max(z_min, z - u_max * d)
-    edges = False  # the turn's edge directions, computed when first needed
+    edges = False
     ux1 = uy1 = ux2 = uy2 = 0.0
     for h in range(targets.shape[0]):
-        tx, ty, tz = targets[h, 0], targets[h, 1], targets[h, 2]
-        dx = tx - x
-        dy = ty - y
+        dx = targets[h, 0] - x
+        dy = targets[h, 1] - y
         rho = np.hypot(dx, dy)
         off = abs(np.arctan2(dy, dx) - heading) % (2 * np.pi)
         if off > np.pi:
@@ -436,8 +443,21 @@ def reachable_row(x, y, z, heading, d, targets, v_max, omega_max, u_max, z_min, 
                 e = np.hypot(dx - along * ux, dy - along * uy)
                 if e < near:
                     near = e
-        if near <= (z_hi - tz) * tan_half:
-            dmin = np.hypot(near, max(z_lo - tz, 0.0))
+        out[h] = near
+
+
+@njit(cache=True, inline="always")
+def reachable_finish(near, z, d, targets, u_max, z_min, z_max, tan_half, c, closest, out):
+    """The reachable-set bound of the QoS from its horizontal part ``near`` (H,) [m] at
+    altitude z [m] (the altitudes within u_max d and (2)), into out (H,) (may be ``near``):
+    1/(the least 3D distance) where the target can be in the cone, -c elsewhere."""
+    z_hi = min(z_max, z + u_max * d)
+    z_lo = max(z_min, z - u_max * d)
+    for h in range(targets.shape[0]):
+        tz = targets[h, 2]
+        n = near[h]
+        if n <= (z_hi - tz) * tan_half:
+            dmin = np.hypot(n, max(z_lo - tz, 0.0))
             out[h] = 1.0 / max(dmin, closest, 1e-9)
         else:
             out[h] = -c
@@ -457,7 +477,7 @@ def terminal_cost(x, y, z, tau, ends, w, v_max, u_max, z_max, tan_half):
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def terminal_one(x, y, z, tau, ends, w, v_max, u_max, z_max, tan_half):
     """``terminal_cost`` of one node."""
     out = 0.0
