@@ -367,21 +367,27 @@ def tree_aggregates(qp, par, q, p, cost, w, starts, hyp_weights, worst, beta, c)
     own = -np.inf
     e_min = np.inf
     big = np.finfo(np.float64).max
+    acc = np.empty(H)  # per hypothesis: sum_s w_s max(q + c, 0), the samples added in order
     for k in range(n):
         if cost[k] < e_min:
             e_min = cost[k]
-        if qp is None:  # the table's two forms (``kernels.exact_one``)
-            for s in range(S):
-                for h in range(H):
-                    if q[k, s, h] > q_max[s, h]:
-                        q_max[s, h] = q[k, s, h]
-        else:
+        # one pass over the leaf's QoS: the maxima and the gains over -c
+        acc[:] = 0.0
+        pr = 0
+        if qp is not None:
             pr = par[k]
-            for s in range(S):
-                for h in range(H):
+        for s in range(S):
+            ws = w[s]
+            for h in range(H):
+                if qp is None:  # the table's two forms (``kernels.exact_one``)
+                    x = q[k, s, h]
+                else:
                     x = qp[pr, s, h] if s < P else q[k, s - P, h]
-                    if x > q_max[s, h]:
-                        q_max[s, h] = x
+                if x > q_max[s, h]:
+                    q_max[s, h] = x
+                x = x + c
+                if x > 0.0:
+                    acc[h] += ws * x
         for h in range(H):
             if p[k, h] > b_max[h]:
                 b_max[h] = p[k, h]
@@ -407,16 +413,8 @@ def tree_aggregates(qp, par, q, p, cost, w, starts, hyp_weights, worst, beta, c)
             g = -np.inf
             top = -np.inf
             for h in range(lo, hi):
-                acc = 0.0
-                for s in range(S):
-                    if qp is None:
-                        x = q[k, s, h] + c
-                    else:
-                        x = (qp[par[k], s, h] if s < P else q[k, s - P, h]) + c
-                    if x > 0.0:
-                        acc += w[s] * x
-                if acc > g:
-                    g = acc
+                if acc[h] > g:
+                    g = acc[h]
                 if p[k, h] > top:
                     top = p[k, h]
             if g > gain[j]:
