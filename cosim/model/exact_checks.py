@@ -34,7 +34,7 @@ MAX_EVALUATIONS = 1 << 14
 VIOLATED, KEPT, UNDECIDED = 0, 1, 2
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def position(x, y, z, heading, v, w, u, t):
     """Where a UAV starting at (x, y, z, heading) with inputs (v, w, u) is after t [s]
     (the same formulas, in the same order, as ``uav.step``)."""
@@ -48,7 +48,7 @@ def position(x, y, z, heading, v, w, u, t):
     return px, py, z + u * t
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def height(heights, x0, y0, dx, dy, x, y):
     """The DEM's bilinear height (the same formula, in the same order, as
     ``Terrain.height``); NaN outside the grid."""

@@ -104,7 +104,7 @@ def block_max(heights, block):
     return out
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def highest_under(blocks, block, x0, y0, dx, dy, nx, ny, xa, ya, xb, yb):
     """An upper bound [m] of the surface over the box [xa, xb] x [ya, yb] [m] (inside the grid)
     from ``block_max``."""

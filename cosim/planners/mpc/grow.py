@@ -10,6 +10,14 @@ them traced); (4) last, on the children the bound keeps (first, without a floor)
 formulas in the same order as the numpy definitions (``uav.step``, ``visibility.in_cone``,
 ``Terrain.line_of_sight``, ``objective.qos``, ``kernels``), so the same children survive
 with the same values; the tests compare both.
+
+Two things keep the work per child small.  The inputs that differ in u only (``_motions``)
+share their piece's horizontal path, so a parent's positions, horizontal distances and
+reachable sectors are computed once per (v, omega).  And the helpers called per child
+are inlined into the kernel (``inline="always"``): numba calls a compiled function that
+takes arrays with reference counting on each of them, which cost more than the bound
+itself (measured, 2026-12-18, on captured tree levels of lines 2, 3 and 9: the kernel
+0.52-0.66x, the same outputs).
 """
 
 from __future__ import annotations
@@ -105,23 +113,6 @@ def _clear_once(clear, sl, k, start, control, h, n_sub, heights, blocks, block, 
 
 
 @njit(cache=True)
-def _piece_qos(out, sl, k, x, y, z, hd, v, om, u, ex, ey, ez, h, sps, level, targets, lifted, tan_half, c, los,
-               heights, x0, y0, dx, dy, tolerance):
-    """out[sl, k] (sps, H): the QoS at the piece's samples (its end last)."""
-    H = targets.shape[1]
-    for s in range(sps):
-        if s < sps - 1:
-            px, py, pz = position(x, y, z, hd, v, om, u, h * (s + 1) / sps)
-        else:
-            px, py, pz = ex, ey, ez
-        g = level * sps + s
-        for j in range(H):
-            out[sl, k, s, j] = node_qos_one(px, py, pz, targets[g, j, 0], targets[g, j, 1], targets[g, j, 2],
-                                            lifted[g, j, 0], lifted[g, j, 1], lifted[g, j, 2], tan_half, c, los,
-                                            heights, x0, y0, dx, dy, tolerance)
-
-
-@njit(cache=True)
 def _motions(controls):
     """Each input's number among the distinct (v, omega) pairs of set (8) (b,) and their count:
     inputs that differ in u only share their horizontal path."""
@@ -162,10 +153,11 @@ def _motion_terms(mi, x, y, hd, v, om, ex, ey, h, sps, level, targets, mpx, mpy,
 
 
 @njit(cache=True, inline="always")
-def _piece_qos_m(out, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, tan_half, c, los, heights, x0, y0, dx,
-                 dy, tolerance, mpx, mpy, mhyp, mhsq):
-    """``_piece_qos`` from the motion's horizontal terms (``_motion_terms``): the same
-    formulas, so the same bits."""
+def _piece_qos(out, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, tan_half, c, los, heights, x0, y0, dx,
+               dy, tolerance, mpx, mpy, mhyp, mhsq):
+    """out[sl, k] (sps, H): the QoS of input k's piece at its samples (its end last), from
+    its motion's horizontal terms (``_motion_terms``) and its own altitudes: the formulas
+    of ``node_qos_one`` in its order, so the same bits."""
     H = targets.shape[1]
     for s in range(sps):
         pz = z + u * (h * (s + 1) / sps) if s < sps - 1 else ez
@@ -187,7 +179,7 @@ def _piece_qos_m(out, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, tan_h
 @njit(cache=True, inline="always")
 def _traced_from_clear(out, clear_q, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, c, heights, x0, y0, dx,
                        dy, tolerance, mpx, mpy):
-    """The traced QoS from the clear ones (``_piece_qos_m`` with and without sight lines):
+    """The traced QoS from the clear ones (``_piece_qos`` with and without sight lines):
     -c where the clear one is (outside the cone), -c where the sight line is blocked, the
     clear value elsewhere."""
     H = targets.shape[1]
@@ -395,7 +387,7 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                         if not mdone[mi]:
                             _motion_terms(mi, x, y, hd, v, om, ex, ey, h, sps, level, targets, mpx, mpy, mhyp, mhsq)
                             mdone[mi] = True
-                        _piece_qos_m(cache_c, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, tan_half, c, False,
+                        _piece_qos(cache_c, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, tan_half, c, False,
                                      heights, x0, y0, dx, dy, los_tolerance, mpx, mpy, mhyp, mhsq)
                         known_c[sl, k] = True
                     bound = _child_bound(Vp, Gp, Bp, P, cache_c[sl, k], cache_r[sl, k], cost, b_none, q_free,
@@ -413,7 +405,7 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                     _traced_from_clear(cache_q, cache_c, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, c,
                                        heights, x0, y0, dx, dy, los_tolerance, mpx, mpy)
                 else:
-                    _piece_qos_m(cache_q, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, tan_half, c, los,
+                    _piece_qos(cache_q, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, tan_half, c, los,
                                  heights, x0, y0, dx, dy, los_tolerance, mpx, mpy, mhyp, mhsq)
                 known_q[sl, k] = True
             if mode == 1:
