@@ -153,35 +153,31 @@ def _motion_terms(mi, x, y, hd, v, om, ex, ey, h, sps, level, targets, mpx, mpy,
 
 
 @njit(cache=True, inline="always")
-def _piece_qos(out, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, tan_half, c, los, heights, x0, y0, dx,
-               dy, tolerance, mpx, mpy, mhyp, mhsq):
-    """out[sl, k] (sps, H): the QoS of input k's piece at its samples (its end last), from
-    its motion's horizontal terms (``_motion_terms``) and its own altitudes: the formulas
-    of ``node_qos_one`` in its order, so the same bits."""
+def _piece_qos(out, sl, k, mi, z, u, ez, h, sps, level, targets, tan_half, c, mhyp, mhsq):
+    """out[sl, k] (sps, H): the QoS of input k's piece at its samples (its end last) with
+    every sight line taken as clear, from its motion's horizontal terms (``_motion_terms``)
+    and its own altitudes: the formulas of ``node_qos_one`` in its order, so the same bits
+    (``_traced_from_clear`` then traces the sight lines)."""
     H = targets.shape[1]
     for s in range(sps):
         pz = z + u * (h * (s + 1) / sps) if s < sps - 1 else ez
-        px, py = mpx[mi, s], mpy[mi, s]
         g = level * sps + s
         for j in range(H):
             tz = targets[g, j, 2]
             if not mhyp[mi, s, j] <= (pz - tz) * tan_half:
                 out[sl, k, s, j] = -c
-                continue
-            if los and not segment_visible(heights, x0, y0, dx, dy, px, py, pz, lifted[g, j, 0], lifted[g, j, 1],
-                                           lifted[g, j, 2], tolerance):
-                out[sl, k, s, j] = -c
-                continue
-            d = np.sqrt(mhsq[mi, s, j] + (pz - tz) * (pz - tz))
-            out[sl, k, s, j] = 1.0 / max(d, 1e-9)
+            else:
+                d = np.sqrt(mhsq[mi, s, j] + (pz - tz) * (pz - tz))
+                out[sl, k, s, j] = 1.0 / max(d, 1e-9)
 
 
 @njit(cache=True, inline="always")
 def _traced_from_clear(out, clear_q, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, c, heights, x0, y0, dx,
                        dy, tolerance, mpx, mpy):
-    """The traced QoS from the clear ones (``_piece_qos`` with and without sight lines):
-    -c where the clear one is (outside the cone), -c where the sight line is blocked, the
-    clear value elsewhere."""
+    """The traced QoS from the clear ones ``clear_q`` (``_piece_qos``; may be ``out``): -c
+    where the clear one is (outside the cone), -c where the sight line is blocked, the
+    clear value elsewhere.  The kernel's one place that traces a sight line, so that it is
+    compiled into it once."""
     H = targets.shape[1]
     for s in range(sps):
         pz = z + u * (h * (s + 1) / sps) if s < sps - 1 else ez
@@ -374,8 +370,8 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                                            mnear[mi, s - done])
                         rdone[mi] = True
                     for s in range(done, S):
-                        reachable_finish(mnear[mi, s - done], ez, times[s] - start_t, targets[s], u_max, z_min, z_max,
-                                      tan_half, c, closest, cache_r[sl, k, s - done])
+                        reachable_finish(mnear[mi, s - done], ez, times[s] - start_t, targets[s], u_max, z_min,
+                                         z_max, tan_half, c, closest, cache_r[sl, k, s - done])
                     known_r[sl, k] = True
                 cleared = False  # whether ``bound`` holds this child's bound with clear sight lines
                 if los and not known_q[sl, k]:
@@ -387,8 +383,7 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                         if not mdone[mi]:
                             _motion_terms(mi, x, y, hd, v, om, ex, ey, h, sps, level, targets, mpx, mpy, mhyp, mhsq)
                             mdone[mi] = True
-                        _piece_qos(cache_c, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, tan_half, c, False,
-                                     heights, x0, y0, dx, dy, los_tolerance, mpx, mpy, mhyp, mhsq)
+                        _piece_qos(cache_c, sl, k, mi, z, u, ez, h, sps, level, targets, tan_half, c, mhyp, mhsq)
                         known_c[sl, k] = True
                     bound = _child_bound(Vp, Gp, Bp, P, cache_c[sl, k], cache_r[sl, k], cost, b_none, q_free,
                                          b_free, e_free, alone, own_free, w, starts, hyp_weights, worst, beta, c, V,
@@ -402,11 +397,13 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                     _motion_terms(mi, x, y, hd, v, om, ex, ey, h, sps, level, targets, mpx, mpy, mhyp, mhsq)
                     mdone[mi] = True
                 if los and known_c.shape[0] and known_c[sl, k]:
-                    _traced_from_clear(cache_q, cache_c, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, c,
-                                       heights, x0, y0, dx, dy, los_tolerance, mpx, mpy)
+                    clear_q = cache_c
                 else:
-                    _piece_qos(cache_q, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, tan_half, c, los,
-                                 heights, x0, y0, dx, dy, los_tolerance, mpx, mpy, mhyp, mhsq)
+                    _piece_qos(cache_q, sl, k, mi, z, u, ez, h, sps, level, targets, tan_half, c, mhyp, mhsq)
+                    clear_q = cache_q
+                if los:
+                    _traced_from_clear(cache_q, clear_q, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, c,
+                                       heights, x0, y0, dx, dy, los_tolerance, mpx, mpy)
                 known_q[sl, k] = True
             if mode == 1:
                 # the bound again with the sight lines traced, unless none of them was blocked:
