@@ -62,6 +62,31 @@ def test_compiled_tree_levels_give_the_plain_plans_and_counters(K, N, sps, termi
 
 
 
+@pytest.mark.parametrize("lv,lw,lu", [(2, 1, 2), (1, 2, 3), (3, 1, 1)])
+def test_compiled_tree_levels_give_the_plain_plans_with_finer_inputs(lv, lw, lu, monkeypatch):
+    """With several speeds, turn rates and climb rates (Table I's finer lines), the kernel
+    shares a piece's horizontal path among the inputs that differ in u only
+    (``grow._motions``): the same plans and counters as the numpy tree levels, which
+    compute every input's piece on its own."""
+    from cosim.model.uav import QuantisationLevels
+
+    rng = np.random.default_rng(zlib.crc32(repr((lv, lw, lu)).encode()))
+    terrain = hilly(rng)
+    sc = scenario(N=2, K=2, sps=2)
+    levels = QuantisationLevels(lv=lv, lw=lw, lu=lu)
+    sc = dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, levels=levels))
+    obs = random_instance(rng, sc, terrain, "free")
+    fast = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    _plain_trees(monkeypatch)
+    plain = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    for f in ("v", "omega", "u"):
+        assert np.array_equal(getattr(fast.sequence, f), getattr(plain.sequence, f))
+    assert fast.objective == pytest.approx(plain.objective, rel=1e-12, abs=1e-12)
+    for f in ("expanded", "pruned_altitude", "pruned_terrain", "pruned_bound", "pruned_separation"):
+        assert getattr(fast.counters, f) == getattr(plain.counters, f), f
+    assert fast.counters.pruned_bound > 0  # the node bound cut something
+
+
 def _walled(size=120.0, cell=3.0, height=25.0):
     """Flat ground with a wall 25 m tall across x = 60 m: sight lines over it are blocked."""
     from cosim.model.terrain import Terrain

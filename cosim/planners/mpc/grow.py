@@ -16,8 +16,8 @@ share their piece's horizontal path, so a parent's positions, horizontal distanc
 reachable sectors are computed once per (v, omega).  And the helpers called per child
 are inlined into the kernel (``inline="always"``): numba calls a compiled function that
 takes arrays with reference counting on each of them, which cost more than the bound
-itself (measured, 2026-12-18, on captured tree levels of lines 2, 3 and 9: the kernel
-0.52-0.66x, the same outputs).
+itself (measured, 2026-12-18, on captured tree levels of Table I lines 1, 2, 3 and 9:
+the kernel 0.52-0.70x with both, the same outputs; README, "Measured").
 """
 
 from __future__ import annotations
