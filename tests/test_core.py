@@ -33,6 +33,15 @@ def _plain_trees(monkeypatch):
         monkeypatch.setattr(f"{module}.TreeBuilder", builder)
 
 
+def _assert_same_plans(a, b):
+    """Two plans with the same sequences, values (to round-off) and work counters."""
+    for f in ("v", "omega", "u"):
+        assert np.array_equal(getattr(a.sequence, f), getattr(b.sequence, f))
+    assert a.objective == pytest.approx(b.objective, rel=1e-12, abs=1e-12)
+    for f in ("expanded", "pruned_altitude", "pruned_terrain", "pruned_bound", "pruned_separation"):
+        assert getattr(a.counters, f) == getattr(b.counters, f), f
+
+
 SHAPES = [(K, N, sps, terminal) for (K, N) in [(2, 3), (1, 3), (3, 2)] for sps in (1, 2) for terminal in (0.0, 1.0)]
 
 
@@ -53,13 +62,8 @@ def test_compiled_tree_levels_give_the_plain_plans_and_counters(K, N, sps, termi
     plain = [MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs),
              BoundedPlanner(bounded.problem, terrain, exact_leaves=0).plan(obs)]
     for a, b in zip(fast, plain):
-        for f in ("v", "omega", "u"):
-            assert np.array_equal(getattr(a.sequence, f), getattr(b.sequence, f))
-        assert a.objective == pytest.approx(b.objective, rel=1e-12, abs=1e-12)
-        for f in ("expanded", "pruned_altitude", "pruned_terrain", "pruned_bound", "pruned_separation"):
-            assert getattr(a.counters, f) == getattr(b.counters, f), f
+        _assert_same_plans(a, b)
     assert fast[0].counters.pruned_bound > 0  # the node bound cut something
-
 
 
 @pytest.mark.parametrize("lv,lw,lu", [(2, 1, 2), (1, 2, 3), (3, 1, 1)])
@@ -79,11 +83,7 @@ def test_compiled_tree_levels_give_the_plain_plans_with_finer_inputs(lv, lw, lu,
     fast = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
     _plain_trees(monkeypatch)
     plain = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
-    for f in ("v", "omega", "u"):
-        assert np.array_equal(getattr(fast.sequence, f), getattr(plain.sequence, f))
-    assert fast.objective == pytest.approx(plain.objective, rel=1e-12, abs=1e-12)
-    for f in ("expanded", "pruned_altitude", "pruned_terrain", "pruned_bound", "pruned_separation"):
-        assert getattr(fast.counters, f) == getattr(plain.counters, f), f
+    _assert_same_plans(fast, plain)
     assert fast.counters.pruned_bound > 0  # the node bound cut something
 
 
@@ -109,12 +109,9 @@ def test_compiled_tree_levels_give_the_plain_plans_where_the_terrain_hides_vehic
     blind = MpcPlanner(dataclasses.replace(sc.problem, line_of_sight=False), terrain, deepen_from=2).plan(obs)
     _plain_trees(monkeypatch)
     plain = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
-    for f in ("v", "omega", "u"):
-        assert np.array_equal(getattr(fast.sequence, f), getattr(plain.sequence, f))
-    assert fast.objective == pytest.approx(plain.objective, rel=1e-12, abs=1e-12)
-    for f in ("expanded", "pruned_altitude", "pruned_terrain", "pruned_bound", "pruned_separation"):
-        assert getattr(fast.counters, f) == getattr(plain.counters, f), f
+    _assert_same_plans(fast, plain)
     assert blind.objective > fast.objective + 1e-3  # the wall hides some views the cone alone would count
+
 
 def _one_uav_case(seed: int, N: int):
     """A random one-UAV instance on hilly ground (free or under a ceiling), with or without
