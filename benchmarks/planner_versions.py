@@ -7,7 +7,9 @@ REV, a git revision of this repository, is exported (``git archive``) as the pac
 cache is reused by the next run) and imported beside this checkout's ``cosim``.  Every
 state of each line is planned by both in turn, which one first alternating from state to
 state, ``--reps`` times; the best time per state is kept.  The two plans of every state
-must be equal: the script stops at the first that differs.  Prints per line the median
+must be equal (the same sequences, and objectives within the tie tolerance, 1e-12
+relative: a search that fixes the UAVs in another order sums the same terms in another
+order): the script stops at the first that differs.  Prints per line the median
 s/step of each version over the states and three ratios, this checkout / REV: of the
 medians, of the sums, and the median of the per-state ratios.
 
@@ -75,7 +77,7 @@ def compare(label: str, scenario, terrain, observations, other, reps: int) -> st
                 times[v, r, i] = time.perf_counter() - t
                 s = result.sequence
                 plans[v] = (result.objective, s.v.tobytes(), s.omega.tobytes(), s.u.tobytes())
-            if plans[0] != plans[1]:
+            if plans[0][1:] != plans[1][1:] or abs(plans[0][0] - plans[1][0]) > 1e-12 * (1.0 + abs(plans[0][0])):
                 raise SystemExit(f"line {label}, state {i}: the two versions plan differently")
     best = times.min(axis=1)
     new, old = best

@@ -669,6 +669,35 @@ def test_the_beam_seeded_cuts_keep_the_optimum(K, N, sps, aggregation, kind, mon
     assert result.objective == pytest.approx(values.max(), abs=1e-9)
 
 
+@pytest.mark.parametrize("K,N,sps,aggregation,kind", [c for c in CASES if c[0] >= 2 and c[1] >= 2])
+def test_the_floor_raised_between_the_last_levels_keeps_the_optimum(K, N, sps, aggregation, kind, monkeypatch):
+    """Before a UAV grows its last level, the known solution is raised by best responses over
+    the last levels already grown and the others' frontiers hovering last
+    (``RAISE_BETWEEN_FROM``, lowered to every instance here): the plan is still the exhaustive
+    optimum, the raise ran, and ties still go to the first sequence (gamma = 0, no vehicles)."""
+    import cosim.planners.mpc.planner as mpc_planner
+
+    monkeypatch.setattr(mpc_planner, "RAISE_BETWEEN_FROM", 0)
+    raised = []
+    real = MpcPlanner._raised
+    monkeypatch.setattr(MpcPlanner, "_raised", lambda self, trees, starts, rounds, prove, *a: raised.append(prove)
+                        or real(self, trees, starts, rounds, prove, *a))
+    rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, aggregation, kind, "between")).encode()))
+    terrain = hilly(rng)
+    sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
+    obs = random_instance(rng, sc, terrain, kind)
+    values, combos, seqs = brute_force(sc, terrain, obs)
+    result = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    assert raised.count(False) >= K - 1  # once per UAV after the first, on each horizon's last level
+    assert result.objective == pytest.approx(values.max(), abs=1e-9)
+    assert values[joint_row(sc, result, combos, seqs)] == pytest.approx(values.max(), abs=1e-9)
+    sc0 = dataclasses.replace(sc, objective=dataclasses.replace(sc.objective, gamma=0.0))
+    quiet = dataclasses.replace(obs, predictions=())
+    values, combos, _ = brute_force(sc0, terrain, quiet)
+    tie = MpcPlanner(sc0.problem, terrain, deepen_from=2).plan(quiet)
+    assert joint_row(sc0, tie, combos, seqs) == int(np.flatnonzero(np.isfinite(values))[0])
+
+
 PART_CASES = [c for c in CASES if c[1] >= 2]
 
 

@@ -32,8 +32,10 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    cuts).  After each level every frontier is cut again against the
    others' (``TreeBuilder.prune``, ``PRUNE_ROUNDS``; frontiers of ``PRUNE_FROM`` nodes
    or more).  Before each of the last levels the known solution is raised to the best
-   one that hovers from there on (an exact joint search over the frontiers).  (4) is
-   checked only on the nodes the bound keeps.
+   one that hovers from there on (an exact joint search over the frontiers), and on the
+   last level, before each UAV after the first grows, to the best responses over the last
+   levels grown so far and the other frontiers hovering last (``RAISE_BETWEEN_FROM``).
+   (4) is checked only on the nodes the bound keeps.
 3. *Joint branch and bound* over the trees (``core.joint_search``, compiled, called
    once per search), from an incumbent: best responses from a feasible start
    (``JointSearch.incumbent``; one round where the start is a known solution,
@@ -89,6 +91,8 @@ DEEPEN_FROM = 3
 #: the last RAISE_LEVELS levels, one level up to RAISE_ONE_UP_TO (measured, benchmarks/
 #: planner_table.py: before earlier levels it costs more than it saves; at N = 3, 4 the
 #: second costs more than it saves, 58 against 53 ms on line 2, at N = 5 it saves 11 %)
+#: Measured again 2026-12-18 (interleaved runs, lines 2 and 6): without the raise at N = 3, 4
+#: the medians were 1.52x and 1.21x; best responses in place of its joint search, 1.08-1.57x.
 RAISE_LEVELS = 2
 RAISE_ONE_UP_TO = 4
 #: rounds of cutting the frontiers against each other after each level at most (measured,
@@ -116,6 +120,15 @@ EXTEND_ROUNDS = 0
 #: at N = 6 the shorter horizon's plan extended is far below the optimum, 0.081 against
 #: 0.103 on a hills state, and the trees then keep millions of nodes)
 BEAM_FROM = 6
+#: on the last level, before each UAV after the first grows its last level (when that is at least
+#: RAISE_BETWEEN_FROM children), the known solution is raised to the best responses over the
+#: last levels grown so far and the others' frontiers hovering last, RAISE_BETWEEN_ROUNDS rounds
+#: (measured, 2026-12-18, interleaved runs of benchmarks/planner_table.py's states, the same
+#: plans: sums 0.78-0.98x on every Table I line, K = 3, 4 and N = 6, medians 0.93-1.03x; with no
+#: threshold the K = 4 median was 1.13x, the raise costing more than it saves on small last
+#: levels; with the joint search after the best responses, K = 4's sum 1.40x)
+RAISE_BETWEEN_ROUNDS = 1
+RAISE_BETWEEN_FROM = 5000
 
 
 class MpcPlanner:
@@ -188,8 +201,10 @@ class MpcPlanner:
         against the best known solution (``paths``, ``value``), the other UAVs entering
         through their current frontiers.  Before each of the last levels the known
         solution is improved to the best one that hovers from there on (an exact joint
-        search over the frontiers).  When one UAV's last level is to be searched in parts
-        (``chunks.chunked_uav``), the others grow their last level and that UAV does not.
+        search over the frontiers), and before each later UAV's last level to the best
+        responses over the last levels already grown (``_raised``).  When one UAV's last
+        level is to be searched in parts (``chunks.chunked_uav``), the others grow their last
+        level and that UAV does not.
         Returns the builders, the frontier search, the paths and value of the best known
         solution, and that UAV (None: every tree is finished)."""
         floor = value - tie_tolerance(value)
@@ -206,28 +221,45 @@ class MpcPlanner:
         for level in range(N):
             if level >= N - raising and level > 0:  # raise the floor: the best solution hovering
                 hovering = [self._hover_rest(b) for b in builders]
-                search = JointSearch(hovering, targets, observation.sample_weights, sc,
-                                     [t.leaf_of(np.append(p[:level], [hover] * (N - level)))
-                                      for t, p in zip(hovering, paths)])
-                search.incumbent(rounds=RAISE_ROUNDS)
-                search.run()
-                if search.best_value > value:
-                    value = search.best_value
-                    floor = value - tie_tolerance(value)
-                    paths = [t.leaf_controls[leaf].copy() for t, leaf in zip(hovering, search.best)]
-                del hovering, search  # not held while the next level grows
+                starts = [t.leaf_of(np.append(p[:level], [hover] * (N - level))) for t, p in zip(hovering, paths)]
+                paths, value = self._raised(hovering, starts, RAISE_ROUNDS, True, targets, observation, paths, value)
+                floor = value - tie_tolerance(value)
+                del hovering  # not held while the next level grows
             chunked = chunked_uav(builders, sc) if level == N - 1 else None
             # the smallest frontier grows first (ties by index): its children's cuts then tighten
             # the bounds of the larger ones' children
             order = sorted(range(K), key=lambda i: len(builders[i].effort)) if GROW_SMALLEST_FIRST else range(K)
-            for i in order:
+            for n_grown, i in enumerate(order):
                 builder = builders[i]
                 if i == chunked:
                     continue
+                if (level == N - 1 and n_grown > 0 and chunked is None
+                        and len(builder.effort) * len(self.controls.v) >= RAISE_BETWEEN_FROM):
+                    # the last levels grown so far in full, the others hovering last: best responses
+                    mixed = [b.tree() if b.level == N else self._hover_rest(b) for b in builders]
+                    starts = [t.leaf_of(p if b.level == N else np.append(p[:level], [hover] * (N - level)))
+                              for t, p, b in zip(mixed, paths, builders)]
+                    paths, value = self._raised(mixed, starts, RAISE_BETWEEN_ROUNDS, False, targets, observation,
+                                                paths, value)
+                    floor = value - tie_tolerance(value)
+                    del mixed
                 builder.expand(NodeBound(frontiers, i, floor, times))
                 frontiers.replace_tree(i, optimistic_frontier(builder, times))
                 self._prune_frontiers(builders, frontiers, floor, times, i)
         return builders, frontiers, paths, value, chunked
+
+    def _raised(self, trees: list[UavTree], starts: list[int], rounds: int, prove: bool, targets: Targets,
+                observation: Observation, paths: list, value: float):
+        """The known solution (``paths``, ``value``) raised to the best found over ``trees``
+        (N-step sequences that keep (2)-(4)) from the leaves ``starts``: ``rounds`` rounds of
+        best responses, then with ``prove`` the joint search.  Returns the paths and value kept."""
+        search = JointSearch(trees, targets, observation.sample_weights, self.problem, starts)
+        search.incumbent(rounds=rounds)
+        if prove:
+            search.run()
+        if search.best_value > value:
+            return [t.leaf_controls[leaf].copy() for t, leaf in zip(trees, search.best)], search.best_value
+        return paths, value
 
     def _prune_frontiers(self, builders: list, frontiers: JointSearch, floor: float, times: np.ndarray,
                          grown: int) -> None:
