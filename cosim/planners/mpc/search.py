@@ -164,9 +164,10 @@ class JointSearch:
                 cands = np.arange(len(self.trees[m].leaf_effort))
                 vals = self.values(current, m, cands)
                 self.expanded += len(cands)
-                ranked = np.lexsort((cands, -vals))
-                better = ~(vals[ranked] <= value + self.eps(value))
-                ranked = ranked[:len(ranked) if better.all() else int(np.argmin(better))]
+                # the candidates better than the current value, best first (ties: the lower
+                # leaf); only those are sorted (the current leaf is a candidate and is not better)
+                better = np.flatnonzero(vals > value + self.eps(value))
+                ranked = better[np.lexsort((better, -vals[better]))]
                 order = [i for i in range(K) if i != m]
                 hit = self._first_separated(order, [current[i] for i in order], m, ranked)
                 if hit is not None:
