@@ -357,10 +357,13 @@ def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation
     np.testing.assert_array_equal(table.full(), q)
     p = np.einsum("nsh,s->nh", q, w)
     np.testing.assert_array_equal(table.weighted(w), p)  # the same sums, bit for bit
-    out = [tree_aggregates(*t.kernel, p, cost, w, starts, weights, aggregation == "worst", beta, c)
-           for t in (QosTable.whole(q), table)]
-    for a, b in zip(*out):
-        np.testing.assert_array_equal(a, b)
+    # given the pairwise terms, or (H > 1) computing them in the same pass: einsum's bits
+    given = [p] + ([np.zeros((0, H))] if H > 1 else [])
+    out = [tree_aggregates(*t.kernel, pp, cost, w, starts, weights, aggregation == "worst", beta, c)
+           for t in (QosTable.whole(q), table) for pp in given]
+    for a in out[1:]:
+        for x, y in zip(out[0], a):
+            np.testing.assert_array_equal(x, y)
     # the kernels that read a table give the same bits for both forms
     cands = rng.permutation(n).astype(np.intp)
     q_fix = np.where(rng.uniform(size=(S, H)) < 0.5, -np.inf, rng.uniform(0.01, 0.2, (S, H)))
@@ -375,7 +378,8 @@ def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation
         bounds = np.unique(np.concatenate([[0, n], rng.integers(0, n, 3)])).astype(np.intp)
         for a, b in zip(aggregate_groups(*t.kernel, p, cost, bounds), aggregate_groups(None, None, q, p, cost, bounds)):
             np.testing.assert_array_equal(a, b)
-    q_max, b_max, e_min, alone, gain, own = out[1]
+    q_max, b_max, e_min, alone, gain, own, pairwise = out[-1]
+    np.testing.assert_array_equal(pairwise, p)
 
     def best(b):
         return np.maximum.reduceat(b, starts, axis=-1) if L else np.zeros(b.shape[:-1] + (0,))

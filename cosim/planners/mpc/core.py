@@ -352,14 +352,18 @@ def tree_groups(leaf_nodes: np.ndarray, q: QosTable, b: np.ndarray, e: np.ndarra
 def tree_aggregates(qp, par, q, p, cost, w, starts, hyp_weights, worst, beta, c):
     """What the bounds need of one tree's leaves (``search.JointSearch._aggregate``, its
     numpy definition, in one pass): qp, par, q (n, S, H) QoS (``targets.QosTable.kernel``),
-    p (n, H) pairwise terms, cost (n,).
+    p (n, H) pairwise terms, or (0, H): computed here, sum_s w_s q in the order of the
+    samples (``kernels.weighted_sums``: ``np.einsum("nsh,s->nh")``'s bits when H > 1);
+    cost (n,).
     Returns the elementwise maxima of q (S, H) and p (H,), the least cost, per vehicle
     the best coverage term alone (L,) (its aggregation of p over valid hypotheses, max
     over leaves) and the most a leaf adds on top of any view (L,) (max over hypotheses
-    of sum_s w_s max(q + c, 0)), and max over leaves of beta sum_j max_r p - cost."""
+    of sum_s w_s max(q + c, 0)), max over leaves of beta sum_j max_r p - cost, and p."""
     P = 0 if qp is None else qp.shape[1]
     n, S, H = q.shape[0], P + q.shape[1], q.shape[2]
     L = starts.shape[0]
+    fill = p.shape[0] != n
+    pw = np.empty((n, H)) if fill else p
     q_max = np.full((S, H), -np.inf)
     b_max = np.full(H, -np.inf)
     alone = np.full(L, -np.inf)
@@ -373,6 +377,8 @@ def tree_aggregates(qp, par, q, p, cost, w, starts, hyp_weights, worst, beta, c)
             e_min = cost[k]
         # one pass over the leaf's QoS: the maxima and the gains over -c
         acc[:] = 0.0
+        if fill:
+            pw[k, :] = 0.0
         pr = 0
         if qp is not None:
             pr = par[k]
@@ -385,12 +391,14 @@ def tree_aggregates(qp, par, q, p, cost, w, starts, hyp_weights, worst, beta, c)
                     x = qp[pr, s, h] if s < P else q[k, s - P, h]
                 if x > q_max[s, h]:
                     q_max[s, h] = x
+                if fill:
+                    pw[k, h] += x * ws
                 x = x + c
                 if x > 0.0:
                     acc[h] += ws * x
         for h in range(H):
-            if p[k, h] > b_max[h]:
-                b_max[h] = p[k, h]
+            if pw[k, h] > b_max[h]:
+                b_max[h] = pw[k, h]
         sep = 0.0
         for j in range(L):
             lo = starts[j]
@@ -398,15 +406,15 @@ def tree_aggregates(qp, par, q, p, cost, w, starts, hyp_weights, worst, beta, c)
             if worst:
                 a = big
                 for h in range(lo, hi):
-                    if hyp_weights[h] > 0 and p[k, h] < a:
-                        a = p[k, h]
+                    if hyp_weights[h] > 0 and pw[k, h] < a:
+                        a = pw[k, h]
             else:
                 total = 0.0
                 a = 0.0
                 for h in range(lo, hi):
                     if hyp_weights[h] > 0:
                         total += hyp_weights[h]
-                        a += p[k, h] * hyp_weights[h]
+                        a += pw[k, h] * hyp_weights[h]
                 a /= max(total, 1e-300)
             if a > alone[j]:
                 alone[j] = a
@@ -415,12 +423,12 @@ def tree_aggregates(qp, par, q, p, cost, w, starts, hyp_weights, worst, beta, c)
             for h in range(lo, hi):
                 if acc[h] > g:
                     g = acc[h]
-                if p[k, h] > top:
-                    top = p[k, h]
+                if pw[k, h] > top:
+                    top = pw[k, h]
             if g > gain[j]:
                 gain[j] = g
             sep += top
         value = beta * sep - cost[k]
         if value > own:
             own = value
-    return q_max, b_max, e_min, alone, gain, own
+    return q_max, b_max, e_min, alone, gain, own, pw

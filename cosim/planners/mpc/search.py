@@ -61,12 +61,14 @@ class JointSearch:
         any other view (L,); the best of its own separable part, max over leaves of
         beta sum_j max_r b_i[j, r] - cost_i."""
         cost = np.asarray(t.cost(self.gamma), dtype=float)
-        p = t.leaf_qos.weighted(self.w)
+        S, H = t.leaf_qos.shape[1:]
         if len(cost) == 0:
-            S, H = t.leaf_qos.shape[1:]
             L = len(self.targets.starts)
-            return cost, p, np.full((S, H), -np.inf), np.full(H, -np.inf), 0.0, np.zeros(L), np.zeros(L), -np.inf
-        q_max, b_max, e_min, alone, gain, own = tree_aggregates(
+            return (cost, np.zeros((0, H)), np.full((S, H), -np.inf), np.full(H, -np.inf), 0.0, np.zeros(L),
+                    np.zeros(L), -np.inf)
+        # the pairwise terms in the same pass (einsum's bits when H > 1, ``tree_aggregates``)
+        p = t.leaf_qos.weighted(self.w) if H == 1 else np.zeros((0, H))
+        q_max, b_max, e_min, alone, gain, own, p = tree_aggregates(
             *t.leaf_qos.kernel, p, cost, np.asarray(self.w, dtype=float),
             self.targets.starts.astype(np.intp), self.targets.weights.astype(float), self.agg == "worst", self.beta,
             self.c)
