@@ -237,7 +237,7 @@ class MpcPlanner:
                         and len(builder.effort) * len(self.controls.v) >= RAISE_BETWEEN_FROM):
                     # the last levels grown so far in full, the others hovering last: best responses
                     mixed = [b.tree() if b.level == N else self._hover_rest(b) for b in builders]
-                    starts = [t.leaf_of(p if b.level == N else np.append(p[:level], [hover] * (N - level)))
+                    starts = [t.leaf_of(np.append(p[:b.level], [hover] * (N - b.level)))
                               for t, p, b in zip(mixed, paths, builders)]
                     paths, value = self._raised(mixed, starts, RAISE_BETWEEN_ROUNDS, False, targets, observation,
                                                 paths, value)
