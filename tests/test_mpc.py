@@ -698,6 +698,31 @@ def test_the_floor_raised_between_the_last_levels_keeps_the_optimum(K, N, sps, a
     assert joint_row(sc0, tie, combos, seqs) == int(np.flatnonzero(np.isfinite(values))[0])
 
 
+def test_a_raise_stopped_by_its_budget_keeps_the_optimum(monkeypatch):
+    """The search that raises the known solution before the last level stops after
+    ``RAISE_BUDGET`` nodes with the best solution it found (lowered to one node here): any
+    feasible value is a valid floor, so every plan is still the exhaustive optimum, on the
+    exhaustive cases of two UAVs or more and two levels or more, some of whose raises stop."""
+    import cosim.planners.mpc.planner as mpc_planner
+    from cosim.planners.mpc.search import JointSearch
+
+    monkeypatch.setattr(mpc_planner, "RAISE_BUDGET", 1)
+    stopped = []
+    real_run = JointSearch.run
+    monkeypatch.setattr(JointSearch, "run", lambda self: real_run(self) or stopped.append(np.isfinite(self.open_bound)))
+    for K, N, sps, aggregation, kind in [c for c in CASES if c[0] >= 2 and c[1] >= 2]:
+        rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, aggregation, kind, "raise budget")).encode()))
+        terrain = hilly(rng)
+        sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
+        obs = random_instance(rng, sc, terrain, kind)
+        values, combos, seqs = brute_force(sc, terrain, obs)
+        result = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+        assert result.gap == 0.0 and result.stop == "optimal"
+        assert result.objective == pytest.approx(values.max(), abs=1e-9)
+        assert values[joint_row(sc, result, combos, seqs)] == pytest.approx(values.max(), abs=1e-9)
+    assert sum(stopped) >= 2  # raises ran out of their budget
+
+
 PART_CASES = [c for c in CASES if c[1] >= 2]
 
 

@@ -32,7 +32,8 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    cuts).  After each level every frontier is cut again against the
    others' (``TreeBuilder.prune``, ``PRUNE_ROUNDS``; frontiers of ``PRUNE_FROM`` nodes
    or more).  Before each of the last levels the known solution is raised to the best
-   one that hovers from there on (an exact joint search over the frontiers), and on the
+   one that hovers from there on (a joint search over the frontiers, stopped after
+   ``RAISE_BUDGET`` nodes with the best it found: any feasible value serves), and on the
    last level, before each UAV after the first grows, to the best responses over the last
    levels grown so far and the other frontiers hovering last (``RAISE_BETWEEN_FROM``).
    (4) is checked only on the nodes the bound keeps.
@@ -129,6 +130,12 @@ BEAM_FROM = 6
 #: levels; with the joint search after the best responses, K = 4's sum 1.40x)
 RAISE_BETWEEN_ROUNDS = 1
 RAISE_BETWEEN_FROM = 5000
+#: the joint search of the raise before the last levels stops after this many nodes (expanded
+#: and checked) with the best solution it found: a floor needs a feasible value, not a proved
+#: one (measured, 2026-12-18, interleaved runs against no limit, the same plans: medians
+#: 0.89-0.98x on lines 2, 3, 4, 6, 8, K = 4 and N = 6, sums 0.83-0.99x; 1,000 nodes was 0.93x on
+#: lines 2 and 6 but 1.09x in sum on K = 4 and 2.4x on one N = 6 state)
+RAISE_BUDGET = 10000
 
 
 class MpcPlanner:
@@ -200,8 +207,8 @@ class MpcPlanner:
         """All UAVs' trees grown level by level, each new level cut by ``NodeBound``
         against the best known solution (``paths``, ``value``), the other UAVs entering
         through their current frontiers.  Before each of the last levels the known
-        solution is improved to the best one that hovers from there on (an exact joint
-        search over the frontiers), and before each later UAV's last level to the best
+        solution is improved to the best one that hovers from there on (a joint search over
+        the frontiers, ``RAISE_BUDGET``), and before each later UAV's last level to the best
         responses over the last levels already grown (``_raised``).  When one UAV's last
         level is to be searched in parts (``chunks.chunked_uav``), the others grow their last
         level and that UAV does not.
@@ -252,10 +259,13 @@ class MpcPlanner:
                 observation: Observation, paths: list, value: float):
         """The known solution (``paths``, ``value``) raised to the best found over ``trees``
         (N-step sequences that keep (2)-(4)) from the leaves ``starts``: ``rounds`` rounds of
-        best responses, then with ``prove`` the joint search.  Returns the paths and value kept."""
+        best responses, then with ``prove`` the joint search, for ``RAISE_BUDGET`` nodes at
+        most (0: no limit).  Returns the paths and value kept."""
         search = JointSearch(trees, targets, observation.sample_weights, self.problem, starts)
         search.incumbent(rounds=rounds)
         if prove:
+            if RAISE_BUDGET:
+                search.budget = search.expanded + search.checked + RAISE_BUDGET
             search.run()
         if search.best_value > value:
             return [t.leaf_controls[leaf].copy() for t, leaf in zip(trees, search.best)], search.best_value
