@@ -669,6 +669,22 @@ def test_the_beam_seeded_cuts_keep_the_optimum(K, N, sps, aggregation, kind, mon
     assert result.objective == pytest.approx(values.max(), abs=1e-9)
 
 
+def exhaustive_case(K, N, sps, aggregation, kind, tag):
+    """A random instance of an exhaustive case (seeded by the case and ``tag``): the scenario,
+    terrain, observation and ``brute_force``'s table of it."""
+    rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, aggregation, kind, tag)).encode()))
+    terrain = hilly(rng)
+    sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
+    obs = random_instance(rng, sc, terrain, kind)
+    return (sc, terrain, obs) + brute_force(sc, terrain, obs)
+
+
+def assert_exhaustive_optimum(sc, result, values, combos, seqs):
+    """The plan's value is the exhaustive optimum, and so is its sequences' row of the table."""
+    assert result.objective == pytest.approx(values.max(), abs=1e-9)
+    assert values[joint_row(sc, result, combos, seqs)] == pytest.approx(values.max(), abs=1e-9)
+
+
 @pytest.mark.parametrize("K,N,sps,aggregation,kind", [c for c in CASES if c[0] >= 2 and c[1] >= 2])
 def test_the_floor_raised_between_the_last_levels_keeps_the_optimum(K, N, sps, aggregation, kind, monkeypatch):
     """Before a UAV grows its last level, the known solution is raised by best responses over
@@ -682,15 +698,10 @@ def test_the_floor_raised_between_the_last_levels_keeps_the_optimum(K, N, sps, a
     real = MpcPlanner._raised
     monkeypatch.setattr(MpcPlanner, "_raised", lambda self, trees, starts, rounds, prove, *a: raised.append(prove)
                         or real(self, trees, starts, rounds, prove, *a))
-    rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, aggregation, kind, "between")).encode()))
-    terrain = hilly(rng)
-    sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
-    obs = random_instance(rng, sc, terrain, kind)
-    values, combos, seqs = brute_force(sc, terrain, obs)
+    sc, terrain, obs, values, combos, seqs = exhaustive_case(K, N, sps, aggregation, kind, "between")
     result = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
     assert raised.count(False) >= K - 1  # once per UAV after the first, on each horizon's last level
-    assert result.objective == pytest.approx(values.max(), abs=1e-9)
-    assert values[joint_row(sc, result, combos, seqs)] == pytest.approx(values.max(), abs=1e-9)
+    assert_exhaustive_optimum(sc, result, values, combos, seqs)
     sc0 = dataclasses.replace(sc, objective=dataclasses.replace(sc.objective, gamma=0.0))
     quiet = dataclasses.replace(obs, predictions=())
     values, combos, _ = brute_force(sc0, terrain, quiet)
@@ -711,15 +722,10 @@ def test_a_raise_stopped_by_its_budget_keeps_the_optimum(monkeypatch):
     real_run = JointSearch.run
     monkeypatch.setattr(JointSearch, "run", lambda self: real_run(self) or stopped.append(np.isfinite(self.open_bound)))
     for K, N, sps, aggregation, kind in [c for c in CASES if c[0] >= 2 and c[1] >= 2]:
-        rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, aggregation, kind, "raise budget")).encode()))
-        terrain = hilly(rng)
-        sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
-        obs = random_instance(rng, sc, terrain, kind)
-        values, combos, seqs = brute_force(sc, terrain, obs)
+        sc, terrain, obs, values, combos, seqs = exhaustive_case(K, N, sps, aggregation, kind, "raise budget")
         result = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
         assert result.gap == 0.0 and result.stop == "optimal"
-        assert result.objective == pytest.approx(values.max(), abs=1e-9)
-        assert values[joint_row(sc, result, combos, seqs)] == pytest.approx(values.max(), abs=1e-9)
+        assert_exhaustive_optimum(sc, result, values, combos, seqs)
     assert sum(stopped) >= 2  # raises ran out of their budget
 
 
