@@ -264,8 +264,9 @@ class MpcPlanner:
         search = JointSearch(trees, targets, observation.sample_weights, self.problem, starts)
         search.incumbent(rounds=rounds)
         if prove:
-            if RAISE_BUDGET:
-                search.budget = search.expanded + search.checked + RAISE_BUDGET
+            if RAISE_BUDGET:  # (and within planner.max_expanded, as every joint search is)
+                limit = search.expanded + search.checked + RAISE_BUDGET
+                search.budget = min(search.budget, limit) if search.budget else limit
             search.run()
         if search.best_value > value:
             return [t.leaf_controls[leaf].copy() for t, leaf in zip(trees, search.best)], search.best_value
