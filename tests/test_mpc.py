@@ -729,6 +729,20 @@ def test_a_raise_stopped_by_its_budget_keeps_the_optimum(monkeypatch):
     assert sum(stopped) >= 2  # raises ran out of their budget
 
 
+def test_the_raise_stays_within_the_exact_searchs_node_cap(monkeypatch):
+    """With ``planner.max_expanded`` set, the raise's joint search is capped by it too (its own
+    ``RAISE_BUDGET`` is the larger here), as every joint search of the plan is."""
+    from cosim.planners.mpc.search import JointSearch
+
+    budgets = []
+    real_run = JointSearch.run
+    monkeypatch.setattr(JointSearch, "run", lambda self: budgets.append(self.budget) or real_run(self))
+    sc, terrain, obs, *_ = exhaustive_case(2, 2, 1, "worst", "close", "raise cap")
+    sc = dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, max_expanded=40))
+    MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    assert len(budgets) >= 2 and all(0 < b <= 40 for b in budgets)
+
+
 PART_CASES = [c for c in CASES if c[1] >= 2]
 
 
