@@ -133,8 +133,9 @@ RAISE_BETWEEN_FROM = 5000
 #: the joint search of the raise before the last levels stops after this many nodes (expanded
 #: and checked) with the best solution it found: a floor needs a feasible value, not a proved
 #: one (measured, 2026-12-18, interleaved runs against no limit, the same plans: medians
-#: 0.89-0.98x on lines 2, 3, 4, 6, 8, K = 4 and N = 6, sums 0.83-0.99x; 1,000 nodes was 0.93x on
-#: lines 2 and 6 but 1.09x in sum on K = 4 and 2.4x on one N = 6 state)
+#: 0.89-1.01x on lines 2, 3, 4, 6, 8, K = 4 and N = 6, sums 0.83-0.99x; 1,000 nodes was 0.93x on
+#: lines 2 and 6 but 1.09x in sum on K = 4 and 2.4x on one N = 6 state).  Within
+#: ``planner.max_expanded`` when that is set.
 RAISE_BUDGET = 10000
 
 
