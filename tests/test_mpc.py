@@ -665,7 +665,8 @@ def test_the_beam_seeded_cuts_keep_the_optimum(K, N, sps, aggregation, kind, mon
     values, _, _ = brute_force(sc, terrain, obs)
     planner = MpcPlanner(sc.problem, terrain, deepen_from=2)
     result = planner.plan(obs)
-    assert planner._beam is not None  # the beam seeded the cuts
+    assert planner._beam is not None  # the beam seeded the cuts, with the seed's own automatic beam
+    assert planner._beam.pairs == mpc_planner.SEED_BEAM_PAIRS
     assert result.objective == pytest.approx(values.max(), abs=1e-9)
 
 

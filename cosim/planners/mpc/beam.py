@@ -47,10 +47,11 @@ class _OutOfWork(Exception):
 
 class BestResponse:
     """Best response over beams for one planning problem (module docstring).
-    ``previous``: (K, N) control indices of the last plan, the warm start (None: none)."""
+    ``previous``: (K, N) control indices of the last plan, the warm start (None: none).
+    ``pairs``: the automatic beam's (node, hypothesis) evaluations per round (``BEAM_PAIRS``)."""
 
-    def __init__(self, problem: PlanningProblem, terrain: Terrain) -> None:
-        self.problem, self.terrain = problem, terrain
+    def __init__(self, problem: PlanningProblem, terrain: Terrain, pairs: int = BEAM_PAIRS) -> None:
+        self.problem, self.terrain, self.pairs = problem, terrain, pairs
         ps = problem.planner
         self.controls = control_set(problem.limits, ps.levels)
         self.b = len(self.controls.v)
@@ -109,11 +110,11 @@ class BestResponse:
         return np.array([t.leaf_controls[0] for t in current]), value, counters, turns < K
 
     def width(self, K: int, H: int) -> int:
-        """Sequences kept per level: ``planner.beam``, or automatic (``BEAM_PAIRS``) when 0."""
+        """Sequences kept per level: ``planner.beam``, or automatic (``pairs``) when 0."""
         beam = self.problem.planner.beam
         if beam == 0:
             lo, hi = BEAM_RANGE
-            beam = int(np.clip(BEAM_PAIRS // (K * self.problem.planner.N * self.b * max(H, 1)), lo, hi))
+            beam = int(np.clip(self.pairs // (K * self.problem.planner.N * self.b * max(H, 1)), lo, hi))
         return int(min(beam, self.max_width))
 
     def _path_tree(self, start: UavState, targets: Targets, path: np.ndarray) -> UavTree:

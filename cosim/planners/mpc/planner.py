@@ -121,6 +121,13 @@ EXTEND_ROUNDS = 0
 #: at N = 6 the shorter horizon's plan extended is far below the optimum, 0.081 against
 #: 0.103 on a hills state, and the trees then keep millions of nodes)
 BEAM_FROM = 6
+#: that best response's automatic beam (``beam.BestResponse``'s ``pairs``; the bounded mode's is
+#: ``beam.BEAM_PAIRS``, 400,000): K = 2, N = 6 on hills keeps 42 sequences per level instead of
+#: 168 (measured, 2026-12-18, interleaved runs of benchmarks/planner_table.py's N = 6 states, the
+#: same plans: medians 0.77x, 0.91x and, best of 3 on the eight states below 11 s, 0.80x; sums
+#: 0.87x, 1.00x and 0.95x.  A narrower beam seeds a lower floor on some states: 1.56x on one
+#: state in one run; 50,000 pairs was 0.94x in median)
+SEED_BEAM_PAIRS = 100_000
 #: on the last level, before each UAV after the first grows its last level (when that is at least
 #: RAISE_BETWEEN_FROM children), the known solution is raised to the best responses over the
 #: last levels grown so far and the others' frontiers hovering last, RAISE_BETWEEN_ROUNDS rounds
@@ -347,7 +354,7 @@ class MpcPlanner:
         attempt, no warm start: the same instance gives the same solution): the per-UAV
         paths, their value (7) and the work counters."""
         if self._beam is None:
-            self._beam = BestResponse(self.problem, self.terrain)
+            self._beam = BestResponse(self.problem, self.terrain, SEED_BEAM_PAIRS)
         sequence, value, counters, _ = self._beam.best_response(observation, targets,
                                                                 Work(self.problem.planner.budget, np.inf))
         return [np.asarray(row, dtype=np.intp) for row in sequence], value, counters
