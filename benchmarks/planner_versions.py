@@ -43,8 +43,9 @@ from cosim.app.run import prepare  # noqa: E402
 from cosim.planners.mpc import MpcPlanner  # noqa: E402
 
 
-def exported(rev: str):
-    """REV's ``MpcPlanner`` class, from its ``cosim`` package exported under another name."""
+def exported(rev: str, cls: str = "MpcPlanner"):
+    """REV's planner class ``cls`` (of ``cosim.planners.mpc``), from its ``cosim`` package
+    exported under another name, and REV's short hash."""
     sha = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short=12", rev], check=True,
                          capture_output=True, text=True).stdout.strip()
     name = f"cosim_{sha}"
@@ -59,7 +60,7 @@ def exported(rev: str):
         (staging / "cosim").rename(home / name)  # whole or not at all
         staging.rmdir()
     sys.path.insert(0, str(home))
-    return importlib.import_module(f"{name}.planners.mpc").MpcPlanner, sha
+    return getattr(importlib.import_module(f"{name}.planners.mpc"), cls), sha
 
 
 def compare(label: str, scenario, terrain, observations, other, reps: int) -> str:
