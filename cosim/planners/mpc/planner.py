@@ -123,10 +123,11 @@ EXTEND_ROUNDS = 0
 BEAM_FROM = 6
 #: that best response's automatic beam (``beam.BestResponse``'s ``pairs``; the bounded mode's is
 #: ``beam.BEAM_PAIRS``, 400,000): K = 2, N = 6 on hills keeps 42 sequences per level instead of
-#: 168 (measured, 2026-12-18, four interleaved runs of benchmarks/planner_table.py's N = 6 states,
-#: the same plans: medians 0.77x, 0.91x, 0.96x (planner_versions.py) and, best of 3 on the eight
-#: states below 11 s, 0.80x; sums 0.87x, 1.00x, 0.94x and 0.95x.  The seed costs about a quarter
-#: as much, and on some states its floor is lower; 50,000 pairs was 0.94x in median)
+#: 168 (measured, 2026-12-18, five interleaved runs of benchmarks/planner_table.py's N = 6 states,
+#: the same plans: medians 0.77x, 0.91x, 0.96x and 0.89x (the last two planner_versions.py) and,
+#: best of 3 on the eight states below 11 s, 0.80x; sums 0.87x, 1.00x, 0.94x, 0.96x and 0.95x.  The
+#: seed costs about a quarter as much, and on some states its floor is lower; 50,000 pairs was
+#: 0.94x in median)
 SEED_BEAM_PAIRS = 100_000
 #: on the last level, before each UAV after the first grows its last level (when that is at least
 #: RAISE_BETWEEN_FROM children), the known solution is raised to the best responses over the
