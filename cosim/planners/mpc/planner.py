@@ -232,12 +232,11 @@ class MpcPlanner:
         frontiers = JointSearch([optimistic_frontier(b, times) for b in builders], targets,
                                 observation.sample_weights, sc, [0] * K)
         N = sc.planner.N
-        hover = hover_index(self.controls)
         raising = 1 if N <= RAISE_ONE_UP_TO else RAISE_LEVELS
         for level in range(N):
             if level >= N - raising and level > 0:  # raise the floor: the best solution hovering
                 hovering = [self._hover_rest(b) for b in builders]
-                starts = [t.leaf_of(np.append(p[:level], [hover] * (N - level))) for t, p in zip(hovering, paths)]
+                starts = self._hovering_starts(hovering, builders, paths)
                 paths, value = self._raised(hovering, starts, RAISE_ROUNDS, True, targets, observation, paths, value)
                 floor = value - tie_tolerance(value)
                 del hovering  # not held while the next level grows
@@ -253,8 +252,7 @@ class MpcPlanner:
                         and len(builder.effort) * len(self.controls.v) >= RAISE_BETWEEN_FROM):
                     # the last levels grown so far in full, the others hovering last: best responses
                     mixed = [b.tree() if b.level == N else self._hover_rest(b) for b in builders]
-                    starts = [t.leaf_of(np.append(p[:b.level], [hover] * (N - b.level)))
-                              for t, p, b in zip(mixed, paths, builders)]
+                    starts = self._hovering_starts(mixed, builders, paths)
                     paths, value = self._raised(mixed, starts, RAISE_BETWEEN_ROUNDS, False, targets, observation,
                                                 paths, value)
                     floor = value - tie_tolerance(value)
@@ -263,6 +261,12 @@ class MpcPlanner:
                 frontiers.replace_tree(i, optimistic_frontier(builder, times))
                 self._prune_frontiers(builders, frontiers, floor, times, i)
         return builders, frontiers, paths, value, chunked
+
+    def _hovering_starts(self, trees: list[UavTree], builders: list, paths: list) -> list[int]:
+        """Per UAV, the leaf of ``trees`` that follows the known solution's ``paths`` as far as
+        its builder has grown and hovers after (the known solution cut short: feasible)."""
+        hover, N = hover_index(self.controls), self.problem.planner.N
+        return [t.leaf_of(np.append(p[:b.level], [hover] * (N - b.level))) for t, p, b in zip(trees, paths, builders)]
 
     def _raised(self, trees: list[UavTree], starts: list[int], rounds: int, prove: bool, targets: Targets,
                 observation: Observation, paths: list, value: float):
