@@ -23,8 +23,7 @@ the kernel 0.52-0.70x with both, the same outputs; README, "Measured").
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, types
-from numba.typed import Dict
+from numba import njit, uint64
 
 from ...model.exact_checks import position
 from ...model.los_kernel import segment_visible
@@ -59,9 +58,6 @@ def standing_qos(ends, first, targets, lifted, tan_half, c, los, heights, x0, y0
     return out
 
 
-_STATE = types.UniTuple(types.float64, 4)
-
-
 @njit(cache=True)
 def piece_end(start, control, h):
     """The end state (4,) of the piece from ``start`` (x, y, z, heading) under ``control``
@@ -87,17 +83,42 @@ def piece_end(start, control, h):
 def state_slots(ends, parents):
     """A number per row ``parents`` of ``ends`` (n, 4), the same for the same state and
     distinct otherwise (0, 1, ... in order of first appearance; -0.0 is 0.0, as for
-    ``targets.unique_rows``): ``grow_level``'s ``slot``."""
-    seen = Dict.empty(key_type=_STATE, value_type=types.intp)
-    out = np.empty(parents.shape[0], dtype=np.intp)
-    for i in range(parents.shape[0]):
+    ``targets.unique_rows``): ``grow_level``'s ``slot``.  An open-addressing hash table on
+    the states' bits (a numba typed dict of tuples took 5x as long, measured 2026-12-18 on
+    the N = 6 states' tree levels)."""
+    n = parents.shape[0]
+    size = 16
+    while size < 2 * n:
+        size *= 2
+    mask = uint64(size - 1)
+    table = np.full(size, -1, dtype=np.intp)  # slot at each position, -1 empty
+    first = np.empty(n, dtype=np.intp)  # the row of each slot's first parent
+    out = np.empty(n, dtype=np.intp)
+    key = np.empty(4)
+    bits = key.view(np.uint64)
+    count = 0
+    for i in range(n):
         r = parents[i]
-        key = (ends[r, 0] + 0.0, ends[r, 1] + 0.0, ends[r, 2] + 0.0, ends[r, 3] + 0.0)  # -0.0 + 0.0 is 0.0
-        s = seen.get(key, -1)
-        if s < 0:
-            s = len(seen)
-            seen[key] = s
-        out[i] = s
+        for q in range(4):
+            key[q] = ends[r, q] + 0.0  # -0.0 + 0.0 is 0.0: the same bits for equal states
+        hsh = uint64(14695981039346656037)  # FNV-1a over the four words, with a shift to mix
+        for q in range(4):
+            hsh = (hsh ^ bits[q]) * uint64(1099511628211)
+            hsh ^= hsh >> uint64(29)
+        pos = hsh & mask
+        while True:
+            s = table[pos]
+            if s < 0:
+                table[pos] = count
+                first[count] = r
+                out[i] = count
+                count += 1
+                break
+            f = first[s]
+            if ends[f, 0] == key[0] and ends[f, 1] == key[1] and ends[f, 2] == key[2] and ends[f, 3] == key[3]:
+                out[i] = s
+                break
+            pos = (pos + uint64(1)) & mask
     return out
 
 
