@@ -392,14 +392,20 @@ def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation
     assert own == pytest.approx(float((beta * best(p).sum(axis=-1) - cost).max()), rel=1e-12, abs=1e-15)
 
 
+@pytest.mark.parametrize("share", [True, False])
 @pytest.mark.parametrize("K,n_leaves,seed", [(2, 300, 0), (2, 300, 1), (2, 300, 2), (3, 40, 3), (3, 40, 4)])
-def test_the_compiled_joint_search_equals_a_plain_search_over_every_combination(K, n_leaves, seed):
+def test_the_compiled_joint_search_equals_a_plain_search_over_every_combination(K, n_leaves, seed, share,
+                                                                                 monkeypatch):
     """``core.joint_search`` through trees of three levels (two levels of groups), from no
-    incumbent: the best value over every combination of leaves that keeps (3), and the
-    lexicographically first such combination (every tie among them checked)."""
+    incumbent, with and without the sibling bounds (``search.SHARE_SIBLINGS``): the best
+    value over every combination of leaves that keeps (3), and the lexicographically first
+    such combination (every tie among them checked)."""
     import itertools
 
+    from cosim.planners.mpc import search as search_module
     from cosim.planners.mpc.search import JointSearch
+
+    monkeypatch.setattr(search_module, "SHARE_SIBLINGS", share)
     from cosim.planners.mpc.targets import Targets
     from cosim.planners.mpc.tree import build_tree
 
@@ -430,6 +436,41 @@ def test_the_compiled_joint_search_equals_a_plain_search_over_every_combination(
     assert search.best_value == pytest.approx(best, abs=1e-12)
     assert search.best == first
     assert search.expanded < np.prod([len(t.leaf_effort) for t in trees])  # the groups cut something
+
+
+def test_the_sibling_bounds_keep_the_exact_search_and_save_work(monkeypatch):
+    """From a best-response incumbent on whole trees (N = 3, 18 inputs), the exact search
+    with the sibling bounds (a UAV's nodes bounded once for every leaf of the previous
+    UAV's group) finds the same sequences and value as without them, with fewer
+    evaluations in all (the sibling bounds counted among them)."""
+    from cosim.planners.mpc import search as search_module
+    from cosim.planners.mpc.search import JointSearch
+    from cosim.planners.mpc.targets import Targets
+    from cosim.planners.mpc.tree import build_tree
+
+    work = {True: 0, False: 0}
+    for seed, K in [(11, 2), (12, 2), (13, 2), (14, 3)]:
+        rng = np.random.default_rng(seed)
+        terrain = hilly(rng)
+        sc = scenario(N=3, K=K, aggregation=str(rng.choice(["worst", "mean"])), gamma=0.01)
+        obs = random_instance(rng, sc, terrain, "free")
+        planner = MpcPlanner(sc.problem, terrain)
+        targets = Targets.from_observation(obs)
+        trees = [build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub)
+                 for i in range(K)]
+        found = {}
+        for share in (True, False):
+            monkeypatch.setattr(search_module, "SHARE_SIBLINGS", share)
+            search = JointSearch(trees, targets, obs.sample_weights, sc.problem,
+                                 [planner._hover_leaf(t) for t in trees])
+            search.incumbent(rounds=1)
+            before = search.expanded
+            search.run()
+            found[share] = (search.best, search.best_value)
+            work[share] += search.expanded - before
+        assert found[True][0] == found[False][0]
+        assert found[True][1] == pytest.approx(found[False][1], rel=1e-12)
+    assert work[True] < work[False]
 
 
 @pytest.mark.parametrize("K,seed", [(2, 0), (2, 5), (3, 0), (3, 7), (4, 0), (4, 8)])

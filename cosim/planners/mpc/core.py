@@ -143,7 +143,7 @@ def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_lea
                  grp_q, grp_b, grp_e, grp_first, child_lo, child_hi, level_off, n_levels, root_hi,
                  q_free, b_free, e_free, alone, own_free,
                  w, starts, hyp_weights, worst, beta, c,
-                 dt, n_pair, safe_distance, best_value, best, budget, expanded, checked, width):
+                 dt, n_pair, safe_distance, best_value, best, budget, expanded, checked, width, share):
     """The search (module docstring).
 
     Per UAV m (in search order; tuples of K arrays): its leaves' QoS leaf_qp, leaf_par,
@@ -157,6 +157,7 @@ def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_lea
     nodes at the first level.  Free terms per m (UAVs m+1.. free; neutral for the last):
     q_free (K, S, H), b_free (K, H), e_free (K,), alone (K, L), own_free (K,).
     ``best``: the incumbent's leaves (K,), ``best_value`` its value (-inf: none).
+    ``share``: sibling bounds (``_sibling_bound``) from the second sibling on.
     Returns best_value, best, open bound, expanded, checked, pruned by bound, pruned by (3).
     """
     K = n_leaves.shape[0]
@@ -190,6 +191,23 @@ def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_lea
     pruned_bound = 0
     pruned_sep = 0
     stop = False
+    # sibling bounds: per UAV m >= 1, the fixed terms with UAV m - 1 at its leaf's group
+    # aggregate instead of the leaf (``_sibling_bound``), numbered by generation
+    gen = np.zeros(K, dtype=np.intp)
+    sib = np.zeros(K, dtype=np.intp)  # the group's leaves that entered UAV m's tree so far
+    sib_ok = np.zeros(K, dtype=np.bool_)
+    q_sib = np.empty((K, S, H))
+    b_sib = np.zeros((K, H))
+    e_sib = np.zeros(K)
+    leaf_off = np.zeros(K + 1, dtype=np.intp)
+    for m in range(K):
+        leaf_off[m + 1] = leaf_off[m] + n_leaves[m]
+    n_sib_g = grp_e.shape[0] if share else 0
+    n_sib_l = leaf_off[K] if share else 0
+    stamp_g = np.zeros(n_sib_g, dtype=np.intp)
+    value_g = np.empty(n_sib_g)
+    stamp_l = np.zeros(n_sib_l, dtype=np.intp)
+    value_l = np.empty(n_sib_l)
 
     d = 0
     parent = -1
@@ -197,26 +215,61 @@ def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_lea
         # ---- fill frame d: the children of ``parent`` (-1: the root) of UAV m at level k
         m, k = f_uav[d], f_level[d]
         last_level = k == n_levels[m]
+        gid = -1
         if parent < 0:
             lo, hi = 0, root_hi[m]
         else:
             gid = level_off[m, k - 1] + parent
             lo, hi = child_lo[gid], child_hi[gid]
-        n = hi - lo
-        for t in range(n):
+        if share and last_level and m < K - 1:  # a new group of m's leaves: UAV m + 1's next generation
+            gen[m + 1] += 1
+            sib[m + 1] = 0
+            sib_ok[m + 1] = parent >= 0
+            if parent >= 0:
+                _fix_group(q_sib, b_sib, e_sib, q_fix, b_fix, e_fix, m, grp_q, grp_b, grp_e, gid)
+        shared = share and m > 0 and sib_ok[m] and sib[m] >= 2 and have_best
+        if shared:
+            cut_below = best_value - 4.0 * _eps(best_value)
+        n = 0
+        for t in range(hi - lo):
             node = lo + t
-            cand[d, t] = node
+            if shared:  # first the bound of every sibling at once (computed once per generation)
+                if last_level:
+                    at = leaf_off[m] + node
+                    if stamp_l[at] != gen[m]:
+                        stamp_l[at] = gen[m]
+                        expanded += 1
+                        value_l[at] = _sibling_bound(q_sib[m], b_sib[m], e_sib[m], q_free[m], b_free[m], e_free[m],
+                                                     alone[m], own_free[m], leaf_qp[m], leaf_par[m], leaf_q[m],
+                                                     leaf_b[m], leaf_e[m], node, m == K - 1, w, starts, hyp_weights,
+                                                     worst, beta, c, V, Gw)
+                    if value_l[at] < cut_below:
+                        pruned_bound += 1
+                        continue
+                else:
+                    at = level_off[m, k] + node
+                    if stamp_g[at] != gen[m]:
+                        stamp_g[at] = gen[m]
+                        expanded += 1
+                        value_g[at] = bound_one(q_sib[m], b_sib[m], e_sib[m], q_free[m], b_free[m], e_free[m],
+                                                alone[m], own_free[m], None, None, grp_q, grp_b, grp_e, at, w,
+                                                starts, hyp_weights, worst, beta, 1.0, c, V, Gw)
+                    if value_g[at] < cut_below:
+                        pruned_bound += 1
+                        continue
+            cand[d, n] = node
             if last_level and m == K - 1:
-                bnd[d, t] = exact_one(q_fix[m], b_fix[m], e_fix[m], leaf_qp[m], leaf_par[m], leaf_q[m], leaf_b[m],
+                bnd[d, n] = exact_one(q_fix[m], b_fix[m], e_fix[m], leaf_qp[m], leaf_par[m], leaf_q[m], leaf_b[m],
                                       leaf_e[m], node, w, starts, hyp_weights, worst, beta, 1.0, V)
             elif last_level:
-                bnd[d, t] = bound_one(q_fix[m], b_fix[m], e_fix[m], q_free[m], b_free[m], e_free[m], alone[m],
+                bnd[d, n] = bound_one(q_fix[m], b_fix[m], e_fix[m], q_free[m], b_free[m], e_free[m], alone[m],
                                       own_free[m], leaf_qp[m], leaf_par[m], leaf_q[m], leaf_b[m], leaf_e[m], node,
                                       w, starts, hyp_weights, worst, beta, 1.0, c, V, Gw)
             else:
-                bnd[d, t] = bound_one(q_fix[m], b_fix[m], e_fix[m], q_free[m], b_free[m], e_free[m], alone[m],
+                bnd[d, n] = bound_one(q_fix[m], b_fix[m], e_fix[m], q_free[m], b_free[m], e_free[m], alone[m],
                                       own_free[m], None, None, grp_q, grp_b, grp_e, level_off[m, k] + node, w,
                                       starts, hyp_weights, worst, beta, 1.0, c, V, Gw)
+            n += 1
         expanded += n
         _sort_best_first(cand[d], bnd[d], n)
         count[d] = n
@@ -263,6 +316,7 @@ def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_lea
                 break
             if last_level:  # fix UAV m's leaf, enter UAV m + 1's tree at its root
                 chosen[m] = node
+                sib[m + 1] += 1
                 _fix_row(q_fix, m, leaf_qp[m], leaf_par[m], leaf_q[m], node)
                 b_fix[m + 1] = b_fix[m] + leaf_b[m][node]
                 e_fix[m + 1] = e_fix[m] + leaf_e[m][node]
@@ -286,6 +340,33 @@ def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_lea
         if d < 0:
             break
     return best_value, best, open_bound, expanded, checked, pruned_bound, pruned_sep
+
+
+@njit(cache=True, inline="always")
+def _sibling_bound(q_sib, b_sib, e_sib, q_free, b_free, e_free, alone, own_free, qp, par, q, b, e, node, last, w,
+                   starts, hyp_weights, worst, beta, c, V, Gw):
+    """A bound of a leaf of UAV m for every leaf of UAV m - 1's group at once (``q_sib``,
+    ``b_sib``, ``e_sib``: the fixed terms with that group's aggregate, which dominates each
+    of its leaves, so every term is at least the leaf's): exact for the last UAV."""
+    if last:
+        return exact_one(q_sib, b_sib, e_sib, qp, par, q, b, e, node, w, starts, hyp_weights, worst, beta, 1.0, V)
+    return bound_one(q_sib, b_sib, e_sib, q_free, b_free, e_free, alone, own_free, qp, par, q, b, e, node, w, starts,
+                     hyp_weights, worst, beta, 1.0, c, V, Gw)
+
+
+@njit(cache=True)
+def _fix_group(q_sib, b_sib, e_sib, q_fix, b_fix, e_fix, m, grp_q, grp_b, grp_e, gid):
+    """UAV m + 1's sibling terms: the fixed terms of UAVs 0..m-1 with UAV m's group ``gid``
+    (its aggregate) added."""
+    S, H = q_fix.shape[1], q_fix.shape[2]
+    for s in range(S):
+        for h in range(H):
+            a = q_fix[m, s, h]
+            x = grp_q[gid, s, h]
+            q_sib[m + 1, s, h] = a if a >= x else x
+    for h in range(H):
+        b_sib[m + 1, h] = b_fix[m, h] + grp_b[gid, h]
+    e_sib[m + 1] = e_fix[m] + grp_e[gid]
 
 
 @njit(cache=True)

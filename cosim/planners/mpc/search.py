@@ -25,6 +25,10 @@ def tie_tolerance(value):
     return 1e-12 * (1.0 + np.abs(value))
 
 
+#: the exact joint search (no budget) bounds a UAV's nodes once for all the leaves of the
+#: previous UAV's group, from its second leaf on (``core.joint_search``'s ``share``)
+SHARE_SIBLINGS = True
+
 class JointSearch:
     """Branch and bound over the UAVs' trees (see the module docstring)."""
 
@@ -319,7 +323,7 @@ class JointSearch:
             np.asarray(self.w, dtype=float), self.targets.starts.astype(np.intp), self.targets.weights.astype(float),
             self.agg == "worst", self.beta, self.c, self.problem.planner.h, self.n_pair, c.safe_distance,
             self.best_value if have else -np.inf, best, int(self.budget or 0), int(self.expanded), int(self.checked),
-            width)
+            width, SHARE_SIBLINGS and not self.budget)
         self.expanded, self.checked = int(expanded), int(checked)
         self.pruned_bound += int(pruned_bound)
         self.pruned_separation += int(pruned_sep)
