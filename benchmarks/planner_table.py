@@ -82,7 +82,7 @@ def with_samples(observation, scenario):
 PARTS = {"N-1 solution": ("planner.py", "_known_solution"), "beam": ("planner.py", "_beam_solution"),
          "tree growth": ("planner.py", "_grow_against"), "  tree kernel": ("grow.py", "grow_level"),
          "  frontier cuts": ("planner.py", "_prune_frontiers"), "  raising the floor": ("planner.py", "_hover_rest"),
-         "  tree aggregates": ("core.py", "tree_aggregates"), "last level in parts": ("chunks.py", "search_in_parts"),
+         "  tree aggregates": ("groups.py", "tree_aggregates"), "last level in parts": ("chunks.py", "search_in_parts"),
          "joint search": ("core.py", "joint_search"),
          "incumbent": ("search.py", "incumbent")}
 

@@ -330,11 +330,11 @@ def test_the_terrain_shortcut_decides_like_the_sampled_check(seed):
 @settings(max_examples=30, deadline=None)
 @given(seed=st.integers(0, 10**6), aggregation=st.sampled_from(["worst", "mean"]))
 def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation):
-    """``core.tree_aggregates`` (what the bounds need of a tree) against the numpy formulas,
+    """``groups.tree_aggregates`` (what the bounds need of a tree) against the numpy formulas,
     with hypotheses of weight 0 among them, on a table of one tier and on the same QoS held
     by reference to parents (``targets.QosTable``, a tree's last level)."""
     from cosim.model.objective import aggregate_flat
-    from cosim.planners.mpc.core import aggregate_groups, tree_aggregates
+    from cosim.planners.mpc.groups import aggregate_groups, tree_aggregates
     from cosim.planners.mpc.kernels import bound_values, exact_values
     from cosim.planners.mpc.targets import QosTable
 

@@ -13,7 +13,8 @@ import numpy as np
 from ...model.objective import aggregate_flat
 from ...model.uav import pair_substeps
 from ..base import PlanningProblem
-from .core import joint_search, tree_aggregates, tree_groups
+from .core import joint_search
+from .groups import tree_aggregates, tree_groups
 from .kernels import bound_values, exact_values, leaves_separated
 from .targets import QosTable, Targets
 from .tree import TreeBuilder, UavState, UavTree, optimistic_qos, pieces_of
