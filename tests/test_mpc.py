@@ -747,6 +747,53 @@ def test_the_raise_stays_within_the_exact_searchs_node_cap(monkeypatch):
 PART_CASES = [c for c in CASES if c[1] >= 2]
 
 
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_growing_a_level_in_chunks_of_parents_gives_the_same_trees_and_plan(seed, monkeypatch):
+    """``TreeBuilder.expand`` grows a level in chunks of parents (``tree.CHILDREN_PER_CHUNK``),
+    gathering their children into buffers that grow as needed: with chunks of one or four
+    parents (so that some chunks keep no child, and the buffers grow) the plan, its value
+    and its counters are those of growing each level at once, and so are the trees."""
+    import cosim.planners.mpc.tree as tree_module
+    from cosim.planners.mpc.targets import Targets
+    from cosim.planners.mpc.tree import build_tree
+
+    rng = np.random.default_rng(100 + seed)
+    terrain = hilly(rng)
+    sc = scenario(N=3, K=2, aggregation=str(rng.choice(["worst", "mean"])), gamma=0.01)
+    obs = random_instance(rng, sc, terrain, ("free", "ceiling", "close")[seed])
+    whole = MpcPlanner(sc.problem, terrain).plan(obs)
+    targets = Targets.from_observation(obs)
+    planner = MpcPlanner(sc.problem, terrain)
+    tree = build_tree(obs.uavs[0], planner.controls, sc.problem, terrain, targets, planner.n_sub)
+    seen = {"empty": 0, "grown": 0}
+    add, resize = tree_module._Level.add, tree_module._Level._resize
+
+    def spy_add(level, part, expected):
+        seen["empty"] += len(part[3]) == 0
+        add(level, part, 1)  # room for one row first: the buffers grow
+
+    def spy_resize(level, size):
+        seen["grown"] += size > len(level.parts[3])
+        resize(level, size)
+
+    monkeypatch.setattr(tree_module._Level, "add", spy_add)
+    monkeypatch.setattr(tree_module._Level, "_resize", spy_resize)
+    for parents in (1, 4):
+        monkeypatch.setattr(tree_module, "CHILDREN_PER_CHUNK", parents * 18)
+        chunked = MpcPlanner(sc.problem, terrain).plan(obs)
+        assert chunked.objective == whole.objective
+        for f in ("v", "omega", "u"):
+            assert np.array_equal(getattr(chunked.sequence, f), getattr(whole.sequence, f))
+        assert chunked.counters.expanded == whole.counters.expanded
+        assert chunked.counters.pruned_bound == whole.counters.pruned_bound
+        again = build_tree(obs.uavs[0], planner.controls, sc.problem, terrain, targets, planner.n_sub)
+        for name in ("leaf_controls", "leaf_effort", "leaf_nodes", "pieces", "piece_offset"):
+            assert np.array_equal(getattr(again, name), getattr(tree, name))
+        assert np.array_equal(again.leaf_qos.full(), tree.leaf_qos.full())
+    assert seen["empty"] > 0 or seed != 2  # UAVs close together: the bound cuts whole chunks
+    assert seen["grown"] > 0
+
+
 @pytest.mark.parametrize("parents", [1, 3])
 @pytest.mark.parametrize("K,N,sps,aggregation,kind", PART_CASES)
 def test_the_last_level_searched_in_parts_keeps_the_optimum(K, N, sps, aggregation, kind, parents, monkeypatch):

@@ -98,6 +98,9 @@ def pieces_of(tree: UavTree) -> tuple:
 
 #: children evaluated at once when a level grows (bounds the memory of the widest level)
 CHILDREN_PER_CHUNK = 200_000
+#: a level grown in several chunks makes room first for the rows its first chunk predicts
+#: (its share of children, for every parent, plus 10 %) and these more; it grows by half when full
+LEVEL_SPARE_ROWS = 1024
 #: the least last level (frontier nodes x b, before cuts) whose leaves hold their own piece's
 #: QoS only (``targets.QosTable``; smaller ones hold it whole, which the kernels read
 #: faster: measured, 2026-12-17, benchmarks/planner_table.py, 6-17 % on the N = 3 lines
@@ -195,15 +198,17 @@ class TreeBuilder:
                                  f"nodes, {need / 1e9:.1f} GB, above planner.max_memory = {ps.max_memory:g} GB: "
                                  f"lower planner.N or the levels, or use planner.mode = \"bounded\"")
         per_chunk = max(1, CHILDREN_PER_CHUNK // b)  # bounded memory: children in chunks of parents
-        parts = []
+        level = _Level()
         for lo in range(0, n, per_chunk):
-            part = list(self._children(np.arange(lo, min(lo + per_chunk, n)), node_filter))
+            hi = min(lo + per_chunk, n)
+            part = list(self._children(np.arange(lo, hi), node_filter))
             part[1] = None  # the children's inputs: the path holds their indices
-            if n > per_chunk:  # several chunks: each held at its children's size until joined (the
-                # kernel's outputs are views of buffers sized for every child of the chunk)
-                part = [None if a is None else a.copy() for a in part]
-            parts.append(part)
-        src, ends, rows, qos, effort, path, later = (_joined(parts, i) for i in (0, 2, 3, 4, 5, 6, 7))
+            if n <= per_chunk:  # one chunk: its arrays as they are
+                level.parts = part
+            else:  # several: each chunk's children copied out of the kernel's buffers (sized for
+                # every child of the chunk) into the level's, which grow as needed
+                level.add(part, expected=int(len(part[3]) * n / hi * 1.1) + LEVEL_SPARE_ROWS)
+        src, _, ends, rows, qos, effort, path, later = level.arrays()
         self.nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
         self.level_starts.append(src)
         table = QosTable.below(self.qos.own, rows, qos) if self._own_only() else QosTable.whole(qos)
@@ -454,20 +459,48 @@ def _compact_table(t: QosTable, keep: np.ndarray) -> QosTable:
     return QosTable(t.prefix, parent, _compact(t.own, keep))
 
 
-def _joined(parts: list[list[np.ndarray]], i: int) -> np.ndarray:
-    """Field i of the chunks' outputs as one array, each chunk's part released once copied
-    (the level is held once, not twice, while it is joined)."""
-    if len(parts) == 1:
-        out, parts[0][i] = parts[0][i], None
-        return out
-    first = parts[0][i]
-    out = np.empty((sum(len(p[i]) for p in parts),) + first.shape[1:], dtype=first.dtype)
-    at = 0
-    for p in parts:
-        out[at:at + len(p[i])] = p[i]
-        at += len(p[i])
-        p[i] = None
-    return out
+class _Level:
+    """A tree level's children gathered chunk by chunk (``TreeBuilder.expand``): each
+    chunk's rows copied once into buffers that grow in place (``ndarray.resize``, which
+    can remap rather than copy) and are cut to the rows held at the end, so the level is
+    never held twice (joining copies of the chunks had copied every row twice)."""
+
+    def __init__(self) -> None:
+        self.parts: list | None = None  # the arrays of one chunk, or the buffers
+        self.mine: list[bool] = []  # which of them are the buffers (the others hold no rows)
+        self.used = 0
+
+    def add(self, part: list, expected: int) -> None:
+        """Append a chunk's arrays (None: not kept; an array of 0 rows where the kernel
+        returned none for any child); ``expected``: the rows to make room for first."""
+        rows = len(part[3])
+        if rows == 0:
+            if self.parts is None:  # the level's arrays if no chunk has a child
+                self.parts = part
+            return
+        if not self.used:  # the first chunk with children: the buffers
+            self.mine = [a is not None and len(a) == rows for a in part]
+            self.parts = [np.empty((max(expected, rows),) + a.shape[1:], dtype=a.dtype) if mine else a
+                          for a, mine in zip(part, self.mine)]
+        need = self.used + rows
+        capacity = len(self.parts[3])
+        if need > capacity:
+            self._resize(max(need, capacity + capacity // 2))
+        for buf, a, mine in zip(self.parts, part, self.mine):
+            if mine:
+                buf[self.used:need] = a
+        self.used = need
+
+    def _resize(self, size: int) -> None:
+        for buf, mine in zip(self.parts, self.mine):
+            if mine:
+                buf.resize((size,) + buf.shape[1:], refcheck=False)
+
+    def arrays(self) -> list:
+        """The level's arrays, each of the rows held."""
+        if self.used and len(self.parts[3]) != self.used:
+            self._resize(self.used)
+        return self.parts
 
 
 def _state(a: np.ndarray) -> UavState:
