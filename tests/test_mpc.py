@@ -750,9 +750,9 @@ PART_CASES = [c for c in CASES if c[1] >= 2]
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_growing_a_level_in_chunks_of_parents_gives_the_same_trees_and_plan(seed, monkeypatch):
     """``TreeBuilder.expand`` grows a level in chunks of parents (``tree.CHILDREN_PER_CHUNK``),
-    gathering their children into buffers that grow as needed: with chunks of one or four
-    parents (so that some chunks keep no child, and the buffers grow) the plan, its value
-    and its counters are those of growing each level at once, and so are the trees."""
+    gathering their children into buffers cut to size at the end: with chunks of one or
+    four parents (so that some chunks keep no child) the plan, its value and its counters
+    are those of growing each level at once, and so are the trees."""
     import cosim.planners.mpc.tree as tree_module
     from cosim.planners.mpc.targets import Targets
     from cosim.planners.mpc.tree import build_tree
@@ -765,19 +765,19 @@ def test_growing_a_level_in_chunks_of_parents_gives_the_same_trees_and_plan(seed
     targets = Targets.from_observation(obs)
     planner = MpcPlanner(sc.problem, terrain)
     tree = build_tree(obs.uavs[0], planner.controls, sc.problem, terrain, targets, planner.n_sub)
-    seen = {"empty": 0, "grown": 0}
-    add, resize = tree_module._Level.add, tree_module._Level._resize
+    seen = {"empty": 0, "cut": 0}
+    add, arrays = tree_module._Level.add, tree_module._Level.arrays
 
-    def spy_add(level, part, expected):
+    def spy_add(level, part, capacity):
         seen["empty"] += len(part[3]) == 0
-        add(level, part, 1)  # room for one row first: the buffers grow
+        add(level, part, capacity)
 
-    def spy_resize(level, size):
-        seen["grown"] += size > len(level.parts[3])
-        resize(level, size)
+    def spy_arrays(level):
+        seen["cut"] += level.buffers is not None and len(level.buffers[3]) > level.used
+        return arrays(level)
 
     monkeypatch.setattr(tree_module._Level, "add", spy_add)
-    monkeypatch.setattr(tree_module._Level, "_resize", spy_resize)
+    monkeypatch.setattr(tree_module._Level, "arrays", spy_arrays)
     for parents in (1, 4):
         monkeypatch.setattr(tree_module, "CHILDREN_PER_CHUNK", parents * 18)
         chunked = MpcPlanner(sc.problem, terrain).plan(obs)
@@ -791,7 +791,7 @@ def test_growing_a_level_in_chunks_of_parents_gives_the_same_trees_and_plan(seed
             assert np.array_equal(getattr(again, name), getattr(tree, name))
         assert np.array_equal(again.leaf_qos.full(), tree.leaf_qos.full())
     assert seen["empty"] > 0 or seed != 2  # UAVs close together: the bound cuts whole chunks
-    assert seen["grown"] > 0
+    assert seen["cut"] > 0  # levels whose buffers were cut to the children kept
 
 
 @pytest.mark.parametrize("parents", [1, 3])

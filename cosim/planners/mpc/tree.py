@@ -98,9 +98,6 @@ def pieces_of(tree: UavTree) -> tuple:
 
 #: children evaluated at once when a level grows (bounds the memory of the widest level)
 CHILDREN_PER_CHUNK = 200_000
-#: a level grown in several chunks makes room first for the rows its first chunk predicts
-#: (its share of children, for every parent, plus 10 %) and these more; it grows by half when full
-LEVEL_SPARE_ROWS = 1024
 #: the least last level (frontier nodes x b, before cuts) whose leaves hold their own piece's
 #: QoS only (``targets.QosTable``; smaller ones hold it whole, which the kernels read
 #: faster: measured, 2026-12-17, benchmarks/planner_table.py, 6-17 % on the N = 3 lines
@@ -205,9 +202,8 @@ class TreeBuilder:
             part[1] = None  # the children's inputs: the path holds their indices
             if n <= per_chunk:  # one chunk: its arrays as they are
                 level.parts = part
-            else:  # several: each chunk's children copied out of the kernel's buffers (sized for
-                # every child of the chunk) into the level's, which grow as needed
-                level.add(part, expected=int(len(part[3]) * n / hi * 1.1) + LEVEL_SPARE_ROWS)
+            else:  # several: each chunk's children copied into the level's buffers (``_Level``)
+                level.add(part, capacity=n * b)
         src, _, ends, rows, qos, effort, path, later = level.arrays()
         self.nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
         self.level_starts.append(src)
@@ -461,46 +457,47 @@ def _compact_table(t: QosTable, keep: np.ndarray) -> QosTable:
 
 class _Level:
     """A tree level's children gathered chunk by chunk (``TreeBuilder.expand``): each
-    chunk's rows copied once into buffers that grow in place (``ndarray.resize``, which
-    can remap rather than copy) and are cut to the rows held at the end, so the level is
-    never held twice (joining copies of the chunks had copied every row twice)."""
+    chunk's rows copied once, out of the kernel's buffers (sized for every child of the
+    chunk) into the level's, and those cut to the rows held at the end.  The level's
+    buffers are made for every child of the level (``capacity``; within
+    ``planner.max_memory``, checked before): memory that is never written is never
+    resident, and cutting them (``ndarray.resize``, a shrinking realloc) does not copy.
+    Joining copies of the chunks instead had copied every row twice; buffers that grow
+    when full copy (and zero-fill) again, 0.3 s for one level of 600,000 rows."""
 
     def __init__(self) -> None:
-        self.parts: list | None = None  # the arrays of one chunk, or the buffers
-        self.mine: list[bool] = []  # which of them are the buffers (the others hold no rows)
+        self.parts: list | None = None  # one chunk's arrays (a level of one chunk, or no child yet)
+        self.mine: list[bool] = []  # the fields with a row per child (the others hold no rows)
+        self.buffers: list | None = None
         self.used = 0
 
-    def add(self, part: list, expected: int) -> None:
+    def add(self, part: list, capacity: int) -> None:
         """Append a chunk's arrays (None: not kept; an array of 0 rows where the kernel
-        returned none for any child); ``expected``: the rows to make room for first."""
+        returned none for any child); ``capacity``: the most rows the level can hold."""
         rows = len(part[3])
         if rows == 0:
             if self.parts is None:  # the level's arrays if no chunk has a child
                 self.parts = part
             return
-        if not self.used:  # the first chunk with children: the buffers
+        if self.buffers is None:
             self.mine = [a is not None and len(a) == rows for a in part]
-            self.parts = [np.empty((max(expected, rows),) + a.shape[1:], dtype=a.dtype) if mine else a
-                          for a, mine in zip(part, self.mine)]
-        need = self.used + rows
-        capacity = len(self.parts[3])
-        if need > capacity:
-            self._resize(max(need, capacity + capacity // 2))
-        for buf, a, mine in zip(self.parts, part, self.mine):
+            self.buffers = [np.empty((capacity,) + a.shape[1:], dtype=a.dtype) if mine else a
+                            for a, mine in zip(part, self.mine)]
+        if self.used + rows > len(self.buffers[3]):
+            raise ValueError(f"a tree level of more than {capacity} children")
+        for buf, a, mine in zip(self.buffers, part, self.mine):
             if mine:
-                buf[self.used:need] = a
-        self.used = need
-
-    def _resize(self, size: int) -> None:
-        for buf, mine in zip(self.parts, self.mine):
-            if mine:
-                buf.resize((size,) + buf.shape[1:], refcheck=False)
+                buf[self.used:self.used + rows] = a
+        self.used += rows
 
     def arrays(self) -> list:
         """The level's arrays, each of the rows held."""
-        if self.used and len(self.parts[3]) != self.used:
-            self._resize(self.used)
-        return self.parts
+        if self.buffers is None:
+            return self.parts
+        for buf, mine in zip(self.buffers, self.mine):
+            if mine:
+                buf.resize((self.used,) + buf.shape[1:], refcheck=False)
+        return self.buffers
 
 
 def _state(a: np.ndarray) -> UavState:
