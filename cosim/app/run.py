@@ -15,8 +15,8 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import os
-import signal
 import shutil
+import signal
 import threading
 import time
 import traceback

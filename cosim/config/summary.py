@@ -69,7 +69,8 @@ class RunSummary:
     def table(self) -> str:
         """A short human-readable summary."""
         rows = [("objective (7), accumulated", f"{self.objective:.4f}"),
-                ("  coverage / pairwise / energy", f"{self.coverage:.4f} / {self.pairwise:.4f} / {self.energy_term:.4f}"),
+                ("  coverage / pairwise / energy",
+                 f"{self.coverage:.4f} / {self.pairwise:.4f} / {self.energy_term:.4f}"),
                 ("worst / mean vehicle seen", f"{self.worst_seen_fraction:.3f} / {self.mean_seen_fraction:.3f}"),
                 ("mean distance while seen [m]", f"{self.mean_distance_seen:.2f}"),
                 ("energy, integral of |v|+|w|+|u|", f"{self.energy:.1f}"),
@@ -133,7 +134,8 @@ def parse_expectations(source: Path, table) -> Expectations:
             beats = tuple(value)
         elif key == "beats_metric":
             if value not in METRICS:
-                raise InputError(source, "expect.beats_metric", f"unknown metric {value!r} (known: {', '.join(METRICS)})")
+                raise InputError(source, "expect.beats_metric",
+                                 f"unknown metric {value!r} (known: {', '.join(METRICS)})")
             metric = value
         elif key == "beats_by":
             if value not in ("higher", "lower"):
@@ -144,6 +146,7 @@ def parse_expectations(source: Path, table) -> Expectations:
         else:
             match = _BOUND.match(value) if isinstance(value, str) else None
             if not match:
-                raise InputError(source, f"expect.{key}", f'must be a bound like ">= 0.8" (>=, <=, > or <), got {value!r}')
+                raise InputError(source, f"expect.{key}",
+                                 f'must be a bound like ">= 0.8" (>=, <=, > or <), got {value!r}')
             bounds.append(Bound(key, match.group(1), float(match.group(2))))
     return Expectations(tuple(bounds), beats, metric, by)

@@ -34,7 +34,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from .exact_checks import KEPT, certify_clearance, certify_separation
-
 from .terrain import Terrain
 
 

@@ -19,7 +19,6 @@ consecutive samples at which one vehicle was seen by no UAV, times the sample st
 from __future__ import annotations
 
 import csv
-import json
 import math
 from collections import defaultdict
 from dataclasses import asdict

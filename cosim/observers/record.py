@@ -202,7 +202,7 @@ class Recorder:
         eye, target, self.scale = scene_frame(scenario, terrain)
         sinks = [rr.FileSink(str(self.path))]
         if spawn and live_viewer():
-            sinks.insert(0, rr.GrpcSink(f"rerun+http://127.0.0.1:9876/proxy"))
+            sinks.insert(0, rr.GrpcSink("rerun+http://127.0.0.1:9876/proxy"))
         self.rec.set_sinks(*sinks, default_blueprint=blueprint(expected_targets(scenario) > MANY_TARGETS, eye, target))
         self.rec.log("scenario", rr.TextDocument("```json\n" + json.dumps(jsonable(scenario), indent=2) + "\n```",
                                                  media_type=rr.MediaType.MARKDOWN), static=True)

@@ -3,9 +3,10 @@
 Every planner period h (slow clock): route prediction of the known vehicles ->
 ``planner.plan(observation)``; its first input is then held (MPC2) over the
 period's SUMO steps (fast clock).  Only the scenario's targets (``traffic.targets``)
-are predicted, seen and planned for; background traffic is only recorded.  At every SUMO step (``step_length``): the UAVs'
-exact positions, the pairwise sight (cone and line of sight), the information
-update (which vehicles the team knows), the ``SampleRecord`` to the observers
+are predicted, seen and planned for; background traffic is only recorded.  At every
+SUMO step (``step_length``): the UAVs' exact positions, the pairwise sight (cone and
+line of sight), the information update (which vehicles the team knows), the
+``SampleRecord`` to the observers
 (trace files, recordings, metrics), then SUMO advances.  The last sample, at
 t = duration, is observed but not planned from.  Observers never reach into the
 planner.

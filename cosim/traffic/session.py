@@ -2,9 +2,10 @@
 
 One ``TrafficSession`` wraps one in-process SUMO simulation (libsumo allows one per
 process).  Its clock is SUMO's step time: the first snapshot is the state after
-step 0 (time 0, vehicles departing at 0 already inserted), like SUMO's FCD output.  Each ``snapshot()`` is an immutable record of every vehicle's state plus
-the sets of vehicles that appeared and left since the previous snapshot, in the
-style of CARLA's SUMO bridge.  The session is always closed, also when a run fails.
+step 0 (time 0, vehicles departing at 0 already inserted), like SUMO's FCD output.  Each
+``snapshot()`` is an immutable record of every vehicle's state plus the sets of vehicles
+that appeared and left since the previous snapshot, in the style of CARLA's SUMO bridge.
+The session is always closed, also when a run fails.
 """
 
 from __future__ import annotations
@@ -20,8 +21,8 @@ import numpy as np
 
 from ..errors import InputError
 from .roads import SumoToolError, run_sumo
-from .targets import TargetRule
 from .sumo_files import SumoFiles, TrafficSnapshot, VehicleState, run_config
+from .targets import TargetRule
 
 
 def _libsumo():

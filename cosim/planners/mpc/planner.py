@@ -49,9 +49,11 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    non-decreasing in every QoS value).  A group or leaf whose bound is below the best
    value found is cut with everything below it; constraint (3) is checked for every
    pair of UAVs when a leaf is fixed (for the last UAV, in order of value until the
-   first feasible one).  When the largest tree's last level would hold more than
-   ``chunks.CHUNKED_FROM`` children, that level is never built at once: the other trees
-   are finished first, and it is grown and searched in parts of its frontier, best part
+   first feasible one).  From a group's second leaf on, the next UAV's nodes are first
+   bounded once for the whole group, at its aggregate (``core``'s sibling bounds).
+   When the largest tree's last level would hold more than ``chunks.CHUNKED_FROM``
+   children, that level is never built at once: the other trees are finished first, and
+   it is grown and searched in parts of its frontier, best part
    first, until the parts left cannot beat the best value found (``chunks``).  A last
    level of at least ``tree.TIERED_FROM`` children holds each leaf's QoS at its last
    piece's samples only, the earlier ones through its parent (``targets.QosTable``), and a
