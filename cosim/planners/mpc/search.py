@@ -30,6 +30,7 @@ def tie_tolerance(value):
 #: previous UAV's group, from its second leaf on (``core.joint_search``'s ``share``)
 SHARE_SIBLINGS = True
 
+
 class JointSearch:
     """Branch and bound over the UAVs' trees (see the module docstring)."""
 

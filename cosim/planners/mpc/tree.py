@@ -459,9 +459,10 @@ class _Level:
     """A tree level's children gathered chunk by chunk (``TreeBuilder.expand``): each
     chunk's rows copied once, out of the kernel's buffers (sized for every child of the
     chunk) into the level's, and those cut to the rows held at the end.  The level's
-    buffers are made for every child of the level (``capacity``; within
-    ``planner.max_memory``, checked before): memory that is never written is never
-    resident, and cutting them (``ndarray.resize``, a shrinking realloc) does not copy.
+    buffers are made for every child of the level (``capacity``: n x b rows, the level
+    ``planner.max_memory`` is checked against before it grows): memory that is never
+    written is never resident, and cutting them (``ndarray.resize``, a shrinking realloc)
+    does not copy.
     Joining copies of the chunks instead had copied every row twice; buffers that grow
     when full copy (and zero-fill) again, 0.3 s for one level of 600,000 rows."""
 
