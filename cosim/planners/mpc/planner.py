@@ -53,8 +53,8 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    bounded once for the whole group, at its aggregate (``core``'s sibling bounds).
    When the largest tree's last level would hold more than ``chunks.CHUNKED_FROM``
    children, that level is never built at once: the other trees are finished first, and
-   it is grown and searched in parts of its frontier, best part
-   first, until the parts left cannot beat the best value found (``chunks``).  A last
+   it is grown and searched in parts of its frontier, best part first, until the parts
+   left cannot beat the best value found (``chunks``).  A last
    level of at least ``tree.TIERED_FROM`` children holds each leaf's QoS at its last
    piece's samples only, the earlier ones through its parent (``targets.QosTable``), and a
    frontier that large its optimistic QoS at the later samples beside its own table.
