@@ -875,3 +875,81 @@ def test_three_uavs_with_the_last_level_in_parts_reach_the_whole_search_optimum(
     assert calls, "the last level was not searched in parts"
     assert parts.objective == pytest.approx(whole.objective, abs=1e-9)
     assert sum(parts.terms[:2]) - parts.terms[2] == pytest.approx(parts.objective, abs=1e-9)
+
+
+
+def tree_sight_lines(sc, terrain, obs):
+    """Every leaf's QoS at every sample of UAV 0's tree against the plain model
+    (``targets.node_qos``, each sight line traced).  Returns how many (parent, horizontal
+    path, sample, target) see the target from some of the path's heights and not others."""
+    from cosim.planners.mpc.targets import Targets, node_qos
+    from cosim.planners.mpc.tree import build_tree
+
+    targets = Targets.from_observation(obs)
+    planner = MpcPlanner(sc.problem, terrain)
+    tree = build_tree(obs.uavs[0], planner.controls, sc.problem, terrain, targets, planner.n_sub)
+    qos, c = tree.leaf_qos.full(), sc.objective.c  # (n, S, H)
+    N, sps, h = sc.planner.N, sc.planner.samples_per_step, sc.planner.h
+    seen_by_path = {}
+    for k in range(N):
+        start = UavState(*tree.pieces[tree.piece_offset[k] + tree.leaf_nodes[k]].T)
+        inputs = tree.inputs[tree.leaf_controls[:, k]]  # (n, 3) v, omega, u
+        for s in range(sps):
+            at = step(start, planner.controls[tree.leaf_controls[:, k]], h * (s + 1) / sps).position()
+            sample = targets.sample(k * sps + s, terrain)
+            plain = node_qos(at, sample, terrain, sc.cone_angle, c)
+            assert np.array_equal(qos[:, k * sps + s] == -c, plain == -c)
+            assert np.allclose(qos[:, k * sps + s], plain, rtol=1e-12, atol=0)
+            in_cone = node_qos(at, sample, terrain, sc.cone_angle, c, line_of_sight=False) != -c
+            for row, (v, omega, _) in enumerate(inputs):  # one parent, one horizontal path: its heights
+                key = (k, s, tree.leaf_nodes[k - 1, row] if k else 0, (v, omega) if v else "still")
+                for j in np.flatnonzero(in_cone[row]):
+                    seen_by_path.setdefault(key + (j,), set()).add(bool(plain[row, j] != -c))
+    return sum(len(v) == 2 for v in seen_by_path.values())
+
+
+def sight_line_scenario():
+    """One UAV, N = 2, two samples per step, five climb rates (lu = 2)."""
+    from cosim.model.uav import QuantisationLevels
+
+    sc = scenario(N=2, K=1, sps=2)
+    return dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, levels=QuantisationLevels(1, 1, 2)))
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2, 3])
+def test_the_trees_sight_lines_are_the_traced_ones_on_hills(seed):
+    """``grow._traced_from_clear`` decides a sight line from a lower clear one or a higher
+    blocked one of the same parent, horizontal path and target (climbs that differ in u
+    only, and turns on the spot): on random hills every leaf's QoS is the plain model's."""
+    rng = np.random.default_rng(300 + seed)
+    terrain = hilly(rng)
+    sc = sight_line_scenario()
+    tree_sight_lines(sc, terrain, random_instance(rng, sc, terrain, ("free", "far")[seed % 2]))
+
+
+@pytest.mark.parametrize("below", [0.05, 0.3, 0.9])
+def test_the_trees_sight_lines_are_the_traced_ones_at_a_ridges_edge(below):
+    """A UAV hovering ``below`` [m] under the height from which a target behind a ridge comes
+    into sight: of one path's climbs some see it and some do not, and each is decided as
+    its own traced sight line is."""
+    from cosim.planners.mpc.targets import Targets, node_qos
+
+    xs = np.arange(0.0, 41.0, 1.0)
+    X, _ = np.meshgrid(xs, xs)
+    terrain = Terrain(np.where(np.abs(X - 10.0) <= 1.0, 8.0, 0.0), 0.0, 0.0, 1.0, 1.0)
+    sc = sight_line_scenario()
+    S = sc.planner.N * sc.planner.samples_per_step
+    car = VehiclePrediction("v0", np.tile([5.0, 20.0, 0.0], (1, S + 1, 1)), np.ones(1), (("l",),), 0.0)
+    times, weights = sc.planner.sample_times()
+    sample = Targets(car.positions[:, 1:].swapaxes(0, 1), np.ones(1), np.zeros(1, dtype=np.intp)).sample(0, terrain)
+
+    def seen(z):
+        return node_qos(np.array([[15.0, 20.0, z]]), sample, terrain, sc.cone_angle, 0.1)[0, 0] > 0
+
+    lo, hi = 10.0, 30.0  # hidden from lo, seen from hi: the edge by bisection
+    assert not seen(lo) and seen(hi)
+    for _ in range(60):
+        lo, hi = (lo, (lo + hi) / 2) if seen((lo + hi) / 2) else ((lo + hi) / 2, hi)
+    state = UavState.of([15.0], [20.0], [hi - below], [np.pi])
+    obs = Observation(0.0, state, (car,), times, weights)
+    assert tree_sight_lines(sc, terrain, obs) > 0

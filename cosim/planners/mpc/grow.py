@@ -152,6 +152,22 @@ def _motions(controls):
     return out, n
 
 
+@njit(cache=True)
+def _spots(controls, motion_of):
+    """Each input's number among the distinct horizontal paths of set (8) (b,): its motion's
+    (``_motions``), but one number for every input with v = 0 (they turn on the spot: the
+    same positions, bit for bit)."""
+    b = controls.shape[0]
+    out = motion_of.copy()
+    still = -1
+    for k in range(b):
+        if controls[k, 0] == 0.0:
+            if still < 0:
+                still = motion_of[k]
+            out[k] = still
+    return out
+
+
 @njit(cache=True, inline="always")
 def _motion_terms(mi, x, y, hd, v, om, ex, ey, h, sps, level, targets, mpx, mpy, mhyp, mhsq):
     """The horizontal part of a piece's samples, shared by the inputs of motion ``mi``:
@@ -194,11 +210,19 @@ def _piece_qos(out, sl, k, mi, z, u, ez, h, sps, level, targets, tan_half, c, mh
 
 @njit(cache=True, inline="always")
 def _traced_from_clear(out, clear_q, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, c, heights, x0, y0, dx,
-                       dy, tolerance, mpx, mpy):
+                       dy, tolerance, mpx, mpy, sp, seen_lo, hidden_hi):
     """The traced QoS from the clear ones ``clear_q`` (``_piece_qos``; may be ``out``): -c
     where the clear one is (outside the cone), -c where the sight line is blocked, the
     clear value elsewhere.  The kernel's one place that traces a sight line, so that it is
-    compiled into it once."""
+    compiled into it once.
+
+    A sight line from the same horizontal point at a greater height lies above it all
+    along (the same target end, the same horizontal path, so pointwise higher), so it is
+    clear if the lower one is and blocked if the higher one is: per horizontal path ``sp``
+    of the parent (``_spots``), sample and target, ``seen_lo`` holds the lowest UAV height
+    [m] found clear and ``hidden_hi`` the highest found blocked, and a sight line between
+    them is traced (the decision is the traced one but within rounding at the tolerance's
+    edge)."""
     H = targets.shape[1]
     for s in range(sps):
         pz = z + u * (h * (s + 1) / sps) if s < sps - 1 else ez
@@ -206,11 +230,21 @@ def _traced_from_clear(out, clear_q, sl, k, mi, z, u, ez, h, sps, level, targets
         g = level * sps + s
         for j in range(H):
             q = clear_q[sl, k, s, j]
-            if q == -c or not segment_visible(heights, x0, y0, dx, dy, px, py, pz, lifted[g, j, 0], lifted[g, j, 1],
-                                              lifted[g, j, 2], tolerance):
+            if q == -c:
                 out[sl, k, s, j] = -c
+                continue
+            if pz >= seen_lo[sp, s, j]:
+                seen = True
+            elif pz <= hidden_hi[sp, s, j]:
+                seen = False
             else:
-                out[sl, k, s, j] = q
+                seen = segment_visible(heights, x0, y0, dx, dy, px, py, pz, lifted[g, j, 0], lifted[g, j, 1],
+                                       lifted[g, j, 2], tolerance)
+                if seen:
+                    seen_lo[sp, s, j] = pz
+                else:
+                    hidden_hi[sp, s, j] = pz
+            out[sl, k, s, j] = q if seen else -c
 
 
 @njit(cache=True, inline="always")
@@ -339,6 +373,10 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
     mhyp = np.empty((n_mot, sps, H))
     mhsq = np.empty((n_mot, sps, H))
     mdone = np.zeros(n_mot, dtype=np.bool_)
+    spot_of = _spots(controls, motion_of)
+    seen_lo = np.empty((n_mot, sps, H))  # per horizontal path: ``_traced_from_clear``
+    hidden_hi = np.empty((n_mot, sps, H))
+    sdone = np.zeros(n_mot, dtype=np.bool_)
     mnear = np.empty((n_mot if mode == 1 else 0, S - done, H))
     rdone = np.zeros(n_mot, dtype=np.bool_)
     n_alt = 0
@@ -357,6 +395,7 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
             turned = hd + turn_rates[i] * h
             sin1[i], cos1[i] = np.sin(turned), np.cos(turned)
         mdone[:] = False
+        sdone[:] = False
         rdone[:] = False
         for k in range(b):
             v, om, u = controls[k, 0], controls[k, 1], controls[k, 2]
@@ -423,8 +462,13 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                     _piece_qos(cache_q, sl, k, mi, z, u, ez, h, sps, level, targets, tan_half, c, mhyp, mhsq)
                     clear_q = cache_q
                 if los:
+                    sp = spot_of[k]
+                    if not sdone[sp]:  # this parent's first sight lines along that path
+                        seen_lo[sp] = np.inf
+                        hidden_hi[sp] = -np.inf
+                        sdone[sp] = True
                     _traced_from_clear(cache_q, clear_q, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, c,
-                                       heights, x0, y0, dx, dy, los_tolerance, mpx, mpy)
+                                       heights, x0, y0, dx, dy, los_tolerance, mpx, mpy, sp, seen_lo, hidden_hi)
                 known_q[sl, k] = True
             if mode == 1:
                 # the bound again with the sight lines traced, unless none of them was blocked:
