@@ -49,7 +49,8 @@ def hilly(rng, size=120.0, cell=3.0):
     h = np.zeros_like(X)
     for _ in range(6):
         cx, cy = rng.uniform(0, size, 2)
-        h = np.maximum(h, rng.uniform(10, 40) * np.exp(-((X - cx) ** 2 + (Y - cy) ** 2) / (2 * rng.uniform(6, 15) ** 2)))
+        peak, spread = rng.uniform(10, 40), 2 * rng.uniform(6, 15) ** 2  # (drawn in this order)
+        h = np.maximum(h, peak * np.exp(-((X - cx) ** 2 + (Y - cy) ** 2) / spread))
     return Terrain(h, 0.0, 0.0, cell, cell)
 
 
@@ -185,8 +186,9 @@ def joint_row(sc, result, combos, seqs) -> int:
     controls = control_set(sc.limits, sc.planner.levels)
     chosen = []
     for i in range(result.sequence.v.shape[0]):
-        idx = [int(np.flatnonzero((controls.v == result.sequence.v[i, k]) & (controls.omega == result.sequence.omega[i, k])
-                                  & (controls.u == result.sequence.u[i, k]))[0]) for k in range(sc.planner.N)]
+        seq = result.sequence
+        idx = [int(np.flatnonzero((controls.v == seq.v[i, k]) & (controls.omega == seq.omega[i, k])
+                                  & (controls.u == seq.u[i, k]))[0]) for k in range(sc.planner.N)]
         chosen.append(int(np.flatnonzero((seqs == idx).all(axis=1))[0]))
     return int(np.flatnonzero((combos == chosen).all(axis=1))[0])
 
@@ -213,8 +215,9 @@ def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind, paths):
     controls = control_set(sc.limits, sc.planner.levels)
     chosen = []
     for i in range(K):
-        idx = [int(np.flatnonzero((controls.v == result.sequence.v[i, k]) & (controls.omega == result.sequence.omega[i, k])
-                                  & (controls.u == result.sequence.u[i, k]))[0]) for k in range(N)]
+        seq = result.sequence
+        idx = [int(np.flatnonzero((controls.v == seq.v[i, k]) & (controls.omega == seq.omega[i, k])
+                                  & (controls.u == seq.u[i, k]))[0]) for k in range(N)]
         chosen.append(int(np.flatnonzero((seqs == idx).all(axis=1))[0]))
     row = int(np.flatnonzero((combos == chosen).all(axis=1))[0])
     assert values[row] == pytest.approx(best, abs=1e-9)
@@ -426,8 +429,8 @@ def test_full_mpc_runs_never_break_the_constraints(seed, tmp_path_factory):
             break
     from cosim.config.scenario import InitialUav
 
-    sc = dataclasses.replace(base, duration=8.0, initial=tuple(InitialUav(*map(float, (x[i], y[i], z[i], state.heading[i])))
-                                                             for i in range(K)),
+    initial = tuple(InitialUav(*map(float, (x[i], y[i], z[i], state.heading[i]))) for i in range(K))
+    sc = dataclasses.replace(base, duration=8.0, initial=initial,
                              planner=dataclasses.replace(base.planner, N=2))
     metrics = MetricsObserver(sc, "mpc")
     outcome = run(sc, terrain, MpcPlanner(sc.problem, terrain), [metrics])  # raises on any violation

@@ -11,11 +11,16 @@ formulas in the same order as the numpy definitions (``uav.step``, ``visibility.
 ``Terrain.line_of_sight``, ``objective.qos``, ``kernels``), so the same children survive
 with the same values; the tests compare both.
 
-Two things keep the work per child small.  The inputs that differ in u only (``_motions``)
+Three things keep the work per child small.  The inputs that differ in u only (``_motions``)
 share their piece's horizontal path, so a parent's positions, horizontal distances and
-reachable sectors are computed once per (v, omega).  And the helpers called per child
-are inlined into the kernel (``inline="always"``): numba calls a compiled function that
-takes arrays with reference counting on each of them, which cost more than the bound
+reachable sectors are computed once per (v, omega).  Along one path a sight line from
+higher up is clear where a lower one is, so of a parent's climbs only those between the
+lowest clear and the highest blocked height are traced (``pieces._traced_from_clear``;
+measured, 2026-12-18, on the captured levels of Table I lines 1, 2, 4, 5, 6 and 8: the
+kernel 0.66-0.79x, the same outputs; 0.45x on the N - 1 solution's full levels, where the
+sight lines had been three quarters of the kernel's time).  And the helpers called per
+child are inlined into the kernel (``inline="always"``): numba calls a compiled function
+that takes arrays with reference counting on each of them, which cost more than the bound
 itself (measured, 2026-12-18, on captured tree levels of Table I lines 1, 2, 3 and 9:
 the kernel 0.52-0.70x with both, the same outputs; README, "Measured").
 """
