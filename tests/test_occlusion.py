@@ -55,6 +55,34 @@ def test_the_compiled_standing_qos_sees_the_wall_as_the_plain_one_does():
     assert fast[0, 0, 0] > 0 and plain[0, 0] > 0  # without the line of sight: seen through the wall
 
 
+
+def test_the_compiled_standing_qos_decides_one_points_heights_as_the_plain_one_does():
+    """``grow.standing_qos`` traces, of the rows at one horizontal point, only the sight lines
+    between the lowest clear and the highest blocked height found so far: with heights on
+    both sides of where the target behind the wall comes into sight, in shuffled order and
+    mixed with rows at other points, every value is the plain model's."""
+    from cosim.model.terrain import LOS_TOLERANCE
+    from cosim.planners.mpc.grow import standing_qos
+
+    xs = np.arange(0.0, 41.0, 1.0)
+    X, _ = np.meshgrid(xs, xs)
+    terrain = Terrain(np.where(np.abs(X - 10.0) <= 1.0, 8.0, 0.0), 0.0, 0.0, 1.0, 1.0)  # a wall 8 m tall
+    target = np.array([[[5.0, 20.0, 0.0]], [[4.0, 21.0, 0.0]]])  # two samples
+    heights = np.linspace(12.0, 30.0, 37)
+    points = [(14.0, 20.0), (13.0, 20.0), (16.0, 19.5), (-0.0, 20.0), (0.0, 20.0)]
+    uav = np.array([(x, y, z) for x, y in points for z in heights])
+    uav = uav[np.random.default_rng(7).permutation(len(uav))]
+    ends = np.column_stack([uav, np.zeros(len(uav))])
+    fast = standing_qos(ends, 0, target, target.copy(), float(np.tan(np.pi / 4)), 0.1, True, terrain.heights,
+                        float(terrain.x0), float(terrain.y0), float(terrain.dx), float(terrain.dy), LOS_TOLERANCE)
+    for g in range(2):
+        sample = Targets(target[g:g + 1], np.ones(1), np.zeros(1, dtype=np.intp)).sample(0, terrain)
+        plain = node_qos(uav, sample, terrain, np.pi / 2, 0.1)
+        assert np.array_equal(fast[:, g, :], plain)
+        cone = node_qos(uav, sample, terrain, np.pi / 2, 0.1, line_of_sight=False)
+        at = uav[:, 0] == 14.0  # one point: hidden below some height, seen above it
+        assert (plain[at, 0] > 0).any() and ((plain[at, 0] < 0) & (cone[at, 0] > 0)).any()
+
 def test_the_ablation_planner_is_the_mpc_with_the_cone_only():
     scenario, terrain = prepare(NETWORKS / "canyon" / "scenario.toml", planner="mpc-nolos")
     planner = make_planner(scenario.problem, terrain)

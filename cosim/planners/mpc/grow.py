@@ -44,31 +44,68 @@ from .pieces import (
 )
 
 
-@njit(cache=True, inline="always")
-def node_qos_one(ox, oy, oz, tx, ty, tz, lx, ly, lz, tan_half, c, los, heights, x0, y0, dx, dy, tolerance):
-    """Lc of an observer towards one target (lifted end point l for the sight line)."""
-    horizontal = np.hypot(ox - tx, oy - ty)
-    if not horizontal <= (oz - tz) * tan_half:
-        return -c
-    if los and not segment_visible(heights, x0, y0, dx, dy, ox, oy, oz, lx, ly, lz, tolerance):
-        return -c
-    d = np.sqrt((ox - tx) * (ox - tx) + (oy - ty) * (oy - ty) + (oz - tz) * (oz - tz))
-    return 1.0 / max(d, 1e-9)
-
-
 @njit(cache=True)
 def standing_qos(ends, first, targets, lifted, tan_half, c, los, heights, x0, y0, dx, dy, tolerance):
     """The QoS of UAVs that stay at their end states ``ends`` (n, 4) at the samples from
-    ``first`` on: (n, S - first, H) (``node_qos_one`` at every sample and hypothesis)."""
+    ``first`` on: (n, S - first, H): at every sample and hypothesis, -c outside the cone
+    (5) or behind the terrain, else 1/d (the formulas of ``targets.node_qos``).
+
+    The rows at one horizontal point (climbs to other heights) are taken together: a sight
+    line from higher up there lies above a lower one all along, so it is clear where a
+    lower one is and blocked where a higher one is, and only a sight line between the
+    lowest clear and the highest blocked height found so far is traced (as
+    ``pieces._traced_from_clear`` does for a parent's climbs)."""
     n, S, H = ends.shape[0], targets.shape[0], targets.shape[1]
     out = np.empty((n, S - first, H))
+    flat = np.zeros((n, 4))
+    flat[:, 0] = ends[:, 0]
+    flat[:, 1] = ends[:, 1]
+    spot = state_slots(flat, np.arange(n))  # one number per horizontal point (-0.0 is 0.0)
+    n_spots = 0
     for r in range(n):
-        for g in range(first, S):
-            for j in range(H):
-                out[r, g - first, j] = node_qos_one(ends[r, 0], ends[r, 1], ends[r, 2], targets[g, j, 0],
-                                                    targets[g, j, 1], targets[g, j, 2], lifted[g, j, 0],
-                                                    lifted[g, j, 1], lifted[g, j, 2], tan_half, c, los, heights, x0,
-                                                    y0, dx, dy, tolerance)
+        n_spots = max(n_spots, spot[r] + 1)
+    start = np.zeros(n_spots + 1, dtype=np.intp)  # the rows of each point, in row order
+    for r in range(n):
+        start[spot[r] + 1] += 1
+    for q in range(n_spots):
+        start[q + 1] += start[q]
+    fill = start[:-1].copy()
+    rows = np.empty(n, dtype=np.intp)
+    for r in range(n):
+        rows[fill[spot[r]]] = r
+        fill[spot[r]] += 1
+    seen_lo = np.empty((S - first, H))
+    hidden_hi = np.empty((S - first, H))
+    for q in range(n_spots):
+        seen_lo[:] = np.inf
+        hidden_hi[:] = -np.inf
+        for t in range(start[q], start[q + 1]):
+            r = rows[t]
+            ox, oy, oz = ends[r, 0], ends[r, 1], ends[r, 2]
+            for g in range(first, S):
+                for j in range(H):
+                    # the cone, then the sight line (decided from the point's other heights), then 1/d
+                    tx, ty, tz = targets[g, j, 0], targets[g, j, 1], targets[g, j, 2]
+                    if not np.hypot(ox - tx, oy - ty) <= (oz - tz) * tan_half:
+                        out[r, g - first, j] = -c
+                        continue
+                    if los:
+                        if oz >= seen_lo[g - first, j]:
+                            seen = True
+                        elif oz <= hidden_hi[g - first, j]:
+                            seen = False
+                        else:
+                            seen = segment_visible(heights, x0, y0, dx, dy, ox, oy, oz, lifted[g, j, 0],
+                                                   lifted[g, j, 1], lifted[g, j, 2], tolerance)
+                            if seen:
+                                seen_lo[g - first, j] = oz
+                            else:
+                                hidden_hi[g - first, j] = oz
+                        if not seen:
+                            out[r, g - first, j] = -c
+                            continue
+                    d = np.sqrt((ox - tx) * (ox - tx) + (oy - ty) * (oy - ty) + (oz - tz) * (oz - tz))
+                    out[r, g - first, j] = 1.0 / max(d, 1e-9)
     return out
 
 

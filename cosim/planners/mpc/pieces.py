@@ -82,7 +82,7 @@ def _motion_terms(mi, x, y, hd, v, om, ex, ey, h, sps, level, targets, mpx, mpy,
 def _piece_qos(out, sl, k, mi, z, u, ez, h, sps, level, targets, tan_half, c, mhyp, mhsq):
     """out[sl, k] (sps, H): the QoS of input k's piece at its samples (its end last) with
     every sight line taken as clear, from its motion's horizontal terms (``_motion_terms``)
-    and its own altitudes: the formulas of ``node_qos_one`` in its order, so the same bits
+    and its own altitudes: the formulas of ``grow.standing_qos`` in its order, so the same bits
     (``_traced_from_clear`` then traces the sight lines)."""
     H = targets.shape[1]
     for s in range(sps):
