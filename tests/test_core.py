@@ -248,6 +248,7 @@ def test_a_frontiers_optimistic_qos_is_its_qos_then_the_reachable_bound_across_c
     followed by the reachable-set bound from its end states, row for row, and a cut keeps
     the rows it had for the nodes kept."""
     import cosim.planners.mpc.tree as tree
+    from cosim.planners.mpc.targets import optimistic_qos
 
     rng, terrain, sc, problem, obs, planner, targets = _one_uav_case(seed, N=3)
     times = obs.sample_times
@@ -260,7 +261,7 @@ def test_a_frontiers_optimistic_qos_is_its_qos_then_the_reachable_bound_across_c
             opt = builder.optimistic(times)
             assert opt.tiered == large
             before = opt.full().copy()
-            plain = tree.optimistic_qos(builder.qos, builder.ends, times, targets, problem).full()
+            plain = optimistic_qos(builder.qos, builder.ends, times, targets, problem).full()
             assert np.array_equal(before, plain)
             keep = rng.uniform(size=len(builder.effort)) < 0.6
             builder.prune(lambda k, qos, cost, ends, path, keep=keep: keep)

@@ -16,8 +16,8 @@ from ..base import PlanningProblem
 from .core import joint_search
 from .groups import tree_aggregates, tree_groups
 from .kernels import bound_values, exact_values, leaves_separated
-from .targets import QosTable, Targets
-from .tree import TreeBuilder, UavState, UavTree, optimistic_qos, pieces_of
+from .targets import QosTable, Targets, optimistic_qos
+from .tree import TreeBuilder, UavState, UavTree, pieces_of
 
 
 def tie_tolerance(value):

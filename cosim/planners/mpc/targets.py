@@ -16,7 +16,7 @@ from ...model.terrain import Terrain
 from ...model.uav import UavState
 from ...model.visibility import in_cone, lift_to_surface
 from ..base import Observation, PlanningProblem
-from .kernels import weighted_sums
+from .kernels import reachable_qos, weighted_sums
 
 
 @dataclass(frozen=True, eq=False)
@@ -321,3 +321,23 @@ class QosTable:
             hi = min(lo + WEIGHTED_ROWS, n)
             out[lo:hi] = np.einsum("nsh,s->nh", self.full(slice(lo, hi)), w)
         return out
+
+
+def optimistic_qos(qos: QosTable, ends: UavState, times: np.ndarray, targets: Targets,
+                   problem: PlanningProblem) -> QosTable:
+    """Nodes' QoS at the samples so far (n, P, H), extended to all samples (n, S, H) by
+    ``later_qos`` (whole)."""
+    if qos.shape[1] == len(times):
+        return qos
+    return qos.extended(later_qos(qos.shape[1], ends, times, targets, problem))
+
+
+def later_qos(done: int, ends: UavState, times: np.ndarray, targets: Targets, problem: PlanningProblem) -> np.ndarray:
+    """``reachable_qos_bound`` (compiled) at the samples after the first ``done`` (n, S - done,
+    H), from nodes' end states (at the time of sample ``done``)."""
+    sc = problem
+    start = times[done - 1] if done else 0.0
+    return reachable_qos(ends.x, ends.y, ends.z, ends.heading, np.ascontiguousarray(times[done:] - start),
+                         np.ascontiguousarray(targets.positions[done:]), sc.limits.v_max, sc.limits.omega_max,
+                         sc.limits.u_max, sc.constraints.z_min, sc.constraints.z_max, float(np.tan(sc.cone_angle / 2)),
+                         sc.objective.c, targets.closest)

@@ -4,8 +4,8 @@
 each level one call of the compiled ``grow.grow_level``), cutting the nodes whose piece
 breaks (2) or (4) and, when given a ``NodeFilter``, the nodes whose every continuation
 is provably no better than a known solution; each node's QoS towards every hypothesis
-(``targets.Targets``) is computed at its samples.  ``optimistic_qos`` extends nodes to
-later samples with the compiled reachable-set bound (``targets.reachable_qos_bound``).
+(``targets.Targets``) is computed at its samples.  ``targets.optimistic_qos`` extends nodes
+to later samples with the compiled reachable-set bound (``targets.reachable_qos_bound``).
 """
 
 from __future__ import annotations
@@ -19,8 +19,8 @@ from ...model.terrain import BLOCK, LOS_TOLERANCE, Terrain
 from ...model.uav import Control, UavState
 from ..base import PlannerError, PlanningProblem, SearchTooLarge
 from .grow import grow_level, piece_end, standing_qos, state_slots
-from .kernels import pieces_clear_of_terrain, reachable_qos, terminal_cost
-from .targets import QosTable, Targets
+from .kernels import pieces_clear_of_terrain, terminal_cost
+from .targets import QosTable, Targets, later_qos
 
 
 @dataclass(frozen=True, eq=False)
@@ -410,26 +410,6 @@ class TreeBuilder:
         tau = 0.0 if hovering else (sc.planner.N - level) * sc.planner.h
         return terminal_cost(ends.x, ends.y, ends.z, tau, np.ascontiguousarray(self.targets.positions[-1]), t,
                              sc.limits.v_max, sc.limits.u_max, sc.constraints.z_max, float(np.tan(sc.cone_angle / 2)))
-
-
-def optimistic_qos(qos: QosTable, ends: UavState, times: np.ndarray, targets: Targets,
-                   problem: PlanningProblem) -> QosTable:
-    """Nodes' QoS at the samples so far (n, P, H), extended to all samples (n, S, H) by
-    ``later_qos`` (whole)."""
-    if qos.shape[1] == len(times):
-        return qos
-    return qos.extended(later_qos(qos.shape[1], ends, times, targets, problem))
-
-
-def later_qos(done: int, ends: UavState, times: np.ndarray, targets: Targets, problem: PlanningProblem) -> np.ndarray:
-    """``reachable_qos_bound`` (compiled) at the samples after the first ``done`` (n, S - done,
-    H), from nodes' end states (at the time of sample ``done``)."""
-    sc = problem
-    start = times[done - 1] if done else 0.0
-    return reachable_qos(ends.x, ends.y, ends.z, ends.heading, np.ascontiguousarray(times[done:] - start),
-                         np.ascontiguousarray(targets.positions[done:]), sc.limits.v_max, sc.limits.omega_max,
-                         sc.limits.u_max, sc.constraints.z_min, sc.constraints.z_max, float(np.tan(sc.cone_angle / 2)),
-                         sc.objective.c, targets.closest)
 
 
 #: rows moved at once by ``_compact``
