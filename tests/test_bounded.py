@@ -7,7 +7,8 @@ import dataclasses
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from cosim.model.uav import control_set
 from cosim.planners.mpc import BoundedPlanner

@@ -884,7 +884,8 @@ def test_three_uavs_with_the_last_level_in_parts_reach_the_whole_search_optimum(
 def tree_sight_lines(sc, terrain, obs):
     """Every leaf's QoS at every sample of UAV 0's tree against the plain model
     (``targets.node_qos``, each sight line traced).  Returns how many (parent, horizontal
-    path, sample, target) see the target from some of the path's heights and not others."""
+    path, sample, target) see the target from some of the path's heights and not others,
+    and how many leaf values in the cone were compared: seen, and hidden by the terrain."""
     from cosim.planners.mpc.targets import Targets, node_qos
     from cosim.planners.mpc.tree import build_tree
 
@@ -893,7 +894,7 @@ def tree_sight_lines(sc, terrain, obs):
     tree = build_tree(obs.uavs[0], planner.controls, sc.problem, terrain, targets, planner.n_sub)
     qos, c = tree.leaf_qos.full(), sc.objective.c  # (n, S, H)
     N, sps, h = sc.planner.N, sc.planner.samples_per_step, sc.planner.h
-    seen_by_path = {}
+    seen_by_path, counts = {}, {"seen": 0, "hidden": 0}
     for k in range(N):
         start = UavState(*tree.pieces[tree.piece_offset[k] + tree.leaf_nodes[k]].T)
         inputs = tree.inputs[tree.leaf_controls[:, k]]  # (n, 3) v, omega, u
@@ -904,11 +905,13 @@ def tree_sight_lines(sc, terrain, obs):
             assert np.array_equal(qos[:, k * sps + s] == -c, plain == -c)
             assert np.allclose(qos[:, k * sps + s], plain, rtol=1e-12, atol=0)
             in_cone = node_qos(at, sample, terrain, sc.cone_angle, c, line_of_sight=False) != -c
+            counts["seen"] += int((in_cone & (plain != -c)).sum())
+            counts["hidden"] += int((in_cone & (plain == -c)).sum())
             for row, (v, omega, _) in enumerate(inputs):  # one parent, one horizontal path: its heights
                 key = (k, s, tree.leaf_nodes[k - 1, row] if k else 0, (v, omega) if v else "still")
                 for j in np.flatnonzero(in_cone[row]):
                     seen_by_path.setdefault(key + (j,), set()).add(bool(plain[row, j] != -c))
-    return sum(len(v) == 2 for v in seen_by_path.values())
+    return sum(len(v) == 2 for v in seen_by_path.values()), counts
 
 
 def sight_line_scenario():
@@ -919,15 +922,35 @@ def sight_line_scenario():
     return dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, levels=QuantisationLevels(1, 1, 2)))
 
 
-@pytest.mark.parametrize("seed", [0, 1, 2, 3])
-def test_the_trees_sight_lines_are_the_traced_ones_on_hills(seed):
+def ridged(rng, size=120.0, cell=1.0):
+    """Flat ground with five straight ridges 8-20 m tall at random places and angles: sight
+    lines from the cone's heights cross them, some clear, some blocked."""
+    xs = np.arange(0.0, size + cell / 2, cell)
+    X, Y = np.meshgrid(xs, xs)
+    h = np.zeros_like(X)
+    for _ in range(5):
+        px, py = rng.uniform(30, 90, 2)
+        a = rng.uniform(0, np.pi)
+        dist = np.abs((X - px) * np.sin(a) - (Y - py) * np.cos(a))
+        h = np.maximum(h, rng.uniform(8, 20) * np.exp(-dist ** 2 / (2 * rng.uniform(1.5, 3.0) ** 2)))
+    return Terrain(h, 0.0, 0.0, cell, cell)
+
+
+def test_the_trees_sight_lines_are_the_traced_ones_among_ridges():
     """``grow._traced_from_clear`` decides a sight line from a lower clear one or a higher
     blocked one of the same parent, horizontal path and target (climbs that differ in u
-    only, and turns on the spot): on random hills every leaf's QoS is the plain model's."""
-    rng = np.random.default_rng(300 + seed)
-    terrain = hilly(rng)
-    sc = sight_line_scenario()
-    tree_sight_lines(sc, terrain, random_instance(rng, sc, terrain, ("free", "far")[seed % 2]))
+    only, and turns on the spot): on six random ridged terrains every leaf's QoS is the
+    plain model's, over sight lines seen and hidden, and paths whose heights differ."""
+    total = {"mixed": 0, "seen": 0, "hidden": 0}
+    for seed in range(6):
+        rng = np.random.default_rng(300 + seed)
+        terrain = ridged(rng)
+        sc = sight_line_scenario()
+        mixed, counts = tree_sight_lines(sc, terrain, random_instance(rng, sc, terrain, "free"))
+        total["mixed"] += mixed
+        total["seen"] += counts["seen"]
+        total["hidden"] += counts["hidden"]
+    assert total["seen"] > 0 and total["hidden"] > 0 and total["mixed"] > 0
 
 
 @pytest.mark.parametrize("below", [0.05, 0.3, 0.9])
@@ -955,4 +978,5 @@ def test_the_trees_sight_lines_are_the_traced_ones_at_a_ridges_edge(below):
         lo, hi = (lo, (lo + hi) / 2) if seen((lo + hi) / 2) else ((lo + hi) / 2, hi)
     state = UavState.of([15.0], [20.0], [hi - below], [np.pi])
     obs = Observation(0.0, state, (car,), times, weights)
-    assert tree_sight_lines(sc, terrain, obs) > 0
+    mixed, _ = tree_sight_lines(sc, terrain, obs)
+    assert mixed > 0

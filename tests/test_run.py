@@ -75,9 +75,9 @@ def test_every_vehicle_sumo_reports_is_in_the_trace_on_the_terrain(hills_run, tm
     """Ground truth from SUMO's own FCD output of the same configuration and seed."""
     scenario = load_scenario(HILLS)
     fcd = tmp_path / "fcd.xml"
+    end = scenario.duration + scenario.step_length
     roads.run_sumo("sumo", ["-c", scenario.sumo.config, "--seed", scenario.seed, "--step-length",
-                            scenario.step_length, "--end", scenario.duration + scenario.step_length, "--fcd-output", fcd,
-                            "--no-step-log", "true"])
+                            scenario.step_length, "--end", end, "--fcd-output", fcd, "--no-step-log", "true"])
     truth = {}
     for _, elem in ET.iterparse(fcd):
         if elem.tag == "timestep":

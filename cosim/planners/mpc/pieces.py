@@ -8,8 +8,9 @@ input's altitudes then give its QoS with every sight line taken as clear
 ``search.NodeBound`` is summed from a parent's samples so far (``_parent_sums``) and a
 child's piece and later samples (``_child_bound``).
 
-Note: numba caches ``grow_level`` by its own file's stamp; after editing this file,
-clear ``__pycache__`` (or touch ``grow.py``) so that the kernel is compiled again.
+Note: numba keys ``grow_level``'s cache on the contents of ``grow.py`` only; after editing
+this file, clear ``cosim/planners/mpc/__pycache__`` so that the kernel is compiled again
+(touching ``grow.py`` is not enough).
 """
 
 from __future__ import annotations
