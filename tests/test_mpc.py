@@ -960,9 +960,9 @@ def test_the_trees_sight_lines_are_the_traced_ones_at_a_ridges_edge(below):
     its own traced sight line is."""
     from cosim.planners.mpc.targets import Targets, node_qos
 
-    xs = np.arange(0.0, 41.0, 1.0)
-    X, _ = np.meshgrid(xs, xs)
-    terrain = Terrain(np.where(np.abs(X - 10.0) <= 1.0, 8.0, 0.0), 0.0, 0.0, 1.0, 1.0)
+    from .test_occlusion import wall_terrain
+
+    terrain = wall_terrain(8.0)
     sc = sight_line_scenario()
     S = sc.planner.N * sc.planner.samples_per_step
     car = VehiclePrediction("v0", np.tile([5.0, 20.0, 0.0], (1, S + 1, 1)), np.ones(1), (("l",),), 0.0)

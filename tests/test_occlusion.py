@@ -17,11 +17,11 @@ from cosim.planners.mpc.targets import Targets, node_qos
 from .conftest import NETWORKS, read_csv
 
 
-def wall_terrain() -> Terrain:
-    """Flat ground with a wall 30 m tall along x = 10 m."""
+def wall_terrain(height: float = 30.0) -> Terrain:
+    """Flat ground (41 m x 41 m, 1 m cells) with a wall ``height`` [m] tall along x = 10 m."""
     xs = np.arange(0.0, 41.0, 1.0)
     X, Y = np.meshgrid(xs, xs)
-    return Terrain(np.where(np.abs(X - 10.0) <= 1.0, 30.0, 0.0), 0.0, 0.0, 1.0, 1.0)
+    return Terrain(np.where(np.abs(X - 10.0) <= 1.0, height, 0.0), 0.0, 0.0, 1.0, 1.0)
 
 
 def test_the_ablation_model_counts_an_occluded_target_as_seen():
@@ -64,9 +64,7 @@ def test_the_compiled_standing_qos_decides_one_points_heights_as_the_plain_one_d
     from cosim.model.terrain import LOS_TOLERANCE
     from cosim.planners.mpc.grow import standing_qos
 
-    xs = np.arange(0.0, 41.0, 1.0)
-    X, _ = np.meshgrid(xs, xs)
-    terrain = Terrain(np.where(np.abs(X - 10.0) <= 1.0, 8.0, 0.0), 0.0, 0.0, 1.0, 1.0)  # a wall 8 m tall
+    terrain = wall_terrain(8.0)
     target = np.array([[[5.0, 20.0, 0.0]], [[4.0, 21.0, 0.0]]])  # two samples
     heights = np.linspace(12.0, 30.0, 37)
     points = [(14.0, 20.0), (13.0, 20.0), (16.0, 19.5), (-0.0, 20.0), (0.0, 20.0)]
