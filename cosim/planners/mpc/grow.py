@@ -22,7 +22,7 @@ sight lines had been three quarters of the kernel's time).  And the helpers call
 child are inlined into the kernel (``inline="always"``): numba calls a compiled function
 that takes arrays with reference counting on each of them, which cost more than the bound
 itself (measured, 2026-12-18, on captured tree levels of Table I lines 1, 2, 3 and 9:
-the kernel 0.52-0.70x with both, the same outputs; README, "Measured").
+the kernel 0.52-0.70x with both, the same outputs; docs/exact-planner-log.md).
 """
 
 from __future__ import annotations
