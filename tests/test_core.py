@@ -393,20 +393,25 @@ def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation
     assert own == pytest.approx(float((beta * best(p).sum(axis=-1) - cost).max()), rel=1e-12, abs=1e-15)
 
 
-@pytest.mark.parametrize("share", [True, False])
-@pytest.mark.parametrize("K,n_leaves,seed", [(2, 300, 0), (2, 300, 1), (2, 300, 2), (3, 40, 3), (3, 40, 4)])
-def test_the_compiled_joint_search_equals_a_plain_search_over_every_combination(K, n_leaves, seed, share,
+@pytest.mark.parametrize("K,n_leaves,seed,walk", [
+    (K, n, seed, walk) for (K, n, seed) in [(2, 300, 0), (2, 300, 1), (2, 300, 2), (3, 40, 3), (3, 40, 4)]
+    for walk in ("siblings", "plain", "pairs") if walk != "pairs" or K == 2])
+def test_the_compiled_joint_search_equals_a_plain_search_over_every_combination(K, n_leaves, seed, walk,
                                                                                  monkeypatch):
     """``core.joint_search`` through trees of three levels (two levels of groups), from no
-    incumbent, with and without the sibling bounds (``search.SHARE_SIBLINGS``): the best
-    value over every combination of leaves that keeps (3), and the lexicographically first
-    such combination (every tie among them checked)."""
+    incumbent, with and without the sibling bounds (``search.SHARE_SIBLINGS``), and for two
+    UAVs ``pairs.pair_search``: the best value over every combination of leaves that keeps
+    (3), and the lexicographically first such combination (every tie among them checked)."""
     import itertools
 
     from cosim.planners.mpc import search as search_module
     from cosim.planners.mpc.search import JointSearch
 
-    monkeypatch.setattr(search_module, "SHARE_SIBLINGS", share)
+    monkeypatch.setattr(search_module, "SHARE_SIBLINGS", walk != "plain")
+    monkeypatch.setattr(search_module, "PAIR_SEARCH_FROM", 0.0 if walk == "pairs" else 2.0)
+    used = []
+    real_pairs = search_module.pair_search
+    monkeypatch.setattr(search_module, "pair_search", lambda *a: used.append(1) or real_pairs(*a))
     from cosim.planners.mpc.targets import Targets
     from cosim.planners.mpc.tree import build_tree
 
@@ -422,7 +427,9 @@ def test_the_compiled_joint_search_equals_a_plain_search_over_every_combination(
         rows = np.sort(rng.choice(len(full.leaf_effort), size=min(n_leaves, len(full.leaf_effort)), replace=False))
         trees.append(full.rows(rows))
     search = JointSearch(trees, targets, obs.sample_weights, sc.problem, [0] * K)
+    search.static_bounds(0)  # (the pair search is chosen where these are known)
     search.run()
+    assert bool(used) == (walk == "pairs")
     # plain: every combination, its exact value (7) and (3) pair by pair
     best, first = -np.inf, None
     for combo in itertools.product(*[range(len(t.leaf_effort)) for t in trees]):
@@ -472,6 +479,119 @@ def test_the_sibling_bounds_keep_the_exact_search_and_save_work(monkeypatch):
         assert found[True][0] == found[False][0]
         assert found[True][1] == pytest.approx(found[False][1], rel=1e-12)
     assert work[True] < work[False]
+
+
+@pytest.mark.parametrize("tiered", [False, True])
+@pytest.mark.parametrize("seed", [21, 22, 24])
+def test_the_pair_search_finds_the_walks_solution_on_whole_trees(seed, tiered, monkeypatch):
+    """Two whole trees (N = 3, 18 inputs, up to 5,832 leaves each), from a best-response
+    incumbent or none, with every leaf's QoS held in full or through its parent
+    (``tree.TIERED_FROM``): ``pairs.pair_search`` finds the sequences and value of the
+    walk of ``core.joint_search`` (itself held to the exhaustive search above), and its
+    sibling bounds cut nodes."""
+    from cosim.planners.mpc import search as search_module
+    from cosim.planners.mpc.search import JointSearch
+    from cosim.planners.mpc.targets import Targets
+    from cosim.planners.mpc.tree import build_tree
+
+    if tiered:
+        monkeypatch.setattr("cosim.planners.mpc.tree.TIERED_FROM", 0)
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    sc = scenario(N=3, K=2, sps=int(rng.choice([1, 2])), aggregation=str(rng.choice(["worst", "mean"])),
+                  gamma=float(rng.choice([0.0, 0.001, 0.01])))
+    obs = random_instance(rng, sc, terrain, "close" if seed % 2 else "free")
+    planner = MpcPlanner(sc.problem, terrain)
+    targets = Targets.from_observation(obs)
+    trees = [build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub) for i in range(2)]
+    assert all(t.leaf_qos.tiered == tiered for t in trees)
+    for rounds in (0, 1):
+        found = {}
+        for walk in ("pairs", "walk"):
+            monkeypatch.setattr(search_module, "PAIR_SEARCH_FROM", 0.0 if walk == "pairs" else 2.0)
+            hover = [planner._hover_leaf(t) for t in trees]
+            search = JointSearch(trees, targets, obs.sample_weights, sc.problem, hover)
+            if rounds:
+                search.incumbent(rounds=rounds)
+            search.static_bounds(0)
+            before = search.pruned_bound
+            search.run()
+            found[walk] = (search.best, search.best_value, search.pruned_bound - before)
+        assert found["pairs"][0] == found["walk"][0]
+        assert found["pairs"][1] == pytest.approx(found["walk"][1], rel=1e-12, abs=1e-15)
+        assert found["pairs"][2] > 0
+    # from an incumbent just below the optimum (or tied with it, on a later pair of
+    # leaves): a bound too low anywhere on the way to the optimum would cut it
+    monkeypatch.setattr(search_module, "PAIR_SEARCH_FROM", 0.0)
+    optimum, value = found["walk"][0], found["walk"][1]
+    hover = tuple(planner._hover_leaf(t) for t in trees)
+    for below, start in [(1e-4, hover), (0.0, tuple(len(t.leaf_effort) - 1 for t in trees))]:
+        if start == optimum:
+            continue
+        search = JointSearch(trees, targets, obs.sample_weights, sc.problem, list(start))
+        search.best, search.best_value = start, value - below
+        search.static_bounds(0)
+        search.run()
+        assert search.best == optimum
+
+
+@pytest.mark.parametrize("seed,shape", [(seed, shape) for shape in ("two steps", "uneven", "ties")
+                                        for seed in range(31, 35)])
+def test_the_pair_search_equals_every_combination_of_two_whole_trees(seed, shape, monkeypatch):
+    """Two whole trees, from no incumbent and from one just below the optimum or tied with
+    it on the last pair of leaves: ``pairs.pair_search`` finds the best value over every
+    pair of leaves that keeps (3) and the lexicographically first such pair.  Shapes: N = 2
+    (up to 18 leaves per group, so the sibling bounds are taken); N = 3 with UAV 0's tree
+    cut to one first input (its first level does not split, so UAV 0 reaches its leaves
+    a level before UAV 1 and UAV 1's groups get sibling bounds too); N = 2 without
+    vehicles and gamma = 0 (every feasible pair is worth 0: the first one wins)."""
+    from cosim.planners.mpc import search as search_module
+    from cosim.planners.mpc.search import JointSearch
+    from cosim.planners.mpc.targets import Targets
+    from cosim.planners.mpc.tree import build_tree
+
+    monkeypatch.setattr(search_module, "PAIR_SEARCH_FROM", 0.0)
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    sc = scenario(N=3 if shape == "uneven" else 2, K=2, sps=int(rng.choice([1, 2])),
+                  aggregation=str(rng.choice(["worst", "mean"])),
+                  gamma=0.0 if shape == "ties" else float(rng.choice([0.0, 0.001, 0.01])))
+    obs = random_instance(rng, sc, terrain, "close" if seed % 2 else "free")
+    if shape == "ties":
+        obs = dataclasses.replace(obs, predictions=())
+    planner = MpcPlanner(sc.problem, terrain)
+    targets = Targets.from_observation(obs)
+    trees = [build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub) for i in range(2)]
+    if shape == "uneven":
+        first_inputs = trees[0].leaf_controls[:, 0]
+        trees[0] = trees[0].rows(np.flatnonzero(first_inputs == first_inputs[0]))
+    n0, n1 = (len(t.leaf_effort) for t in trees)
+    plain = JointSearch(trees, targets, obs.sample_weights, sc.problem, [0, 0])
+    if shape == "uneven":
+        assert len(plain._groups(0)[0]) < len(plain._groups(1)[0])
+    # plain: every pair, leaf 0 by leaf 0, in lexicographic order
+    best, first = -np.inf, None
+    for a in range(n0):
+        values = plain.exact([(0, a)], 1, np.arange(n1))
+        ok = plain.separated_from([0], [a], 1, np.arange(n1))
+        b = -1
+        while True:  # the next pair of this row that beats the best so far, if any
+            later = np.flatnonzero(ok[b + 1:] & ((values[b + 1:] > best + 1e-12 * (1 + abs(best)))
+                                                 if first is not None else True))
+            if len(later) == 0:
+                break
+            b += 1 + int(later[0])
+            best, first = float(values[b]), (a, b)
+    if shape == "ties":
+        assert best == 0.0
+    for start in [None, (best - 1e-4, (0, 0)), (best, (n0 - 1, n1 - 1))]:
+        search = JointSearch(trees, targets, obs.sample_weights, sc.problem, [0, 0])
+        if start is not None:
+            search.best_value, search.best = start
+        search.static_bounds(0)
+        search.run()
+        assert search.best == first
+        assert search.best_value == pytest.approx(best, abs=1e-12)
 
 
 @pytest.mark.parametrize("K,seed", [(2, 0), (2, 5), (3, 0), (3, 7), (4, 0), (4, 8)])

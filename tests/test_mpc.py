@@ -199,9 +199,20 @@ CASES = [(K, N, sps, agg, kind) for (K, N) in [(2, 2), (1, 3), (3, 1)] for sps i
 PATHS = ((DEEPEN_FROM,), (2,))
 
 
-@pytest.mark.parametrize("paths", PATHS)
-@pytest.mark.parametrize("K,N,sps,aggregation,kind", CASES)
-def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind, paths):
+#: the exhaustive cases as the planner runs them, and those of two UAVs again with every exact
+#: joint search over pairs of nodes (``pairs.pair_search``, ``pairs`` True)
+WALKS = [(*case, paths, pairs) for case in CASES for paths in PATHS
+         for pairs in ((False, True) if case[0] == 2 else (False,))]
+
+
+@pytest.mark.parametrize("K,N,sps,aggregation,kind,paths,pairs", WALKS)
+def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind, paths, pairs, monkeypatch):
+    used = []
+    if pairs:
+        from cosim.planners.mpc import search as search_module
+        monkeypatch.setattr(search_module, "PAIR_SEARCH_FROM", 0.0)
+        real = search_module.pair_search
+        monkeypatch.setattr(search_module, "pair_search", lambda *a: used.append(1) or real(*a))
     rng = np.random.default_rng(hash((K, N, sps, aggregation, kind)) % 2**32)
     terrain = hilly(rng)
     sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
@@ -226,6 +237,7 @@ def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind, paths):
         assert result.counters.pruned_altitude > 0
     if kind == "close" and K > 1:
         assert result.counters.pruned_separation + result.counters.pruned_bound > 0
+    assert bool(used) == pairs
 
 
 @pytest.mark.parametrize("paths", PATHS)

@@ -16,6 +16,7 @@ from ..base import PlanningProblem
 from .core import joint_search
 from .groups import tree_aggregates, tree_groups
 from .kernels import bound_values, exact_values, leaves_separated
+from .pairs import pair_search
 from .targets import QosTable, Targets, optimistic_qos
 from .tree import TreeBuilder, UavState, UavTree, pieces_of
 
@@ -29,6 +30,15 @@ def tie_tolerance(value):
 #: the exact joint search (no budget) bounds a UAV's nodes once for all the leaves of the
 #: previous UAV's group, from its second leaf on (``core.joint_search``'s ``share``)
 SHARE_SIBLINGS = True
+
+#: the exact joint search of two UAVs (no budget) over pairs of nodes, both trees refined in
+#: turn (``pairs.pair_search``) instead of the first UAV's tree down to its leaves first,
+#: where at least this share of the first UAV's sequences survive the bound with the other
+#: UAV free (``static_bounds``, known where the search order was chosen from them): that
+#: bound then tells little, and walking the second tree once per surviving sequence is what
+#: costs (measured on the benchmark's K = 2, N = 6 states, 2026-12-18: the pair search took
+#: 0.42-0.91x the time where 70-100 % survived, 3-450x where 0-17 % did)
+PAIR_SEARCH_FROM = 0.5
 
 
 class JointSearch:
@@ -259,6 +269,14 @@ class JointSearch:
             self._static[i] = self.values([None] * K, i, np.arange(len(self.trees[i].leaf_effort)))
         return self._static[i]
 
+    def _mostly_surviving(self, i: int) -> bool:
+        """Whether at least ``PAIR_SEARCH_FROM`` of UAV i's sequences have a bound (every other
+        UAV free) that may beat the incumbent, where those bounds are known (False where not)."""
+        if self._static is None or self._static[i] is None:
+            return False
+        floor = self.best_value - self.eps(self.best_value) if self.best is not None else -np.inf
+        return bool(np.count_nonzero(self._static[i] >= floor) >= PAIR_SEARCH_FROM * len(self._static[i]))
+
     def _groups(self, i: int):
         """``tree_groups`` of UAV i's tree (kept until the tree is replaced)."""
         if i not in self._group_cache:
@@ -314,7 +332,8 @@ class JointSearch:
         # one form for every UAV's leaves (the tuples are indexed by UAV in the compiled search)
         tiered = any(t.leaf_qos.tiered for t in self.trees)
         tables = [t.leaf_qos.kernel_as_tiered() if tiered else t.leaf_qos.kernel for t in self.trees]
-        value, best, open_bound, expanded, checked, pruned_bound, pruned_sep = joint_search(
+        pairs = K == 2 and SHARE_SIBLINGS and not self.budget and self._mostly_surviving(0)
+        args = (
             *(tuple(a[i] for a in tables) for i in range(3)), tuple(self.pairwise),
             tuple(np.asarray(x, dtype=float) for x in self.cost),
             tuple(pieces_of(t) for t in self.trees), self.trees[0].inputs,
@@ -324,8 +343,13 @@ class JointSearch:
             n_levels, root_hi, q_free, b_free, e_free, alone, own_free,
             np.asarray(self.w, dtype=float), self.targets.starts.astype(np.intp), self.targets.weights.astype(float),
             self.agg == "worst", self.beta, self.c, self.problem.planner.h, self.n_pair, c.safe_distance,
-            self.best_value if have else -np.inf, best, int(self.budget or 0), int(self.expanded), int(self.checked),
-            width, SHARE_SIBLINGS and not self.budget)
+            self.best_value if have else -np.inf, best)
+        if pairs:
+            found = pair_search(*args, int(self.expanded), int(self.checked), width)
+        else:
+            found = joint_search(*args, int(self.budget or 0), int(self.expanded), int(self.checked), width,
+                                 SHARE_SIBLINGS and not self.budget)
+        value, best, open_bound, expanded, checked, pruned_bound, pruned_sep = found
         self.expanded, self.checked = int(expanded), int(checked)
         self.pruned_bound += int(pruned_bound)
         self.pruned_separation += int(pruned_sep)
