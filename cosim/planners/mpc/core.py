@@ -32,6 +32,10 @@ same tie winner; fewer evaluations where the groups' walks repeat (measured, 202
 ``benchmarks/planner_versions.py``: the N = 6 states' sum 0.51x, their median 0.97x, the
 Table I lines not distinguishable).
 
+An exact search of two UAVs where most of the first UAV's sequences survive its root
+bound goes to ``pairs.pair_search`` instead, which refines both trees in turn
+(``search.PAIR_SEARCH_FROM``).
+
 Stopping rules: none (exact) or a work budget (``budget`` > 0: candidates evaluated
 plus checks of (3)); when it is spent, ``open`` is the largest bound of the branches
 left unexplored (the certified gap is ``open`` - best).
