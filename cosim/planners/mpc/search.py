@@ -37,7 +37,8 @@ SHARE_SIBLINGS = True
 #: UAV free (``static_bounds``, known where the search order was chosen from them): that
 #: bound then tells little, and walking the second tree once per surviving sequence is what
 #: costs (measured on the benchmark's K = 2, N = 6 states, 2026-12-18: the pair search took
-#: 0.42-0.91x the time where 70-100 % survived, 3-450x where 0-17 % did)
+#: 0.42-0.91x the walk's time where 70-100 % survived, 0.33-0.93x where 16-17 % did and
+#: 1.2-450x where 0-9 % did; docs/exact-planner-log.md)
 PAIR_SEARCH_FROM = 0.5
 
 
