@@ -116,7 +116,6 @@ def pair_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leav
     idx = np.zeros(2, dtype=np.intp)
     gen = 0  # sibling bounds: numbered by UAV 0's group
     sib = 0  # that group's leaves entered so far
-    sib_ok = False
     stamp_g = np.zeros(grp_e.shape[0], dtype=np.intp)
     value_g = np.empty(grp_e.shape[0])
     stamp_l = np.zeros(n_leaves[1], dtype=np.intp)
@@ -150,9 +149,9 @@ def pair_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leav
         if side == 0 and leaves and lev[0] >= 0:  # a group of UAV 0's leaves: UAV 1's next generation
             gen += 1
             sib = 0
-            sib_ok = True
             sib_e = _group_row(grp_q, grp_b, grp_e, level_off[0, lev[0]] + idx[0], sib_q, sib_b)
-        shared = side == 1 and ko == n_levels[0] and sib_ok and sib >= 2 and have_best
+        # (UAV 0's leaves are a group's when its tree has groups)
+        shared = side == 1 and ko == n_levels[0] and n_levels[0] > 0 and sib >= 2 and have_best
         if shared:
             cut_below = best_value - 4.0 * _eps(best_value)
         n = 0

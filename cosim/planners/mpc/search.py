@@ -31,14 +31,14 @@ def tie_tolerance(value):
 #: previous UAV's group, from its second leaf on (``core.joint_search``'s ``share``)
 SHARE_SIBLINGS = True
 
-#: the exact joint search of two UAVs (no budget) over pairs of nodes, both trees refined in
-#: turn (``pairs.pair_search``) instead of the first UAV's tree down to its leaves first,
-#: where at least this share of the first UAV's sequences survive the bound with the other
-#: UAV free (``static_bounds``, known where the search order was chosen from them): that
-#: bound then tells little, and walking the second tree once per surviving sequence is what
-#: costs (measured on the benchmark's K = 2, N = 6 states, 2026-12-18: the pair search took
-#: 0.42-0.91x the walk's time where 70-100 % survived, 0.33-0.93x where 16-17 % did and
-#: 1.2-450x where 0-9 % did; docs/exact-planner-log.md)
+#: the exact joint search of two UAVs (no budget; with the sibling bounds) over pairs of
+#: nodes, both trees refined in turn (``pairs.pair_search``) instead of the first UAV's tree
+#: down to its leaves first, where at least this share of the first UAV's sequences survive
+#: the bound with the other UAV free (``static_bounds``, known where the search order was
+#: chosen from them): that bound then tells little, and walking the second tree once per
+#: surviving sequence is what costs (measured on the benchmark's K = 2, N = 6 states,
+#: 2026-12-18: the pair search took 0.42-0.91x the walk's time where 70-100 % survived,
+#: 0.33-0.93x where 16-17 % did and 1.2-450x where 0-9 % did; docs/exact-planner-log.md)
 PAIR_SEARCH_FROM = 0.5
 
 
