@@ -333,7 +333,7 @@ class JointSearch:
         # one form for every UAV's leaves (the tuples are indexed by UAV in the compiled search)
         tiered = any(t.leaf_qos.tiered for t in self.trees)
         tables = [t.leaf_qos.kernel_as_tiered() if tiered else t.leaf_qos.kernel for t in self.trees]
-        pairs = K == 2 and SHARE_SIBLINGS and not self.budget and self._mostly_surviving(0)
+        share = SHARE_SIBLINGS and not self.budget  # (the pair search takes the sibling bounds always)
         args = (
             *(tuple(a[i] for a in tables) for i in range(3)), tuple(self.pairwise),
             tuple(np.asarray(x, dtype=float) for x in self.cost),
@@ -345,11 +345,10 @@ class JointSearch:
             np.asarray(self.w, dtype=float), self.targets.starts.astype(np.intp), self.targets.weights.astype(float),
             self.agg == "worst", self.beta, self.c, self.problem.planner.h, self.n_pair, c.safe_distance,
             self.best_value if have else -np.inf, best)
-        if pairs:
+        if share and K == 2 and self._mostly_surviving(0):
             found = pair_search(*args, int(self.expanded), int(self.checked), width)
         else:
-            found = joint_search(*args, int(self.budget or 0), int(self.expanded), int(self.checked), width,
-                                 SHARE_SIBLINGS and not self.budget)
+            found = joint_search(*args, int(self.budget or 0), int(self.expanded), int(self.checked), width, share)
         value, best, open_bound, expanded, checked, pruned_bound, pruned_sep = found
         self.expanded, self.checked = int(expanded), int(checked)
         self.pruned_bound += int(pruned_bound)
