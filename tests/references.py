@@ -148,8 +148,13 @@ def numpy_tree_builder():
             ends = step(src, ctl, h)
             alt = altitude_ok(ends, sc.constraints)
             self.expanded += len(rep)
-            self.pruned_altitude += int((~alt).sum())
-            keep = np.flatnonzero(alt)
+            turning = np.zeros(len(rep), dtype=bool)  # left out first, counted as cut by the bound
+            if (self.drop_hovering_turns and getattr(node_filter, "bound_terms", None) is not None
+                    and k == sc.planner.N - 1):
+                turning = (ctl.v == 0) & (ctl.omega != 0)
+            self.pruned_bound += int(turning.sum())
+            self.pruned_altitude += int((~alt & ~turning).sum())
+            keep = np.flatnonzero(alt & ~turning)
             if node_filter is None:
                 keep = keep[self._clear_of_terrain(src[keep], ctl[keep])]
             src, ctl, ends = src[keep], ctl[keep], ends[keep]

@@ -188,7 +188,8 @@ def _clear_once(clear, sl, k, start, control, h, n_sub, heights, blocks, block, 
 def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, turn_of, ctl_effort, level, h, sps,
                targets, lifted, tan_half, c, los, los_tolerance, heights, blocks, block, x0, y0, dx, dy, max_slope,
                n_sub, terrain_margin, z_min, z_max, mode, floor, times, q_free, b_free, e_free, alone, own_free, w,
-               starts, hyp_weights, worst, beta, gamma, terminal, tau, v_max, omega_max, u_max, closest, own_only):
+               starts, hyp_weights, worst, beta, gamma, terminal, tau, v_max, omega_max, u_max, closest, own_only,
+               hovering_turns):
     """The surviving children of frontier rows ``parents``, whose states are numbered by
     ``slot`` (the same number for the same state).
 
@@ -205,7 +206,10 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
     (C, P + sps, H) (``own_only``: this piece's samples only, (C, sps, H): the parents'
     are theirs, ``targets.QosTable``), effort (C,), paths (C, level + 1), in mode 1 the reachable-set
     bound at the later samples (C, S - P - sps, H) (else (0, ., H)), and the counts
-    expanded, cut by (2), cut by (4), cut by the bound.
+    expanded, cut by (2), cut by (4), cut by the bound.  Without ``hovering_turns`` the
+    children that turn while hovering (v = 0, omega != 0) are not made (counted as cut by
+    the bound): on the last level they move as hovering straight with the same climb does,
+    at more effort (``TreeBuilder.drop_hovering_turns``).
     """
     b = controls.shape[0]
     P, H = qos.shape[1], qos.shape[2]
@@ -275,6 +279,9 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
         rdone[:] = False
         for k in range(b):
             v, om, u = controls[k, 0], controls[k, 1], controls[k, 2]
+            if not hovering_turns and v == 0.0 and om != 0.0:
+                n_bnd += 1
+                continue
             ez = z + u * h
             if not (ez >= z_min - 1e-9 and ez <= z_max + 1e-9):
                 n_alt += 1

@@ -36,7 +36,10 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    ``RAISE_BUDGET`` nodes with the best it found: any feasible value serves), and on the
    last level, before each UAV after the first grows, to the best responses over the last
    levels grown so far and the other frontiers hovering last (``RAISE_BETWEEN_FROM``).
-   (4) is checked only on the nodes the bound keeps.
+   (4) is checked only on the nodes the bound keeps.  The last level leaves out the
+   inputs that turn while hovering: such a leaf moves exactly as hovering straight with
+   the same climb does, at more effort, so it is worse whatever the others fly
+   (``TURN_MARGIN``).
 3. *Joint branch and bound* over the trees (``core.joint_search``, compiled, called
    once per search), from an incumbent: best responses from a feasible start
    (``JointSearch.incumbent``; one round where the start is a known solution,
@@ -147,6 +150,14 @@ RAISE_BETWEEN_FROM = 5000
 #: lines 2 and 6 but 1.09x in sum on K = 4 and 2.4x on one N = 6 state).  Within
 #: ``planner.max_expanded`` when that is set.
 RAISE_BUDGET = 10000
+#: the last level grown against a known solution leaves out the inputs that turn while
+#: hovering (``TreeBuilder.drop_hovering_turns``), each worse than hovering straight with the
+#: same climb by gamma h |omega| at least, when the optimum's tie tolerance times this is below
+#: that least margin: then none of them can tie with a better sequence, even through a chain
+#: of ties (checked after the search, which is otherwise done again keeping them).  Measured,
+#: 2026-12-18, interleaved runs of benchmarks/planner_table.py's states, the same plans: lines
+#: 1-9 0.74-0.93x in median, K = 3 and 4 0.82x and 0.84x (docs/exact-planner-log.md)
+TURN_MARGIN = 1e3
 
 
 class MpcPlanner:
@@ -164,6 +175,17 @@ class MpcPlanner:
         self.n_sub = substeps(problem.planner.h, problem.limits, problem.constraints, terrain)
         self._shorter: MpcPlanner | None = None  # the same planner over N - 1 steps
         self._beam = None  # the bounded mode's best response (BEAM_FROM)
+        # each input's straight twin (v = 0, omega != 0: (0, 0, u); else itself) and the least
+        # cost a hovering turn adds to its twin's, gamma h (|v| + |omega| + |u| difference) [-]
+        c = self.controls
+        twin = [int(np.flatnonzero((c.v == 0) & (c.omega == 0) & (c.u == c.u[k]))[0]) if c.v[k] == 0 else k
+                for k in range(len(c.v))]
+        self._straight = np.array(twin, dtype=np.intp)
+        extra = problem.objective.gamma * problem.planner.h * (c.effort() - c.effort()[self._straight])
+        turns = np.flatnonzero(self._straight != np.arange(len(c.v)))
+        self._turn_cost = float(extra[turns].min()) if len(turns) else 0.0
+        # (not where no value could pass the margin; turned off for a search redone keeping them)
+        self.drop_turns = bool(TURN_MARGIN * tie_tolerance(0.0) < self._turn_cost)
 
     def plan(self, observation: Observation) -> PlanResult:
         started = time.perf_counter()
@@ -173,6 +195,15 @@ class MpcPlanner:
         if broken:
             raise PlannerError(f"t={observation.time:.2f} s: current state infeasible: {broken[0]}")
         trees, search, leaves, before = self._solve(observation)
+        if self.drop_turns and not TURN_MARGIN * tie_tolerance(search.best_value) < self._turn_cost:
+            # a value so large that its ties could reach a hovering turn: searched again with them
+            before = add_counters(before, self._counters(trees, search))
+            self.drop_turns = False
+            try:
+                trees, search, leaves, again = self._solve(observation)
+            finally:
+                self.drop_turns = True
+            before = add_counters(before, again)
         return self._result(trees, search, leaves, state, started, before)
 
     def _solve(self, observation: Observation, prove: bool = True):
@@ -231,6 +262,10 @@ class MpcPlanner:
         times = observation.sample_times
         builders = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
                     for i in range(K)]
+        if self.drop_turns:  # the known solution hovering straight where it turned last (no worse)
+            paths = [np.append(p[:-1], self._straight[p[-1]]) for p in paths]
+            for b in builders:
+                b.drop_hovering_turns = True
         frontiers = JointSearch([optimistic_frontier(b, times) for b in builders], targets,
                                 observation.sample_weights, sc, [0] * K)
         N = sc.planner.N

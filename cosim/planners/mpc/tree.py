@@ -146,6 +146,12 @@ class TreeBuilder:
         self.expanded = self.pruned_altitude = self.pruned_terrain = self.pruned_bound = 0
         self._optimistic: np.ndarray | None = None  # ``optimistic`` of the frontier as it stands
         self._kernel_args: tuple | None = None
+        #: whether the last level, grown against a floor (``search.NodeBound``), leaves out
+        #: the inputs that turn while hovering (v = 0, omega != 0): such a leaf moves exactly as
+        #: its sibling that hovers straight with the same climb (0, 0, u), at gamma h |omega|
+        #: more cost, so it is worse with every other UAVs' sequences (``MpcPlanner`` sets it
+        #: where that margin beats the tie tolerance, ``planner.TURN_MARGIN``)
+        self.drop_hovering_turns = False
 
     @classmethod
     def following(cls, tree: UavTree, leaf: int, controls: Control, problem: PlanningProblem, terrain: Terrain,
@@ -324,7 +330,7 @@ class TreeBuilder:
             self.ends4, self.qos.own, self.effort, self.path, parents, slot, *c[:4], k, *c[4:24], mode, floor,
             np.asarray(times, dtype=float), q_free, b_free, float(e_free), np.asarray(alone, dtype=float),
             float(own_free), np.asarray(w, dtype=float), *c[24:30], (ps.N - (k + 1)) * ps.h, lim.v_max, lim.omega_max,
-            lim.u_max, targets.closest, own_only)
+            lim.u_max, targets.closest, own_only, not (self.drop_hovering_turns and mode == 1 and k == ps.N - 1))
         self.expanded += int(expanded)
         self.pruned_altitude += int(n_alt)
         self.pruned_terrain += int(n_ter)
