@@ -151,7 +151,11 @@ def numpy_tree_builder():
             turning = np.zeros(len(rep), dtype=bool)  # left out first, counted as cut by the bound
             if (self.drop_hovering_turns and getattr(node_filter, "bound_terms", None) is not None
                     and k == sc.planner.N - 1):
-                turning = (ctl.v == 0) & (ctl.omega != 0)
+                v, om = self.controls.v[self.path], self.controls.omega[self.path]  # (n, k)
+                # a parent's last inputs that hover (v = 0) turn somewhere
+                hovering_run = np.cumprod(v[:, ::-1] == 0, axis=1).astype(bool)
+                run_turns = (hovering_run & (om[:, ::-1] != 0)).any(axis=1)
+                turning = (ctl.v == 0) & ((ctl.omega != 0) | run_turns[rep])
             self.pruned_bound += int(turning.sum())
             self.pruned_altitude += int((~alt & ~turning).sum())
             keep = np.flatnonzero(alt & ~turning)

@@ -1,11 +1,12 @@
 """The last level grown against a known solution without its hovering turns.
 
-A last input (v = 0, omega != 0) moves the UAV exactly as (0, 0, u) does, at
-gamma h |omega| more cost, so the exact planner leaves those leaves out
-(``TreeBuilder.drop_hovering_turns``, ``planner.TURN_MARGIN``).  Held here: the level
-is the whole one minus exactly those leaves, a known solution that turns last is
-straightened rather than lost, and a value too large for the margin is searched again
-with them; every plan is the exhaustive search's.
+A leaf whose last inputs hover (v = 0) moves the UAV exactly as the same leaf with
+their turns set to 0 does (the heading they leave is never used), at gamma h |omega|
+more cost per turn, so the exact planner leaves out the leaves whose last hovering
+inputs turn (``TreeBuilder.drop_hovering_turns``, ``planner.TURN_MARGIN``).  Held here:
+the level is the whole one minus exactly those leaves, a known solution that turns
+while hovering last is straightened rather than lost, and a value too large for the
+margin is searched again with them; every plan is the exhaustive search's.
 """
 
 from __future__ import annotations
@@ -39,7 +40,8 @@ def _assert_exhaustive(sc, terrain, obs, result):
 def test_the_last_level_against_a_floor_is_the_whole_one_without_its_hovering_turns(seed):
     """One UAV's last level grown with a node bound twice, keeping and leaving out the
     hovering turns: the same frontier below; on the last level the same leaves (paths,
-    QoS, effort) but those that turn while hovering last, of which there were some."""
+    QoS, effort) but those whose last inputs with v = 0 turn somewhere, of which there
+    were some that turn last and some that hover straight last after a hovering turn."""
     from cosim.planners.mpc.search import JointSearch, NodeBound, optimistic_frontier
     from cosim.planners.mpc.targets import Targets
     from cosim.planners.mpc.tree import TreeBuilder
@@ -58,9 +60,19 @@ def test_the_last_level_against_a_floor_is_the_whole_one_without_its_hovering_tu
         grown.append(builder)
     whole, dropped = grown
     c = planner.controls
-    last = whole.path[:, -1]
-    turning = (c.v[last] == 0) & (c.omega[last] != 0)
+
+    def turns_hovering_last(path):
+        for k in reversed(path):
+            if c.v[k] != 0:
+                return False
+            if c.omega[k] != 0:
+                return True
+        return False
+
+    turning = np.array([turns_hovering_last(p) for p in whole.path])
     assert turning.any() and not turning.all()
+    last = whole.path[:, -1]
+    assert (turning & (c.omega[last] == 0)).any() and (turning & (c.omega[last] != 0)).any()
     assert np.array_equal(dropped.path, whole.path[~turning])
     assert np.array_equal(dropped.effort, whole.effort[~turning])
     np.testing.assert_array_equal(dropped.qos.full(), whole.qos.full()[~turning])
@@ -70,15 +82,15 @@ def test_the_last_level_against_a_floor_is_the_whole_one_without_its_hovering_tu
 
 @pytest.mark.parametrize("seed", [6, 7])
 def test_a_known_solution_that_turns_last_is_straightened(seed, monkeypatch):
-    """A known solution whose UAVs hover and then turn while hovering (feasible from a
-    feasible state, of no known value), not raised before the last level: its last turns
-    are not on the trees, so the search starts from the straight ones instead, and the plan
-    is the exhaustive optimum."""
+    """A known solution whose UAVs hover, one turning last and one first (feasible from a
+    feasible state, of no known value), not raised before the last level: neither is on
+    the trees, so the search starts from them straightened instead, and the plan is the
+    exhaustive optimum."""
     sc, terrain, obs = _instance(seed)
     c = control_set(sc.limits, sc.planner.levels)
     hover = int(np.flatnonzero((c.v == 0) & (c.omega == 0) & (c.u == 0))[0])
     turn = int(np.flatnonzero((c.v == 0) & (c.omega > 0) & (c.u == 0))[0])
-    paths = [np.array([hover, turn], dtype=np.intp) for _ in range(2)]
+    paths = [np.array([hover, turn], dtype=np.intp), np.array([turn, hover], dtype=np.intp)]
     seen = []
 
     def known(self, observation, targets):

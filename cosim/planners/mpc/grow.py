@@ -207,9 +207,9 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
     are theirs, ``targets.QosTable``), effort (C,), paths (C, level + 1), in mode 1 the reachable-set
     bound at the later samples (C, S - P - sps, H) (else (0, ., H)), and the counts
     expanded, cut by (2), cut by (4), cut by the bound.  Without ``hovering_turns`` the
-    children that turn while hovering (v = 0, omega != 0) are not made (counted as cut by
-    the bound): on the last level they move as hovering straight with the same climb does,
-    at more effort (``TreeBuilder.drop_hovering_turns``).
+    children that hover (v = 0) and turn, or whose parent's last inputs that hover turn,
+    are not made (counted as cut by the bound): on the last level they move as the same
+    leaf with those turns set to 0 does, at more effort (``TreeBuilder.drop_hovering_turns``).
     """
     b = controls.shape[0]
     P, H = qos.shape[1], qos.shape[2]
@@ -277,9 +277,18 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
         mdone[:] = False
         sdone[:] = False
         rdone[:] = False
+        # whether this parent's last inputs that hover (v = 0) turn somewhere
+        run_turns = False
+        if not hovering_turns:
+            for i in range(level - 1, -1, -1):
+                if controls[path[r, i], 0] != 0.0:
+                    break
+                if controls[path[r, i], 1] != 0.0:
+                    run_turns = True
+                    break
         for k in range(b):
             v, om, u = controls[k, 0], controls[k, 1], controls[k, 2]
-            if not hovering_turns and v == 0.0 and om != 0.0:
+            if not hovering_turns and v == 0.0 and (om != 0.0 or run_turns):
                 n_bnd += 1
                 continue
             ez = z + u * h

@@ -37,8 +37,8 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    last level, before each UAV after the first grows, to the best responses over the last
    levels grown so far and the other frontiers hovering last (``RAISE_BETWEEN_FROM``).
    (4) is checked only on the nodes the bound keeps.  The last level leaves out the
-   inputs that turn while hovering: such a leaf moves exactly as hovering straight with
-   the same climb does, at more effort, so it is worse whatever the others fly
+   leaves that turn while hovering at the end: such a leaf moves exactly as the one with
+   those turns straightened does, at more effort, so it is worse whatever the others fly
    (``TURN_MARGIN``).
 3. *Joint branch and bound* over the trees (``core.joint_search``, compiled, called
    once per search), from an incumbent: best responses from a feasible start
@@ -150,13 +150,14 @@ RAISE_BETWEEN_FROM = 5000
 #: lines 2 and 6 but 1.09x in sum on K = 4 and 2.4x on one N = 6 state).  Within
 #: ``planner.max_expanded`` when that is set.
 RAISE_BUDGET = 10000
-#: the last level grown against a known solution leaves out the inputs that turn while
-#: hovering (``TreeBuilder.drop_hovering_turns``), each worse than hovering straight with the
-#: same climb by gamma h |omega| at least, when the optimum's tie tolerance times this is below
-#: that least margin: then none of them can tie with a better sequence, even through a chain
-#: of ties (checked after the search, which is otherwise done again keeping them).  Measured,
-#: 2026-12-18, interleaved runs of benchmarks/planner_table.py's states, the same plans: lines
-#: 1-9 0.74-0.93x in median, K = 3 and 4 0.82x and 0.84x (docs/exact-planner-log.md)
+#: the last level grown against a known solution leaves out the leaves whose last inputs
+#: that hover (v = 0) turn (``TreeBuilder.drop_hovering_turns``), each worse than the same
+#: leaf with those turns straightened by gamma h |omega| at least, when the optimum's tie
+#: tolerance times this is below that least margin: then none of them can tie with a better
+#: sequence, even through a chain of ties (checked after the search, which is otherwise done
+#: again keeping them).  Measured, 2026-12-18, interleaved runs of benchmarks/planner_table.py's
+#: states, the same plans: lines 1-9 0.74-0.97x in median, K = 3 and 4 0.82-0.98x, N = 6 sum
+#: 0.73x (docs/exact-planner-log.md)
 TURN_MARGIN = 1e3
 
 
@@ -262,8 +263,8 @@ class MpcPlanner:
         times = observation.sample_times
         builders = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
                     for i in range(K)]
-        if self.drop_turns:  # the known solution hovering straight where it turned last (no worse)
-            paths = [np.append(p[:-1], self._straight[p[-1]]) for p in paths]
+        if self.drop_turns:  # the known solution's last hovering inputs straightened (no worse)
+            paths = [self._straightened(p) for p in paths]
             for b in builders:
                 b.drop_hovering_turns = True
         frontiers = JointSearch([optimistic_frontier(b, times) for b in builders], targets,
@@ -298,6 +299,17 @@ class MpcPlanner:
                 frontiers.replace_tree(i, optimistic_frontier(builder, times))
                 self._prune_frontiers(builders, frontiers, floor, times, i)
         return builders, frontiers, paths, value, chunked
+
+    def _straightened(self, path: np.ndarray) -> np.ndarray:
+        """An input path with the turns of its last inputs that hover (v = 0, up to the last
+        that moves) set to 0: the same positions at every sample at less effort, so the
+        same (2)-(4) and a value higher by gamma h |omega| per turn."""
+        out = np.array(path, dtype=np.intp)
+        for k in range(len(out) - 1, -1, -1):
+            if self.controls.v[out[k]] != 0:
+                break
+            out[k] = self._straight[out[k]]
+        return out
 
     def _hovering_starts(self, trees: list[UavTree], builders: list, paths: list) -> list[int]:
         """Per UAV, the leaf of ``trees`` that follows the known solution's ``paths`` as far as

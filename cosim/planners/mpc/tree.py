@@ -147,10 +147,11 @@ class TreeBuilder:
         self._optimistic: np.ndarray | None = None  # ``optimistic`` of the frontier as it stands
         self._kernel_args: tuple | None = None
         #: whether the last level, grown against a floor (``search.NodeBound``), leaves out
-        #: the inputs that turn while hovering (v = 0, omega != 0): such a leaf moves exactly as
-        #: its sibling that hovers straight with the same climb (0, 0, u), at gamma h |omega|
-        #: more cost, so it is worse with every other UAVs' sequences (``MpcPlanner`` sets it
-        #: where that margin beats the tie tolerance, ``planner.TURN_MARGIN``)
+        #: the leaves whose last inputs that hover (v = 0) turn somewhere: such a leaf moves
+        #: exactly as the one with those turns set to 0 (the heading they leave is never used),
+        #: at gamma h |omega| more cost per turn, so it is worse with every other UAV's
+        #: sequences (``MpcPlanner`` sets it where that margin beats the tie tolerance,
+        #: ``planner.TURN_MARGIN``)
         self.drop_hovering_turns = False
 
     @classmethod
