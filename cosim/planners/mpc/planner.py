@@ -155,9 +155,9 @@ RAISE_BUDGET = 10000
 #: leaf with those turns straightened by gamma h |omega| at least, when the optimum's tie
 #: tolerance times this is below that least margin: then none of them can tie with a better
 #: sequence, even through a chain of ties (checked after the search, which is otherwise done
-#: again keeping them).  Measured, 2026-12-18, interleaved runs of benchmarks/planner_table.py's
-#: states, the same plans: lines 1-9 0.74-0.97x in median, K = 3 and 4 0.82-0.98x, N = 6 sum
-#: 0.73x (docs/exact-planner-log.md)
+#: again keeping them).  Measured, 2026-12-18, benchmarks/planner_versions.py against the code
+#: before, the same plans: lines 1-9 0.73-0.97x in median, K = 3 and 4 0.88x and 0.93x, N = 6
+#: 0.65x in median and 0.59x in sum (docs/exact-planner-log.md)
 TURN_MARGIN = 1e3
 
 
@@ -185,7 +185,8 @@ class MpcPlanner:
         extra = problem.objective.gamma * problem.planner.h * (c.effort() - c.effort()[self._straight])
         turns = np.flatnonzero(self._straight != np.arange(len(c.v)))
         self._turn_cost = float(extra[turns].min()) if len(turns) else 0.0
-        # (not where no value could pass the margin; turned off for a search redone keeping them)
+        # (off where even a value of 0 fails the margin, as at gamma = 0; turned off for a
+        # search redone keeping them)
         self.drop_turns = bool(TURN_MARGIN * tie_tolerance(0.0) < self._turn_cost)
 
     def plan(self, observation: Observation) -> PlanResult:
