@@ -151,6 +151,45 @@ def test_compiled_full_trees_equal_the_plain_ones(seed):
         (plain.expanded, plain.pruned_altitude, plain.pruned_terrain)
 
 
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 10**6), lift=st.floats(0.0, 3.0), outside=st.booleans())
+def test_a_shorter_horizons_targets_are_those_of_the_cut_observation(seed, lift, outside):
+    """``Targets.prefix`` (the N - 1 solution's targets, from the N-step ones) equals
+    ``from_observation`` of the observation cut to its samples with ``with_closest``: the
+    same positions, owners' terminal weights, ``closest`` and sight-line end points, also
+    where targets float above the DEM (``closest`` from the prefix's highest) or lie
+    outside it (no ``closest``)."""
+    from cosim.planners.mpc.targets import Targets
+
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    sc = scenario(N=int(rng.integers(2, 5)), K=2, sps=int(rng.integers(1, 3)), terminal=float(rng.uniform(0, 1)))
+    obs = random_instance(rng, sc, terrain, "free")
+    preds = []
+    for p in obs.predictions:  # some targets raised above the ground, one perhaps off the DEM
+        pos = p.positions.copy()
+        pos[..., 2] += lift * (rng.uniform(size=pos.shape[:2]) < 0.3)
+        if outside and not preds:
+            pos[0, -1, 0] = 500.0
+        preds.append(dataclasses.replace(p, positions=pos))
+    obs = dataclasses.replace(obs, predictions=tuple(preds))
+    c = sc.constraints
+    whole = Targets.from_observation(obs, sc.problem).with_closest(terrain, c)
+    S = int(rng.integers(1, len(obs.sample_times)))
+    cut = dataclasses.replace(obs, sample_times=obs.sample_times[:S], sample_weights=obs.sample_weights[:S],
+                              predictions=tuple(dataclasses.replace(p, positions=p.positions[:, :S + 1])
+                                                for p in obs.predictions))
+    plain = Targets.from_observation(cut, sc.problem).with_closest(terrain, c)
+    fast = whole.prefix(S, terrain, c)
+    assert np.array_equal(fast.positions, plain.positions)
+    assert np.array_equal(fast.weights, plain.weights) and np.array_equal(fast.starts, plain.starts)
+    assert (fast.owned is None) == (plain.owned is None)
+    assert fast.owned is None or np.array_equal(fast.owned, plain.owned)
+    assert fast.closest == plain.closest
+    assert np.array_equal(fast.lifted(terrain), plain.lifted(terrain))
+    assert fast.lifted(terrain).flags.c_contiguous
+
+
 @settings(max_examples=20, deadline=None)
 @given(seed=st.integers(0, 10**6))
 def test_following_a_shorter_horizons_leaf_grows_what_the_whole_tree_holds(seed):

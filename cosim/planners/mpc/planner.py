@@ -208,15 +208,17 @@ class MpcPlanner:
             before = add_counters(before, again)
         return self._result(trees, search, leaves, state, started, before)
 
-    def _solve(self, observation: Observation, prove: bool = True):
+    def _solve(self, observation: Observation, prove: bool = True, targets: Targets | None = None):
         """OS on a feasible state: the trees, the search, each UAV's chosen leaf and the
         counters of the work done before the last search (the shorter horizon's, the beam's).
         ``prove=False``: the leaves are the incumbent's (best responses, ``JointSearch.incumbent``),
         feasible but not searched for optimality (a known solution for a longer horizon);
-        a last level searched in parts (``chunks``) is searched all the same."""
+        a last level searched in parts (``chunks``) is searched all the same.  ``targets``:
+        the observation's (``Targets.from_observation`` with ``with_closest``), when known."""
         sc = self.problem
         state = observation.uavs
-        targets = Targets.from_observation(observation, sc).with_closest(self.terrain, sc.constraints)
+        if targets is None:
+            targets = Targets.from_observation(observation, sc).with_closest(self.terrain, sc.constraints)
         K = len(state.x)
         known, before = self._known_solution(observation, targets)
         if known is None:
@@ -393,7 +395,8 @@ class MpcPlanner:
             observation, sample_times=observation.sample_times[:S], sample_weights=observation.sample_weights[:S],
             predictions=tuple(dataclasses.replace(p, positions=p.positions[:, :S + 1])
                               for p in observation.predictions))
-        trees, search, leaves, before = self._shorter._solve(cut, prove=False)
+        trees, search, leaves, before = self._shorter._solve(cut, False, targets.prefix(S, self.terrain,
+                                                                                      sc.constraints))
         counters = add_counters(before, self._shorter._counters(trees, search))
         paths, value = self._best_extension(observation, targets, trees, leaves)
         del trees, search  # not held while this horizon's trees grow

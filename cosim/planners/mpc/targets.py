@@ -50,12 +50,30 @@ class Targets:
         if len(pts) == 0:
             return self
         above = pts[:, 2] - terrain.height(pts[:, 0], pts[:, 1])
-        if not np.isfinite(above).all():
+        self._samples["above"] = above.reshape(self.positions.shape[:2])  # for ``prefix``
+        return self._closest_from(above, terrain, constraints)
+
+    def _closest_from(self, above: np.ndarray, terrain: Terrain, constraints) -> "Targets":
+        """``with_closest`` given every target's height over the DEM ``above`` [m]."""
+        if len(above) == 0 or not np.isfinite(above).all():
             return self
         spare = constraints.terrain_margin - max(float(above.max()), 0.0)
         if spare <= 0:
             return self
         return replace(self, closest=max(1e-9, spare / float(np.hypot(1.0, terrain.max_slope))))
+
+    def prefix(self, S: int, terrain: Terrain, constraints) -> "Targets":
+        """The targets at the first S samples only (a shorter horizon over the same start),
+        with their own ``closest`` and the sight-line end points read from this one's:
+        the same as ``from_observation`` of the observation cut to S samples followed by
+        ``with_closest``, without computing the DEM heights again."""
+        cut = Targets(self.positions[:S], self.weights, self.starts, owned=self.owned)
+        cut._samples["lifted"] = self.lifted(terrain)[:S]
+        if "above" not in self._samples:
+            return cut.with_closest(terrain, constraints)
+        above = self._samples["above"][:S]
+        cut._samples["above"] = above
+        return cut._closest_from(above.reshape(-1), terrain, constraints)
 
     def for_uav(self, i: int) -> "Targets":
         """The same targets (sharing the sample cache) with UAV i's terminal weights."""
