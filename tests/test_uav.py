@@ -70,6 +70,17 @@ def test_control_set_size_and_order():
         assert keys == sorted(keys)
 
 
+def test_control_rows_are_the_inputs_as_the_kernels_take_them():
+    for lv, lw, lu in [(1, 1, 1), (2, 3, 1), (1, 2, 3)]:
+        cs = control_set(LIMITS, QuantisationLevels(lv, lw, lu))
+        table, turns, turn_of, effort = cs.rows
+        assert cs.rows[0] is table  # computed once
+        assert np.array_equal(table, np.stack([cs.v, cs.omega, cs.u], axis=1))
+        assert np.array_equal(turns, np.unique(cs.omega)) and len(turns) == 2 * lw + 1
+        assert np.array_equal(turns[turn_of], cs.omega)
+        assert np.array_equal(effort, np.abs(cs.v) + np.abs(cs.omega) + np.abs(cs.u))
+
+
 def flat(height=0.0, size=200.0):
     xs = np.arange(0, size + 1, 2.0)
     return Terrain(np.full((len(xs), len(xs)), height), 0.0, 0.0, 2.0, 2.0)

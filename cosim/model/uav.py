@@ -27,6 +27,7 @@ conservatively).  No violation between samples goes unseen; ``tolerance`` sets t
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 from dataclasses import dataclass
@@ -115,6 +116,17 @@ class Control:
     def effort(self) -> np.ndarray:
         """|v| + |omega| + |u|, the integrand of the energy term of (7)."""
         return np.abs(self.v) + np.abs(self.omega) + np.abs(self.u)
+
+    @functools.cached_property
+    def rows(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The inputs as the compiled kernels take them (computed once per input set; the
+        arrays are not to be written): rows (v [m/s], omega [rad/s], u [m/s]) (b, 3), the
+        distinct turn rates ascending [rad/s], each input's index among them (b,), and each
+        input's ``effort`` (b,)."""
+        table = np.column_stack([self.v, self.omega, self.u]).astype(float)
+        turns = np.array(sorted(set(np.asarray(self.omega, dtype=float).tolist())))  # np.unique's
+        turn_of = np.ascontiguousarray(np.searchsorted(turns, self.omega), dtype=np.intp)
+        return table, turns, turn_of, np.asarray(self.effort(), dtype=float)
 
 
 HOVER = Control(np.array(0.0), np.array(0.0), np.array(0.0))

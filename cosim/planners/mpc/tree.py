@@ -354,13 +354,9 @@ class TreeBuilder:
         """``grow_level``'s arguments that do not change while the tree grows (built once)."""
         if self._kernel_args is None:
             sc, terrain, targets = self.problem, self.terrain, self.targets
-            ctl = np.column_stack([self.controls.v, self.controls.omega, self.controls.u])
-            turns = np.array(sorted(set(np.asarray(self.controls.omega, dtype=float).tolist())))  # np.unique's
-            turn_of = np.searchsorted(turns, self.controls.omega)
             terminal = targets.terminal if targets.terminal is not None else np.zeros(0)
             self._kernel_args = (
-                ctl, turns, np.ascontiguousarray(turn_of, dtype=np.intp),
-                np.asarray(self.controls.effort(), dtype=float),  # 0-3, then the level
+                *self.controls.rows,  # 0-3, then the level
                 sc.planner.h, sc.planner.samples_per_step, np.ascontiguousarray(targets.positions, dtype=float),
                 targets.lifted(terrain), float(np.tan(sc.cone_angle / 2)), sc.objective.c, sc.line_of_sight,
                 LOS_TOLERANCE, terrain.heights, terrain.blocks, BLOCK, float(terrain.x0), float(terrain.y0),
