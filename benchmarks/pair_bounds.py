@@ -15,7 +15,8 @@ children of every node that is in some surviving pair, so the figure that tells 
 distinct nodes in surviving pairs, against the nodes the bound of one UAV keeps.
 Prints per line and level the sums over the states: nodes, nodes kept by the one-UAV
 bound, pairs kept by the pair bound, distinct nodes in those pairs, and their ratio to
-the one-UAV bound's (its range over the states in brackets).
+the one-UAV bound's (its range over the states in brackets).  It stops if either bound cuts the
+optimum's own nodes.
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from planner_table import ROOT, instances, line_scenario, with_samples  # noqa: E402
 
 from cosim.app.run import prepare  # noqa: E402
+from cosim.model.uav import control_indices  # noqa: E402
 from cosim.planners.mpc import MpcPlanner  # noqa: E402
 from cosim.planners.mpc.search import JointSearch, optimistic_frontier, tie_tolerance  # noqa: E402
 from cosim.planners.mpc.targets import Targets  # noqa: E402
@@ -47,8 +49,9 @@ def level_counts(planner: MpcPlanner, terrain, observation) -> list[tuple]:
     UAVs, the optimum of the state as the floor; a level of more than ``MAX_PAIRS`` pairs
     is left out."""
     problem = planner.problem
-    floor = planner.plan(observation).objective
-    floor -= tie_tolerance(floor)
+    result = planner.plan(observation)
+    floor = result.objective - tie_tolerance(result.objective)
+    optimum = control_indices(planner.controls, result.sequence)  # (K, N) input indices
     targets = Targets.from_observation(observation, problem).with_closest(terrain, problem.constraints)
     builders = [TreeBuilder(observation.uavs[i], planner.controls, problem, terrain, targets.for_uav(i),
                             planner.n_sub) for i in range(2)]
@@ -61,11 +64,18 @@ def level_counts(planner: MpcPlanner, terrain, observation) -> list[tuple]:
         n = [len(f.leaf_effort) for f in frontiers]
         if n[0] * n[1] > MAX_PAIRS:
             break
-        one = [int((search.values([None, None], m, np.arange(n[m])) >= floor).sum()) for m in range(2)]
+        # the frontier node on the optimum's path, per UAV: both bounds must keep it
+        on_path = [int(np.flatnonzero((b.path == optimum[i, :level]).all(axis=1))[0]) for i, b in enumerate(builders)]
+        kept = [search.values([None, None], m, np.arange(n[m])) >= floor for m in range(2)]
+        if not (kept[0][on_path[0]] and kept[1][on_path[1]]):
+            sys.exit(f"level {level}: the one-UAV bound cut the optimum's node (not a bound)")
+        one = [int(k.sum()) for k in kept]
         pairs = np.empty((n[0], n[1]), dtype=bool)
         first = np.arange(n[0])
         for j in range(n[1]):
             pairs[:, j] = search.values([None, j], 0, first) >= floor
+        if not pairs[on_path[0], on_path[1]]:
+            sys.exit(f"level {level}: the optimum's pair of nodes was cut (not a bound)")
         distinct = int(pairs.any(axis=1).sum() + pairs.any(axis=0).sum())
         rows.append((level, sum(n), sum(one), int(pairs.sum()), distinct))
     return rows
