@@ -22,7 +22,6 @@ optimum's own nodes.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import sys
 from pathlib import Path
 
@@ -30,9 +29,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from planner_table import ROOT, instances, line_scenario, with_samples  # noqa: E402
+from planner_table import line_scenario, table_states, with_samples  # noqa: E402
 
-from cosim.app.run import prepare  # noqa: E402
 from cosim.model.uav import control_indices  # noqa: E402
 from cosim.planners.mpc import MpcPlanner  # noqa: E402
 from cosim.planners.mpc.search import JointSearch, optimistic_frontier, tie_tolerance  # noqa: E402
@@ -86,10 +84,7 @@ def main() -> None:
     ap.add_argument("--lines", default="1,8")
     ap.add_argument("--steps", type=int, default=10)
     args = ap.parse_args()
-    base, terrain = prepare(ROOT / "networks" / "hills" / "scenario.toml")
-    base = dataclasses.replace(base, planner=dataclasses.replace(base.planner, mode="exact"))
-    observations = instances(dataclasses.replace(base, planner=dataclasses.replace(base.planner, N=6)), terrain,
-                             args.steps)
+    base, terrain, observations = table_states(args.steps)
     print("| line | level | nodes | kept, one-UAV bound | pairs kept, pair bound | nodes in kept pairs | "
           "nodes in kept pairs / kept by one-UAV bound |")
     print("|---|---|---|---|---|---|---|")

@@ -2,22 +2,21 @@
 
     python benchmarks/perfect_floor.py [--lines 1,8] [--steps 10]
 
-The trees are cut against a known solution (``MpcPlanner._known_solution``): the better
-it is, the fewer nodes survive.  Here every state of ``planner_table.py`` is planned
-twice: as the planner runs, and with the known solution replaced by the optimum that the
-first plan found (so the floor is the optimum from the first level on: no known solution
-can cut more with these bounds; the planner's own is still computed, and timed, first).  Prints per Table I line the medians over the states of
-the children the tree kernel (``grow.grow_level``) was given (frontier nodes x inputs,
-every horizon of the step), the kernel's time and the step's, each way.  The two plans of
-a state must be equal.  If even the optimum leaves the kernel above a line's target
-(paper / 10 per step), no better known solution reaches it: the bounds or the trees
-must change.
+The trees are cut against a known solution (``MpcPlanner._known_solution``): the better it
+is, the fewer nodes survive. Here every state of ``planner_table.py`` is planned twice: as
+the planner runs, and with the known solution replaced by the optimum that the first plan
+found (so the floor is the optimum from the first level on: no known solution can cut more
+with these bounds; the planner's own is still computed, and timed, first). Prints per
+Table I line the medians over the states of the children the tree kernel
+(``grow.grow_level``) was given (frontier nodes x inputs, every horizon of the step), the
+kernel's time and the step's, each way. The two plans of a state must be equal. If even
+the optimum leaves the kernel above a line's target (paper / 10 per step), no better known
+solution reaches it: the bounds or the trees must change.
 """
 
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import sys
 import time
 from pathlib import Path
@@ -26,11 +25,10 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from planner_table import ROOT, TABLE_I, instances, line_scenario, with_samples  # noqa: E402
+from planner_table import TABLE_I, line_scenario, table_states, with_samples  # noqa: E402
 
 import cosim.planners.mpc.planner as planner_module  # noqa: E402
 import cosim.planners.mpc.tree as tree_module  # noqa: E402
-from cosim.app.run import prepare  # noqa: E402
 from cosim.model.uav import control_indices  # noqa: E402
 from cosim.planners.mpc import MpcPlanner  # noqa: E402
 
@@ -69,10 +67,7 @@ def main() -> None:
     ap.add_argument("--lines", default="1,8")
     ap.add_argument("--steps", type=int, default=10)
     args = ap.parse_args()
-    base, terrain = prepare(ROOT / "networks" / "hills" / "scenario.toml")
-    base = dataclasses.replace(base, planner=dataclasses.replace(base.planner, mode="exact"))
-    observations = instances(dataclasses.replace(base, planner=dataclasses.replace(base.planner, N=6)), terrain,
-                             args.steps)
+    base, terrain, observations = table_states(args.steps)
     probe = Instrumented()
     print("| line | target s/step | children, as run | children, optimum known | kernel s, as run | "
           "kernel s, optimum known | step s, as run | step s, optimum known |")

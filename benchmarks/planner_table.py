@@ -63,6 +63,21 @@ def instances(scenario, terrain, count: int, start: int = 5):
     return rec.seen[start:start + count]
 
 
+
+def table_states(steps: int, max_memory: float | None = None):
+    """The benchmark's base scenario (``hills``, planner.mode = "exact", and
+    planner.max_memory [GB] when given), its terrain and ``steps`` recorded states
+    (``instances``) with predictions for the longest horizon of ``TABLE_I`` and ``EXTRA``,
+    which each line cuts to its own (``with_samples``)."""
+    base, terrain = prepare(ROOT / "networks" / "hills" / "scenario.toml")
+    base = dataclasses.replace(base, planner=dataclasses.replace(base.planner, mode="exact"))
+    if max_memory:
+        base = dataclasses.replace(base, planner=dataclasses.replace(base.planner, max_memory=max_memory))
+    longest = max([N for _, _, _, N, _ in TABLE_I.values()] + [N for *_, N in EXTRA.values()])
+    observations = instances(dataclasses.replace(base, planner=dataclasses.replace(base.planner, N=longest)),
+                             terrain, steps)
+    return base, terrain, observations
+
 def with_samples(observation, scenario):
     """The same state and vehicles, with prediction samples for this scenario's horizon."""
     times, weights = scenario.planner.sample_times()
@@ -149,13 +164,7 @@ def main() -> None:
     parser.add_argument("--max-memory", type=float, default=None,
                         help="planner.max_memory [GB] for every line (default: the scenario's, 4 GB)")
     args = parser.parse_args()
-    base, terrain = prepare(ROOT / "networks" / "hills" / "scenario.toml")
-    base = dataclasses.replace(base, planner=dataclasses.replace(base.planner, mode="exact"))
-    if args.max_memory:
-        base = dataclasses.replace(base, planner=dataclasses.replace(base.planner, max_memory=args.max_memory))
-    longest = max([N for _, _, _, N, _ in TABLE_I.values()] + [N for *_, N in EXTRA.values()])
-    observations = instances(dataclasses.replace(base, planner=dataclasses.replace(base.planner, N=longest)),
-                             terrain, args.steps)
+    base, terrain, observations = table_states(args.steps, args.max_memory)
     print("| line | settings | median s/step | worst s/step | paper s/step | paper / ours | 10x target "
           "| nodes expanded | pruned | peak RSS [MB] |")
     print("|---|---|---|---|---|---|---|---|---|---|")

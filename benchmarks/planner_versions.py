@@ -23,7 +23,6 @@ accept this checkout's problems and observations (``PlanningProblem``, ``Observa
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import importlib
 import io
 import subprocess
@@ -37,9 +36,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from planner_table import EXTRA, ROOT, TABLE_I, extra_scenario, instances, line_scenario, with_samples  # noqa: E402
+from planner_table import EXTRA, ROOT, extra_scenario, instances, line_scenario, table_states, with_samples  # noqa: E402
 
-from cosim.app.run import prepare  # noqa: E402
 from cosim.planners.mpc import MpcPlanner  # noqa: E402
 
 
@@ -95,11 +93,7 @@ def main() -> None:
     parser.add_argument("--reps", type=int, default=3, help="plans of each state by each version (best kept)")
     args = parser.parse_args()
     other, sha = exported(args.rev)
-    base, terrain = prepare(ROOT / "networks" / "hills" / "scenario.toml")
-    base = dataclasses.replace(base, planner=dataclasses.replace(base.planner, mode="exact", max_memory=16.0))
-    longest = max([N for _, _, _, N, _ in TABLE_I.values()] + [N for *_, N in EXTRA.values()])
-    observations = instances(dataclasses.replace(base, planner=dataclasses.replace(base.planner, N=longest)),
-                             terrain, args.steps)
+    base, terrain, observations = table_states(args.steps, max_memory=16.0)
     print(f"| line | this checkout, median s/step | {sha}, median s/step | ratio of medians | ratio of sums "
           "| median per-state ratio |")
     print("|---|---|---|---|---|---|")

@@ -41,12 +41,12 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from planner_table import Recorder, with_samples  # noqa: E402
+
 from cosim.app.run import prepare  # noqa: E402
 from cosim.config.scenario import InitialUav  # noqa: E402
 from cosim.planners.mpc import BoundedPlanner, MpcPlanner  # noqa: E402
 from cosim.sim.loop import run  # noqa: E402
-
-from planner_table import Recorder, with_samples  # noqa: E402
 
 #: eight UAV states above the hills roads (mid-segments), z = 20 m
 HILLS_TEAM = [InitialUav(x, y, 20.0, 1.5707963267948966) for x, y in
