@@ -63,7 +63,6 @@ def instances(scenario, terrain, count: int, start: int = 5):
     return rec.seen[start:start + count]
 
 
-
 def table_states(steps: int, max_memory: float | None = None):
     """The benchmark's base scenario (``hills``, planner.mode = "exact", and
     planner.max_memory [GB] when given), its terrain and ``steps`` recorded states
@@ -77,6 +76,7 @@ def table_states(steps: int, max_memory: float | None = None):
     observations = instances(dataclasses.replace(base, planner=dataclasses.replace(base.planner, N=longest)),
                              terrain, steps)
     return base, terrain, observations
+
 
 def with_samples(observation, scenario):
     """The same state and vehicles, with prediction samples for this scenario's horizon."""
