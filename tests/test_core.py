@@ -633,47 +633,57 @@ def test_the_pair_search_equals_every_combination_of_two_whole_trees(seed, shape
         assert search.best_value == pytest.approx(best, abs=1e-12)
 
 
-@pytest.mark.parametrize("K,seed", [(2, 0), (2, 5), (3, 0), (3, 7), (4, 0), (4, 8)])
-def test_the_incumbent_checks_candidates_in_blocks_as_if_one_at_a_time(K, seed):
-    """``JointSearch.incumbent`` checks (3) on blocks of ranked candidates: the same
-    solution, value and ``checked`` counter as taking the candidates one at a time (each
-    against the other UAVs until one fails), on UAVs that start close together, so that
-    (3) rejects candidates."""
+@pytest.mark.parametrize("K,seed,tables", [(2, 0, "whole"), (2, 5, "tiered"), (3, 0, "mixed"), (3, 7, "whole"),
+                                           (4, 0, "tiered"), (4, 8, "mixed")])
+def test_the_compiled_incumbent_is_the_plain_loop_one_candidate_at_a_time(K, seed, tables, monkeypatch):
+    """``JointSearch.incumbent`` (``core.best_responses``, compiled) gives the solution, value,
+    and ``expanded`` and ``checked`` counters of the plain loop of best responses, one
+    candidate at a time, each checked against the other UAVs until one fails, on UAVs that
+    start close together (so that (3) rejects candidates), for 0, 1 and 4 rounds, with the
+    leaves' QoS held whole, through their parents (``tree.TIERED_FROM``), or one tree each
+    way, under both aggregations over a vehicle's hypotheses."""
     from cosim.planners.mpc.search import JointSearch
     from cosim.planners.mpc.targets import Targets
     from cosim.planners.mpc.tree import build_tree
 
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
-    sc = scenario(N=2, K=K, gamma=0.0)
+    sc = scenario(N=2, K=K, gamma=0.0, aggregation="mean" if seed in (0, 5) else "worst")
     obs = random_instance(rng, sc, terrain, "close")
     planner = MpcPlanner(sc.problem, terrain)
     targets = Targets.from_observation(obs)
-    trees = [build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub) for i in range(K)]
+    trees = []
+    for i in range(K):
+        tiered = tables == "tiered" or (tables == "mixed" and i % 2 == 1)
+        monkeypatch.setattr("cosim.planners.mpc.tree.TIERED_FROM", 0 if tiered else 10 ** 9)
+        trees.append(build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub))
+        assert trees[-1].leaf_qos.tiered == tiered
     start = [planner._hover_leaf(t) for t in trees]
-    search = JointSearch(trees, targets, obs.sample_weights, sc.problem, start)
-    search.incumbent()
-    # plain: the loop one candidate at a time, with its own counter
-    plain = JointSearch(trees, targets, obs.sample_weights, sc.problem, start)
-    current = list(start)
-    value = float(plain.values(current, 0, np.array([current[0]]))[0])
     rejected = 0
-    for _ in range(4):
-        changed = False
-        for m in range(K):
-            cands = np.arange(len(trees[m].leaf_effort))
-            vals = plain.values(current, m, cands)
-            for idx in np.lexsort((cands, -vals)):
-                if vals[idx] <= value + plain.eps(value):
-                    break
-                order = [i for i in range(K) if i != m]
-                if plain.separated_from(order, [current[i] for i in order], m, np.array([idx]))[0]:
-                    current[m], value, changed = int(idx), float(vals[idx]), True
-                    break
-                rejected += 1
-        if not changed:
-            break
-    assert rejected > 0  # (3) rejected candidates, so blocks of several were checked
-    assert search.best == tuple(current)
-    assert search.best_value == value
-    assert search.checked == plain.checked
+    for rounds in (0, 1, 4):
+        search = JointSearch(trees, targets, obs.sample_weights, sc.problem, start)
+        search.incumbent(rounds=rounds)
+        # plain: the loop one candidate at a time, with its own counters
+        plain = JointSearch(trees, targets, obs.sample_weights, sc.problem, start)
+        current = list(start)
+        value = float(plain.values(current, 0, np.array([current[0]]))[0])
+        for _ in range(rounds):
+            changed = False
+            for m in range(K):
+                cands = np.arange(len(trees[m].leaf_effort))
+                vals = plain.values(current, m, cands)
+                plain.expanded += len(cands)
+                for idx in np.lexsort((cands, -vals)):
+                    if vals[idx] <= value + plain.eps(value):
+                        break
+                    order = [i for i in range(K) if i != m]
+                    if plain.separated_from(order, [current[i] for i in order], m, np.array([idx]))[0]:
+                        current[m], value, changed = int(idx), float(vals[idx]), True
+                        break
+                    rejected += 1
+            if not changed:
+                break
+        assert search.best == tuple(current)
+        assert search.best_value == value
+        assert (search.expanded, search.checked) == (plain.expanded, plain.checked)
+    assert rejected > 0  # (3) rejected candidates

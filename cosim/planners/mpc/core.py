@@ -356,3 +356,84 @@ def _fix_row(q_fix, m, qp, par, q, node):
                 x = qp[par[node], s, h] if s < P else q[node, s - P, h]
                 a = q_fix[m, s, h]
                 q_fix[m + 1, s, h] = a if a >= x else x
+
+
+@njit(cache=True)
+def best_responses(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leaves, start, rounds,
+                   w, starts, hyp_weights, worst, beta, dt, n_pair, safe_distance, expanded, checked):
+    """``search.JointSearch.incumbent`` in one call: best responses from the feasible joint
+    solution ``start`` (K,), at most ``rounds`` rounds (0: ``start`` itself).
+
+    The per-UAV arrays are those of ``joint_search`` (tuples of K, every table of one form).
+    In a round each UAV m in turn takes its best leaf given the others': every leaf of m is
+    valued exactly (``kernels.exact_one``, the others' QoS maxima, pairwise sums and cost
+    sums added in UAV order), those above the current value by more than the tie tolerance
+    are taken best first (ties: the lower leaf), and the first that keeps (3) against every
+    other UAV (checked in UAV order up to the first failure, each check counted) replaces
+    m's leaf.  The rounds end early when one changes nothing.
+    Returns the value (7), the leaves (K,), expanded (+ the leaves valued) and checked."""
+    K = n_leaves.shape[0]
+    S, H = w.shape[0], hyp_weights.shape[0]
+    current = start.copy()
+    V = np.empty(H)
+    q_fix = np.empty((2, S, H))
+    b_fix = np.zeros(H)
+    width = 1
+    for m in range(K):
+        width = max(width, n_leaves[m])
+    vals = np.empty(width)
+    ranked = np.empty(width, dtype=np.intp)
+    value = 0.0
+    for r in range(rounds + 1):
+        changed = False
+        for m in range(K):
+            if r == 0 and m > 0:
+                break
+            # the other UAVs' fixed terms, in UAV order (``JointSearch._fixed_terms``)
+            q_fix[0] = -np.inf
+            b_fix[:] = 0.0
+            e_fix = 0.0
+            for i in range(K):
+                if i == m:
+                    continue
+                _fix_row(q_fix, 0, leaf_qp[i], leaf_par[i], leaf_q[i], current[i])
+                q_fix[0] = q_fix[1]
+                b_fix += leaf_b[i][current[i]]
+                e_fix += leaf_e[i][current[i]]
+            if r == 0:  # the start's value
+                value = exact_one(q_fix[0], b_fix, e_fix, leaf_qp[m], leaf_par[m], leaf_q[m], leaf_b[m], leaf_e[m],
+                                  current[m], w, starts, hyp_weights, worst, beta, 1.0, V)
+                break
+            n = n_leaves[m]
+            expanded += n
+            cut = value + _eps(value)
+            n_better = 0
+            for c in range(n):
+                vals[c] = exact_one(q_fix[0], b_fix, e_fix, leaf_qp[m], leaf_par[m], leaf_q[m], leaf_b[m],
+                                    leaf_e[m], c, w, starts, hyp_weights, worst, beta, 1.0, V)
+                if vals[c] > cut:
+                    ranked[n_better] = c
+                    n_better += 1
+            # best first, ties by leaf: a stable sort of -value over the leaves in order
+            order = np.argsort(-vals[ranked[:n_better]], kind="mergesort")
+            pm = pieces[m]
+            for t in range(n_better):
+                c = ranked[order[t]]
+                ok = True
+                for i in range(K):
+                    if i == m:
+                        continue
+                    checked += 1
+                    pi = pieces[i]
+                    if not leaf_separated(pm[0], pm[1], pm[2], pm[3], c, pi[0], pi[1], pi[2], pi[3], current[i],
+                                          table, dt, n_pair, safe_distance):
+                        ok = False
+                        break
+                if ok:
+                    current[m] = c
+                    value = vals[c]
+                    changed = True
+                    break
+        if r > 0 and not changed:
+            break
+    return value, current, expanded, checked

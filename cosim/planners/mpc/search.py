@@ -13,7 +13,7 @@ import numpy as np
 from ...model.objective import aggregate_flat
 from ...model.uav import pair_substeps
 from ..base import PlanningProblem
-from .core import joint_search
+from .core import best_responses, joint_search
 from .groups import tree_aggregates, tree_groups
 from .kernels import bound_values, exact_values, leaves_separated
 from .pairs import pair_search
@@ -172,61 +172,28 @@ class JointSearch:
         Each UAV in turn takes its best sequence given the others' (feasible for (3)
         against them); repeated until nothing changes, at most ``rounds`` times (0: the
         start itself).  ``start`` is feasible (hovering for all, or a shorter horizon's
-        solution followed by hovering), so this always yields a solution.
+        solution followed by hovering), so this always yields a solution.  Compiled, one
+        call (``core.best_responses``; ``tests/test_core.py`` holds it to the plain loop,
+        one candidate at a time).
         """
-        K = len(self.trees)
-        current = [self.start[i] for i in range(K)]
-        value = float(self.values(current, 0, np.array([current[0]]))[0])
-        for _ in range(rounds):
-            changed = False
-            for m in range(K):
-                cands = np.arange(len(self.trees[m].leaf_effort))
-                vals = self.values(current, m, cands)
-                self.expanded += len(cands)
-                # the candidates better than the current value, best first (ties: the lower
-                # leaf); only those are sorted (the current leaf is a candidate and is not better)
-                better = np.flatnonzero(vals > value + self.eps(value))
-                ranked = better[np.lexsort((better, -vals[better]))]
-                order = [i for i in range(K) if i != m]
-                hit = self._first_separated(order, [current[i] for i in order], m, ranked)
-                if hit is not None:
-                    current[m], value, changed = hit, float(vals[hit]), True
-            if not changed:
-                break
-        self.best_value, self.best = value, tuple(current)
-
-    def _first_separated(self, uavs: list[int], leaves: list[int], m: int, ranked: np.ndarray) -> int | None:
-        """The first of the candidate leaves ``ranked`` of UAV m that keeps (3) against UAVs
-        ``uavs`` at ``leaves`` (None: none), checked in blocks of growing size with the
-        counter ``checked`` as if one candidate at a time (each one against those UAVs
-        until one fails), up to the one returned."""
-        start, size = 0, 1
-        while start < len(ranked):
-            block = ranked[start:start + size]
-            ok, checks = self._separated_counted(uavs, leaves, m, block)
-            first = int(np.argmax(ok)) if ok.any() else len(block) - 1
-            self.checked += int(checks[:first + 1].sum())
-            if ok[first]:
-                return int(block[first])
-            start, size = start + size, 4 * size
-        return None
-
-    def _separated_counted(self, uavs: list[int], leaves: list[int], m: int, cands: np.ndarray):
-        """``separated_from`` without touching the counter: the decision per candidate and
-        the number of UAVs it was checked against (up to its first failure)."""
-        ok = np.ones(len(cands), dtype=bool)
-        checks = np.zeros(len(cands), dtype=np.intp)
         c = self.problem.constraints
-        tm = self.trees[m]
-        for i, leaf in zip(uavs, leaves):
-            alive = np.flatnonzero(ok)
-            if len(alive) == 0:
-                break
-            checks[alive] += 1
-            ok[alive] = leaves_separated(*pieces_of(tm), np.asarray(cands[alive], dtype=np.intp),
-                                         *pieces_of(self.trees[i]), leaf, tm.inputs, self.problem.planner.h,
-                                         self.n_pair, c.safe_distance)
-        return ok, checks
+        value, best, expanded, checked = best_responses(
+            *self._leaf_arrays(), np.asarray(self.start, dtype=np.intp), int(rounds), np.asarray(self.w, dtype=float),
+            self.targets.starts.astype(np.intp), self.targets.weights.astype(float), self.agg == "worst", self.beta,
+            self.problem.planner.h, self.n_pair, c.safe_distance, int(self.expanded), int(self.checked))
+        self.expanded, self.checked = int(expanded), int(checked)
+        self.best_value, self.best = float(value), tuple(int(x) for x in best)
+
+    def _leaf_arrays(self) -> tuple:
+        """What the compiled searches read of the UAVs' leaves, as tuples over the UAVs (in
+        this search's order): QoS tables (``targets.QosTable.kernel``, every one in the form by
+        reference when any is), pairwise terms, costs, pieces (``tree.pieces_of``); then the
+        input table and the number of leaves per UAV."""
+        tiered = any(t.leaf_qos.tiered for t in self.trees)
+        tables = [t.leaf_qos.kernel_as_tiered() if tiered else t.leaf_qos.kernel for t in self.trees]
+        return (*(tuple(a[i] for a in tables) for i in range(3)), tuple(self.pairwise),
+                tuple(np.asarray(x, dtype=float) for x in self.cost), tuple(pieces_of(t) for t in self.trees),
+                self.trees[0].inputs, np.array([len(t.leaf_effort) for t in self.trees], dtype=np.intp))
 
     def separated(self, fixed: list[int], m: int, cands: np.ndarray) -> np.ndarray:
         """(3) between candidates of UAV m and the fixed UAVs 0..m-1."""
@@ -235,8 +202,17 @@ class JointSearch:
     def separated_from(self, uavs: list[int], leaves: list[int], m: int, cands: np.ndarray) -> np.ndarray:
         """(3) between candidate leaves of UAV m and UAVs ``uavs`` at ``leaves``, along all N pieces
         (compiled kernel, the same decision as ``uav.separation_ok``)."""
-        ok, checks = self._separated_counted(uavs, leaves, m, cands)
-        self.checked += int(checks.sum())
+        ok = np.ones(len(cands), dtype=bool)
+        c = self.problem.constraints
+        tm = self.trees[m]
+        for i, leaf in zip(uavs, leaves):  # each candidate against the UAVs in turn, up to its first failure
+            alive = np.flatnonzero(ok)
+            if len(alive) == 0:
+                break
+            self.checked += len(alive)
+            ok[alive] = leaves_separated(*pieces_of(tm), np.asarray(cands[alive], dtype=np.intp),
+                                         *pieces_of(self.trees[i]), leaf, tm.inputs, self.problem.planner.h,
+                                         self.n_pair, c.safe_distance)
         return ok
 
     def release(self, i: int) -> None:
@@ -330,16 +306,9 @@ class JointSearch:
         c = self.problem.constraints
         have = self.best is not None
         best = np.array(self.best if have else [0] * K, dtype=np.intp)
-        # one form for every UAV's leaves (the tuples are indexed by UAV in the compiled search)
-        tiered = any(t.leaf_qos.tiered for t in self.trees)
-        tables = [t.leaf_qos.kernel_as_tiered() if tiered else t.leaf_qos.kernel for t in self.trees]
         share = SHARE_SIBLINGS and not self.budget  # (the pair search takes the sibling bounds always)
         args = (
-            *(tuple(a[i] for a in tables) for i in range(3)), tuple(self.pairwise),
-            tuple(np.asarray(x, dtype=float) for x in self.cost),
-            tuple(pieces_of(t) for t in self.trees), self.trees[0].inputs,
-            np.array([len(t.leaf_effort) for t in self.trees], dtype=np.intp),
-            np.ascontiguousarray(cat["q"]), np.ascontiguousarray(cat["b"]), cat["e"].astype(float),
+            *self._leaf_arrays(), np.ascontiguousarray(cat["q"]), np.ascontiguousarray(cat["b"]), cat["e"].astype(float),
             cat["first"].astype(np.intp), cat["lo"].astype(np.intp), cat["hi"].astype(np.intp), level_off,
             n_levels, root_hi, q_free, b_free, e_free, alone, own_free,
             np.asarray(self.w, dtype=float), self.targets.starts.astype(np.intp), self.targets.weights.astype(float),
