@@ -371,17 +371,18 @@ class Violation:
 def state_violations(state: UavState, terrain: Terrain, constraints: FlightConstraints) -> list[Violation]:
     """Constraints (2)-(4) at one team state (1-D arrays over UAVs)."""
     out: list[Violation] = []
+    grounds = np.atleast_1d(terrain.height(state.x, state.y))  # (one call for the team)
     for i in range(len(state.x)):
         lo = state.z[i] - constraints.z_min
         hi = constraints.z_max - state.z[i]
         if lo < -1e-9 or hi < -1e-9:
             out.append(Violation((i,), "(2) altitude band", float(min(lo, hi))))
-        ground = float(terrain.height(state.x[i], state.y[i]))
-        clearance = state.z[i] - ground - constraints.terrain_margin
+        clearance = state.z[i] - float(grounds[i]) - constraints.terrain_margin
         if not clearance > 0:  # NaN (outside the DEM) counts as broken
             out.append(Violation((i,), "(4) terrain clearance", float(clearance)))
+    positions = state.position()
     for i, k in itertools.combinations(range(len(state.x)), 2):
-        d = math.dist(state.position()[i], state.position()[k])
+        d = math.dist(positions[i], positions[k])
         if d < constraints.safe_distance:
             out.append(Violation((i, k), "(3) safe distance", d - constraints.safe_distance))
     return out

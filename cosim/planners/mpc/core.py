@@ -36,7 +36,10 @@ An exact search of two UAVs where most of the first UAV's sequences survive its 
 bound goes to ``pairs.pair_search`` instead, which refines both trees in turn
 (``search.PAIR_SEARCH_FROM``).
 
-Stopping rules: none (exact) or a work budget (``budget`` > 0: candidates evaluated
+``best_responses``: the incumbent of ``search.JointSearch`` (best responses from a feasible
+joint solution, ``JointSearch.incumbent``) in one call over the same per-UAV arrays.
+
+Stopping rules of the search: none (exact) or a work budget (``budget`` > 0: candidates evaluated
 plus checks of (3)); when it is spent, ``open`` is the largest bound of the branches
 left unexplored (the certified gap is ``open`` - best).
 """

@@ -308,8 +308,9 @@ class JointSearch:
         best = np.array(self.best if have else [0] * K, dtype=np.intp)
         share = SHARE_SIBLINGS and not self.budget  # (the pair search takes the sibling bounds always)
         args = (
-            *self._leaf_arrays(), np.ascontiguousarray(cat["q"]), np.ascontiguousarray(cat["b"]), cat["e"].astype(float),
-            cat["first"].astype(np.intp), cat["lo"].astype(np.intp), cat["hi"].astype(np.intp), level_off,
+            *self._leaf_arrays(), np.ascontiguousarray(cat["q"]), np.ascontiguousarray(cat["b"]),
+            cat["e"].astype(float), cat["first"].astype(np.intp), cat["lo"].astype(np.intp),
+            cat["hi"].astype(np.intp), level_off,
             n_levels, root_hi, q_free, b_free, e_free, alone, own_free,
             np.asarray(self.w, dtype=float), self.targets.starts.astype(np.intp), self.targets.weights.astype(float),
             self.agg == "worst", self.beta, self.c, self.problem.planner.h, self.n_pair, c.safe_distance,
