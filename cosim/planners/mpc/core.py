@@ -369,11 +369,11 @@ def best_responses(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_l
 
     The per-UAV arrays are those of ``joint_search`` (tuples of K, every table of one form).
     In a round each UAV m in turn takes its best leaf given the others': every leaf of m is
-    valued exactly (``kernels.exact_one``, the others' QoS maxima, pairwise sums and cost
-    sums added in UAV order), those above the current value by more than the tie tolerance
-    are taken best first (ties: the lower leaf), and the first that keeps (3) against every
-    other UAV (checked in UAV order up to the first failure, each check counted) replaces
-    m's leaf.  The rounds end early when one changes nothing.
+    valued exactly (``kernels.exact_one``, the others' terms from ``_others_fixed``), those
+    above the current value by more than the tie tolerance are taken best first (ties: the
+    lower leaf), and the first that keeps (3) against every other UAV (checked in UAV order
+    up to the first failure, each check counted) replaces m's leaf.  The rounds end early
+    when one changes nothing.
     Returns the value (7), the leaves (K,), expanded (+ the leaves valued) and checked."""
     K = n_leaves.shape[0]
     S, H = w.shape[0], hyp_weights.shape[0]
@@ -386,27 +386,13 @@ def best_responses(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_l
         width = max(width, n_leaves[m])
     vals = np.empty(width)
     ranked = np.empty(width, dtype=np.intp)
-    value = 0.0
-    for r in range(rounds + 1):
+    e_fix = _others_fixed(q_fix, b_fix, leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, current, 0)
+    value = exact_one(q_fix[0], b_fix, e_fix, leaf_qp[0], leaf_par[0], leaf_q[0], leaf_b[0], leaf_e[0], current[0], w,
+                      starts, hyp_weights, worst, beta, 1.0, V)
+    for _ in range(rounds):
         changed = False
         for m in range(K):
-            if r == 0 and m > 0:
-                break
-            # the other UAVs' fixed terms, in UAV order (``JointSearch._fixed_terms``)
-            q_fix[0] = -np.inf
-            b_fix[:] = 0.0
-            e_fix = 0.0
-            for i in range(K):
-                if i == m:
-                    continue
-                _fix_row(q_fix, 0, leaf_qp[i], leaf_par[i], leaf_q[i], current[i])
-                q_fix[0] = q_fix[1]
-                b_fix += leaf_b[i][current[i]]
-                e_fix += leaf_e[i][current[i]]
-            if r == 0:  # the start's value
-                value = exact_one(q_fix[0], b_fix, e_fix, leaf_qp[m], leaf_par[m], leaf_q[m], leaf_b[m], leaf_e[m],
-                                  current[m], w, starts, hyp_weights, worst, beta, 1.0, V)
-                break
+            e_fix = _others_fixed(q_fix, b_fix, leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, current, m)
             n = n_leaves[m]
             expanded += n
             cut = value + _eps(value)
@@ -437,6 +423,24 @@ def best_responses(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_l
                     value = vals[c]
                     changed = True
                     break
-        if r > 0 and not changed:
+        if not changed:
             break
     return value, current, expanded, checked
+
+
+@njit(cache=True)
+def _others_fixed(q_fix, b_fix, leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, current, m):
+    """The terms of every UAV but m at its leaf ``current[i]``, added in UAV order
+    (``search.JointSearch._fixed_terms``'s values): their QoS maxima into q_fix[0] (q_fix[1]
+    a work row), their pairwise terms summed into b_fix; returns their summed cost."""
+    q_fix[0] = -np.inf
+    b_fix[:] = 0.0
+    e_fix = 0.0
+    for i in range(len(current)):
+        if i == m:
+            continue
+        _fix_row(q_fix, 0, leaf_qp[i], leaf_par[i], leaf_q[i], current[i])
+        q_fix[0] = q_fix[1]
+        b_fix += leaf_b[i][current[i]]
+        e_fix += leaf_e[i][current[i]]
+    return e_fix

@@ -195,10 +195,6 @@ class JointSearch:
                 tuple(np.asarray(x, dtype=float) for x in self.cost), tuple(pieces_of(t) for t in self.trees),
                 self.trees[0].inputs, np.array([len(t.leaf_effort) for t in self.trees], dtype=np.intp))
 
-    def separated(self, fixed: list[int], m: int, cands: np.ndarray) -> np.ndarray:
-        """(3) between candidates of UAV m and the fixed UAVs 0..m-1."""
-        return self.separated_from(list(range(len(fixed))), fixed, m, cands)
-
     def separated_from(self, uavs: list[int], leaves: list[int], m: int, cands: np.ndarray) -> np.ndarray:
         """(3) between candidate leaves of UAV m and UAVs ``uavs`` at ``leaves``, along all N pieces
         (compiled kernel, the same decision as ``uav.separation_ok``)."""
