@@ -1,6 +1,6 @@
 """The MPC planner against the paper's Table I (seconds per MPC step, K = 2, 5 vehicles).
 
-    python benchmarks/planner_table.py [--steps 10] [--lines 1,2,4] [--extra] [--profile]
+    python benchmarks/planner_table.py [--steps 10] [--lines 1,2,4] [--extra] [--profile] [--reps 3]
 
 Problem instances are real states of a ``hills`` run: the UAV team state and the
 route hypotheses of the 5 vehicles at consecutive planner periods (recorded once
@@ -11,7 +11,9 @@ core), the paper's time, the ratio paper / ours, nodes expanded and pruned, and
 the peak resident memory of the process.  ``--extra`` adds K = 3 and K = 4 (N = 3,
 l = 1) and K = 2 with N = 6; ``--profile`` adds where the time goes (cProfile).
 The vehicles' predictions are recorded for the longest horizon (N = 6) and cut to each
-line's.
+line's.  ``--reps R`` plans each state R times and keeps its least time (default 1: one
+plan per state): on a shared machine whose speed varies from minute to minute, the least
+of a few is the steadier measure of the code.
 """
 
 from __future__ import annotations
@@ -102,7 +104,7 @@ PARTS = {"N-1 solution": ("planner.py", "_known_solution"), "beam": ("planner.py
          "incumbent": ("search.py", "incumbent")}
 
 
-def measure(label, scenario, terrain, observations, paper=None, profile=False) -> str:
+def measure(label, scenario, terrain, observations, paper=None, profile=False, reps=1) -> str:
     planner = MpcPlanner(scenario.problem, terrain)
     planner.plan(with_samples(observations[0], scenario))  # compile the kernels outside the timing
     times, expanded, pruned = [], [], []
@@ -113,9 +115,12 @@ def measure(label, scenario, terrain, observations, paper=None, profile=False) -
             continue
         if prof:
             prof.enable()
-        t = time.perf_counter()
-        r = planner.plan(obs)
-        times.append(time.perf_counter() - t)
+        best = np.inf
+        for _ in range(reps):
+            t = time.perf_counter()
+            r = planner.plan(obs)
+            best = min(best, time.perf_counter() - t)
+        times.append(best)
         if prof:
             prof.disable()
         c = r.counters
@@ -161,21 +166,26 @@ def main() -> None:
     parser.add_argument("--lines", default="1,2,3,4,5,6,7,8,9", help="Table I lines to run")
     parser.add_argument("--extra", action="store_true", help="also K = 3, K = 4 and N = 6")
     parser.add_argument("--profile", action="store_true", help="also where the time goes (cProfile)")
+    parser.add_argument("--reps", type=int, default=1, help="plans per state; the least time is kept")
     parser.add_argument("--max-memory", type=float, default=None,
                         help="planner.max_memory [GB] for every line (default: the scenario's, 4 GB)")
     args = parser.parse_args()
+    if args.reps < 1:
+        parser.error("--reps must be at least 1")
     base, terrain, observations = table_states(args.steps, args.max_memory)
     print("| line | settings | median s/step | worst s/step | paper s/step | paper / ours | 10x target "
           "| nodes expanded | pruned | peak RSS [MB] |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for line in [int(x) for x in args.lines.split(",") if x]:
-        print(measure(str(line), line_scenario(base, line), terrain, observations, TABLE_I[line][4], args.profile),
+        print(measure(str(line), line_scenario(base, line), terrain, observations, TABLE_I[line][4], args.profile,
+                      args.reps),
               flush=True)
     if args.extra:
         for label in EXTRA:
             sc = extra_scenario(base, label)
             try:
-                print(measure(label, sc, terrain, instances(sc, terrain, args.steps), None, args.profile), flush=True)
+                print(measure(label, sc, terrain, instances(sc, terrain, args.steps), None, args.profile,
+                              args.reps), flush=True)
             except SearchTooLarge as exc:  # the planner's memory bound, not the OS's kill
                 print(f"| {label} | refused: {exc} |", flush=True)
 
