@@ -11,9 +11,9 @@ core), the paper's time, the ratio paper / ours, nodes expanded and pruned, and
 the peak resident memory of the process.  ``--extra`` adds K = 3 and K = 4 (N = 3,
 l = 1) and K = 2 with N = 6; ``--profile`` adds where the time goes (cProfile).
 The vehicles' predictions are recorded for the longest horizon (N = 6) and cut to each
-line's.  ``--reps R`` plans each state R times and keeps its least time (default 1: one
-plan per state): on a shared machine whose speed varies from minute to minute, the least
-of a few is the steadier measure of the code.
+line's.  ``--reps R`` plans the states R times over, in turn, and keeps each state's least
+time (default 1: one plan per state): on a shared machine whose speed varies, the least of a
+few is the steadier measure of the code (``--profile`` then covers all R passes).
 """
 
 from __future__ import annotations
@@ -107,25 +107,26 @@ PARTS = {"N-1 solution": ("planner.py", "_known_solution"), "beam": ("planner.py
 def measure(label, scenario, terrain, observations, paper=None, profile=False, reps=1) -> str:
     planner = MpcPlanner(scenario.problem, terrain)
     planner.plan(with_samples(observations[0], scenario))  # compile the kernels outside the timing
-    times, expanded, pruned = [], [], []
+    states = [o for o in (with_samples(o, scenario) for o in observations) if len(o.uavs.x) == scenario.uav_count]
+    times = np.full(len(states), np.inf)
+    expanded, pruned = [], []
     prof = cProfile.Profile() if profile else None
-    for obs in observations:
-        obs = with_samples(obs, scenario)
-        if len(obs.uavs.x) != scenario.uav_count:
-            continue
-        if prof:
-            prof.enable()
-        best = np.inf
-        for _ in range(reps):
+    profiled = 0.0  # the wall time of every plan profiled [s]
+    for rep in range(reps):  # passes over all the states: each state's least time
+        for i, obs in enumerate(states):
+            if prof:
+                prof.enable()
             t = time.perf_counter()
             r = planner.plan(obs)
-            best = min(best, time.perf_counter() - t)
-        times.append(best)
-        if prof:
-            prof.disable()
-        c = r.counters
-        expanded.append(c.expanded)
-        pruned.append(c.pruned_altitude + c.pruned_separation + c.pruned_terrain + c.pruned_bound)
+            elapsed = time.perf_counter() - t
+            times[i] = min(times[i], elapsed)
+            if prof:
+                prof.disable()
+                profiled += elapsed
+            if rep == 0:
+                c = r.counters
+                expanded.append(c.expanded)
+                pruned.append(c.pruned_altitude + c.pruned_separation + c.pruned_terrain + c.pruned_bound)
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     lv, lw, lu = scenario.planner.levels.lv, scenario.planner.levels.lw, scenario.planner.levels.lu
     med, worst = float(np.median(times)), float(np.max(times))
@@ -136,7 +137,7 @@ def measure(label, scenario, terrain, observations, paper=None, profile=False, r
            f"{int(np.median(pruned))} | {peak:.0f} |")
     if prof:
         stats = pstats.Stats(prof).stats
-        total = sum(times)
+        total = profiled
         shares = []
         for name, (file, func) in PARTS.items():
             cum = sum(v[3] for (f, _, fn), v in stats.items() if f.endswith(file) and fn == func)
