@@ -220,6 +220,72 @@ def test_following_a_shorter_horizons_leaf_grows_what_the_whole_tree_holds(seed)
         assert np.array_equal(grown.leaf_starts, whole.leaf_starts[below])  # piece_end: the same bits
 
 
+@settings(max_examples=20, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_a_shorter_horizons_whole_tree_continued_is_the_whole_tree(seed):
+    """A shorter horizon's tree grown in full (over the first N - 1 steps' samples), continued
+    for the N-step problem (``TreeBuilder.continuing``) and grown one more level, is, bit for
+    bit, the whole N-level tree: its leaves' inputs, QoS, effort, nodes and pieces; the grown
+    builder is left as it was, and the continued one starts its counters at 0."""
+    from cosim.planners.mpc.targets import Targets
+    from cosim.planners.mpc.tree import TreeBuilder, build_tree
+
+    rng, terrain, sc, problem, obs, planner, targets = _one_uav_case(seed, N=3)
+    whole = build_tree(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
+    S = 2 * sc.planner.samples_per_step
+    cut = dataclasses.replace(obs, sample_times=obs.sample_times[:S], sample_weights=obs.sample_weights[:S],
+                              predictions=tuple(dataclasses.replace(p, positions=p.positions[:, :S + 1])
+                                                for p in obs.predictions))
+    grown = TreeBuilder(obs.uavs[0], planner.controls, problem.with_horizon(2), terrain,
+                        Targets.from_observation(cut), planner.n_sub)
+    while grown.level < 2:
+        grown.expand()
+    kept = [a.copy() for a in (grown.ends4, grown.qos.own, grown.effort, grown.path, grown.nodes)]
+    builder = TreeBuilder.continuing(grown, problem, targets)
+    assert (builder.level, builder.expanded, builder.pruned_bound) == (2, 0, 0)
+    builder.expand()
+    tree = builder.tree()
+    for name in ("leaf_controls", "leaf_effort", "leaf_nodes", "pieces", "piece_offset"):
+        assert np.array_equal(getattr(tree, name), getattr(whole, name)), name
+    assert np.array_equal(tree.leaf_qos.full(), whole.leaf_qos.full())
+    for before, now in zip(kept, (grown.ends4, grown.qos.own, grown.effort, grown.path, grown.nodes)):
+        assert np.array_equal(before, now)
+
+
+@pytest.mark.parametrize("K,N,deepen,kind", [(2, 3, 3, "free"), (2, 3, 3, "close"), (3, 3, 3, "close"),
+                                             (2, 2, 2, "close"), (2, 2, 2, "ceiling"), (1, 3, 3, "free"),
+                                             (1, 3, 2, "ceiling")])
+def test_continuing_the_shorter_horizons_trees_gives_the_plans_of_growing_them_again(K, N, deepen, kind,
+                                                                                    monkeypatch):
+    """Where the N - 1 step trees were grown in full, the exact mode continues their frontiers
+    (cut by the node bound) instead of growing the first N - 1 levels again
+    (``planner.CONTINUE_FULL``): it did so, and the plans are those of growing them again
+    (the same sequences and value); where the exhaustive search fits (K N <= 4), its optimum."""
+    import cosim.planners.mpc.planner as mpc_planner
+    from cosim.planners.mpc.tree import TreeBuilder
+
+    from .test_mpc import assert_exhaustive_optimum, brute_force, hilly, random_instance, scenario
+
+    rng = np.random.default_rng(zlib.crc32(repr((K, N, deepen, kind, "continued")).encode()))
+    terrain = hilly(rng)
+    sc = scenario(N=N, K=K, aggregation=str(rng.choice(["worst", "mean"])), gamma=float(rng.choice([0.001, 0.05])))
+    obs = random_instance(rng, sc, terrain, kind)
+    continued = []
+    real = TreeBuilder.continuing.__func__
+    monkeypatch.setattr(TreeBuilder, "continuing", classmethod(lambda cls, *a: continued.append(1) or real(cls, *a)))
+    plans = []
+    for flag in (True, False):
+        monkeypatch.setattr(mpc_planner, "CONTINUE_FULL", flag)
+        plans.append(MpcPlanner(sc.problem, terrain, deepen_from=deepen).plan(obs))
+        assert bool(continued) == flag
+        continued.clear()
+    for f in ("v", "omega", "u"):
+        assert np.array_equal(getattr(plans[0].sequence, f), getattr(plans[1].sequence, f))
+    assert plans[0].objective == pytest.approx(plans[1].objective, rel=1e-12, abs=1e-12)
+    if K * N <= 4:
+        assert_exhaustive_optimum(sc, plans[0], *brute_force(sc, terrain, obs))
+
+
 @settings(max_examples=50, deadline=None)
 @given(bounds=st.lists(st.one_of(st.sampled_from([-np.inf, -1.0, -0.0, 0.0, 0.5, np.inf, np.nan]),
                                  st.floats(-2, 2)), max_size=90))

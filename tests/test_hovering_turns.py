@@ -95,7 +95,7 @@ def test_a_known_solution_that_turns_last_is_straightened(seed, monkeypatch):
 
     def known(self, observation, targets):
         seen.append(self.drop_turns)
-        return (paths, -np.inf), planner_module.SearchCounters()
+        return (paths, -np.inf), planner_module.SearchCounters(), None  # (no N - 1 trees to continue)
 
     monkeypatch.setattr(planner_module.MpcPlanner, "_known_solution", known)
     monkeypatch.setattr(planner_module, "RAISE_ONE_UP_TO", 0)  # (the raise would replace it)

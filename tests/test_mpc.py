@@ -597,8 +597,14 @@ def test_compiled_reachable_bound_equals_the_plain_one(seed):
     rng = np.random.default_rng(seed)
     lim, con = BASE.limits, BASE.constraints
     M = 20
-    states = UavState.of(rng.uniform(-20, 20, M), rng.uniform(-20, 20, M), rng.uniform(con.z_min, con.z_max, M),
-                         rng.uniform(-4, 4, M))
+    # runs of states that differ in z only (climbs from one parent: their horizontal part is shared)
+    xy = rng.uniform(-20, 20, (M, 2))
+    heading = rng.uniform(-4, 4, M)
+    climb = rng.random(M) < 0.5
+    climb[0] = False
+    for m in np.flatnonzero(climb):
+        xy[m], heading[m] = xy[m - 1], heading[m - 1]
+    states = UavState.of(xy[:, 0], xy[:, 1], rng.uniform(con.z_min, con.z_max, M), heading)
     delays = np.sort(rng.uniform(0.1, 5.0, 4))
     targets = np.concatenate([rng.uniform(-40, 40, (4, 9, 2)), rng.uniform(-5, 25, (4, 9, 1))], axis=-1)
     plain = reachable_qos_bound(states, delays, targets, lim.v_max, lim.omega_max, lim.u_max, con.z_min, con.z_max,

@@ -391,14 +391,18 @@ def bound_finish(V, G, b_fix, b_row, e_fix, e, b_free, e_free, alone, own_free, 
 def reachable_qos(x, y, z, heading, delays, targets, v_max, omega_max, u_max, z_min, z_max, tan_half, c,
                   closest=1e-9):
     """``targets.reachable_qos_bound`` (its numpy definition) for states (M,) in one pass:
-    (M, F, H)."""
+    (M, F, H).  A state in the same horizontal state (x, y, heading) as the one before it
+    (a tree level's children that differ in u only lie next to each other) reuses its
+    horizontal part (``reachable_near``): the same values, computed once."""
     M = x.shape[0]
     F, H = targets.shape[0], targets.shape[1]
     out = np.empty((M, F, H))
+    near = np.empty(H)
     for f in range(F):
         for m in range(M):
-            reachable_row(x[m], y[m], z[m], heading[m], delays[f], targets[f], v_max, omega_max, u_max, z_min, z_max,
-                          tan_half, c, closest, out[m, f])
+            if not (m > 0 and x[m] == x[m - 1] and y[m] == y[m - 1] and heading[m] == heading[m - 1]):
+                reachable_near(x[m], y[m], heading[m], delays[f], targets[f], v_max, omega_max, near)
+            reachable_finish(near, z[m], delays[f], targets[f], u_max, z_min, z_max, tan_half, c, closest, out[m, f])
     return out
 
 

@@ -150,6 +150,10 @@ RAISE_BETWEEN_FROM = 5000
 #: lines 2 and 6 but 1.09x in sum on K = 4 and 2.4x on one N = 6 state).  Within
 #: ``planner.max_expanded`` when that is set.
 RAISE_BUDGET = 10000
+#: where the N - 1 step trees of the known solution were grown in full (N - 1 below
+#: ``DEEPEN_FROM``), this horizon's trees continue their frontiers, cut by the node bound,
+#: instead of growing their first N - 1 levels again (``TreeBuilder.continuing``)
+CONTINUE_FULL = True
 #: the last level grown against a known solution leaves out the leaves whose last inputs
 #: that hover (v = 0) turn (``TreeBuilder.drop_hovering_turns``), each worse than the same
 #: leaf with those turns straightened by gamma h |omega| at least, when the optimum's tie
@@ -196,21 +200,23 @@ class MpcPlanner:
         broken = state_violations(state, self.terrain, sc.constraints)
         if broken:
             raise PlannerError(f"t={observation.time:.2f} s: current state infeasible: {broken[0]}")
-        trees, search, leaves, before = self._solve(observation)
+        trees, search, leaves, before, _ = self._solve(observation)
         if self.drop_turns and not TURN_MARGIN * tie_tolerance(search.best_value) < self._turn_cost:
             # a value so large that its ties could reach a hovering turn: searched again with them
             before = add_counters(before, self._counters(trees, search))
             self.drop_turns = False
             try:
-                trees, search, leaves, again = self._solve(observation)
+                trees, search, leaves, again, _ = self._solve(observation)
             finally:
                 self.drop_turns = True
             before = add_counters(before, again)
         return self._result(trees, search, leaves, state, started, before)
 
     def _solve(self, observation: Observation, prove: bool = True, targets: Targets | None = None):
-        """OS on a feasible state: the trees, the search, each UAV's chosen leaf and the
-        counters of the work done before the last search (the shorter horizon's, the beam's).
+        """OS on a feasible state: the trees, the search, each UAV's chosen leaf, the
+        counters of the work done before the last search (the shorter horizon's, the beam's)
+        and, where the trees were grown in full (below ``deepen_from``), their builders
+        (else None: a longer horizon continues those, ``_grow_against``).
         ``prove=False``: the leaves are the incumbent's (best responses, ``JointSearch.incumbent``),
         feasible but not searched for optimality (a known solution for a longer horizon);
         a last level searched in parts (``chunks``) is searched all the same.  ``targets``:
@@ -220,17 +226,24 @@ class MpcPlanner:
         if targets is None:
             targets = Targets.from_observation(observation, sc).with_closest(self.terrain, sc.constraints)
         K = len(state.x)
-        known, before = self._known_solution(observation, targets)
+        known, before, seeds = self._known_solution(observation, targets)
+        grown = None  # the builders of trees grown in full (no known solution)
         if known is None:
-            trees = [build_tree(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
+            grown = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
                      for i in range(K)]
+            for builder in grown:
+                while builder.level < sc.planner.N:
+                    builder.expand()
+            trees = [b.tree() for b in grown]
             start = [self._hover_leaf(t) for t in trees]
         else:
-            builders, frontiers, paths, value, chunked = self._grow_against(state, targets, observation, *known)
+            builders, frontiers, paths, value, chunked = self._grow_against(state, targets, observation, *known,
+                                                                            seeds)
+            del seeds
             if chunked is not None:  # the largest last level in parts (``chunks``)
                 trees, leaves, search = search_in_parts(builders, frontiers, chunked, paths, value,
                                                         observation.sample_times)
-                return trees, search, leaves, before
+                return trees, search, leaves, before, None
             del frontiers  # the frontiers' per-leaf terms: the search computes its own
             trees = []
             while builders:  # each builder's frontier arrays released once its tree is made
@@ -239,7 +252,7 @@ class MpcPlanner:
         search = JointSearch(trees, targets, observation.sample_weights, sc, start)
         search.incumbent(rounds=FINAL_ROUNDS if known is not None else 4)
         if not prove:
-            return trees, search, tuple(search.best), before
+            return trees, search, tuple(search.best), before, grown
         order = search.search_order()
         if order != sorted(order):
             search = search.permuted(order)
@@ -247,9 +260,10 @@ class MpcPlanner:
         leaves = [0] * len(order)
         for pos, i in enumerate(order):
             leaves[i] = search.best[pos]
-        return trees, search, tuple(leaves), before
+        return trees, search, tuple(leaves), before, grown
 
-    def _grow_against(self, state: UavState, targets: Targets, observation: Observation, paths: list, value: float):
+    def _grow_against(self, state: UavState, targets: Targets, observation: Observation, paths: list, value: float,
+                      seeds: list | None = None):
         """All UAVs' trees grown level by level, each new level cut by ``NodeBound``
         against the best known solution (``paths``, ``value``), the other UAVs entering
         through their current frontiers.  Before each of the last levels the known
@@ -257,15 +271,20 @@ class MpcPlanner:
         the frontiers, ``RAISE_BUDGET``), and before each later UAV's last level to the best
         responses over the last levels already grown (``_raised``).  When one UAV's last
         level is to be searched in parts (``chunks.chunked_uav``), the others grow their last
-        level and that UAV does not.
+        level and that UAV does not.  ``seeds``: the N - 1 step trees' builders where those
+        were grown in full (``_known_solution``): their frontiers, cut by the same bound, stand
+        for this horizon's first N - 1 levels (``CONTINUE_FULL``).
         Returns the builders, the frontier search, the paths and value of the best known
         solution, and that UAV (None: every tree is finished)."""
         floor = value - tie_tolerance(value)
         sc = self.problem
         K = len(state.x)
         times = observation.sample_times
-        builders = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
-                    for i in range(K)]
+        if CONTINUE_FULL and seeds is not None and not any(b.qos.tiered for b in seeds):
+            builders = [TreeBuilder.continuing(b, sc, targets.for_uav(i)) for i, b in enumerate(seeds)]
+        else:
+            builders = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
+                        for i in range(K)]
         if self.drop_turns:  # the known solution's last hovering inputs straightened (no worse)
             paths = [self._straightened(p) for p in paths]
             for b in builders:
@@ -273,8 +292,13 @@ class MpcPlanner:
         frontiers = JointSearch([optimistic_frontier(b, times) for b in builders], targets,
                                 observation.sample_weights, sc, [0] * K)
         N = sc.planner.N
+        first = builders[0].level
+        if first:  # continued frontiers: each cut by the node bound, in turn, against the others'
+            for j in sorted(range(K), key=lambda i: len(builders[i].effort)):
+                if builders[j].prune(NodeBound(frontiers, j, floor, times), frontiers.pairwise[j]):
+                    frontiers.replace_tree(j, optimistic_frontier(builders[j], times))
         raising = 1 if N <= RAISE_ONE_UP_TO else RAISE_LEVELS
-        for level in range(N):
+        for level in range(first, N):
             if level >= N - raising and level > 0:  # raise the floor: the best solution hovering
                 hovering = [self._hover_rest(b) for b in builders]
                 starts = self._hovering_starts(hovering, builders, paths)
@@ -382,11 +406,13 @@ class MpcPlanner:
         prove it cost more than the cuts it sharpened (measured, 2026-12-18, interleaved
         runs of benchmarks/planner_table.py's states, the same plans: K = 4 median 0.94x,
         sum 0.85x; K = 3 0.96x; lines 1 and 3 0.97x; lines 2 and 9 and N = 6 not distinguishable).
-        None below ``deepen_from``.  Also returns the counters of the work it took."""
+        None below ``deepen_from``.  Also returns the counters of the work it took and,
+        where the N - 1 step trees were grown in full (N - 1 below ``deepen_from``), their
+        builders: this horizon's trees continue them (``_grow_against``)."""
         sc = self.problem
         N, sps = sc.planner.N, sc.planner.samples_per_step
         if N < self.deepen_from:
-            return None, SearchCounters()
+            return None, SearchCounters(), None
         if self._shorter is None:
             self._shorter = MpcPlanner(sc.with_horizon(N - 1),
                                        self.terrain, self.deepen_from)
@@ -395,8 +421,8 @@ class MpcPlanner:
             observation, sample_times=observation.sample_times[:S], sample_weights=observation.sample_weights[:S],
             predictions=tuple(dataclasses.replace(p, positions=p.positions[:, :S + 1])
                               for p in observation.predictions))
-        trees, search, leaves, before = self._shorter._solve(cut, False, targets.prefix(S, self.terrain,
-                                                                                      sc.constraints))
+        trees, search, leaves, before, seeds = self._shorter._solve(cut, False, targets.prefix(S, self.terrain,
+                                                                                             sc.constraints))
         counters = add_counters(before, self._shorter._counters(trees, search))
         paths, value = self._best_extension(observation, targets, trees, leaves)
         del trees, search  # not held while this horizon's trees grow
@@ -405,7 +431,7 @@ class MpcPlanner:
             counters = add_counters(counters, beam_counters)
             if beam_value > value + tie_tolerance(value):
                 paths, value = beam_paths, beam_value
-        return (paths, value), counters
+        return (paths, value), counters, seeds
 
     def _beam_solution(self, observation: Observation, targets: Targets):
         """A feasible joint solution by the bounded mode's best response over beams (no exact

@@ -174,6 +174,26 @@ class TreeBuilder:
         builder.level_starts = [starts[k:k + 1].copy() for k in range(N)]
         return builder
 
+    @classmethod
+    def continuing(cls, grown: "TreeBuilder", problem: PlanningProblem, targets: Targets) -> "TreeBuilder":
+        """A builder for ``problem`` (a longer horizon) whose frontier is a copy of ``grown``'s:
+        a shorter horizon's tree grown in full (no node filter, so every sequence that keeps
+        (2) and (4)) over the same first samples, its QoS at them the values this problem's
+        levels would compute.  The levels it skips are not cut by a node bound: the caller
+        cuts the frontier (``prune``).  Its counters start at 0 (``grown``'s work is the
+        shorter horizon's)."""
+        if grown.level == 0 or grown.qos.tiered:
+            raise ValueError("a grown frontier of at least one level, its QoS whole, is continued")
+        builder = cls(_state(grown.level_starts[0][:1]), grown.controls, problem, grown.terrain, targets,
+                      grown.n_sub)
+        builder.ends4 = grown.ends4.copy()
+        builder.qos = QosTable.whole(grown.qos.own.copy())
+        builder.effort = grown.effort.copy()
+        builder.path = grown.path.copy()
+        builder.nodes = grown.nodes.copy()
+        builder.level_starts = list(grown.level_starts)  # read only: the frontier cuts copy none of them
+        return builder
+
     @property
     def level(self) -> int:
         return self.path.shape[1]
