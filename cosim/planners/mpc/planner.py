@@ -20,9 +20,11 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    responses over them, without the search that would prove them optimal; any
    feasible solution serves, ``_known_solution``) followed by the best joint last
    inputs (hovering last keeps (2)-(4)), and from N = ``BEAM_FROM`` on the better of
-   that and the bounded mode's best response over beams (``beam``).  The K trees then grow one level at a time,
-   in turn (smallest frontier first, ``GROW_SMALLEST_FIRST``), each level in one
-   compiled kernel (``grow.grow_level``), and a new node is dropped when an upper
+   that and the bounded mode's best response over beams (``beam``).  (Where the N - 1 step
+   trees were grown in full, their frontiers cut by the node bound below are this horizon's
+   first N - 1 levels, ``CONTINUE_FULL``.)  The K trees then grow one level at a time, in
+   turn (smallest frontier first, ``GROW_SMALLEST_FIRST``), each level in one compiled
+   kernel (``grow.grow_level``), and a new node is dropped when an upper
    bound of every joint solution through it is below the known value: its exact QoS
    so far, at later samples the best QoS from anywhere it can reach by then
    (``targets.reachable_qos_bound``: a sector of radius v_max t and half-angle
@@ -90,78 +92,64 @@ from .tree import TreeBuilder, UavTree, build_tree
 
 __all__ = ["MpcPlanner", "JointSearch", "Targets", "UavTree", "build_tree"]
 
-#: the least horizon N at which the trees are cut against the N - 1 solution
-#: (measured, benchmarks/planner_table.py: below it the shorter plan costs more than it saves)
+# Each constant's choice was measured on benchmarks/planner_table.py's states, the plans the
+# same, interleaved with the code before (docs/exact-planner-log.md has every figure).
+
+#: the least horizon N at which the trees are cut against the N - 1 solution (below it the
+#: shorter plan costs more than it saves)
 DEEPEN_FROM = 3
-#: the known solution is improved to the best one hovering from there on before each of
-#: the last RAISE_LEVELS levels, one level up to RAISE_ONE_UP_TO (measured, benchmarks/
-#: planner_table.py: before earlier levels it costs more than it saves; at N = 3, 4 the
-#: second costs more than it saves, 58 against 53 ms on line 2, at N = 5 it saves 11 %)
-#: Measured again 2026-12-18 (interleaved runs, lines 2 and 6): without the raise at N = 3, 4
-#: the medians were 1.52x and 1.21x; best responses in place of its joint search, 1.08-1.57x.
+#: the known solution is improved to the best one hovering from there on before each of the
+#: last RAISE_LEVELS levels, one level up to RAISE_ONE_UP_TO (before earlier levels, or the
+#: second at N = 3, 4, it costs more than it saves; 2026-12-18: without the raise at N = 3, 4
+#: 1.52x and 1.21x, best responses in place of its joint search 1.08-1.57x)
 RAISE_LEVELS = 2
 RAISE_ONE_UP_TO = 4
-#: rounds of cutting the frontiers against each other after each level at most (measured,
-#: 2026-12-17, the same plans: 1 round against 4 was 1-10 % faster on lines 2, 3 and 8, K = 4
-#: and the N = 6 states, never slower; the later rounds cut too little to pay for their bounds)
+#: rounds of cutting the frontiers against each other after each level at most (2026-12-17:
+#: 1 round against 4 was 1-10 % faster, never slower)
 PRUNE_ROUNDS = 1
-#: a frontier of fewer nodes is not cut against the others (measured, 2026-12-18, interleaved
-#: runs of benchmarks/planner_table.py's states: the first level's 18-node frontiers lost
-#: 1.7 % of their nodes for 0.1 ms a cut; K = 4 2-3 % faster, K = 2 not distinguishable)
+#: a frontier of fewer nodes is not cut against the others (2026-12-18: K = 4 2-3 % faster)
 PRUNE_FROM = 100
-#: each level is grown smallest frontier first, not in index order (measured, 2026-12-18,
-#: interleaved runs: K = 3 and K = 4 medians 0.93x, line 3 0.87x in sum, line 2 0.99x;
-#: largest first was 1.23x on K = 4)
+#: each level is grown smallest frontier first, not in index order (2026-12-18: K = 3 and 4
+#: medians 0.93x, line 3 0.87x in sum; largest first 1.23x on K = 4)
 GROW_SMALLEST_FIRST = True
 #: best-response rounds of the incumbent (``JointSearch.incumbent``) where the search starts
 #: from a known solution: the last search, raising the floor, and the best extension of the
-#: N - 1 solution (which starts from hovering last).  The joint search is exact from any
-#: feasible incumbent, so they change the work only (measured, 2026-12-18, interleaved runs:
-#: the default 4 rounds everywhere against these, K = 4 median 5-10 % slower, line 1 2-5 %)
+#: N - 1 solution (from hovering last).  The joint search is exact from any feasible
+#: incumbent, so they change the work only (2026-12-18: 4 rounds everywhere, K = 4 5-10 % slower)
 FINAL_ROUNDS = 1
 RAISE_ROUNDS = 1
 EXTEND_ROUNDS = 0
 #: from this horizon on, the known solution is also sought by the bounded mode's best
-#: response over beams, and the better one is kept (measured, benchmarks/planner_table.py:
-#: at N = 6 the shorter horizon's plan extended is far below the optimum, 0.081 against
-#: 0.103 on a hills state, and the trees then keep millions of nodes)
+#: response over beams, and the better one is kept (at N = 6 the shorter horizon's plan
+#: extended is far below the optimum, 0.081 against 0.103 on a hills state)
 BEAM_FROM = 6
-#: that best response's automatic beam (``beam.BestResponse``'s ``pairs``; the bounded mode's is
-#: ``beam.BEAM_PAIRS``, 400,000): K = 2, N = 6 on hills keeps 42 sequences per level instead of
-#: 168 (measured, 2026-12-18, five interleaved runs of benchmarks/planner_table.py's N = 6 states,
-#: the same plans: medians 0.77x, 0.91x, 0.96x and 0.89x (the last two planner_versions.py) and,
-#: best of 3 on the eight states below 11 s, 0.80x; sums 0.87x, 1.00x, 0.94x, 0.96x and 0.95x.  The
-#: seed costs about a quarter as much, and on some states its floor is lower; 50,000 pairs was
-#: 0.94x in median)
+#: that best response's automatic beam (``beam.BestResponse``'s ``pairs``; the bounded mode's
+#: is ``beam.BEAM_PAIRS``, 400,000): K = 2, N = 6 keeps 42 sequences per level instead of 168
+#: (2026-12-18: N = 6 medians 0.77-0.96x, sums 0.87-1.00x; 50,000 pairs 0.94x)
 SEED_BEAM_PAIRS = 100_000
 #: on the last level, before each UAV after the first grows its last level (when that is at least
 #: RAISE_BETWEEN_FROM children), the known solution is raised to the best responses over the
 #: last levels grown so far and the others' frontiers hovering last, RAISE_BETWEEN_ROUNDS rounds
-#: (measured, 2026-12-18, interleaved runs of benchmarks/planner_table.py's states, the same
-#: plans: sums 0.78-0.98x on every Table I line, K = 3, 4 and N = 6, medians 0.93-1.03x; with no
-#: threshold the K = 4 median was 1.13x, the raise costing more than it saves on small last
-#: levels; with the joint search after the best responses, K = 4's sum 1.40x)
+#: (2026-12-18: sums 0.78-0.98x, medians 0.93-1.03x; with no threshold K = 4 1.13x)
 RAISE_BETWEEN_ROUNDS = 1
 RAISE_BETWEEN_FROM = 5000
 #: the joint search of the raise before the last levels stops after this many nodes (expanded
 #: and checked) with the best solution it found: a floor needs a feasible value, not a proved
-#: one (measured, 2026-12-18, interleaved runs against no limit, the same plans: medians
-#: 0.89-1.01x on lines 2, 3, 4, 6, 8, K = 4 and N = 6, sums 0.83-0.99x; 1,000 nodes was 0.93x on
-#: lines 2 and 6 but 1.09x in sum on K = 4 and 2.4x on one N = 6 state).  Within
-#: ``planner.max_expanded`` when that is set.
+#: one (2026-12-18: medians 0.89-1.01x, sums 0.83-0.99x; 1,000 nodes 2.4x on one N = 6
+#: state).  Within ``planner.max_expanded`` when that is set.
 RAISE_BUDGET = 10000
 #: where the N - 1 step trees of the known solution were grown in full (N - 1 below
-#: ``DEEPEN_FROM``), this horizon's trees continue their frontiers, cut by the node bound,
-#: instead of growing their first N - 1 levels again (``TreeBuilder.continuing``)
+#: ``DEEPEN_FROM``), this horizon's trees continue their frontiers, cut by the node bound in
+#: turn, smallest first, once, instead of growing their first N - 1 levels again
+#: (``TreeBuilder.continuing``; 2026-12-23: lines 1-9 0.89-0.98x per state in median, K = 3
+#: and 4 0.88-0.92x, N = 6 not distinguishable; a second round of cuts 0.99-1.02x)
 CONTINUE_FULL = True
 #: the last level grown against a known solution leaves out the leaves whose last inputs
 #: that hover (v = 0) turn (``TreeBuilder.drop_hovering_turns``), each worse than the same
 #: leaf with those turns straightened by gamma h |omega| at least, when the optimum's tie
 #: tolerance times this is below that least margin: then none of them can tie with a better
 #: sequence, even through a chain of ties (checked after the search, which is otherwise done
-#: again keeping them).  Measured, 2026-12-18, benchmarks/planner_versions.py against the code
-#: before, the same plans: lines 1-9 0.73-0.97x in median, K = 3 and 4 0.88x and 0.93x, N = 6
-#: 0.65x in median and 0.59x in sum (docs/exact-planner-log.md)
+#: again keeping them; 2026-12-18: lines 1-9 0.73-0.97x in median, N = 6 0.65x)
 TURN_MARGIN = 1e3
 
 
@@ -213,10 +201,9 @@ class MpcPlanner:
         return self._result(trees, search, leaves, state, started, before)
 
     def _solve(self, observation: Observation, prove: bool = True, targets: Targets | None = None):
-        """OS on a feasible state: the trees, the search, each UAV's chosen leaf, the
-        counters of the work done before the last search (the shorter horizon's, the beam's)
-        and, where the trees were grown in full (below ``deepen_from``), their builders
-        (else None: a longer horizon continues those, ``_grow_against``).
+        """OS on a feasible state: the trees, the search, each UAV's chosen leaf, the counters
+        of the work done before the last search (the shorter horizon's, the beam's) and the
+        trees' builders where they were grown in full (else None; ``_grow_against``).
         ``prove=False``: the leaves are the incumbent's (best responses, ``JointSearch.incumbent``),
         feasible but not searched for optimality (a known solution for a longer horizon);
         a last level searched in parts (``chunks``) is searched all the same.  ``targets``:

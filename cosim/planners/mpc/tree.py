@@ -126,11 +126,10 @@ class TreeBuilder:
     """One UAV's tree, grown one level at a time (``expand``), so that the trees of
     all UAVs can be cut against each other's frontiers as they grow.
 
-    State: the frontier nodes (the ``level`` deepest, all feasible so far) with their
-    end states, QoS at the samples so far (n, level sps, H) (a ``targets.QosTable``: of one
-    tier below the last level, by reference to the parents once every sample is
-    covered), effort so far (n,), input
-    indices (n, level) and, per level, each node's index at that level.
+    State: the frontier nodes (the ``level`` deepest, all feasible so far) with their end
+    states, QoS at the samples so far (n, level sps, H) (a ``targets.QosTable``: of one tier
+    below the last level, by reference to the parents once every sample is covered), effort
+    so far (n,), input indices (n, level) and, per level, each node's index at that level.
     """
 
     def __init__(self, start: UavState, controls: Control, problem: PlanningProblem, terrain: Terrain,
@@ -146,20 +145,18 @@ class TreeBuilder:
         self.expanded = self.pruned_altitude = self.pruned_terrain = self.pruned_bound = 0
         self._optimistic: np.ndarray | None = None  # ``optimistic`` of the frontier as it stands
         self._kernel_args: tuple | None = None
-        #: whether the last level, grown against a floor (``search.NodeBound``), leaves out
-        #: the leaves whose last inputs that hover (v = 0) turn somewhere: such a leaf moves
-        #: exactly as the one with those turns set to 0 (the heading they leave is never used),
-        #: at gamma h |omega| more cost per turn, so it is worse with every other UAV's
-        #: sequences (``MpcPlanner`` sets it where that margin beats the tie tolerance,
-        #: ``planner.TURN_MARGIN``)
+        #: whether the last level, grown against a floor (``search.NodeBound``), leaves out the
+        #: leaves whose last inputs that hover (v = 0) turn somewhere: each moves as the one with
+        #: those turns set to 0, at gamma h |omega| more cost per turn, so it is worse whatever
+        #: the others fly (set by ``MpcPlanner`` where that beats the tie tolerance)
         self.drop_hovering_turns = False
 
     @classmethod
     def following(cls, tree: UavTree, leaf: int, controls: Control, problem: PlanningProblem, terrain: Terrain,
                   targets: Targets, n_sub: int) -> "TreeBuilder":
-        """A builder whose frontier is one leaf of a shorter horizon's tree over the same
-        first samples (its inputs, pieces, QoS and effort so far), to grow on from there:
-        what growing this problem's tree along that leaf's inputs would hold."""
+        """A builder whose frontier is one leaf of a shorter horizon's tree over the same first
+        samples (its inputs, pieces, QoS, effort), to grow on from there: what growing this
+        problem's tree along that leaf's inputs would hold."""
         N = tree.leaf_controls.shape[1]
         if N == 0:
             raise ValueError("a leaf of a tree of no levels has nothing to follow")
@@ -176,21 +173,17 @@ class TreeBuilder:
 
     @classmethod
     def continuing(cls, grown: "TreeBuilder", problem: PlanningProblem, targets: Targets) -> "TreeBuilder":
-        """A builder for ``problem`` (a longer horizon) whose frontier is a copy of ``grown``'s:
-        a shorter horizon's tree grown in full (no node filter, so every sequence that keeps
-        (2) and (4)) over the same first samples, its QoS at them the values this problem's
-        levels would compute.  The levels it skips are not cut by a node bound: the caller
-        cuts the frontier (``prune``).  Its counters start at 0 (``grown``'s work is the
-        shorter horizon's)."""
+        """A builder for ``problem`` (a longer horizon) whose frontier is a copy of ``grown``'s,
+        a shorter horizon's tree grown in full (no filter) over the same first samples: what
+        this problem's first levels hold before any node bound (the caller cuts it, ``prune``).
+        Its counters start at 0 (``grown``'s work is the shorter horizon's)."""
         if grown.level == 0 or grown.qos.tiered:
             raise ValueError("a grown frontier of at least one level, its QoS whole, is continued")
         builder = cls(_state(grown.level_starts[0][:1]), grown.controls, problem, grown.terrain, targets,
                       grown.n_sub)
-        builder.ends4 = grown.ends4.copy()
+        builder.ends4, builder.effort, builder.path, builder.nodes = (
+            a.copy() for a in (grown.ends4, grown.effort, grown.path, grown.nodes))
         builder.qos = QosTable.whole(grown.qos.own.copy())
-        builder.effort = grown.effort.copy()
-        builder.path = grown.path.copy()
-        builder.nodes = grown.nodes.copy()
         builder.level_starts = list(grown.level_starts)  # read only: the frontier cuts copy none of them
         return builder
 
@@ -204,14 +197,11 @@ class TreeBuilder:
         return _state(self.ends4)
 
     def expand(self, node_filter: NodeFilter | None = None) -> None:
-        """Add the next level: every input of set (8) from every frontier node, keeping
-        the children whose piece keeps (2) and (4) and, when given, that
-        ``node_filter(k, qos, cost, ends, path)`` keeps (k the new level's index; the
-        children's QoS at the samples so far, their ``cost`` so far: gamma effort plus
-        the terminal term's lower bound (``terminal_bound``), end states, input indices).
-        With a filter, (4) is checked on the children it keeps only (``pruned_terrain``
-        then counts those).  A filter with ``bound_terms`` (``search.NodeBound``) is
-        evaluated inside the compiled kernel."""
+        """Add the next level: every input of set (8) from every frontier node, keeping the
+        children whose piece keeps (2) and (4) and that ``node_filter(k, qos, cost, ends, path)``
+        keeps, when given (k the new level's index; the children's QoS so far, ``cost`` so far:
+        gamma effort plus ``terminal_bound``, end states, input indices), (4) then checked on
+        those only.  A filter with ``bound_terms`` (``search.NodeBound``) runs in the kernel."""
         b = len(self.controls.v)
         ps = self.problem.planner
         n = len(self.ends4)
@@ -245,9 +235,8 @@ class TreeBuilder:
         return len(self.ends4) * len(self.controls.v) >= TIERED_FROM
 
     def _own_only(self) -> bool:
-        """Whether the next level's children hold their own piece's QoS only, their parents'
-        by reference (``targets.QosTable``): when it covers the last samples and would hold
-        at least ``TIERED_FROM`` children."""
+        """Whether the next level's children hold their own piece's QoS only, their parents' by
+        reference (``targets.QosTable``): a last level of at least ``TIERED_FROM`` children."""
         last = (self.level + 1) * self.problem.planner.samples_per_step == len(self.targets.positions)
         return last and self._large()
 
@@ -460,14 +449,11 @@ def _compact_table(t: QosTable, keep: np.ndarray) -> QosTable:
 
 class _Level:
     """A tree level's children gathered chunk by chunk (``TreeBuilder.expand``): each
-    chunk's rows copied once, out of the kernel's buffers (sized for every child of the
-    chunk) into the level's, and those cut to the rows held at the end.  The level's
-    buffers are made for every child of the level (``capacity``: n x b rows, the level
-    ``planner.max_memory`` is checked against before it grows): memory that is never
-    written is never resident, and cutting them (``ndarray.resize``, a shrinking realloc)
-    does not copy.
-    Joining copies of the chunks instead had copied every row twice; buffers that grow
-    when full copy (and zero-fill) again, 0.3 s for one level of 600,000 rows."""
+    chunk's rows copied once, out of the kernel's buffers into the level's, made for every
+    child of the level (``capacity``: n x b rows, checked against ``planner.max_memory``
+    before it grows) and cut to the rows held at the end: memory never written is never
+    resident, and the cut (``ndarray.resize``, a shrinking realloc) does not copy (joining
+    copies of the chunks had copied every row twice)."""
 
     def __init__(self) -> None:
         self.parts: list | None = None  # one chunk's arrays (a level of one chunk, or no child yet)
