@@ -252,17 +252,28 @@ def test_a_shorter_horizons_whole_tree_continued_is_the_whole_tree(seed):
         assert np.array_equal(before, now)
 
 
+@pytest.mark.parametrize("extend", ["default", "never"])
 @pytest.mark.parametrize("K,N,deepen,kind", [(2, 3, 3, "free"), (2, 3, 3, "close"), (3, 3, 3, "close"),
                                              (2, 2, 2, "close"), (2, 2, 2, "ceiling"), (1, 3, 3, "free"),
                                              (1, 3, 2, "ceiling")])
-def test_continuing_the_shorter_horizons_trees_gives_the_plans_of_growing_them_again(K, N, deepen, kind,
+def test_continuing_the_shorter_horizons_trees_gives_the_plans_of_growing_them_again(K, N, deepen, kind, extend,
                                                                                     monkeypatch):
     """Where the N - 1 step trees were grown in full, the exact mode continues their frontiers
     (cut by the node bound) instead of growing the first N - 1 levels again
     (``planner.CONTINUE_FULL``): it did so, and the plans are those of growing them again
-    (the same sequences and value); where the exhaustive search fits (K N <= 4), its optimum."""
+    (the same sequences and value); where the exhaustive search fits (K N <= 4), its optimum.
+    Also with the N - 1 solution followed by hovering, of no known value, instead of its best
+    extension (``EXTEND_UP_TO`` 0; by default above 3,000 last-input combinations, K = 3
+    here): the frontiers are then cut after the raise, and no best extension was searched."""
     import cosim.planners.mpc.planner as mpc_planner
     from cosim.planners.mpc.tree import TreeBuilder
+
+    if extend == "never":
+        monkeypatch.setattr(mpc_planner, "EXTEND_UP_TO", 0)
+    extensions = []
+    real_extension = MpcPlanner._best_extension
+    monkeypatch.setattr(MpcPlanner, "_best_extension", lambda self, *a: extensions.append(1)
+                        or real_extension(self, *a))
 
     from .test_mpc import assert_exhaustive_optimum, brute_force, hilly, random_instance, scenario
 
@@ -274,11 +285,18 @@ def test_continuing_the_shorter_horizons_trees_gives_the_plans_of_growing_them_a
     real = TreeBuilder.continuing.__func__
     monkeypatch.setattr(TreeBuilder, "continuing", classmethod(lambda cls, *a: continued.append(1) or real(cls, *a)))
     plans = []
+    searched = []  # best extensions searched, continuing and not
     for flag in (True, False):
         monkeypatch.setattr(mpc_planner, "CONTINUE_FULL", flag)
         plans.append(MpcPlanner(sc.problem, terrain, deepen_from=deepen).plan(obs))
         assert bool(continued) == flag
+        searched.append(len(extensions))
         continued.clear()
+        extensions.clear()
+    if extend == "never" or K == 3:  # the continued horizon's known solution hovers last instead
+        assert searched[0] < searched[1]
+    else:
+        assert searched[0] == searched[1] > 0
     for f in ("v", "omega", "u"):
         assert np.array_equal(getattr(plans[0].sequence, f), getattr(plans[1].sequence, f))
     assert plans[0].objective == pytest.approx(plans[1].objective, rel=1e-12, abs=1e-12)

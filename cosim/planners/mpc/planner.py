@@ -80,7 +80,6 @@ import time
 
 import numpy as np
 
-from ...model.objective import combine
 from ...model.terrain import Terrain
 from ...model.uav import UavState, control_set, hover_index, state_violations, step, substeps
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
@@ -93,29 +92,26 @@ from .tree import TreeBuilder, UavTree, build_tree
 __all__ = ["MpcPlanner", "JointSearch", "Targets", "UavTree", "build_tree"]
 
 # Each constant's choice was measured on benchmarks/planner_table.py's states, the plans the
-# same, interleaved with the code before (docs/exact-planner-log.md has every figure).
+# same, interleaved with the code before (docs/exact-planner-log.md, by date, has the figures).
 
 #: the least horizon N at which the trees are cut against the N - 1 solution (below it the
 #: shorter plan costs more than it saves)
 DEEPEN_FROM = 3
 #: the known solution is improved to the best one hovering from there on before each of the
-#: last RAISE_LEVELS levels, one level up to RAISE_ONE_UP_TO (before earlier levels, or the
-#: second at N = 3, 4, it costs more than it saves; 2026-12-18: without the raise at N = 3, 4
-#: 1.52x and 1.21x, best responses in place of its joint search 1.08-1.57x)
+#: last RAISE_LEVELS levels, one level up to RAISE_ONE_UP_TO (2026-12-18: without it at N = 3,
+#: 4, 1.52x and 1.21x)
 RAISE_LEVELS = 2
 RAISE_ONE_UP_TO = 4
-#: rounds of cutting the frontiers against each other after each level at most (2026-12-17:
-#: 1 round against 4 was 1-10 % faster, never slower)
+#: rounds of cutting the frontiers against each other after each level at most (2026-12-17)
 PRUNE_ROUNDS = 1
-#: a frontier of fewer nodes is not cut against the others (2026-12-18: K = 4 2-3 % faster)
+#: a frontier of fewer nodes is not cut against the others (2026-12-18)
 PRUNE_FROM = 100
-#: each level is grown smallest frontier first, not in index order (2026-12-18: K = 3 and 4
-#: medians 0.93x, line 3 0.87x in sum; largest first 1.23x on K = 4)
+#: each level is grown smallest frontier first, not in index order (2026-12-18)
 GROW_SMALLEST_FIRST = True
 #: best-response rounds of the incumbent (``JointSearch.incumbent``) where the search starts
 #: from a known solution: the last search, raising the floor, and the best extension of the
 #: N - 1 solution (from hovering last).  The joint search is exact from any feasible
-#: incumbent, so they change the work only (2026-12-18: 4 rounds everywhere, K = 4 5-10 % slower)
+#: incumbent, so they change the work only (2026-12-18)
 FINAL_ROUNDS = 1
 RAISE_ROUNDS = 1
 EXTEND_ROUNDS = 0
@@ -124,32 +120,35 @@ EXTEND_ROUNDS = 0
 #: extended is far below the optimum, 0.081 against 0.103 on a hills state)
 BEAM_FROM = 6
 #: that best response's automatic beam (``beam.BestResponse``'s ``pairs``; the bounded mode's
-#: is ``beam.BEAM_PAIRS``, 400,000): K = 2, N = 6 keeps 42 sequences per level instead of 168
-#: (2026-12-18: N = 6 medians 0.77-0.96x, sums 0.87-1.00x; 50,000 pairs 0.94x)
+#: is ``beam.BEAM_PAIRS``, 400,000): K = 2, N = 6 keeps 42 sequences per level, not 168 (2026-12-18)
 SEED_BEAM_PAIRS = 100_000
 #: on the last level, before each UAV after the first grows its last level (when that is at least
 #: RAISE_BETWEEN_FROM children), the known solution is raised to the best responses over the
 #: last levels grown so far and the others' frontiers hovering last, RAISE_BETWEEN_ROUNDS rounds
-#: (2026-12-18: sums 0.78-0.98x, medians 0.93-1.03x; with no threshold K = 4 1.13x)
+#: (2026-12-18)
 RAISE_BETWEEN_ROUNDS = 1
 RAISE_BETWEEN_FROM = 5000
 #: the joint search of the raise before the last levels stops after this many nodes (expanded
 #: and checked) with the best solution it found: a floor needs a feasible value, not a proved
-#: one (2026-12-18: medians 0.89-1.01x, sums 0.83-0.99x; 1,000 nodes 2.4x on one N = 6
-#: state).  Within ``planner.max_expanded`` when that is set.
+#: one (2026-12-18).  Within ``planner.max_expanded`` when that is set.
 RAISE_BUDGET = 10000
 #: where the N - 1 step trees of the known solution were grown in full (N - 1 below
 #: ``DEEPEN_FROM``), this horizon's trees continue their frontiers, cut by the node bound in
 #: turn, smallest first, once, instead of growing their first N - 1 levels again
-#: (``TreeBuilder.continuing``; 2026-12-23: lines 1-9 0.89-0.98x per state in median, K = 3
-#: and 4 0.88-0.92x, N = 6 not distinguishable; a second round of cuts 0.99-1.02x)
+#: (``TreeBuilder.continuing``; 2026-12-23)
 CONTINUE_FULL = True
+#: the N - 1 solution is followed by the best joint last inputs (an exact search over their b^K
+#: combinations, ``_best_extension``) where b^K is at most this; above it, where the trees are
+#: continued, by hovering, of no value known: the raise before the last level starts from it and
+#: sets the floor the continued frontiers are then cut against (2026-12-23: K = 3 and 4 faster;
+#: for K = 2, b^K <= 2,916 on every Table I line, slower in sum on lines 4 and 8)
+EXTEND_UP_TO = 3000
 #: the last level grown against a known solution leaves out the leaves whose last inputs
 #: that hover (v = 0) turn (``TreeBuilder.drop_hovering_turns``), each worse than the same
 #: leaf with those turns straightened by gamma h |omega| at least, when the optimum's tie
 #: tolerance times this is below that least margin: then none of them can tie with a better
 #: sequence, even through a chain of ties (checked after the search, which is otherwise done
-#: again keeping them; 2026-12-18: lines 1-9 0.73-0.97x in median, N = 6 0.65x)
+#: again keeping them; 2026-12-18)
 TURN_MARGIN = 1e3
 
 
@@ -162,8 +161,7 @@ class MpcPlanner:
         """``deepen_from``: the least N at which the trees are cut against the shorter
         horizon's solution (the oracle tests lower it to cover that path on small cases)."""
         self.deepen_from = max(2, deepen_from)
-        self.problem = problem
-        self.terrain = terrain
+        self.problem, self.terrain = problem, terrain
         self.controls = control_set(problem.limits, problem.planner.levels)
         self.n_sub = substeps(problem.planner.h, problem.limits, problem.constraints, terrain)
         self._shorter: MpcPlanner | None = None  # the same planner over N - 1 steps
@@ -177,8 +175,7 @@ class MpcPlanner:
         extra = problem.objective.gamma * problem.planner.h * (c.effort() - c.effort()[self._straight])
         turns = np.flatnonzero(self._straight != np.arange(len(c.v)))
         self._turn_cost = float(extra[turns].min()) if len(turns) else 0.0
-        # (off where even a value of 0 fails the margin, as at gamma = 0; turned off for a
-        # search redone keeping them)
+        # (off where even a value of 0 fails the margin, as at gamma = 0; off for a search redone)
         self.drop_turns = bool(TURN_MARGIN * tie_tolerance(0.0) < self._turn_cost)
 
     def plan(self, observation: Observation) -> PlanResult:
@@ -258,16 +255,15 @@ class MpcPlanner:
         the frontiers, ``RAISE_BUDGET``), and before each later UAV's last level to the best
         responses over the last levels already grown (``_raised``).  When one UAV's last
         level is to be searched in parts (``chunks.chunked_uav``), the others grow their last
-        level and that UAV does not.  ``seeds``: the N - 1 step trees' builders where those
-        were grown in full (``_known_solution``): their frontiers, cut by the same bound, stand
-        for this horizon's first N - 1 levels (``CONTINUE_FULL``).
+        level and that UAV does not.  ``seeds``: the whole N - 1 step trees' builders, whose
+        frontiers, cut by the same bound, are then the first N - 1 levels (``CONTINUE_FULL``).
         Returns the builders, the frontier search, the paths and value of the best known
         solution, and that UAV (None: every tree is finished)."""
         floor = value - tie_tolerance(value)
         sc = self.problem
         K = len(state.x)
         times = observation.sample_times
-        if CONTINUE_FULL and seeds is not None and not any(b.qos.tiered for b in seeds):
+        if self._continues(seeds):
             builders = [TreeBuilder.continuing(b, sc, targets.for_uav(i)) for i, b in enumerate(seeds)]
         else:
             builders = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
@@ -279,11 +275,8 @@ class MpcPlanner:
         frontiers = JointSearch([optimistic_frontier(b, times) for b in builders], targets,
                                 observation.sample_weights, sc, [0] * K)
         N = sc.planner.N
-        first = builders[0].level
-        if first:  # continued frontiers: each cut by the node bound, in turn, against the others'
-            for j in sorted(range(K), key=lambda i: len(builders[i].effort)):
-                if builders[j].prune(NodeBound(frontiers, j, floor, times), frontiers.pairwise[j]):
-                    frontiers.replace_tree(j, optimistic_frontier(builders[j], times))
+        first = builders[0].level  # continued frontiers are cut once, before the raise or
+        uncut = first > 0 and not self._cut_continued(builders, frontiers, floor, times)  # after it
         raising = 1 if N <= RAISE_ONE_UP_TO else RAISE_LEVELS
         for level in range(first, N):
             if level >= N - raising and level > 0:  # raise the floor: the best solution hovering
@@ -292,6 +285,8 @@ class MpcPlanner:
                 paths, value = self._raised(hovering, starts, RAISE_ROUNDS, True, targets, observation, paths, value)
                 floor = value - tie_tolerance(value)
                 del hovering  # not held while the next level grows
+            if uncut:
+                uncut = not self._cut_continued(builders, frontiers, floor, times)
             chunked = chunked_uav(builders, sc) if level == N - 1 else None
             # the smallest frontier grows first (ties by index): its children's cuts then tighten
             # the bounds of the larger ones' children
@@ -314,6 +309,22 @@ class MpcPlanner:
                 self._prune_frontiers(builders, frontiers, floor, times, i)
         return builders, frontiers, paths, value, chunked
 
+    @staticmethod
+    def _continues(seeds: list | None) -> bool:
+        """Whether this horizon's trees continue the N - 1 step trees' builders ``seeds``."""
+        return CONTINUE_FULL and seeds is not None and not any(b.qos.tiered for b in seeds)
+
+    @staticmethod
+    def _cut_continued(builders: list, frontiers: JointSearch, floor: float, times: np.ndarray) -> bool:
+        """Continued frontiers (``TreeBuilder.continuing``) cut by the node bound against a finite
+        ``floor`` (else not: returns False), each once, smallest first, against the others'."""
+        if not np.isfinite(floor):
+            return False
+        for j in sorted(range(len(builders)), key=lambda i: len(builders[i].effort)):
+            if builders[j].prune(NodeBound(frontiers, j, floor, times), frontiers.pairwise[j]):
+                frontiers.replace_tree(j, optimistic_frontier(builders[j], times))
+        return True
+
     def _straightened(self, path: np.ndarray) -> np.ndarray:
         """An input path with the turns of its last inputs that hover (v = 0, up to the last
         that moves) set to 0: the same positions at every sample at less effort, so the
@@ -333,10 +344,9 @@ class MpcPlanner:
 
     def _raised(self, trees: list[UavTree], starts: list[int], rounds: int, prove: bool, targets: Targets,
                 observation: Observation, paths: list, value: float):
-        """The known solution (``paths``, ``value``) raised to the best found over ``trees``
-        (N-step sequences that keep (2)-(4)) from the leaves ``starts``: ``rounds`` rounds of
-        best responses, then with ``prove`` the joint search, for ``RAISE_BUDGET`` nodes at
-        most (0: no limit).  Returns the paths and value kept."""
+        """The known solution (``paths``, ``value``) raised to the best found over ``trees`` (N-step
+        sequences that keep (2)-(4)) from the leaves ``starts``: ``rounds`` rounds of best responses,
+        then with ``prove`` the joint search, ``RAISE_BUDGET`` nodes at most; the paths and value kept."""
         search = JointSearch(trees, targets, observation.sample_weights, self.problem, starts)
         search.incumbent(rounds=rounds)
         if prove:
@@ -350,10 +360,9 @@ class MpcPlanner:
 
     def _prune_frontiers(self, builders: list, frontiers: JointSearch, floor: float, times: np.ndarray,
                          grown: int) -> None:
-        """Every UAV's frontier cut against the others' (``TreeBuilder.prune``) after UAV
-        ``grown`` grew a level, in rounds until none shrinks (at most PRUNE_ROUNDS): a
-        frontier that shrinks tightens the bounds of the others'.  A frontier is cut again
-        only when another one changed since its last cut."""
+        """Every UAV's frontier cut against the others' (``TreeBuilder.prune``) after UAV ``grown``
+        grew a level, in rounds until none shrinks (at most PRUNE_ROUNDS), each frontier again
+        only when another one changed since its last cut (one that shrinks tightens the others')."""
         stale = [j != grown for j in range(len(builders))]
         for _ in range(PRUNE_ROUNDS):
             if not any(stale):
@@ -370,8 +379,8 @@ class MpcPlanner:
                     stale = [s or i != j for i, s in enumerate(stale)]
 
     def _hover_rest(self, builder: TreeBuilder) -> UavTree:
-        """A tree grown to some levels, each node followed by hovering to the end: N-step
-        sequences that keep (2)-(4) (the state stays where the node left it)."""
+        """A tree grown to some levels, each node followed by hovering to the end: N-step sequences
+        that keep (2)-(4) (the state stays where the node left it)."""
         sc, tree = self.problem, builder.tree()
         N, sps = sc.planner.N, sc.planner.samples_per_step
         n, rest = len(tree.leaf_effort), N - builder.level
@@ -385,17 +394,13 @@ class MpcPlanner:
                        0, 0, 0, 0, builder.terminal_bound(builder.ends, builder.level, hovering=True))
 
     def _known_solution(self, observation: Observation, targets: Targets):
-        """A feasible joint solution and its value (7), to cut the trees against: a
-        solution over N - 1 steps (this planner, recursively, from the same feasible state:
-        its trees and the best responses over them, ``_solve(prove=False)``) followed by
-        the best last inputs (hovering last keeps (2)-(4), so one exists).  Its optimality
-        is not proved: the cuts need a feasible value only, and the search that would
-        prove it cost more than the cuts it sharpened (measured, 2026-12-18, interleaved
-        runs of benchmarks/planner_table.py's states, the same plans: K = 4 median 0.94x,
-        sum 0.85x; K = 3 0.96x; lines 1 and 3 0.97x; lines 2 and 9 and N = 6 not distinguishable).
-        None below ``deepen_from``.  Also returns the counters of the work it took and,
-        where the N - 1 step trees were grown in full (N - 1 below ``deepen_from``), their
-        builders: this horizon's trees continue them (``_grow_against``)."""
+        """A feasible joint solution and its value (7), to cut the trees against (None below
+        ``deepen_from``): a solution over N - 1 steps (this planner, recursively, from the same
+        feasible state: its trees and the best responses over them, ``_solve(prove=False)``;
+        proving it optimal cost more than the cuts it sharpened, 2026-12-18) followed by the
+        best last inputs (hovering last keeps (2)-(4)) or, above ``EXTEND_UP_TO``, by hovering
+        of value -inf.  Also the counters of the work it took and, where the N - 1 step trees
+        were grown in full, their builders (this horizon's trees continue them)."""
         sc = self.problem
         N, sps = sc.planner.N, sc.planner.samples_per_step
         if N < self.deepen_from:
@@ -411,12 +416,17 @@ class MpcPlanner:
         trees, search, leaves, before, seeds = self._shorter._solve(cut, False, targets.prefix(S, self.terrain,
                                                                                              sc.constraints))
         counters = add_counters(before, self._shorter._counters(trees, search))
-        paths, value = self._best_extension(observation, targets, trees, leaves)
+        if self._continues(seeds) and len(self.controls.v) ** len(leaves) > EXTEND_UP_TO:
+            # followed by hovering, of no value known: the raise before the last level sets it
+            hover = hover_index(self.controls)
+            paths, value = [np.append(t.leaf_controls[leaf], hover) for t, leaf in zip(trees, leaves)], -np.inf
+        else:
+            paths, value = self._best_extension(observation, targets, trees, leaves)
         del trees, search  # not held while this horizon's trees grow
         if N >= BEAM_FROM:
             beam_paths, beam_value, beam_counters = self._beam_solution(observation, targets)
             counters = add_counters(counters, beam_counters)
-            if beam_value > value + tie_tolerance(value):
+            if not np.isfinite(value) or beam_value > value + tie_tolerance(value):
                 paths, value = beam_paths, beam_value
         return (paths, value), counters, seeds
 
@@ -467,7 +477,7 @@ class MpcPlanner:
         for k in range(sc.planner.N):
             xs.append(step(xs[-1], seq[:, k], sc.planner.h))
         predicted = UavState(*(np.stack([getattr(s, f) for s in xs], axis=1) for f in ("x", "y", "z", "heading")))
-        terms = self._terms(trees, search, leaves)
+        terms = search.terms(trees, leaves)
         terminal = sum(float(trees[i].leaf_terminal[leaf]) for i, leaf in enumerate(leaves)
                        if trees[i].leaf_terminal is not None)
         counters = dataclasses.replace(add_counters(before, self._counters(trees, search)),
@@ -487,13 +497,3 @@ class MpcPlanner:
             pruned_separation=search.pruned_separation,
             pruned_terrain=sum(t.pruned_terrain for t in trees),
             pruned_bound=search.pruned_bound + sum(t.pruned_bound for t in trees))
-
-    def _terms(self, trees, search: JointSearch, leaves) -> tuple[float, float, float]:
-        rows = [trees[i].leaf_qos.row(leaf) for i, leaf in enumerate(leaves)]
-        q = np.max(rows, axis=0)
-        V = np.einsum("sh,s->h", q, search.w)
-        B = np.sum([np.einsum("sh,s->h", row, search.w) for row in rows], axis=0)
-        Vj, Bj = search.per_vehicle(V, B)
-        effort = sum(trees[i].leaf_effort[leaf] for i, leaf in enumerate(leaves))
-        t = combine(Vj, Bj, effort, search.beta, search.gamma)
-        return float(t.coverage), float(t.pairwise), float(t.energy)

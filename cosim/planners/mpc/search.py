@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from ...model.objective import aggregate_flat
+from ...model.objective import aggregate_flat, combine
 from ...model.uav import pair_substeps
 from ..base import PlanningProblem
 from .core import best_responses, joint_search
@@ -111,6 +111,18 @@ class JointSearch:
 
     def per_vehicle(self, V: np.ndarray, B: np.ndarray):
         return aggregate_flat(V, B, self.targets.starts, self.targets.weights, self.agg)
+
+    def terms(self, trees: list[UavTree], leaves) -> tuple[float, float, float]:
+        """The three terms of (7) (coverage, pairwise, energy) of the leaves ``leaves`` of
+        ``trees`` (one per UAV, in the same order)."""
+        rows = [trees[i].leaf_qos.row(leaf) for i, leaf in enumerate(leaves)]
+        q = np.max(rows, axis=0)
+        V = np.einsum("sh,s->h", q, self.w)
+        B = np.sum([np.einsum("sh,s->h", row, self.w) for row in rows], axis=0)
+        Vj, Bj = self.per_vehicle(V, B)
+        effort = sum(trees[i].leaf_effort[leaf] for i, leaf in enumerate(leaves))
+        t = combine(Vj, Bj, effort, self.beta, self.gamma)
+        return float(t.coverage), float(t.pairwise), float(t.energy)
 
     def values(self, assignment: list, m: int, cands: np.ndarray) -> np.ndarray:
         """Upper bounds of (7) for candidate leaves ``cands`` of UAV m, the other UAVs
