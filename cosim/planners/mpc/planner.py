@@ -140,7 +140,7 @@ CONTINUE_FULL = True
 #: the N - 1 solution is followed by the best joint last inputs (an exact search over their b^K
 #: combinations, ``_best_extension``) where b^K is at most this; above it, where the trees are
 #: continued, by hovering, of no value known: the raise before the last level starts from it and
-#: sets the floor the continued frontiers are then cut against (2026-12-23: K = 3 and 4 faster;
+#: sets the floor the continued frontiers are then cut against (2026-12-24: K = 3 and 4 faster;
 #: for K = 2, b^K <= 2,916 on every Table I line, slower in sum on lines 4 and 8)
 EXTEND_UP_TO = 3000
 #: the last level grown against a known solution leaves out the leaves whose last inputs
