@@ -190,14 +190,12 @@ def test_a_shorter_horizons_targets_are_those_of_the_cut_observation(seed, lift,
     assert fast.lifted(terrain).flags.c_contiguous
 
 
-@settings(max_examples=20, deadline=None)
-@given(seed=st.integers(0, 10**6))
-def test_following_a_shorter_horizons_leaf_grows_what_the_whole_tree_holds(seed):
-    """The best extension of the N - 1 step optimum grows on from that leaf of the shorter
-    tree (``TreeBuilder.following``, its end state by ``grow.piece_end``): its children are,
-    bit for bit, the leaves of the whole N-level tree below that leaf."""
+def _whole_and_cut(seed: int):
+    """``_one_uav_case`` at N = 3 with its whole tree, and the targets of its first two steps'
+    samples (a shorter horizon's): rng, terrain, problem, observation, planner, targets, the
+    whole tree, the shorter targets."""
     from cosim.planners.mpc.targets import Targets
-    from cosim.planners.mpc.tree import TreeBuilder, build_tree
+    from cosim.planners.mpc.tree import build_tree
 
     rng, terrain, sc, problem, obs, planner, targets = _one_uav_case(seed, N=3)
     whole = build_tree(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
@@ -205,8 +203,19 @@ def test_following_a_shorter_horizons_leaf_grows_what_the_whole_tree_holds(seed)
     cut = dataclasses.replace(obs, sample_times=obs.sample_times[:S], sample_weights=obs.sample_weights[:S],
                               predictions=tuple(dataclasses.replace(p, positions=p.positions[:, :S + 1])
                                                 for p in obs.predictions))
-    shorter = build_tree(obs.uavs[0], planner.controls, problem.with_horizon(2), terrain,
-                         Targets.from_observation(cut), planner.n_sub)
+    return rng, terrain, problem, obs, planner, targets, whole, Targets.from_observation(cut)
+
+
+@settings(max_examples=20, deadline=None)
+@given(seed=st.integers(0, 10**6))
+def test_following_a_shorter_horizons_leaf_grows_what_the_whole_tree_holds(seed):
+    """The best extension of the N - 1 step optimum grows on from that leaf of the shorter
+    tree (``TreeBuilder.following``, its end state by ``grow.piece_end``): its children are,
+    bit for bit, the leaves of the whole N-level tree below that leaf."""
+    from cosim.planners.mpc.tree import TreeBuilder, build_tree
+
+    rng, terrain, problem, obs, planner, targets, whole, cut = _whole_and_cut(seed)
+    shorter = build_tree(obs.uavs[0], planner.controls, problem.with_horizon(2), terrain, cut, planner.n_sub)
     for leaf in rng.choice(len(shorter.leaf_effort), size=min(4, len(shorter.leaf_effort)), replace=False):
         builder = TreeBuilder.following(shorter, int(leaf), planner.controls, problem, terrain, targets,
                                         planner.n_sub)
@@ -227,17 +236,10 @@ def test_a_shorter_horizons_whole_tree_continued_is_the_whole_tree(seed):
     for the N-step problem (``TreeBuilder.continuing``) and grown one more level, is, bit for
     bit, the whole N-level tree: its leaves' inputs, QoS, effort, nodes and pieces; the grown
     builder is left as it was, and the continued one starts its counters at 0."""
-    from cosim.planners.mpc.targets import Targets
-    from cosim.planners.mpc.tree import TreeBuilder, build_tree
+    from cosim.planners.mpc.tree import TreeBuilder
 
-    rng, terrain, sc, problem, obs, planner, targets = _one_uav_case(seed, N=3)
-    whole = build_tree(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
-    S = 2 * sc.planner.samples_per_step
-    cut = dataclasses.replace(obs, sample_times=obs.sample_times[:S], sample_weights=obs.sample_weights[:S],
-                              predictions=tuple(dataclasses.replace(p, positions=p.positions[:, :S + 1])
-                                                for p in obs.predictions))
-    grown = TreeBuilder(obs.uavs[0], planner.controls, problem.with_horizon(2), terrain,
-                        Targets.from_observation(cut), planner.n_sub)
+    rng, terrain, problem, obs, planner, targets, whole, cut = _whole_and_cut(seed)
+    grown = TreeBuilder(obs.uavs[0], planner.controls, problem.with_horizon(2), terrain, cut, planner.n_sub)
     while grown.level < 2:
         grown.expand()
     kept = [a.copy() for a in (grown.ends4, grown.qos.own, grown.effort, grown.path, grown.nodes)]
