@@ -255,15 +255,15 @@ class MpcPlanner:
         the frontiers, ``RAISE_BUDGET``), and before each later UAV's last level to the best
         responses over the last levels already grown (``_raised``).  When one UAV's last
         level is to be searched in parts (``chunks.chunked_uav``), the others grow their last
-        level and that UAV does not.  ``seeds``: the whole N - 1 step trees' builders, whose
-        frontiers, cut by the same bound, are then the first N - 1 levels (``CONTINUE_FULL``).
+        level and that UAV does not.  ``seeds``: the whole N - 1 step trees' builders to continue
+        (``_continues``), whose frontiers, cut by the same bound, are the first N - 1 levels.
         Returns the builders, the frontier search, the paths and value of the best known
         solution, and that UAV (None: every tree is finished)."""
         floor = value - tie_tolerance(value)
         sc = self.problem
         K = len(state.x)
         times = observation.sample_times
-        if self._continues(seeds):
+        if seeds is not None:
             builders = [TreeBuilder.continuing(b, sc, targets.for_uav(i)) for i, b in enumerate(seeds)]
         else:
             builders = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
@@ -416,7 +416,8 @@ class MpcPlanner:
         trees, search, leaves, before, seeds = self._shorter._solve(cut, False, targets.prefix(S, self.terrain,
                                                                                              sc.constraints))
         counters = add_counters(before, self._shorter._counters(trees, search))
-        if self._continues(seeds) and len(self.controls.v) ** len(leaves) > EXTEND_UP_TO:
+        seeds = seeds if self._continues(seeds) else None  # (not held while the trees grow)
+        if seeds is not None and len(self.controls.v) ** len(leaves) > EXTEND_UP_TO:
             # followed by hovering, of no value known: the raise before the last level sets it
             hover = hover_index(self.controls)
             paths, value = [np.append(t.leaf_controls[leaf], hover) for t, leaf in zip(trees, leaves)], -np.inf
