@@ -213,11 +213,8 @@ class MpcPlanner:
         known, before, seeds = self._known_solution(observation, targets)
         grown = None  # the builders of trees grown in full (no known solution)
         if known is None:
-            grown = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
+            grown = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub).grown()
                      for i in range(K)]
-            for builder in grown:
-                while builder.level < sc.planner.N:
-                    builder.expand()
             trees = [b.tree() for b in grown]
             start = [self._hover_leaf(t) for t in trees]
         else:

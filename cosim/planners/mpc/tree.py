@@ -98,15 +98,12 @@ def pieces_of(tree: UavTree) -> tuple:
 
 #: children evaluated at once when a level grows (bounds the memory of the widest level)
 CHILDREN_PER_CHUNK = 200_000
-#: the least last level (frontier nodes x b, before cuts) whose leaves hold their own piece's
-#: QoS only (``targets.QosTable``; smaller ones hold it whole, which the kernels read
-#: faster: measured, 2026-12-17, benchmarks/planner_table.py, 6-17 % on the N = 3 lines
-#: with every last level by reference; N = 6's peak went from 2.5 to 1.9 GB); a frontier
-#: of that many children holds its optimistic QoS at the later samples by reference too
+#: the least last level (frontier nodes x b, before cuts) whose leaves hold their own piece's QoS
+#: only (``targets.QosTable``; smaller ones hold it whole, which the kernels read faster), and a
+#: frontier of that many children its optimistic QoS at the later samples by reference (2026-12-17)
 TIERED_FROM = 500_000
-#: from this many frontier nodes, ``standing_qos`` is computed once per distinct end state
-#: (nodes whose climbs came in another order share it; 2026-12-18: line 3's hovering QoS
-#: 1.27 -> 0.37 s over its states; below it the numbering costs about what it saves)
+#: from this many frontier nodes, ``standing_qos`` is computed once per distinct end state (climbs in
+#: another order share it; 2026-12-18: line 3's hovering QoS 1.27 -> 0.37 s; fewer: no gain)
 STANDING_ONCE_FROM = 1000
 
 NodeFilter = Callable[[int, np.ndarray, np.ndarray, UavState, np.ndarray], np.ndarray]
@@ -116,10 +113,7 @@ def build_tree(start: UavState, controls: Control, problem: PlanningProblem, ter
                n_sub: int, node_filter: NodeFilter | None = None) -> UavTree:
     """Expand one UAV's tree level by level, cutting nodes that break (2) or (4)
     (and those ``node_filter`` drops, see ``TreeBuilder.expand``)."""
-    builder = TreeBuilder(start, controls, problem, terrain, targets, n_sub)
-    while builder.level < problem.planner.N:
-        builder.expand(node_filter)
-    return builder.tree()
+    return TreeBuilder(start, controls, problem, terrain, targets, n_sub).grown(node_filter).tree()
 
 
 class TreeBuilder:
@@ -186,6 +180,12 @@ class TreeBuilder:
         builder.qos = QosTable.whole(grown.qos.own.copy())
         builder.level_starts = list(grown.level_starts)  # read only: the frontier cuts copy none of them
         return builder
+
+    def grown(self, node_filter: NodeFilter | None = None) -> "TreeBuilder":
+        """This builder, ``expand``-ed (with ``node_filter``) to the horizon's N levels."""
+        while self.level < self.problem.planner.N:
+            self.expand(node_filter)
+        return self
 
     @property
     def level(self) -> int:
