@@ -11,9 +11,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from cosim.model.uav import control_set
-from cosim.planners.mpc import BoundedPlanner
+from cosim.planners.mpc import BoundedPlanner, MpcTuning
 
-from .test_mpc import brute_force, hilly, random_instance, scenario
+from .helpers import brute_force, hilly, random_instance, scenario
 
 
 def bounded(sc, **planner):
@@ -54,7 +54,7 @@ def test_best_response_plans_are_feasible_below_the_optimum_with_a_bound_above_i
     sc = bounded(scenario(N=N, K=K, aggregation=agg, gamma=0.001, terminal=terminal), beam=beam, budget=budget)
     obs = random_instance(rng, sc, terrain, kind)
     values, _, _ = brute_force(sc, terrain, obs)
-    planner = BoundedPlanner(sc.problem, terrain, exact_leaves=0)
+    planner = BoundedPlanner(sc.problem, terrain, MpcTuning(exact_leaves=0))
     plan = planner.plan(obs)
     mine = values[joint_index(sc, plan)]
     assert np.isfinite(mine), "the plan breaks (2), (3) or (4)"
@@ -94,7 +94,7 @@ def test_tiny_budgets_and_deadlines_still_give_feasible_plans(budget, deadline):
     obs = random_instance(rng, sc, terrain, "close")
     values, _, _ = brute_force(sc, terrain, obs)
     for exact_leaves in (0, 10**6):
-        plan = BoundedPlanner(sc.problem, terrain, exact_leaves=exact_leaves).plan(obs)
+        plan = BoundedPlanner(sc.problem, terrain, MpcTuning(exact_leaves=exact_leaves)).plan(obs)
         assert np.isfinite(values[joint_index(sc, plan)])
         assert plan.bound >= values.max() - 1e-9
         assert plan.stop in ("budget", "deadline", "optimal")
@@ -110,7 +110,7 @@ def test_same_instance_same_plan_and_warm_start_never_worse():
     terrain = hilly(rng)
     sc = bounded(scenario(N=2, K=2, gamma=0.001), beam=4)
     obs = random_instance(rng, sc, terrain, "free")
-    one, two = (BoundedPlanner(sc.problem, terrain, exact_leaves=0) for _ in range(2))
+    one, two = (BoundedPlanner(sc.problem, terrain, MpcTuning(exact_leaves=0)) for _ in range(2))
     first, again = one.plan(obs), two.plan(obs)
     for f in ("v", "omega", "u"):
         assert np.array_equal(getattr(first.sequence, f), getattr(again.sequence, f))

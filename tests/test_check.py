@@ -9,7 +9,7 @@ import xml.etree.ElementTree as ET
 import pytest
 
 from .conftest import NETWORKS, run_cli
-from .test_scenario import variant
+from .helpers import variant
 
 
 def quick(tmp_path, name, expect: str, extra=()):

@@ -20,11 +20,11 @@ from hypothesis import strategies as st
 from cosim.model.los_kernel import highest_under, segment_visible
 from cosim.model.terrain import BLOCK, LOS_TOLERANCE
 from cosim.model.uav import control_set
-from cosim.planners.mpc import BoundedPlanner, MpcPlanner
+from cosim.planners.mpc import DEFAULT_TUNING, BoundedPlanner, MpcPlanner, MpcTuning
 from cosim.planners.mpc.kernels import piece_clear_fast, pieces_clear_of_terrain
 
+from .helpers import hilly, random_instance, scenario
 from .references import numpy_tree_builder
-from .test_mpc import hilly, random_instance, scenario
 
 
 def _plain_trees(monkeypatch):
@@ -56,11 +56,11 @@ def test_compiled_tree_levels_give_the_plain_plans_and_counters(K, N, sps, termi
     sc = scenario(N=N, K=K, sps=sps, aggregation=str(rng.choice(["worst", "mean"])), gamma=0.01, terminal=terminal)
     obs = random_instance(rng, sc, terrain, kind)
     bounded = dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, mode="bounded"))
-    fast = [MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs),
-            BoundedPlanner(bounded.problem, terrain, exact_leaves=0).plan(obs)]
+    fast = [MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=2)).plan(obs),
+            BoundedPlanner(bounded.problem, terrain, MpcTuning(exact_leaves=0)).plan(obs)]
     _plain_trees(monkeypatch)
-    plain = [MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs),
-             BoundedPlanner(bounded.problem, terrain, exact_leaves=0).plan(obs)]
+    plain = [MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=2)).plan(obs),
+             BoundedPlanner(bounded.problem, terrain, MpcTuning(exact_leaves=0)).plan(obs)]
     for a, b in zip(fast, plain):
         _assert_same_plans(a, b)
     assert fast[0].counters.pruned_bound > 0  # the node bound cut something
@@ -80,9 +80,9 @@ def test_compiled_tree_levels_give_the_plain_plans_with_finer_inputs(lv, lw, lu,
     levels = QuantisationLevels(lv=lv, lw=lw, lu=lu)
     sc = dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, levels=levels))
     obs = random_instance(rng, sc, terrain, "free")
-    fast = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    fast = MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=2)).plan(obs)
     _plain_trees(monkeypatch)
-    plain = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    plain = MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=2)).plan(obs)
     _assert_same_plans(fast, plain)
     assert fast.counters.pruned_bound > 0  # the node bound cut something
 
@@ -105,10 +105,11 @@ def test_compiled_tree_levels_give_the_plain_plans_where_the_terrain_hides_vehic
     terrain = _walled()
     sc = scenario(N=3, K=2)
     obs = random_instance(rng, sc, terrain, "free")
-    fast = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
-    blind = MpcPlanner(dataclasses.replace(sc.problem, line_of_sight=False), terrain, deepen_from=2).plan(obs)
+    fast = MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=2)).plan(obs)
+    blind = MpcPlanner(dataclasses.replace(sc.problem, line_of_sight=False), terrain,
+                       MpcTuning(deepen_from=2)).plan(obs)
     _plain_trees(monkeypatch)
-    plain = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    plain = MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=2)).plan(obs)
     _assert_same_plans(fast, plain)
     assert blind.objective > fast.objective + 1e-3  # the wall hides some views the cone alone would count
 
@@ -262,22 +263,20 @@ def test_continuing_the_shorter_horizons_trees_gives_the_plans_of_growing_them_a
                                                                                     monkeypatch):
     """Where the N - 1 step trees were grown in full, the exact mode continues their frontiers
     (cut by the node bound) instead of growing the first N - 1 levels again
-    (``planner.CONTINUE_FULL``): it did so, and the plans are those of growing them again
+    (``MpcTuning.continue_full``): it did so, and the plans are those of growing them again
     (the same sequences and value); where the exhaustive search fits (K N <= 4), its optimum.
     Also with the N - 1 solution followed by hovering, of no known value, instead of its best
-    extension (``EXTEND_UP_TO`` 0; by default above 3,000 last-input combinations, K = 3
+    extension (``MpcTuning.extend_up_to`` 0; by default above 3,000 last-input combinations, K = 3
     here): the frontiers are then cut after the raise, and no best extension was searched."""
-    import cosim.planners.mpc.planner as mpc_planner
     from cosim.planners.mpc.tree import TreeBuilder
 
-    if extend == "never":
-        monkeypatch.setattr(mpc_planner, "EXTEND_UP_TO", 0)
+    extend_up_to = 0 if extend == "never" else DEFAULT_TUNING.extend_up_to
     extensions = []
     real_extension = MpcPlanner._best_extension
     monkeypatch.setattr(MpcPlanner, "_best_extension", lambda self, *a: extensions.append(1)
                         or real_extension(self, *a))
 
-    from .test_mpc import assert_exhaustive_optimum, brute_force, hilly, random_instance, scenario
+    from .helpers import assert_exhaustive_optimum, brute_force, hilly, random_instance, scenario
 
     rng = np.random.default_rng(zlib.crc32(repr((K, N, deepen, kind, "continued")).encode()))
     terrain = hilly(rng)
@@ -289,8 +288,8 @@ def test_continuing_the_shorter_horizons_trees_gives_the_plans_of_growing_them_a
     plans = []
     searched = []  # best extensions searched, continuing and not
     for flag in (True, False):
-        monkeypatch.setattr(mpc_planner, "CONTINUE_FULL", flag)
-        plans.append(MpcPlanner(sc.problem, terrain, deepen_from=deepen).plan(obs))
+        tuning = MpcTuning(deepen_from=deepen, continue_full=flag, extend_up_to=extend_up_to)
+        plans.append(MpcPlanner(sc.problem, terrain, tuning).plan(obs))
         assert bool(continued) == flag
         searched.append(len(extensions))
         continued.clear()
@@ -368,7 +367,7 @@ def test_compiled_standing_qos_equals_the_plain_one(seed):
 @given(seed=st.integers(0, 10**6), large=st.booleans(), rounds=st.integers(1, 3))
 def test_a_frontiers_optimistic_qos_is_its_qos_then_the_reachable_bound_across_cuts(seed, large, rounds):
     """A frontier's optimistic QoS (``TreeBuilder.optimistic``), by reference through the
-    frontier's own table when large (``TIERED_FROM`` lowered to every frontier) or whole:
+    frontier's own table when large (``MpcTuning.tiered_from`` lowered to every frontier) or whole:
     after each cut of the frontier (``prune``, in place) it is the frontier's QoS so far
     followed by the reachable-set bound from its end states, row for row, and a cut keeps
     the rows it had for the nodes kept."""
@@ -377,22 +376,21 @@ def test_a_frontiers_optimistic_qos_is_its_qos_then_the_reachable_bound_across_c
 
     rng, terrain, sc, problem, obs, planner, targets = _one_uav_case(seed, N=3)
     times = obs.sample_times
-    with pytest.MonkeyPatch.context() as mp:  # the builder reads TIERED_FROM as it grows and cuts
-        mp.setattr(tree, "TIERED_FROM", 0 if large else 10**12)
-        builder = tree.TreeBuilder(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
-        builder.expand()
-        builder.expand()
-        for _ in range(rounds):
-            opt = builder.optimistic(times)
-            assert opt.tiered == large
-            before = opt.full().copy()
-            plain = optimistic_qos(builder.qos, builder.ends, times, targets, problem).full()
-            assert np.array_equal(before, plain)
-            keep = rng.uniform(size=len(builder.effort)) < 0.6
-            builder.prune(lambda k, qos, cost, ends, path, keep=keep: keep)
-            after = builder.optimistic(times)
-            assert after.tiered == large and len(builder.effort) == int(keep.sum())
-            assert np.array_equal(after.full(), before[keep])
+    tuning = MpcTuning(tiered_from=0 if large else 10**12)  # (read as the builder grows and cuts)
+    builder = tree.TreeBuilder(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub, tuning)
+    builder.expand()
+    builder.expand()
+    for _ in range(rounds):
+        opt = builder.optimistic(times)
+        assert opt.tiered == large
+        before = opt.full().copy()
+        plain = optimistic_qos(builder.qos, builder.ends, times, targets, problem).full()
+        assert np.array_equal(before, plain)
+        keep = rng.uniform(size=len(builder.effort)) < 0.6
+        builder.prune(lambda k, qos, cost, ends, path, keep=keep: keep)
+        after = builder.optimistic(times)
+        assert after.tiered == large and len(builder.effort) == int(keep.sum())
+        assert np.array_equal(after.full(), before[keep])
 
 
 @settings(max_examples=30, deadline=None)
@@ -524,7 +522,7 @@ def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation
 def test_the_compiled_joint_search_equals_a_plain_search_over_every_combination(K, n_leaves, seed, walk,
                                                                                  monkeypatch):
     """``core.joint_search`` through trees of three levels (two levels of groups), from no
-    incumbent, with and without the sibling bounds (``search.SHARE_SIBLINGS``), and for two
+    incumbent, with and without the sibling bounds (``MpcTuning.share_siblings``), and for two
     UAVs ``pairs.pair_search``: the best value over every combination of leaves that keeps
     (3), and the lexicographically first such combination (every tie among them checked)."""
     import itertools
@@ -532,8 +530,7 @@ def test_the_compiled_joint_search_equals_a_plain_search_over_every_combination(
     from cosim.planners.mpc import search as search_module
     from cosim.planners.mpc.search import JointSearch
 
-    monkeypatch.setattr(search_module, "SHARE_SIBLINGS", walk != "plain")
-    monkeypatch.setattr(search_module, "PAIR_SEARCH_FROM", 0.0 if walk == "pairs" else 2.0)
+    tuning = MpcTuning(share_siblings=walk != "plain", pair_search_from=0.0 if walk == "pairs" else 2.0)
     used = []
     real_pairs = search_module.pair_search
     monkeypatch.setattr(search_module, "pair_search", lambda *a: used.append(1) or real_pairs(*a))
@@ -551,7 +548,7 @@ def test_the_compiled_joint_search_equals_a_plain_search_over_every_combination(
         full = build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub)
         rows = np.sort(rng.choice(len(full.leaf_effort), size=min(n_leaves, len(full.leaf_effort)), replace=False))
         trees.append(full.rows(rows))
-    search = JointSearch(trees, targets, obs.sample_weights, sc.problem, [0] * K)
+    search = JointSearch(trees, targets, obs.sample_weights, sc.problem, [0] * K, tuning)
     search.static_bounds(0)  # (the pair search is chosen where these are known)
     search.run()
     assert bool(used) == (walk == "pairs")
@@ -576,7 +573,6 @@ def test_the_sibling_bounds_keep_the_exact_search_and_save_work(monkeypatch):
     with the sibling bounds (a UAV's nodes bounded once for every leaf of the previous
     UAV's group) finds the same sequences and value as without them, with fewer
     evaluations in all (the sibling bounds counted among them)."""
-    from cosim.planners.mpc import search as search_module
     from cosim.planners.mpc.search import JointSearch
     from cosim.planners.mpc.targets import Targets
     from cosim.planners.mpc.tree import build_tree
@@ -593,9 +589,8 @@ def test_the_sibling_bounds_keep_the_exact_search_and_save_work(monkeypatch):
                  for i in range(K)]
         found = {}
         for share in (True, False):
-            monkeypatch.setattr(search_module, "SHARE_SIBLINGS", share)
             search = JointSearch(trees, targets, obs.sample_weights, sc.problem,
-                                 [planner._hover_leaf(t) for t in trees])
+                                 [planner._hover_leaf(t) for t in trees], MpcTuning(share_siblings=share))
             search.incumbent(rounds=1)
             before = search.expanded
             search.run()
@@ -611,16 +606,14 @@ def test_the_sibling_bounds_keep_the_exact_search_and_save_work(monkeypatch):
 def test_the_pair_search_finds_the_walks_solution_on_whole_trees(seed, tiered, monkeypatch):
     """Two whole trees (N = 3, 18 inputs, up to 5,832 leaves each), from a best-response
     incumbent or none, with every leaf's QoS held in full or through its parent
-    (``tree.TIERED_FROM``): ``pairs.pair_search`` finds the sequences and value of the
+    (``MpcTuning.tiered_from``): ``pairs.pair_search`` finds the sequences and value of the
     walk of ``core.joint_search`` (itself held to the exhaustive search above), and its
     sibling bounds cut nodes."""
-    from cosim.planners.mpc import search as search_module
     from cosim.planners.mpc.search import JointSearch
     from cosim.planners.mpc.targets import Targets
     from cosim.planners.mpc.tree import build_tree
 
-    if tiered:
-        monkeypatch.setattr("cosim.planners.mpc.tree.TIERED_FROM", 0)
+    tiered_from = 0 if tiered else DEFAULT_TUNING.tiered_from
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
     sc = scenario(N=3, K=2, sps=int(rng.choice([1, 2])), aggregation=str(rng.choice(["worst", "mean"])),
@@ -628,14 +621,15 @@ def test_the_pair_search_finds_the_walks_solution_on_whole_trees(seed, tiered, m
     obs = random_instance(rng, sc, terrain, "close" if seed % 2 else "free")
     planner = MpcPlanner(sc.problem, terrain)
     targets = Targets.from_observation(obs)
-    trees = [build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub) for i in range(2)]
+    trees = [build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub,
+                        tuning=MpcTuning(tiered_from=tiered_from)) for i in range(2)]
     assert all(t.leaf_qos.tiered == tiered for t in trees)
     for rounds in (0, 1):
         found = {}
         for walk in ("pairs", "walk"):
-            monkeypatch.setattr(search_module, "PAIR_SEARCH_FROM", 0.0 if walk == "pairs" else 2.0)
             hover = [planner._hover_leaf(t) for t in trees]
-            search = JointSearch(trees, targets, obs.sample_weights, sc.problem, hover)
+            search = JointSearch(trees, targets, obs.sample_weights, sc.problem, hover,
+                                 MpcTuning(pair_search_from=0.0 if walk == "pairs" else 2.0))
             if rounds:
                 search.incumbent(rounds=rounds)
             search.static_bounds(0)
@@ -647,13 +641,13 @@ def test_the_pair_search_finds_the_walks_solution_on_whole_trees(seed, tiered, m
         assert found["pairs"][2] > 0
     # from an incumbent just below the optimum (or tied with it, on a later pair of
     # leaves): a bound too low anywhere on the way to the optimum would cut it
-    monkeypatch.setattr(search_module, "PAIR_SEARCH_FROM", 0.0)
     optimum, value = found["walk"][0], found["walk"][1]
     hover = tuple(planner._hover_leaf(t) for t in trees)
     for below, start in [(1e-4, hover), (0.0, tuple(len(t.leaf_effort) - 1 for t in trees))]:
         if start == optimum:
             continue
-        search = JointSearch(trees, targets, obs.sample_weights, sc.problem, list(start))
+        search = JointSearch(trees, targets, obs.sample_weights, sc.problem, list(start),
+                             MpcTuning(pair_search_from=0.0))
         search.best, search.best_value = start, value - below
         search.static_bounds(0)
         search.run()
@@ -670,12 +664,11 @@ def test_the_pair_search_equals_every_combination_of_two_whole_trees(seed, shape
     cut to one first input (its first level does not split, so UAV 0 reaches its leaves
     a level before UAV 1 and UAV 1's groups get sibling bounds too); N = 2 without
     vehicles and gamma = 0 (every feasible pair is worth 0: the first one wins)."""
-    from cosim.planners.mpc import search as search_module
     from cosim.planners.mpc.search import JointSearch
     from cosim.planners.mpc.targets import Targets
     from cosim.planners.mpc.tree import build_tree
 
-    monkeypatch.setattr(search_module, "PAIR_SEARCH_FROM", 0.0)
+    pairs = MpcTuning(pair_search_from=0.0)
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
     sc = scenario(N=3 if shape == "uneven" else 2, K=2, sps=int(rng.choice([1, 2])),
@@ -710,7 +703,7 @@ def test_the_pair_search_equals_every_combination_of_two_whole_trees(seed, shape
     if shape == "ties":
         assert best == 0.0
     for start in [None, (best - 1e-4, (0, 0)), (best, (n0 - 1, n1 - 1))]:
-        search = JointSearch(trees, targets, obs.sample_weights, sc.problem, [0, 0])
+        search = JointSearch(trees, targets, obs.sample_weights, sc.problem, [0, 0], pairs)
         if start is not None:
             search.best_value, search.best = start
         search.static_bounds(0)
@@ -726,7 +719,7 @@ def test_the_compiled_incumbent_is_the_plain_loop_one_candidate_at_a_time(K, see
     and ``expanded`` and ``checked`` counters of the plain loop of best responses, one
     candidate at a time, each checked against the other UAVs until one fails, on UAVs that
     start close together (so that (3) rejects candidates), for 0, 1 and 4 rounds, with the
-    leaves' QoS held whole, through their parents (``tree.TIERED_FROM``), or one tree each
+    leaves' QoS held whole, through their parents (``MpcTuning.tiered_from``), or one tree each
     way, under both aggregations over a vehicle's hypotheses."""
     from cosim.planners.mpc.search import JointSearch
     from cosim.planners.mpc.targets import Targets
@@ -741,8 +734,9 @@ def test_the_compiled_incumbent_is_the_plain_loop_one_candidate_at_a_time(K, see
     trees = []
     for i in range(K):
         tiered = tables == "tiered" or (tables == "mixed" and i % 2 == 1)
-        monkeypatch.setattr("cosim.planners.mpc.tree.TIERED_FROM", 0 if tiered else 10 ** 9)
-        trees.append(build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub))
+        tuning = MpcTuning(tiered_from=0 if tiered else 10 ** 9)
+        trees.append(build_tree(obs.uavs[i], planner.controls, sc.problem, terrain, targets, planner.n_sub,
+                                tuning=tuning))
         assert trees[-1].leaf_qos.tiered == tiered
     start = [planner._hover_leaf(t) for t in trees]
     rejected = 0

@@ -15,7 +15,7 @@ from cosim.planners import Observation
 from cosim.planners.mpc import MpcPlanner
 from cosim.traffic.predict import VehiclePrediction
 
-from .test_mpc import brute_force, hilly, scenario
+from .helpers import brute_force, hilly, scenario
 
 DENSE = 20_000
 

@@ -3,12 +3,10 @@ gets, at every node and shape point, the height of the DEM at the same place on 
 
 from __future__ import annotations
 
-import re
 import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
-import rasterio.warp
 
 from cosim.errors import InputError
 from cosim.model.dem import save_geotiff
@@ -17,50 +15,7 @@ from cosim.traffic import roads
 from cosim.traffic.georef import dem_in_network_frame, read_location
 
 from .conftest import NETWORKS
-
-UTM = "+proj=utm +zone=33 +ellps=WGS84 +datum=WGS84 +units=m +no_defs"
-OFFSET = (-500000.0, -5800000.0)   # network (x, y) = UTM (E, N) + offset: E = x + 500 km, N = y + 5800 km
-LON0, LAT0 = 15.0, 52.34
-
-
-def height(lon, lat):
-    """An analytic terrain [m] of lon/lat [deg]: a tilted plane with a smooth bump."""
-    a, b = (np.asarray(lon) - LON0) * 1e3, (np.asarray(lat) - LAT0) * 1e3
-    return 50.0 + 3.0 * a + 2.0 * b + 4.0 * np.sin(0.5 * a) * np.cos(0.4 * b)
-
-
-def utm_network(tmp_path):
-    """The hills network, declared to lie in UTM zone 33 with a net offset."""
-    text = (NETWORKS / "hills" / "hills.net.xml").read_text()
-    text, n = re.subn(r"<location [^>]*/>", f'<location netOffset="{OFFSET[0]:.2f},{OFFSET[1]:.2f}" '
-                      'convBoundary="0.00,0.00,240.00,240.00" origBoundary="-10000,-10000,10000,10000" '
-                      f'projParameter="{UTM}"/>', text, count=1)
-    assert n == 1
-    path = tmp_path / "utm.net.xml"
-    path.write_text(text)
-    return path
-
-
-def lonlat(x, y):
-    lon, lat = rasterio.warp.transform(UTM, "EPSG:4326", np.asarray(x) - OFFSET[0], np.asarray(y) - OFFSET[1])
-    return np.asarray(lon), np.asarray(lat)
-
-
-def dems(tmp_path, net):
-    """The same terrain written in EPSG:4326 (0.00004 deg cells) and in UTM 33N (3 m cells)."""
-    lon, lat = lonlat([-80.0, 320.0], [-80.0, 320.0])
-    lons = np.arange(lon[0] - 0.001, lon[1] + 0.001, 0.00004)
-    lats = np.arange(lat[0] - 0.001, lat[1] + 0.001, 0.00004)
-    L, B = np.meshgrid(lons, lats)
-    geo = tmp_path / "geo.tif"
-    save_geotiff(Terrain(height(L, B), lons[0], lats[0], 0.00004, 0.00004), geo, crs="EPSG:4326")
-    es = np.arange(-100.0, 340.0, 3.0) - OFFSET[0]
-    ns = np.arange(-100.0, 340.0, 3.0) - OFFSET[1]
-    E, N = np.meshgrid(es, ns)
-    lo, la = rasterio.warp.transform(UTM, "EPSG:4326", E.ravel(), N.ravel())
-    utm = tmp_path / "utm.tif"
-    save_geotiff(Terrain(height(lo, la).reshape(E.shape), es[0], ns[0], 3.0, 3.0), utm, crs="EPSG:32633")
-    return geo, utm
+from .helpers import LAT0, LON0, OFFSET, dems, height, lonlat, utm_network
 
 
 def test_a_network_point_gets_the_dem_height_at_the_same_place_on_earth(tmp_path):

@@ -3,7 +3,7 @@
 A leaf whose last inputs hover (v = 0) moves the UAV exactly as the same leaf with
 their turns set to 0 does (the heading they leave is never used), at gamma h |omega|
 more cost per turn, so the exact planner leaves out the leaves whose last hovering
-inputs turn (``TreeBuilder.drop_hovering_turns``, ``planner.TURN_MARGIN``).  Held here:
+inputs turn (``TreeBuilder.drop_hovering_turns``, ``MpcTuning.turn_margin``).  Held here:
 the level is the whole one minus exactly those leaves, a known solution that turns
 while hovering last is straightened rather than lost, and a value too large for the
 margin is searched again with them; every plan is the exhaustive search's.
@@ -15,10 +15,10 @@ import numpy as np
 import pytest
 
 from cosim.model.uav import control_set
-from cosim.planners.mpc import MpcPlanner
+from cosim.planners.mpc import MpcPlanner, MpcTuning
 from cosim.planners.mpc import planner as planner_module
 
-from .test_mpc import brute_force, hilly, joint_row, random_instance, scenario
+from .helpers import brute_force, hilly, joint_row, random_instance, scenario
 
 
 def _instance(seed, K=2, N=2, gamma=0.01):
@@ -98,9 +98,8 @@ def test_a_known_solution_that_turns_last_is_straightened(seed, monkeypatch):
         return (paths, -np.inf), planner_module.SearchCounters(), None  # (no N - 1 trees to continue)
 
     monkeypatch.setattr(planner_module.MpcPlanner, "_known_solution", known)
-    monkeypatch.setattr(planner_module, "RAISE_ONE_UP_TO", 0)  # (the raise would replace it)
-    monkeypatch.setattr(planner_module, "RAISE_LEVELS", 0)
-    planner = MpcPlanner(sc.problem, terrain, deepen_from=2)
+    # (no raise before the last level: it would replace the known solution)
+    planner = MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=2, raise_one_up_to=0, raise_levels=0))
     result = planner.plan(obs)
     assert seen == [True]
     assert result.counters.pruned_bound > 0  # (the floor cuts nothing: the turns left out)
@@ -114,8 +113,8 @@ def test_a_value_too_large_for_the_margin_is_searched_again_with_the_turns(seed,
     exhaustive one), and the planner leaves them out again afterwards.  A planner made
     with that margin, or with gamma = 0 (no margin), leaves out nothing."""
     sc, terrain, obs = _instance(seed)
-    planner = MpcPlanner(sc.problem, terrain, deepen_from=2)
-    monkeypatch.setattr(planner_module, "TURN_MARGIN", 1e300)
+    planner = MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=2))
+    planner.tuning = MpcTuning(deepen_from=2, turn_margin=1e300)  # (after drop_turns was decided)
     flags = []
     real = planner_module.MpcPlanner._grow_against
 
@@ -127,7 +126,6 @@ def test_a_value_too_large_for_the_margin_is_searched_again_with_the_turns(seed,
     result = planner.plan(obs)
     assert flags == [True, False] and planner.drop_turns
     _assert_exhaustive(sc, terrain, obs, result)
-    assert not MpcPlanner(sc.problem, terrain).drop_turns
-    monkeypatch.setattr(planner_module, "TURN_MARGIN", 1e3)
+    assert not MpcPlanner(sc.problem, terrain, MpcTuning(turn_margin=1e300)).drop_turns
     assert MpcPlanner(sc.problem, terrain).drop_turns
     assert not MpcPlanner(scenario(N=2, K=2, gamma=0.0).problem, terrain).drop_turns

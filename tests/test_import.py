@@ -19,7 +19,7 @@ from cosim.model.terrain import Terrain
 from cosim.traffic.targets import TargetRule
 
 from .conftest import ROOT, run_cli
-from .test_georef import LAT0, LON0, dems, utm_network
+from .helpers import LAT0, LON0, dems, utm_network
 
 
 def test_import_writes_a_scenario_that_runs_and_keeps_the_constraints(tmp_path, capsys):

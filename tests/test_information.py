@@ -8,9 +8,7 @@ from collections import defaultdict
 import numpy as np
 import pytest
 
-from cosim.config.scenario import load_scenario
-from cosim.model.dem import load_dem, save_geotiff
-from cosim.model.terrain import Terrain
+from cosim.model.dem import load_dem
 from cosim.model.uav import Control, UavState, step
 from cosim.observers.trace import TraceWriter, prepare_run_dir
 from cosim.planners import PlanResult
@@ -18,8 +16,8 @@ from cosim.sim.loop import run
 from cosim.traffic.information import InformationModel
 from cosim.traffic.sumo_files import VehicleState
 
-from . import tiny_networks as nets
 from .conftest import NETWORKS, read_csv, run_cli
+from .helpers import straight_scenario
 
 
 def vehicle(vid, x):
@@ -87,26 +85,6 @@ class LoseAndChase:
         return PlanResult(seq, pred)
 
 
-def straight_scenario(tmp_path):
-    """One car on a 600 m straight road over flat ground; one UAV above it at the start."""
-    net = nets.build(tmp_path, "road", [("A", 0, 0), ("B", 600, 0)], [("AB", "A", "B")])
-    (tmp_path / "road.rou.xml").write_text(
-        '<routes><vType id="car" maxSpeed="3" accel="1" decel="3" sigma="0"/>'
-        '<vehicle id="car" type="car" depart="0" departPos="50" departSpeed="max"><route edges="AB"/></vehicle>'
-        "</routes>")
-    (tmp_path / "road.sumocfg").write_text(
-        f'<configuration><input><net-file value="{net.name}"/><route-files value="road.rou.xml"/>'
-        "</input></configuration>")
-    save_geotiff(Terrain(np.zeros((41, 141)), -50.0, -100.0, 5.0, 5.0), tmp_path / "flat.tif")
-    text = (NETWORKS / "hills" / "observed.toml").read_text()
-    text = text.replace('sumocfg = "hills.sumocfg"', 'sumocfg = "road.sumocfg"')
-    text = text.replace('terrain = "../../terrain/hills.tif"', 'terrain = "flat.tif"')
-    text = text.replace("count = 2 ", "count = 1 ")
-    first, second = text.split("[[uav.initial]]")[1:3]
-    text = text.split("[[uav.initial]]")[0] + "[[uav.initial]]\nx = 52.0\ny = 0.0\nz = 20.0\nheading = 0.0\n\n" + \
-        second[second.index("[objective]"):]
-    (tmp_path / "scenario.toml").write_text(text)
-    return load_scenario(tmp_path / "scenario.toml")
 
 
 def test_lost_vehicle_is_predicted_from_its_last_observation_and_reacquired(tmp_path):

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import itertools
 import zlib
 
 import numpy as np
@@ -11,13 +10,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from cosim.config.scenario import load_scenario
 from cosim.model.terrain import Terrain
 from cosim.model.uav import (
     UavState,
-    altitude_ok,
     control_set,
-    pair_substeps,
     sample_piece,
     separation_ok,
     state_violations,
@@ -25,178 +21,26 @@ from cosim.model.uav import (
     substeps,
     terrain_ok,
 )
-from cosim.model.visibility import sight
 from cosim.planners import Observation, PlannerError
-from cosim.planners.mpc import DEEPEN_FROM, MpcPlanner
+from cosim.planners.mpc import DEFAULT_TUNING, MpcPlanner, MpcTuning
 from cosim.traffic.predict import VehiclePrediction
 
-from .conftest import HILLS
+from .helpers import (
+    BASE,
+    assert_exhaustive_optimum,
+    brute_force,
+    exhaustive_case,
+    hilly,
+    joint_row,
+    random_instance,
+    scenario,
+)
 from .references import search_values_reference
-
-BASE = load_scenario(HILLS)
-
-
-def scenario(N=2, K=2, sps=1, aggregation="worst", gamma=0.01, beta=0.1, c=0.1, terminal=0.0):
-    sc = dataclasses.replace(BASE, planner=dataclasses.replace(BASE.planner, N=N, samples_per_step=sps),
-                             objective=dataclasses.replace(BASE.objective, aggregation=aggregation,
-                                                           gamma=gamma, beta=beta, c=c, terminal=terminal))
-    return dataclasses.replace(sc, initial=sc.initial[:1] * K)
-
-
-def hilly(rng, size=120.0, cell=3.0):
-    xs = np.arange(0.0, size + cell / 2, cell)
-    X, Y = np.meshgrid(xs, xs)
-    h = np.zeros_like(X)
-    for _ in range(6):
-        cx, cy = rng.uniform(0, size, 2)
-        peak, spread = rng.uniform(10, 40), 2 * rng.uniform(6, 15) ** 2  # (drawn in this order)
-        h = np.maximum(h, peak * np.exp(-((X - cx) ** 2 + (Y - cy) ** 2) / spread))
-    return Terrain(h, 0.0, 0.0, cell, cell)
-
-
-def random_instance(rng, sc, terrain, kind):
-    """UAV states (feasible) and vehicle hypotheses near them."""
-    K = sc.uav_count
-    c = sc.constraints
-    for _ in range(1000):
-        x = rng.uniform(35, 85, K)
-        y = rng.uniform(35, 85, K)
-        z = rng.uniform(c.z_min, c.z_max, K)
-        if kind == "ceiling":  # climbing breaks (2): a third of every tree is cut at once
-            z = np.full(K, c.z_max - 0.2)
-        if kind == "close" and K > 1:  # two UAVs just beyond delta_s, facing each other
-            x[1], y[1], z[1] = x[0] + c.safe_distance + 1.5, y[0], z[0]
-        heading = rng.uniform(-np.pi, np.pi, K)
-        if kind == "close" and K > 1:
-            heading[:2] = [0.0, np.pi]
-        state = UavState.of(x, y, z, heading)
-        if not state_violations(state, terrain, c):
-            break
-    else:
-        raise RuntimeError("no feasible state found")
-    S = sc.planner.N * sc.planner.samples_per_step
-    preds = []
-    for j in range(rng.integers(1, 4)):
-        n = int(rng.integers(1, 4))
-        # near a UAV, at the edge of what its cone can reach in the horizon: the optimum
-        # depends on where every UAV flies, and hills occlude some of the sight lines
-        owner = j % K
-        angle, radius = rng.uniform(-np.pi, np.pi), rng.uniform(*((25, 60) if kind == "far" else (5, 25)))
-        base = np.array([x[owner] + radius * np.cos(angle), y[owner] + radius * np.sin(angle)])
-        pts = base + np.cumsum(rng.normal(0, 2.0, (n, S + 1, 2)), axis=1)
-        pts = np.clip(pts, 1, 119)
-        zs = terrain.height(pts[..., 0], pts[..., 1])
-        w = rng.uniform(0.2, 1.0, n)
-        preds.append(VehiclePrediction(f"v{j}", np.concatenate([pts, zs[..., None]], axis=-1), w / w.sum(),
-                                       tuple(("l",) for _ in range(n)), 0.0))
-    times, weights = sc.planner.sample_times()
-    return Observation(0.0, state, tuple(preds), times, weights)
-
-
-def brute_force(sc, terrain, obs):
-    """Every joint sequence of the quantised problem, evaluated plainly. Returns (values, sequences)."""
-    controls = control_set(sc.limits, sc.planner.levels)
-    b, N, K = len(controls.v), sc.planner.N, sc.uav_count
-    h, sps, c = sc.planner.h, sc.planner.samples_per_step, sc.constraints
-    n_sub = substeps(h, sc.limits, c, terrain)
-    n_pair = pair_substeps(h, sc.limits, c)  # (3) is sampled for the UAVs' relative speed only
-    seqs = np.array(list(itertools.product(range(b), repeat=N)))  # (b^N, N), lexicographic
-    per_uav = []
-    for i in range(K):
-        s0 = obs.uavs[i]
-        state = UavState(*(np.full(len(seqs), float(getattr(s0, f))) for f in ("x", "y", "z", "heading")))
-        feasible = np.ones(len(seqs), dtype=bool)
-        samples, ctrls, lcs = [], [], []
-        effort = np.zeros(len(seqs))
-        for k in range(N):
-            ctl = controls[seqs[:, k]]
-            piece = sample_piece(state, ctl, h, n_sub)
-            end = step(state, ctl, h)
-            feasible &= altitude_ok(end, c) & terrain_ok(piece, ctl, h, terrain, c)
-            for s in range(sps):
-                pos = step(state, ctl, h * (s + 1) / sps).position()
-                lc = []
-                for p in obs.predictions:
-                    tgt = p.positions[:, 1 + k * sps + s]
-                    sg = sight(pos, tgt, terrain, sc.cone_angle)
-                    lc.append(np.where(sg.seen, 1.0 / sg.distance, -sc.objective.c))  # (n_seq, n_j)
-                lcs.append(lc)
-            samples.append(sample_piece(state, ctl, h, n_pair))
-            ctrls.append(ctl)
-            effort += h * (np.abs(ctl.v) + np.abs(ctl.omega) + np.abs(ctl.u))
-            state = end
-        per_uav.append((feasible, samples, ctrls, lcs, effort, state))
-    grids = np.meshgrid(*[np.arange(len(seqs))] * K, indexing="ij")
-    combos = np.stack([g.ravel() for g in grids], axis=1)  # lexicographic joint order
-    ok = np.all([per_uav[i][0][combos[:, i]] for i in range(K)], axis=0)
-    for a, bb in itertools.combinations(range(K), 2):
-        for k in range(N):
-            pa, ca = per_uav[a][1][k][combos[:, a]], per_uav[a][2][k][combos[:, a]]
-            pb, cb = per_uav[bb][1][k][combos[:, bb]], per_uav[bb][2][k][combos[:, bb]]
-            ok &= separation_ok(pa, ca, pb, cb, h, c)
-    w = obs.sample_weights
-    coverage = np.full(len(combos), np.inf)
-    pairwise = np.zeros(len(combos))
-    for j, p in enumerate(obs.predictions):
-        V = np.zeros((len(combos), p.count))
-        B = np.zeros((len(combos), p.count))
-        for s in range(N * sps):
-            lc = np.stack([per_uav[i][3][s][j][combos[:, i]] for i in range(K)])  # (K, combos, n_j)
-            V += w[s] * lc.max(axis=0)
-            B += w[s] * lc.sum(axis=0)
-        if sc.objective.aggregation == "worst":
-            Vj, Bj = V.min(axis=1), B.min(axis=1)
-        else:
-            Vj, Bj = V @ p.weights, B @ p.weights
-        coverage = np.minimum(coverage, Vj)
-        pairwise += Bj
-    if not obs.predictions:
-        coverage = np.zeros(len(combos))
-    effort = np.sum([per_uav[i][4][combos[:, i]] for i in range(K)], axis=0)
-    value = coverage + sc.objective.beta * pairwise - sc.objective.gamma * effort
-    if sc.objective.terminal > 0 and obs.predictions:
-        ends = [per_uav[i][5] for i in range(K)]
-        value = value - sum(terminal_reference(sc, obs, i, ends[i])[combos[:, i]] for i in range(K))
-    return np.where(ok, value, -np.inf), combos, seqs
-
-
-def terminal_reference(sc, obs, i, end):
-    """The terminal term's cost of UAV i ending at ``end`` (one state per sequence), from its
-    definition (``cosim.model.objective``): kappa c / (Delta1 L) times, over the vehicles whose
-    estimated position now is horizontally nearest to UAV i, the weight-normalised sum over
-    hypotheses of the horizontal distance beyond the camera footprint at the end."""
-    cars = np.array([(p.weights[:, None] * p.positions[:, 0]).sum(axis=0) / p.weights.sum() for p in obs.predictions])
-    d = np.hypot(obs.uavs.x[:, None] - cars[None, :, 0], obs.uavs.y[:, None] - cars[None, :, 1])
-    owner = np.argmin(d, axis=0)
-    scale = sc.objective.terminal * sc.objective.c / (sc.limits.v_max * len(obs.predictions))
-    total = np.zeros(len(end.x))
-    for j, p in enumerate(obs.predictions):
-        if owner[j] != i:
-            continue
-        for r in range(p.count):
-            P = p.positions[r, -1]
-            radius = np.maximum(end.z - P[2], 0.0) * np.tan(sc.cone_angle / 2)
-            total += scale * p.weights[r] / p.weights.sum() * np.maximum(np.hypot(end.x - P[0], end.y - P[1]) - radius,
-                                                                          0.0)
-    return total
-
-
-def joint_row(sc, result, combos, seqs) -> int:
-    """The row of ``brute_force``'s table that a plan's sequences are."""
-    controls = control_set(sc.limits, sc.planner.levels)
-    chosen = []
-    for i in range(result.sequence.v.shape[0]):
-        seq = result.sequence
-        idx = [int(np.flatnonzero((controls.v == seq.v[i, k]) & (controls.omega == seq.omega[i, k])
-                                  & (controls.u == seq.u[i, k]))[0]) for k in range(sc.planner.N)]
-        chosen.append(int(np.flatnonzero((seqs == idx).all(axis=1))[0]))
-    return int(np.flatnonzero((combos == chosen).all(axis=1))[0])
-
 
 CASES = [(K, N, sps, agg, kind) for (K, N) in [(2, 2), (1, 3), (3, 1)] for sps in (1, 2)
          for agg in ("worst", "mean") for kind in ("free", "ceiling", "close")]
 #: (deepen_from,): the default, then the trees cut against the shorter horizon on small cases
-PATHS = ((DEEPEN_FROM,), (2,))
+PATHS = ((DEFAULT_TUNING.deepen_from,), (2,))
 
 
 #: the exhaustive cases as the planner runs them, and those of two UAVs again with every exact
@@ -208,17 +52,17 @@ WALKS = [(*case, paths, pairs) for case in CASES for paths in PATHS
 @pytest.mark.parametrize("K,N,sps,aggregation,kind,paths,pairs", WALKS)
 def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind, paths, pairs, monkeypatch):
     used = []
+    tuning = MpcTuning(deepen_from=paths[0], pair_search_from=0.0 if pairs else DEFAULT_TUNING.pair_search_from)
     if pairs:
         from cosim.planners.mpc import search as search_module
-        monkeypatch.setattr(search_module, "PAIR_SEARCH_FROM", 0.0)
         real = search_module.pair_search
         monkeypatch.setattr(search_module, "pair_search", lambda *a: used.append(1) or real(*a))
-    rng = np.random.default_rng(hash((K, N, sps, aggregation, kind)) % 2**32)
+    rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, aggregation, kind)).encode()))
     terrain = hilly(rng)
     sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
     obs = random_instance(rng, sc, terrain, kind)
     values, combos, seqs = brute_force(sc, terrain, obs)
-    result = MpcPlanner(sc.problem, terrain, *paths).plan(obs)
+    result = MpcPlanner(sc.problem, terrain, tuning).plan(obs)
     best = values.max()
     assert np.isfinite(best)
     assert result.objective == pytest.approx(best, abs=1e-9)
@@ -253,7 +97,7 @@ def test_with_the_terminal_term_the_optimum_equals_exhaustive_search(K, N, kind,
     plain, _, _ = brute_force(dataclasses.replace(sc, objective=dataclasses.replace(sc.objective, terminal=0.0)),
                               terrain, obs)
     assert (values[np.isfinite(values)] < plain[np.isfinite(plain)]).any(), "the instance leaves the term at 0"
-    result = MpcPlanner(sc.problem, terrain, *paths).plan(obs)
+    result = MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=paths[0])).plan(obs)
     assert result.objective == pytest.approx(values.max(), abs=1e-9)
     # the reported terminal cost is the exhaustive one of the chosen sequences
     row = joint_row(sc, result, combos, seqs)
@@ -269,16 +113,16 @@ def test_optimum_equals_exhaustive_search_property(seed, paths):
     sc = scenario(N=2, K=2, aggregation=str(rng.choice(["worst", "mean"])), gamma=float(rng.uniform(0, 0.05)))
     obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling", "close"])))
     values, _, _ = brute_force(sc, terrain, obs)
-    assert MpcPlanner(sc.problem, terrain, *paths).plan(obs).objective == pytest.approx(values.max(), abs=1e-9)
+    result = MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=paths[0])).plan(obs)
+    assert result.objective == pytest.approx(values.max(), abs=1e-9)
 
 
 @pytest.mark.parametrize("tiered", [False, True])
 @pytest.mark.parametrize("paths", PATHS)
-def test_ties_go_to_the_lexicographically_first_sequence(paths, tiered, monkeypatch):
+def test_ties_go_to_the_lexicographically_first_sequence(paths, tiered):
     """No vehicles and gamma = 0: every feasible sequence is worth 0; the first one wins
-    (also with the last levels held by reference, ``tree.TIERED_FROM``)."""
-    if tiered:
-        monkeypatch.setattr("cosim.planners.mpc.tree.TIERED_FROM", 0)
+    (also with the last levels held by reference, ``MpcTuning.tiered_from``)."""
+    tiered_from = 0 if tiered else DEFAULT_TUNING.tiered_from
     rng = np.random.default_rng(3)
     terrain = hilly(rng)
     sc = scenario(N=2, K=2, gamma=0.0)
@@ -286,18 +130,18 @@ def test_ties_go_to_the_lexicographically_first_sequence(paths, tiered, monkeypa
     obs = dataclasses.replace(obs, predictions=())
     values, combos, seqs = brute_force(sc, terrain, obs)
     first = combos[int(np.flatnonzero(np.isfinite(values))[0])]
-    result = MpcPlanner(sc.problem, terrain, *paths).plan(obs)
+    result = MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=paths[0], tiered_from=tiered_from)).plan(obs)
     controls = control_set(sc.limits, sc.planner.levels)
     for i in range(2):
         expect = controls[seqs[first[i]]]
         assert np.array_equal(result.sequence.v[i], expect.v) and np.array_equal(result.sequence.u[i], expect.u)
         assert np.array_equal(result.sequence.omega[i], expect.omega)
-    again = MpcPlanner(sc.problem, terrain).plan(obs)
+    again = MpcPlanner(sc.problem, terrain, MpcTuning(tiered_from=tiered_from)).plan(obs)
     assert np.array_equal(again.sequence.v, result.sequence.v)
 
 
 #: the exhaustive cases of two levels or more (one level has no earlier samples to refer to)
-#: with every last level held by reference (``tree.TIERED_FROM`` = 0), half of them again
+#: with every last level held by reference (``MpcTuning.tiered_from`` = 0), half of them again
 #: with that level searched in parts
 TIERED_CASES = [(c, parts) for parts in (False, True) for c in [c for c in CASES if c[1] >= 2][::1 + parts]]
 
@@ -308,14 +152,12 @@ def test_with_the_last_levels_held_by_reference_the_optimum_is_the_exhaustive_on
     frontiers their optimistic QoS at the later samples through their own table
     (``targets.QosTable``; lowered from 500 k children to every tree here): the plan is the
     exhaustive optimum, also with the last level in parts, and such tables were searched."""
-    import cosim.planners.mpc.chunks as chunks
     from cosim.planners.mpc.targets import QosTable
 
     K, N, sps, aggregation, kind = case
-    monkeypatch.setattr("cosim.planners.mpc.tree.TIERED_FROM", 0)
+    tuning = MpcTuning(tiered_from=0)
     if parts:
-        monkeypatch.setattr(chunks, "CHUNKED_FROM", 1)
-        monkeypatch.setattr(chunks, "CHILDREN_PER_CHUNK", 2 * 18)
+        tuning = MpcTuning(tiered_from=0, chunked_from=1, children_per_chunk=2 * 18, deepen_from=2)
     made = []
     real = QosTable.below.__func__
 
@@ -335,10 +177,10 @@ def test_with_the_last_levels_held_by_reference_the_optimum_is_the_exhaustive_on
     values, combos, seqs = brute_force(sc, terrain, obs)
     # the parts need a known solution (the cuts against the shorter horizon); without them
     # the whole trees (N = 2) keep every frontier node, so the leaves' parents differ
-    result = MpcPlanner(sc.problem, terrain, *((2,) if parts else ())).plan(obs)
+    result = MpcPlanner(sc.problem, terrain, tuning).plan(obs)
     assert any(made)
     # growing against a known solution, the frontiers' optimistic QoS is held by reference too
-    assert bool(followed) == (parts or N >= DEEPEN_FROM)
+    assert bool(followed) == (parts or N >= DEFAULT_TUNING.deepen_from)
     assert result.objective == pytest.approx(values.max(), abs=1e-9)
     assert values[joint_row(sc, result, combos, seqs)] == pytest.approx(values.max(), abs=1e-9)
     assert sum(result.terms[:2]) - result.terms[2] == pytest.approx(result.objective, abs=1e-9)
@@ -424,7 +266,7 @@ def test_full_mpc_runs_never_break_the_constraints(seed, tmp_path_factory):
     from cosim.observers.metrics import MetricsObserver
     from cosim.sim.loop import run
 
-    from .test_information import straight_scenario
+    from .helpers import straight_scenario
 
     tmp = tmp_path_factory.mktemp("prop")
     rng = np.random.default_rng(seed)
@@ -634,7 +476,7 @@ def test_branch_and_bound_alone_finds_the_optimum(K, N, sps, aggregation, kind):
     from cosim.planners.mpc.targets import Targets
     from cosim.planners.mpc.tree import build_tree
 
-    rng = np.random.default_rng(hash((K, N, sps, aggregation, kind, "bnb")) % 2**32)
+    rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, aggregation, kind, "bnb")).encode()))
     terrain = hilly(rng)
     sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
     obs = random_instance(rng, sc, terrain, kind)
@@ -672,80 +514,58 @@ def test_the_closest_approach_floor_holds_for_every_point_above_the_margin(seed)
 
 
 @pytest.mark.parametrize("K,N,sps,aggregation,kind", [c for c in CASES if c[1] >= 2])
-def test_the_beam_seeded_cuts_keep_the_optimum(K, N, sps, aggregation, kind, monkeypatch):
-    """From ``BEAM_FROM`` on the trees are cut against the better of the shorter horizon's
+def test_the_beam_seeded_cuts_keep_the_optimum(K, N, sps, aggregation, kind):
+    """From ``MpcTuning.beam_from`` on the trees are cut against the better of the shorter horizon's
     solution and the best response over beams: lowered to N = 2 here, the plan is still
     the exhaustive optimum."""
-    import cosim.planners.mpc.planner as mpc_planner
-
-    monkeypatch.setattr(mpc_planner, "BEAM_FROM", 2)
     rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, aggregation, kind, "beam")).encode()))
     terrain = hilly(rng)
     sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
     obs = random_instance(rng, sc, terrain, kind)
     values, _, _ = brute_force(sc, terrain, obs)
-    planner = MpcPlanner(sc.problem, terrain, deepen_from=2)
+    planner = MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=2, beam_from=2))
     result = planner.plan(obs)
     assert planner._beam is not None  # the beam seeded the cuts, with the seed's own automatic beam
-    assert planner._beam.pairs == mpc_planner.SEED_BEAM_PAIRS
+    assert planner._beam.pairs == DEFAULT_TUNING.seed_beam_pairs
     assert result.objective == pytest.approx(values.max(), abs=1e-9)
-
-
-def exhaustive_case(K, N, sps, aggregation, kind, tag):
-    """A random instance of an exhaustive case (seeded by the case and ``tag``): the scenario,
-    terrain, observation and ``brute_force``'s table of it."""
-    rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, aggregation, kind, tag)).encode()))
-    terrain = hilly(rng)
-    sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
-    obs = random_instance(rng, sc, terrain, kind)
-    return (sc, terrain, obs) + brute_force(sc, terrain, obs)
-
-
-def assert_exhaustive_optimum(sc, result, values, combos, seqs):
-    """The plan's value is the exhaustive optimum, and so is its sequences' row of the table."""
-    assert result.objective == pytest.approx(values.max(), abs=1e-9)
-    assert values[joint_row(sc, result, combos, seqs)] == pytest.approx(values.max(), abs=1e-9)
 
 
 @pytest.mark.parametrize("K,N,sps,aggregation,kind", [c for c in CASES if c[0] >= 2 and c[1] >= 2])
 def test_the_floor_raised_between_the_last_levels_keeps_the_optimum(K, N, sps, aggregation, kind, monkeypatch):
     """Before a UAV grows its last level, the known solution is raised by best responses over
     the last levels already grown and the others' frontiers hovering last
-    (``RAISE_BETWEEN_FROM``, lowered to every instance here): the plan is still the exhaustive
-    optimum, the raise ran, and ties still go to the first sequence (gamma = 0, no vehicles)."""
-    import cosim.planners.mpc.planner as mpc_planner
-
-    monkeypatch.setattr(mpc_planner, "RAISE_BETWEEN_FROM", 0)
+    (``MpcTuning.raise_between_from``, lowered to every instance here): the plan is still the
+    exhaustive optimum, the raise ran, and ties still go to the first sequence (gamma = 0, no
+    vehicles)."""
+    tuning = MpcTuning(deepen_from=2, raise_between_from=0)
     raised = []
     real = MpcPlanner._raised
     monkeypatch.setattr(MpcPlanner, "_raised", lambda self, trees, starts, rounds, prove, *a: raised.append(prove)
                         or real(self, trees, starts, rounds, prove, *a))
     sc, terrain, obs, values, combos, seqs = exhaustive_case(K, N, sps, aggregation, kind, "between")
-    result = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    result = MpcPlanner(sc.problem, terrain, tuning).plan(obs)
     assert raised.count(False) >= K - 1  # once per UAV after the first, on each horizon's last level
     assert_exhaustive_optimum(sc, result, values, combos, seqs)
     sc0 = dataclasses.replace(sc, objective=dataclasses.replace(sc.objective, gamma=0.0))
     quiet = dataclasses.replace(obs, predictions=())
     values, combos, _ = brute_force(sc0, terrain, quiet)
-    tie = MpcPlanner(sc0.problem, terrain, deepen_from=2).plan(quiet)
+    tie = MpcPlanner(sc0.problem, terrain, tuning).plan(quiet)
     assert joint_row(sc0, tie, combos, seqs) == int(np.flatnonzero(np.isfinite(values))[0])
 
 
 def test_a_raise_stopped_by_its_budget_keeps_the_optimum(monkeypatch):
     """The search that raises the known solution before the last level stops after
-    ``RAISE_BUDGET`` nodes with the best solution it found (lowered to one node here): any
+    ``MpcTuning.raise_budget`` nodes with the best solution it found (lowered to one node here): any
     feasible value is a valid floor, so every plan is still the exhaustive optimum, on the
     exhaustive cases of two UAVs or more and two levels or more, some of whose raises stop."""
-    import cosim.planners.mpc.planner as mpc_planner
     from cosim.planners.mpc.search import JointSearch
 
-    monkeypatch.setattr(mpc_planner, "RAISE_BUDGET", 1)
     stopped = []
     real_run = JointSearch.run
     monkeypatch.setattr(JointSearch, "run", lambda self: real_run(self) or stopped.append(np.isfinite(self.open_bound)))
     for K, N, sps, aggregation, kind in [c for c in CASES if c[0] >= 2 and c[1] >= 2]:
         sc, terrain, obs, values, combos, seqs = exhaustive_case(K, N, sps, aggregation, kind, "raise budget")
-        result = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+        result = MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=2, raise_budget=1)).plan(obs)
         assert result.gap == 0.0 and result.stop == "optimal"
         assert_exhaustive_optimum(sc, result, values, combos, seqs)
     assert sum(stopped) >= 2  # raises ran out of their budget
@@ -753,7 +573,7 @@ def test_a_raise_stopped_by_its_budget_keeps_the_optimum(monkeypatch):
 
 def test_the_raise_stays_within_the_exact_searchs_node_cap(monkeypatch):
     """With ``planner.max_expanded`` set, the raise's joint search is capped by it too (its own
-    ``RAISE_BUDGET`` is the larger here), as every joint search of the plan is."""
+    ``MpcTuning.raise_budget`` is the larger here), as every joint search of the plan is."""
     from cosim.planners.mpc.search import JointSearch
 
     budgets = []
@@ -761,7 +581,7 @@ def test_the_raise_stays_within_the_exact_searchs_node_cap(monkeypatch):
     monkeypatch.setattr(JointSearch, "run", lambda self: budgets.append(self.budget) or real_run(self))
     sc, terrain, obs, *_ = exhaustive_case(2, 2, 1, "worst", "close", "raise cap")
     sc = dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, max_expanded=40))
-    MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=2)).plan(obs)
     assert len(budgets) >= 2 and all(0 < b <= 40 for b in budgets)
 
 
@@ -770,7 +590,7 @@ PART_CASES = [c for c in CASES if c[1] >= 2]
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_growing_a_level_in_chunks_of_parents_gives_the_same_trees_and_plan(seed, monkeypatch):
-    """``TreeBuilder.expand`` grows a level in chunks of parents (``tree.CHILDREN_PER_CHUNK``),
+    """``TreeBuilder.expand`` grows a level in chunks of parents (``MpcTuning.children_per_chunk``),
     gathering their children into buffers cut to size at the end: with chunks of one or
     four parents (so that some chunks keep no child) the plan, its value and its counters
     are those of growing each level at once, and so are the trees."""
@@ -800,14 +620,14 @@ def test_growing_a_level_in_chunks_of_parents_gives_the_same_trees_and_plan(seed
     monkeypatch.setattr(tree_module._Level, "add", spy_add)
     monkeypatch.setattr(tree_module._Level, "arrays", spy_arrays)
     for parents in (1, 4):
-        monkeypatch.setattr(tree_module, "CHILDREN_PER_CHUNK", parents * 18)
-        chunked = MpcPlanner(sc.problem, terrain).plan(obs)
+        tuning = MpcTuning(children_per_chunk=parents * 18)
+        chunked = MpcPlanner(sc.problem, terrain, tuning).plan(obs)
         assert chunked.objective == whole.objective
         for f in ("v", "omega", "u"):
             assert np.array_equal(getattr(chunked.sequence, f), getattr(whole.sequence, f))
         assert chunked.counters.expanded == whole.counters.expanded
         assert chunked.counters.pruned_bound == whole.counters.pruned_bound
-        again = build_tree(obs.uavs[0], planner.controls, sc.problem, terrain, targets, planner.n_sub)
+        again = build_tree(obs.uavs[0], planner.controls, sc.problem, terrain, targets, planner.n_sub, tuning=tuning)
         for name in ("leaf_controls", "leaf_effort", "leaf_nodes", "pieces", "piece_offset"):
             assert np.array_equal(getattr(again, name), getattr(tree, name))
         assert np.array_equal(again.leaf_qos.full(), tree.leaf_qos.full())
@@ -830,15 +650,14 @@ def test_the_last_level_searched_in_parts_keeps_the_optimum(K, N, sps, aggregati
         calls.append(args[2])
         return real(*args, **kwargs)
 
-    monkeypatch.setattr(chunks, "CHUNKED_FROM", 1)
-    monkeypatch.setattr(chunks, "CHILDREN_PER_CHUNK", parents * 18)
     monkeypatch.setattr("cosim.planners.mpc.planner.search_in_parts", spy)
     rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, aggregation, kind, "parts")).encode()))
     terrain = hilly(rng)
     sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
     obs = random_instance(rng, sc, terrain, kind)
     values, combos, seqs = brute_force(sc, terrain, obs)
-    result = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    tuning = MpcTuning(deepen_from=2, chunked_from=1, children_per_chunk=parents * 18)
+    result = MpcPlanner(sc.problem, terrain, tuning).plan(obs)
     assert calls, "the last level was not searched in parts"
     assert result.objective == pytest.approx(values.max(), abs=1e-9)
     assert values[joint_row(sc, result, combos, seqs)] == pytest.approx(values.max(), abs=1e-9)
@@ -854,8 +673,6 @@ def test_in_parts_ties_go_to_the_lexicographically_first_sequence(monkeypatch, o
     UAV first or last."""
     import cosim.planners.mpc.chunks as chunks
 
-    monkeypatch.setattr(chunks, "CHUNKED_FROM", 1)
-    monkeypatch.setattr(chunks, "CHILDREN_PER_CHUNK", 1)
     used = []
     monkeypatch.setattr(chunks, "parts_order", lambda frontiers, c, *a: used.append(c) or list(order))
     rng = np.random.default_rng(3)
@@ -865,7 +682,7 @@ def test_in_parts_ties_go_to_the_lexicographically_first_sequence(monkeypatch, o
     values, combos, seqs = brute_force(sc, terrain, obs)
     feasible = combos[np.isfinite(values)]
     first = feasible[np.lexsort((feasible[:, order[1]], feasible[:, order[0]]))[0]]
-    result = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    result = MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=2, chunked_from=1, children_per_chunk=1)).plan(obs)
     assert used == [0]
     controls = control_set(sc.limits, sc.planner.levels)
     for i in range(2):
@@ -885,14 +702,13 @@ def test_three_uavs_with_the_last_level_in_parts_reach_the_whole_search_optimum(
     terrain = hilly(rng)
     sc = scenario(N=2, K=3, gamma=float(rng.choice([0.0, 0.001, 0.05])))
     obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling", "close"])))
-    whole = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
-    monkeypatch.setattr(chunks, "CHUNKED_FROM", 1)
-    monkeypatch.setattr(chunks, "CHILDREN_PER_CHUNK", 2 * 18)
+    whole = MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=2)).plan(obs)
     calls = []
     real = chunks.search_in_parts
     monkeypatch.setattr("cosim.planners.mpc.planner.search_in_parts",
                         lambda *a, **k: calls.append(a[2]) or real(*a, **k))
-    parts = MpcPlanner(sc.problem, terrain, deepen_from=2).plan(obs)
+    tuning = MpcTuning(deepen_from=2, chunked_from=1, children_per_chunk=2 * 18)
+    parts = MpcPlanner(sc.problem, terrain, tuning).plan(obs)
     assert calls, "the last level was not searched in parts"
     assert parts.objective == pytest.approx(whole.objective, abs=1e-9)
     assert sum(parts.terms[:2]) - parts.terms[2] == pytest.approx(parts.objective, abs=1e-9)
@@ -978,7 +794,7 @@ def test_the_trees_sight_lines_are_the_traced_ones_at_a_ridges_edge(below):
     its own traced sight line is."""
     from cosim.planners.mpc.targets import Targets, node_qos
 
-    from .test_occlusion import wall_terrain
+    from .helpers import wall_terrain
 
     terrain = wall_terrain(8.0)
     sc = sight_line_scenario()

@@ -10,18 +10,11 @@ from collections import defaultdict
 import numpy as np
 
 from cosim.app.run import execute, prepare
-from cosim.model.terrain import Terrain
 from cosim.planners import make_planner
 from cosim.planners.mpc.targets import Targets, node_qos
 
 from .conftest import NETWORKS, read_csv
-
-
-def wall_terrain(height: float = 30.0) -> Terrain:
-    """Flat ground (41 m x 41 m, 1 m cells) with a wall ``height`` [m] tall along x = 10 m."""
-    xs = np.arange(0.0, 41.0, 1.0)
-    X, Y = np.meshgrid(xs, xs)
-    return Terrain(np.where(np.abs(X - 10.0) <= 1.0, height, 0.0), 0.0, 0.0, 1.0, 1.0)
+from .helpers import wall_terrain
 
 
 def test_the_ablation_model_counts_an_occluded_target_as_seen():

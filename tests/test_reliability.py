@@ -20,7 +20,7 @@ from cosim.model.dem import load_dem
 from cosim.model.terrain import Terrain
 
 from .conftest import HILLS, NETWORKS, ROOT, read_csv, run_cli
-from .test_scenario import variant
+from .helpers import variant
 
 
 def one_line_error(capsys, message: str) -> str:

@@ -11,14 +11,7 @@ from cosim.traffic import roads
 
 from . import tiny_networks
 from .conftest import NETWORKS, ROOT, tilted_plane
-
-# Lane shape z against the bilinear DEM [m].  SUMO junctions are flat at their node's
-# height and lanes are offset 1.6 m sideways from the edge line that carries the DEM
-# heights, so a lane point can be off the DEM by (local slope) x (distance to the
-# nearest point where the road meets the DEM): <= 0.15 m on the gentle valley floors
-# of hills; on Jacksboro's real slopes (up to 0.6 within the 7 m junction radii) up to
-# 4.3 m was measured, hence 5 m.
-TOLERANCE = {"hills": 0.15, "jacksboro": 5.0}
+from .helpers import TOLERANCE
 
 
 @pytest.mark.parametrize("name", sorted(TOLERANCE))

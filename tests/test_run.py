@@ -17,7 +17,7 @@ from cosim.sim.loop import run
 from cosim.traffic import roads
 
 from .conftest import HILLS, JACKSBORO, read_csv, run_cli
-from .test_roads import TOLERANCE
+from .helpers import TOLERANCE
 
 
 def uav_table(run_dir):
@@ -169,7 +169,7 @@ def test_overwrite_leaves_no_file_of_the_old_run(tmp_path):
     planner: every file there is the new run's, and no ``recording.rrd`` is left."""
     from cosim.observers.trace import MANIFEST
 
-    from .test_scenario import variant
+    from .helpers import variant
 
     path = variant(tmp_path, (r"^duration = 30.0", "duration = 2.0"))
     out = tmp_path / "run"

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import re
 import subprocess
 import sys
 
@@ -14,21 +13,7 @@ from cosim.model.dem import load_dem, save_geotiff
 from cosim.model.terrain import Terrain
 
 from .conftest import HILLS, NETWORKS, ROOT, run_cli
-
-HILLS_TEXT = HILLS.read_text()
-
-
-def variant(tmp_path, *subs: tuple[str, str], name="scenario.toml"):
-    """A copy of the hills scenario with absolute file paths and line substitutions."""
-    text = HILLS_TEXT
-    text = text.replace('sumocfg = "hills.sumocfg"', f'sumocfg = "{NETWORKS / "hills" / "hills.sumocfg"}"')
-    text = text.replace('terrain = "../../terrain/hills.tif"', f'terrain = "{ROOT / "terrain" / "hills.tif"}"')
-    for pattern, replacement in subs:
-        text, n = re.subn(pattern, replacement, text, count=1, flags=re.M)
-        assert n == 1, pattern
-    path = tmp_path / name
-    path.write_text(text)
-    return path
+from .helpers import variant
 
 
 def hill_top(margin=2.0):

@@ -2,6 +2,7 @@
 (``search``), compiled kernels (``kernels``) and the planner itself (``planner``)."""
 
 from .bounded import BoundedPlanner
-from .planner import DEEPEN_FROM, MpcPlanner
+from .planner import MpcPlanner
+from .tuning import DEFAULT_TUNING, MpcTuning
 
-__all__ = ["BoundedPlanner", "DEEPEN_FROM", "MpcPlanner"]
+__all__ = ["BoundedPlanner", "DEFAULT_TUNING", "MpcPlanner", "MpcTuning"]

@@ -10,7 +10,7 @@ start); its best leaf that keeps (3) against every other UAV's current sequence 
 taken when it beats the current value.  The start is the better of all hovering and
 the shifted previous plan, so every plan keeps (2), (3) and (4) exactly as the exact
 planner checks them.  Used by the bounded mode (``bounded``) and, to seed its cuts at
-long horizons, by the exact mode (``planner.BEAM_FROM``).
+long horizons, by the exact mode (``MpcTuning.beam_from``).
 """
 
 from __future__ import annotations
@@ -27,18 +27,9 @@ from ..base import Observation, PlanningProblem, SearchCounters
 from .kernels import leaves_separated
 from .search import optimistic_qos, tie_tolerance
 from .targets import QosTable, Targets
-from .tree import CHILDREN_PER_CHUNK, TreeBuilder, UavTree, pieces_of
+from .tree import TreeBuilder, UavTree, pieces_of
+from .tuning import DEFAULT_TUNING, MpcTuning
 
-#: best-response rounds at most (each: every UAV once)
-ROUNDS = 4
-#: automatic beam (``planner.beam = 0``): about this many (node, hypothesis) QoS evaluations
-#: per best-response round, i.e. width = BEAM_PAIRS / (K N b H), within BEAM_RANGE.  Measured
-#: (benchmarks/scaling.py): 24 sequences fell 5.7 % short of the optimum on a K = 2, N = 5
-#: state of hills where 200 found it; 2,000,000 pairs took 1.1 s on K = 8, N = 6 with 40
-#: vehicles and 1,200,000 made K = 4, N = 4 with 40 vehicles take 0.16 s (median), where
-#: this value keeps it under 0.1 s.
-BEAM_PAIRS = 400_000
-BEAM_RANGE = (16, 256)
 
 class _OutOfWork(Exception):
     """The work budget is spent or the wall-clock deadline passed."""
@@ -48,17 +39,20 @@ class _OutOfWork(Exception):
 class BestResponse:
     """Best response over beams for one planning problem (module docstring).
     ``previous``: (K, N) control indices of the last plan, the warm start (None: none).
-    ``pairs``: the automatic beam's (node, hypothesis) evaluations per round (``BEAM_PAIRS``)."""
+    ``pairs``: the automatic beam's (node, hypothesis) evaluations per round (None:
+    ``tuning.beam_pairs``; the exact mode's seed uses ``tuning.seed_beam_pairs``)."""
 
-    def __init__(self, problem: PlanningProblem, terrain: Terrain, pairs: int = BEAM_PAIRS) -> None:
-        self.problem, self.terrain, self.pairs = problem, terrain, pairs
+    def __init__(self, problem: PlanningProblem, terrain: Terrain, pairs: int | None = None,
+                 tuning: MpcTuning = DEFAULT_TUNING) -> None:
+        self.problem, self.terrain, self.tuning = problem, terrain, tuning
+        self.pairs = tuning.beam_pairs if pairs is None else pairs
         ps = problem.planner
         self.controls = control_set(problem.limits, ps.levels)
         self.b = len(self.controls.v)
         self.hover = hover_index(self.controls)
         self.n_sub = substeps(ps.h, problem.limits, problem.constraints, terrain)
         self.n_pair = pair_substeps(ps.h, problem.limits, problem.constraints)
-        self.max_width = max(1, CHILDREN_PER_CHUNK // self.b)
+        self.max_width = max(1, tuning.children_per_chunk // self.b)
         self.previous: np.ndarray | None = None
 
     # ------------------------------------------------------------------ best response
@@ -85,7 +79,7 @@ class BestResponse:
                     current, value = shifted, shifted_value
         turns = 0
         try:
-            for _ in range(ROUNDS):
+            for _ in range(self.tuning.rounds):
                 changed = False
                 for m in range(K):
                     if work.spent():
@@ -113,13 +107,13 @@ class BestResponse:
         """Sequences kept per level: ``planner.beam``, or automatic (``pairs``) when 0."""
         beam = self.problem.planner.beam
         if beam == 0:
-            lo, hi = BEAM_RANGE
+            lo, hi = self.tuning.beam_range
             beam = int(np.clip(self.pairs // (K * self.problem.planner.N * self.b * max(H, 1)), lo, hi))
         return int(min(beam, self.max_width))
 
     def _path_tree(self, start: UavState, targets: Targets, path: np.ndarray) -> UavTree:
         """The one-leaf tree of a given sequence of input indices (no leaf if it breaks (2) or (4))."""
-        builder = TreeBuilder(start, self.controls, self.problem, self.terrain, targets, self.n_sub)
+        builder = TreeBuilder(start, self.controls, self.problem, self.terrain, targets, self.n_sub, self.tuning)
         for k in range(len(path)):
             builder.expand(lambda level, qos, effort, ends, p: (p == path[:level + 1]).all(axis=1))
         return builder.tree()
@@ -130,7 +124,7 @@ class BestResponse:
         samples the reachable-set bound, cost so far: gamma effort and the terminal term's
         lower bound), plus the prefixes of the ``forced``
         sequences; returns the tree and each leaf's value of (7)."""
-        builder = TreeBuilder(start, self.controls, self.problem, self.terrain, targets, self.n_sub)
+        builder = TreeBuilder(start, self.controls, self.problem, self.terrain, targets, self.n_sub, self.tuning)
         width = self.width(len(others) + 1, targets.count)
 
         def keep(level, qos, cost, ends, path):

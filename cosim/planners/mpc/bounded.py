@@ -4,9 +4,9 @@ Per planner period, in this order, each step within ``planner.budget`` nodes (an
 optionally, before ``planner.deadline`` seconds of wall time):
 
 1. *Exact, when it is small.*  If one UAV's unpruned tree has at most
-   ``EXACT_LEAVES`` sequences (b^N; b = |set (8)|) and the team at most ``EXACT_UAVS``
+   ``tuning.exact_leaves`` sequences (b^N; b = |set (8)|) and the team at most ``tuning.exact_uavs``
    UAVs, the exact planner runs with its joint search (its candidates and its checks of
-   (3)) capped at the budget (two UAVs) or 1/``EXACT_SHARE`` of it (three).  When it
+   (3)) capped at the budget (two UAVs) or 1/``tuning.exact_share`` of it (three).  When it
    finishes, its plan is the optimum
    (``stop = "optimal"``, gap 0) and nothing else runs: for the committed scenarios
    the bounded mode then flies exactly what the exact mode flies.
@@ -52,33 +52,19 @@ from .kernels import terminal_cost
 from .planner import MpcPlanner
 from .search import tie_tolerance
 from .targets import Targets, reachable_qos_bound
-
-#: the exact search is tried when one UAV's unpruned tree has at most this many sequences
-EXACT_LEAVES = 20_000
-#: ... and the team has at most this many UAVs (measured, N = 3: the capped exact search
-#: takes at most 0.5 s a period with 3 UAVs, up to 43 s with 6: its tree cuts and the
-#: shorter horizon's search are not under the cap)
-EXACT_UAVS = 3
-#: with three or more UAVs the exact attempt's joint search gets 1/EXACT_SHARE of the budget.
-#: Measured when each branch of the middle UAV was a Python call (the city's worst period
-#: took 37 s with the whole budget, 1.3 s with an eighth); the joint search is now compiled
-#: (``core``); the share was kept (the committed scenarios' traces are unchanged).
-EXACT_SHARE = 8
-
+from .tuning import DEFAULT_TUNING, MpcTuning
 
 class BoundedPlanner(BestResponse):
     """OS + MPC with a work budget (and optionally a deadline) per period; see the module docstring."""
 
     name = "mpc"
 
-    def __init__(self, problem: PlanningProblem, terrain: Terrain, exact_leaves: int = EXACT_LEAVES,
-                 exact_uavs: int = EXACT_UAVS) -> None:
-        """``exact_leaves``, ``exact_uavs``: see ``EXACT_LEAVES`` (the tests set 0 to test best
+    def __init__(self, problem: PlanningProblem, terrain: Terrain, tuning: MpcTuning = DEFAULT_TUNING) -> None:
+        """``tuning``: the search's settings (``MpcTuning``; ``exact_leaves = 0`` tests best
         response alone)."""
-        super().__init__(problem, terrain)
-        self.exact_possible = self.b ** problem.planner.N <= exact_leaves
+        super().__init__(problem, terrain, tuning=tuning)
+        self.exact_possible = self.b ** problem.planner.N <= tuning.exact_leaves
         self._exact: dict[int, MpcPlanner] = {}  # the capped exact planner, by its share of the budget
-        self.exact_uavs = exact_uavs
 
     # ------------------------------------------------------------------ the period
     def plan(self, observation: Observation) -> PlanResult:
@@ -93,7 +79,7 @@ class BoundedPlanner(BestResponse):
                                                                                    self.problem.constraints)
         bound = self.root_bound(observation, targets)
         exact = None
-        if self.exact_possible and len(state.x) <= self.exact_uavs:
+        if self.exact_possible and len(state.x) <= self.tuning.exact_uavs:
             exact = self._exact_planner(len(state.x)).plan(observation)
             bound = min(bound, exact.bound)
             if exact.stop == "optimal":
@@ -112,12 +98,12 @@ class BoundedPlanner(BestResponse):
         return self._finish(result, value, bound, stop, started)
 
     def _exact_planner(self, K: int) -> MpcPlanner:
-        """The exact planner with its joint search capped (module docstring, 1; ``EXACT_SHARE``)."""
-        share = 1 if K <= 2 else EXACT_SHARE
+        """The exact planner with its joint search capped (module docstring, 1; ``tuning.exact_share``)."""
+        share = 1 if K <= 2 else self.tuning.exact_share
         if share not in self._exact:
             ps = self.problem.planner
             capped = dataclasses.replace(self.problem, planner=dataclasses.replace(ps, max_expanded=ps.budget // share))
-            self._exact[share] = MpcPlanner(capped, self.terrain)
+            self._exact[share] = MpcPlanner(capped, self.terrain, self.tuning)
         return self._exact[share]
 
     def _finish(self, result: PlanResult, value: float, bound: float, stop: str, started: float) -> PlanResult:

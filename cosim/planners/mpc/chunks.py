@@ -1,12 +1,12 @@
 """The last level of the largest tree, grown and searched in parts (exact mode).
 
-When one UAV's last level would hold more than ``CHUNKED_FROM`` children (its frontier
+When one UAV's last level would hold more than ``MpcTuning.chunked_from`` children (its frontier
 one level up, N - 1, times b, the size of set (8)), its leaves are never all built:
 
 1. The other UAVs finish their trees first (``MpcPlanner._grow_against`` grows them
    before this one at the last level), so this UAV's frontier nodes are bounded
    against their finished trees (``search.NodeBound``: every other UAV free).
-2. The frontier is split into *parts* of ``tree.CHILDREN_PER_CHUNK // b`` consecutive
+2. The frontier is split into *parts* of ``MpcTuning.children_per_chunk // b`` consecutive
    nodes; a part's bound is the largest bound of its nodes, which bounds every joint
    solution through any leaf below it.
 3. The parts are taken best first.  A part is grown (``TreeBuilder.children_tree``,
@@ -40,23 +40,19 @@ import numpy as np
 
 from ..base import PlannerError, PlanningProblem
 from .search import JointSearch, NodeBound, tie_tolerance
-from .tree import CHILDREN_PER_CHUNK, TreeBuilder, UavTree
-
-#: the least number of last-level children (frontier nodes x b) of the largest tree at
-#: which its last level is searched in parts (measured, benchmarks/planner_table.py --extra)
-CHUNKED_FROM = 2_000_000
+from .tree import TreeBuilder, UavTree
 
 
 def chunked_uav(builders: list[TreeBuilder], problem: PlanningProblem) -> int | None:
     """The UAV whose last level is searched in parts: the one with the most last-level
-    children, if they are at least ``CHUNKED_FROM``; None otherwise, and when a node
+    children, if they are at least its ``tuning.chunked_from``; None otherwise, and when a node
     budget (``planner.max_expanded``) stops the search (its open bound needs every
     branch built)."""
     if problem.planner.max_expanded or not builders:
         return None
     sizes = [len(b.effort) * len(b.controls.v) for b in builders]
     c = int(np.argmax(sizes))
-    return c if sizes[c] >= CHUNKED_FROM else None
+    return c if sizes[c] >= builders[c].tuning.chunked_from else None
 
 
 def search_in_parts(builders: list[TreeBuilder], frontiers: JointSearch, c: int, paths: list, value: float,
@@ -83,7 +79,7 @@ def search_in_parts(builders: list[TreeBuilder], frontiers: JointSearch, c: int,
     bound = NodeBound(frontiers, c, floor, times).bounds(bc.optimistic(times), bc.frontier_cost(),
                                                          frontiers.pairwise[c])
     n = len(bound)
-    per = max(1, CHILDREN_PER_CHUNK // b)
+    per = max(1, bc.tuning.children_per_chunk // b)
     starts = np.arange(0, n, per)
     part_bound = np.maximum.reduceat(bound, starts) if n else np.zeros(0)
     order = parts_order(frontiers, c, int((bound >= floor).sum()) * b, floor)

@@ -28,13 +28,11 @@ after) is first bounded with UAV m at the group's aggregate instead of its leaf,
 per group (a bound for every leaf of the group, since the aggregate dominates each), and
 a node whose sibling bound is below the best value found (by four tie tolerances: no
 leaf of the group can then tie) is cut without its own bound.  The same optimum and the
-same tie winner; fewer evaluations where the groups' walks repeat (measured, 2026-12-18,
-``benchmarks/planner_versions.py``: the N = 6 states' sum 0.51x, their median 0.97x, the
-Table I lines not distinguishable).
+same tie winner; fewer evaluations where the groups' walks repeat.
 
 An exact search of two UAVs where most of the first UAV's sequences survive its root
 bound goes to ``pairs.pair_search`` instead, which refines both trees in turn
-(``search.PAIR_SEARCH_FROM``).
+(``MpcTuning.pair_search_from``).
 
 ``best_responses``: the incumbent of ``search.JointSearch`` (best responses from a feasible
 joint solution, ``JointSearch.incumbent``) in one call over the same per-UAV arrays.

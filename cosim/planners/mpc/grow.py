@@ -15,14 +15,10 @@ Three things keep the work per child small.  The inputs that differ in u only (`
 share their piece's horizontal path, so a parent's positions, horizontal distances and
 reachable sectors are computed once per (v, omega).  Along one path a sight line from
 higher up is clear where a lower one is, so of a parent's climbs only those between the
-lowest clear and the highest blocked height are traced (``pieces._traced_from_clear``;
-measured, 2026-12-18, on the captured levels of Table I lines 1, 2, 4, 5, 6 and 8: the
-kernel 0.66-0.79x, the same outputs; 0.45x on the N - 1 solution's full levels, where the
-sight lines had been three quarters of the kernel's time).  And the helpers called per
-child are inlined into the kernel (``inline="always"``): numba calls a compiled function
-that takes arrays with reference counting on each of them, which cost more than the bound
-itself (measured, 2026-12-18, on captured tree levels of Table I lines 1, 2, 3 and 9:
-the kernel 0.52-0.70x with both, the same outputs; docs/exact-planner-log.md).
+lowest clear and the highest blocked height are traced (``_traced_from_clear``).  And the
+helpers called per child are inlined into the kernel (``inline="always"``): numba calls a
+compiled function that takes arrays with reference counting on each of them, which costs
+more than the bound itself.  (Measurements: docs/dev/exact-planner-log.md.)
 """
 
 from __future__ import annotations
@@ -135,8 +131,7 @@ def state_slots(ends, parents):
     """A number per row ``parents`` of ``ends`` (n, 4), the same for the same state and
     distinct otherwise (0, 1, ... in order of first appearance; -0.0 is 0.0, as for
     ``targets.unique_rows``): ``grow_level``'s ``slot``.  An open-addressing hash table on
-    the states' bits (a numba typed dict of tuples took 5x as long, measured 2026-12-18 on
-    the N = 6 states' tree levels)."""
+    the states' bits (faster than a numba typed dict of tuples)."""
     n = parents.shape[0]
     size = 16
     while size < 2 * n:

@@ -14,16 +14,16 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    the node's piece keeps (2) and (4) (the paper's Fig. 3 cuts), sharing prefixes:
    b + b^2 + ... + b^N nodes, not b^(NK).  Each node's QoS Lc_ijr towards every
    hypothesis r of every vehicle j is computed at the node's samples.
-2. *Cutting the trees while they grow* (from N = ``DEEPEN_FROM`` on).  A known
+2. *Cutting the trees while they grow* (from N = ``tuning.deepen_from`` on).  A known
    feasible solution comes first: this planner's solution over N - 1 steps
    (recursively: its trees grown against its own shorter solution, and the best
    responses over them, without the search that would prove them optimal; any
    feasible solution serves, ``_known_solution``) followed by the best joint last
-   inputs (hovering last keeps (2)-(4)), and from N = ``BEAM_FROM`` on the better of
+   inputs (hovering last keeps (2)-(4)), and from N = ``tuning.beam_from`` on the better of
    that and the bounded mode's best response over beams (``beam``).  (Where the N - 1 step
    trees were grown in full, their frontiers cut by the node bound below are this horizon's
-   first N - 1 levels, ``CONTINUE_FULL``.)  The K trees then grow one level at a time, in
-   turn (smallest frontier first, ``GROW_SMALLEST_FIRST``), each level in one compiled
+   first N - 1 levels, ``tuning.continue_full``.)  The K trees then grow one level at a time, in
+   turn (smallest frontier first), each level in one compiled
    kernel (``grow.grow_level``), and a new node is dropped when an upper
    bound of every joint solution through it is below the known value: its exact QoS
    so far, at later samples the best QoS from anywhere it can reach by then
@@ -32,20 +32,20 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    UAVs through their current frontiers bounded the same way (first with every sight
    line taken as clear, so that no sight line is computed for the nodes that bound
    cuts).  After each level every frontier is cut again against the
-   others' (``TreeBuilder.prune``, ``PRUNE_ROUNDS``; frontiers of ``PRUNE_FROM`` nodes
+   others' (``TreeBuilder.prune``, once; frontiers of ``tuning.prune_from`` nodes
    or more).  Before each of the last levels the known solution is raised to the best
    one that hovers from there on (a joint search over the frontiers, stopped after
-   ``RAISE_BUDGET`` nodes with the best it found: any feasible value serves), and on the
+   ``tuning.raise_budget`` nodes with the best it found: any feasible value serves), and on the
    last level, before each UAV after the first grows, to the best responses over the last
-   levels grown so far and the other frontiers hovering last (``RAISE_BETWEEN_FROM``).
+   levels grown so far and the other frontiers hovering last (``tuning.raise_between_from``).
    (4) is checked only on the nodes the bound keeps.  The last level leaves out the
    leaves that turn while hovering at the end: such a leaf moves exactly as the one with
    those turns straightened does, at more effort, so it is worse whatever the others fly
-   (``TURN_MARGIN``).
+   (``tuning.turn_margin``).
 3. *Joint branch and bound* over the trees (``core.joint_search``, compiled, called
    once per search), from an incumbent: best responses from a feasible start
-   (``JointSearch.incumbent``; one round where the start is a known solution,
-   ``FINAL_ROUNDS``, ``RAISE_ROUNDS``, ``EXTEND_ROUNDS``).  UAVs are fixed one at a
+   (``JointSearch.incumbent``; one round where the start is a known solution, none for
+   the best extension, ``tuning.start_rounds`` from hovering).  UAVs are fixed one at a
    time, each walked from its tree's root through its *groups* (the leaves sharing their first inputs) down to a leaf; a
    group's aggregate (elementwise maxima of QoS and pairwise terms, least cost)
    dominates its leaves.  For a partial assignment, every term of (7) is bounded
@@ -56,11 +56,11 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    pair of UAVs when a leaf is fixed (for the last UAV, in order of value until the
    first feasible one).  From a group's second leaf on, the next UAV's nodes are first
    bounded once for the whole group, at its aggregate (``core``'s sibling bounds).
-   When the largest tree's last level would hold more than ``chunks.CHUNKED_FROM``
+   When the largest tree's last level would hold more than ``tuning.chunked_from``
    children, that level is never built at once: the other trees are finished first, and
    it is grown and searched in parts of its frontier, best part first, until the parts
    left cannot beat the best value found (``chunks``).  A last
-   level of at least ``tree.TIERED_FROM`` children holds each leaf's QoS at its last
+   level of at least ``tuning.tiered_from`` children holds each leaf's QoS at its last
    piece's samples only, the earlier ones through its parent (``targets.QosTable``), and a
    frontier that large its optimistic QoS at the later samples beside its own table.
 4. *Ties* are broken deterministically: among sequences of equal value (within
@@ -88,84 +88,25 @@ from .chunks import chunked_uav, search_in_parts
 from .search import JointSearch, NodeBound, optimistic_frontier, tie_tolerance
 from .targets import Targets
 from .tree import TreeBuilder, UavTree, build_tree
+from .tuning import DEFAULT_TUNING, MpcTuning
 
 __all__ = ["MpcPlanner", "JointSearch", "Targets", "UavTree", "build_tree"]
-
-# Each constant's choice was measured on benchmarks/planner_table.py's states, the plans the
-# same, interleaved with the code before (docs/exact-planner-log.md, by date, has the figures).
-
-#: the least horizon N at which the trees are cut against the N - 1 solution (below it the
-#: shorter plan costs more than it saves)
-DEEPEN_FROM = 3
-#: the known solution is improved to the best one hovering from there on before each of the
-#: last RAISE_LEVELS levels, one level up to RAISE_ONE_UP_TO (2026-12-18: without it at N = 3,
-#: 4, 1.52x and 1.21x)
-RAISE_LEVELS = 2
-RAISE_ONE_UP_TO = 4
-#: rounds of cutting the frontiers against each other after each level at most (2026-12-17)
-PRUNE_ROUNDS = 1
-#: a frontier of fewer nodes is not cut against the others (2026-12-18)
-PRUNE_FROM = 100
-#: each level is grown smallest frontier first, not in index order (2026-12-18)
-GROW_SMALLEST_FIRST = True
-#: best-response rounds of the incumbent (``JointSearch.incumbent``) where the search starts
-#: from a known solution: the last search, raising the floor, and the best extension of the
-#: N - 1 solution (from hovering last).  The joint search is exact from any feasible
-#: incumbent, so they change the work only (2026-12-18)
-FINAL_ROUNDS = 1
-RAISE_ROUNDS = 1
-EXTEND_ROUNDS = 0
-#: from this horizon on, the known solution is also sought by the bounded mode's best
-#: response over beams, and the better one is kept (at N = 6 the shorter horizon's plan
-#: extended is far below the optimum, 0.081 against 0.103 on a hills state)
-BEAM_FROM = 6
-#: that best response's automatic beam (``beam.BestResponse``'s ``pairs``; the bounded mode's
-#: is ``beam.BEAM_PAIRS``, 400,000): K = 2, N = 6 keeps 42 sequences per level, not 168 (2026-12-18)
-SEED_BEAM_PAIRS = 100_000
-#: on the last level, before each UAV after the first grows its last level (when that is at least
-#: RAISE_BETWEEN_FROM children), the known solution is raised to the best responses over the
-#: last levels grown so far and the others' frontiers hovering last, RAISE_BETWEEN_ROUNDS rounds
-#: (2026-12-18)
-RAISE_BETWEEN_ROUNDS = 1
-RAISE_BETWEEN_FROM = 5000
-#: the joint search of the raise before the last levels stops after this many nodes (expanded
-#: and checked) with the best solution it found: a floor needs a feasible value, not a proved
-#: one (2026-12-18).  Within ``planner.max_expanded`` when that is set.
-RAISE_BUDGET = 10000
-#: where the N - 1 step trees of the known solution were grown in full (N - 1 below
-#: ``DEEPEN_FROM``), this horizon's trees continue their frontiers, cut by the node bound in
-#: turn, smallest first, once, instead of growing their first N - 1 levels again
-#: (``TreeBuilder.continuing``; 2026-12-23)
-CONTINUE_FULL = True
-#: the N - 1 solution is followed by the best joint last inputs (an exact search over their b^K
-#: combinations, ``_best_extension``) where b^K is at most this; above it, where the trees are
-#: continued, by hovering, of no value known: the raise before the last level starts from it and
-#: sets the floor the continued frontiers are then cut against (2026-12-24: K = 3 and 4 faster;
-#: for K = 2, b^K <= 2,916 on every Table I line, slower in sum on lines 4 and 8)
-EXTEND_UP_TO = 3000
-#: the last level grown against a known solution leaves out the leaves whose last inputs
-#: that hover (v = 0) turn (``TreeBuilder.drop_hovering_turns``), each worse than the same
-#: leaf with those turns straightened by gamma h |omega| at least, when the optimum's tie
-#: tolerance times this is below that least margin: then none of them can tie with a better
-#: sequence, even through a chain of ties (checked after the search, which is otherwise done
-#: again keeping them; 2026-12-18)
-TURN_MARGIN = 1e3
-
 
 class MpcPlanner:
     """OS + MPC (the paper's planner): the exact optimum of the quantised problem."""
 
     name = "mpc"
 
-    def __init__(self, problem: PlanningProblem, terrain: Terrain, deepen_from: int = DEEPEN_FROM) -> None:
-        """``deepen_from``: the least N at which the trees are cut against the shorter
-        horizon's solution (the oracle tests lower it to cover that path on small cases)."""
-        self.deepen_from = max(2, deepen_from)
+    def __init__(self, problem: PlanningProblem, terrain: Terrain, tuning: MpcTuning = DEFAULT_TUNING) -> None:
+        """``tuning``: the search's settings (``MpcTuning``; the oracle tests lower
+        ``deepen_from`` to cover the cut trees on small cases)."""
+        self.tuning = tuning
+        self.deepen_from = max(2, tuning.deepen_from)
         self.problem, self.terrain = problem, terrain
         self.controls = control_set(problem.limits, problem.planner.levels)
         self.n_sub = substeps(problem.planner.h, problem.limits, problem.constraints, terrain)
         self._shorter: MpcPlanner | None = None  # the same planner over N - 1 steps
-        self._beam = None  # the bounded mode's best response (BEAM_FROM)
+        self._beam = None  # the bounded mode's best response (tuning.beam_from)
         # each input's straight twin (v = 0, omega != 0: (0, 0, u); else itself) and the least
         # cost a hovering turn adds to its twin's, gamma h (|v| + |omega| + |u| difference) [-]
         c = self.controls
@@ -176,7 +117,7 @@ class MpcPlanner:
         turns = np.flatnonzero(self._straight != np.arange(len(c.v)))
         self._turn_cost = float(extra[turns].min()) if len(turns) else 0.0
         # (off where even a value of 0 fails the margin, as at gamma = 0; off for a search redone)
-        self.drop_turns = bool(TURN_MARGIN * tie_tolerance(0.0) < self._turn_cost)
+        self.drop_turns = bool(self.tuning.turn_margin * tie_tolerance(0.0) < self._turn_cost)
 
     def plan(self, observation: Observation) -> PlanResult:
         started = time.perf_counter()
@@ -186,7 +127,7 @@ class MpcPlanner:
         if broken:
             raise PlannerError(f"t={observation.time:.2f} s: current state infeasible: {broken[0]}")
         trees, search, leaves, before, _ = self._solve(observation)
-        if self.drop_turns and not TURN_MARGIN * tie_tolerance(search.best_value) < self._turn_cost:
+        if self.drop_turns and not self.tuning.turn_margin * tie_tolerance(search.best_value) < self._turn_cost:
             # a value so large that its ties could reach a hovering turn: searched again with them
             before = add_counters(before, self._counters(trees, search))
             self.drop_turns = False
@@ -213,7 +154,8 @@ class MpcPlanner:
         known, before, seeds = self._known_solution(observation, targets)
         grown = None  # the builders of trees grown in full (no known solution)
         if known is None:
-            grown = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub).grown()
+            grown = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub,
+                                 self.tuning).grown()
                      for i in range(K)]
             trees = [b.tree() for b in grown]
             start = [self._hover_leaf(t) for t in trees]
@@ -230,8 +172,8 @@ class MpcPlanner:
             while builders:  # each builder's frontier arrays released once its tree is made
                 trees.append(builders.pop(0).tree())
             start = [t.leaf_of(path) for t, path in zip(trees, paths)]
-        search = JointSearch(trees, targets, observation.sample_weights, sc, start)
-        search.incumbent(rounds=FINAL_ROUNDS if known is not None else 4)
+        search = JointSearch(trees, targets, observation.sample_weights, sc, start, self.tuning)
+        search.incumbent(rounds=1 if known is not None else self.tuning.start_rounds)
         if not prove:
             return trees, search, tuple(search.best), before, grown
         order = search.search_order()
@@ -249,7 +191,7 @@ class MpcPlanner:
         against the best known solution (``paths``, ``value``), the other UAVs entering
         through their current frontiers.  Before each of the last levels the known
         solution is improved to the best one that hovers from there on (a joint search over
-        the frontiers, ``RAISE_BUDGET``), and before each later UAV's last level to the best
+        the frontiers, ``tuning.raise_budget``), and before each later UAV's last level to the best
         responses over the last levels already grown (``_raised``).  When one UAV's last
         level is to be searched in parts (``chunks.chunked_uav``), the others grow their last
         level and that UAV does not.  ``seeds``: the whole N - 1 step trees' builders to continue
@@ -263,23 +205,24 @@ class MpcPlanner:
         if seeds is not None:
             builders = [TreeBuilder.continuing(b, sc, targets.for_uav(i)) for i, b in enumerate(seeds)]
         else:
-            builders = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
+            builders = [TreeBuilder(state[i], self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub,
+                                    self.tuning)
                         for i in range(K)]
         if self.drop_turns:  # the known solution's last hovering inputs straightened (no worse)
             paths = [self._straightened(p) for p in paths]
             for b in builders:
                 b.drop_hovering_turns = True
         frontiers = JointSearch([optimistic_frontier(b, times) for b in builders], targets,
-                                observation.sample_weights, sc, [0] * K)
+                                observation.sample_weights, sc, [0] * K, self.tuning)
         N = sc.planner.N
         first = builders[0].level  # continued frontiers are cut once, before the raise or
         uncut = first > 0 and not self._cut_continued(builders, frontiers, floor, times)  # after it
-        raising = 1 if N <= RAISE_ONE_UP_TO else RAISE_LEVELS
+        raising = 1 if N <= self.tuning.raise_one_up_to else self.tuning.raise_levels
         for level in range(first, N):
             if level >= N - raising and level > 0:  # raise the floor: the best solution hovering
                 hovering = [self._hover_rest(b) for b in builders]
                 starts = self._hovering_starts(hovering, builders, paths)
-                paths, value = self._raised(hovering, starts, RAISE_ROUNDS, True, targets, observation, paths, value)
+                paths, value = self._raised(hovering, starts, 1, True, targets, observation, paths, value)
                 floor = value - tie_tolerance(value)
                 del hovering  # not held while the next level grows
             if uncut:
@@ -287,17 +230,17 @@ class MpcPlanner:
             chunked = chunked_uav(builders, sc) if level == N - 1 else None
             # the smallest frontier grows first (ties by index): its children's cuts then tighten
             # the bounds of the larger ones' children
-            order = sorted(range(K), key=lambda i: len(builders[i].effort)) if GROW_SMALLEST_FIRST else range(K)
+            order = sorted(range(K), key=lambda i: len(builders[i].effort))
             for n_grown, i in enumerate(order):
                 builder = builders[i]
                 if i == chunked:
                     continue
                 if (level == N - 1 and n_grown > 0 and chunked is None
-                        and len(builder.effort) * len(self.controls.v) >= RAISE_BETWEEN_FROM):
+                        and len(builder.effort) * len(self.controls.v) >= self.tuning.raise_between_from):
                     # the last levels grown so far in full, the others hovering last: best responses
                     mixed = [b.tree() if b.level == N else self._hover_rest(b) for b in builders]
                     starts = self._hovering_starts(mixed, builders, paths)
-                    paths, value = self._raised(mixed, starts, RAISE_BETWEEN_ROUNDS, False, targets, observation,
+                    paths, value = self._raised(mixed, starts, 1, False, targets, observation,
                                                 paths, value)
                     floor = value - tie_tolerance(value)
                     del mixed
@@ -306,10 +249,9 @@ class MpcPlanner:
                 self._prune_frontiers(builders, frontiers, floor, times, i)
         return builders, frontiers, paths, value, chunked
 
-    @staticmethod
-    def _continues(seeds: list | None) -> bool:
+    def _continues(self, seeds: list | None) -> bool:
         """Whether this horizon's trees continue the N - 1 step trees' builders ``seeds``."""
-        return CONTINUE_FULL and seeds is not None and not any(b.qos.tiered for b in seeds)
+        return self.tuning.continue_full and seeds is not None and not any(b.qos.tiered for b in seeds)
 
     @staticmethod
     def _cut_continued(builders: list, frontiers: JointSearch, floor: float, times: np.ndarray) -> bool:
@@ -343,12 +285,12 @@ class MpcPlanner:
                 observation: Observation, paths: list, value: float):
         """The known solution (``paths``, ``value``) raised to the best found over ``trees`` (N-step
         sequences that keep (2)-(4)) from the leaves ``starts``: ``rounds`` rounds of best responses,
-        then with ``prove`` the joint search, ``RAISE_BUDGET`` nodes at most; the paths and value kept."""
-        search = JointSearch(trees, targets, observation.sample_weights, self.problem, starts)
+        then with ``prove`` the joint search, ``tuning.raise_budget`` nodes at most; the paths and value kept."""
+        search = JointSearch(trees, targets, observation.sample_weights, self.problem, starts, self.tuning)
         search.incumbent(rounds=rounds)
         if prove:
-            if RAISE_BUDGET:  # (and within planner.max_expanded, as every joint search is)
-                limit = search.expanded + search.checked + RAISE_BUDGET
+            if self.tuning.raise_budget:  # (and within planner.max_expanded, as every joint search is)
+                limit = search.expanded + search.checked + self.tuning.raise_budget
                 search.budget = min(search.budget, limit) if search.budget else limit
             search.run()
         if search.best_value > value:
@@ -358,22 +300,16 @@ class MpcPlanner:
     def _prune_frontiers(self, builders: list, frontiers: JointSearch, floor: float, times: np.ndarray,
                          grown: int) -> None:
         """Every UAV's frontier cut against the others' (``TreeBuilder.prune``) after UAV ``grown``
-        grew a level, in rounds until none shrinks (at most PRUNE_ROUNDS), each frontier again
-        only when another one changed since its last cut (one that shrinks tightens the others')."""
+        grew a level, in one pass in index order; a frontier is cut when another one changed since
+        (one that shrinks tightens the others') and it holds at least ``tuning.prune_from`` nodes."""
         stale = [j != grown for j in range(len(builders))]
-        for _ in range(PRUNE_ROUNDS):
-            if not any(stale):
-                break
-            for j, builder in enumerate(builders):
-                if not stale[j]:
-                    continue
-                stale[j] = False
-                if len(builder.effort) < PRUNE_FROM:
-                    continue
-                # the frontier search holds this frontier's optimistic leaves and their pairwise terms
-                if builder.prune(NodeBound(frontiers, j, floor, times), frontiers.pairwise[j]):
-                    frontiers.replace_tree(j, optimistic_frontier(builder, times))
-                    stale = [s or i != j for i, s in enumerate(stale)]
+        for j, builder in enumerate(builders):
+            if not stale[j] or len(builder.effort) < self.tuning.prune_from:
+                continue
+            # the frontier search holds this frontier's optimistic leaves and their pairwise terms
+            if builder.prune(NodeBound(frontiers, j, floor, times), frontiers.pairwise[j]):
+                frontiers.replace_tree(j, optimistic_frontier(builder, times))
+                stale = [s or i != j for i, s in enumerate(stale)]
 
     def _hover_rest(self, builder: TreeBuilder) -> UavTree:
         """A tree grown to some levels, each node followed by hovering to the end: N-step sequences
@@ -394,17 +330,16 @@ class MpcPlanner:
         """A feasible joint solution and its value (7), to cut the trees against (None below
         ``deepen_from``): a solution over N - 1 steps (this planner, recursively, from the same
         feasible state: its trees and the best responses over them, ``_solve(prove=False)``;
-        proving it optimal cost more than the cuts it sharpened, 2026-12-18) followed by the
-        best last inputs (hovering last keeps (2)-(4)) or, above ``EXTEND_UP_TO``, by hovering
-        of value -inf.  Also the counters of the work it took and, where the N - 1 step trees
+        proving it optimal costs more than the cuts it sharpens) followed by the best last
+        inputs (hovering last keeps (2)-(4)) or, above ``tuning.extend_up_to``, by hovering of
+        value -inf.  Also the counters of the work it took and, where the N - 1 step trees
         were grown in full, their builders (this horizon's trees continue them)."""
         sc = self.problem
         N, sps = sc.planner.N, sc.planner.samples_per_step
         if N < self.deepen_from:
             return None, SearchCounters(), None
         if self._shorter is None:
-            self._shorter = MpcPlanner(sc.with_horizon(N - 1),
-                                       self.terrain, self.deepen_from)
+            self._shorter = MpcPlanner(sc.with_horizon(N - 1), self.terrain, self.tuning)
         S = (N - 1) * sps
         cut = dataclasses.replace(
             observation, sample_times=observation.sample_times[:S], sample_weights=observation.sample_weights[:S],
@@ -414,14 +349,14 @@ class MpcPlanner:
                                                                                              sc.constraints))
         counters = add_counters(before, self._shorter._counters(trees, search))
         seeds = seeds if self._continues(seeds) else None  # (not held while the trees grow)
-        if seeds is not None and len(self.controls.v) ** len(leaves) > EXTEND_UP_TO:
+        if seeds is not None and len(self.controls.v) ** len(leaves) > self.tuning.extend_up_to:
             # followed by hovering, of no value known: the raise before the last level sets it
             hover = hover_index(self.controls)
             paths, value = [np.append(t.leaf_controls[leaf], hover) for t, leaf in zip(trees, leaves)], -np.inf
         else:
             paths, value = self._best_extension(observation, targets, trees, leaves)
         del trees, search  # not held while this horizon's trees grow
-        if N >= BEAM_FROM:
+        if N >= self.tuning.beam_from:
             beam_paths, beam_value, beam_counters = self._beam_solution(observation, targets)
             counters = add_counters(counters, beam_counters)
             if not np.isfinite(value) or beam_value > value + tie_tolerance(value):
@@ -433,7 +368,7 @@ class MpcPlanner:
         attempt, no warm start: the same instance gives the same solution): the per-UAV
         paths, their value (7) and the work counters."""
         if self._beam is None:
-            self._beam = BestResponse(self.problem, self.terrain, SEED_BEAM_PAIRS)
+            self._beam = BestResponse(self.problem, self.terrain, self.tuning.seed_beam_pairs, self.tuning)
         sequence, value, counters, _ = self._beam.best_response(observation, targets,
                                                                 Work(self.problem.planner.budget, np.inf))
         return [np.asarray(row, dtype=np.intp) for row in sequence], value, counters
@@ -445,15 +380,16 @@ class MpcPlanner:
         b^K sequences; hovering last is one of them and feasible).  Returns the per-UAV
         input paths and the value (7)."""
         sc = self.problem
-        builders = [TreeBuilder.following(t, leaf, self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub)
+        builders = [TreeBuilder.following(t, leaf, self.controls, sc, self.terrain, targets.for_uav(i), self.n_sub,
+                                          self.tuning)
                     for i, (t, leaf) in enumerate(zip(shorter, leaves))]
         for builder in builders:
             builder.expand()
         trees = [b.tree() for b in builders]
         hover = hover_index(self.controls)
         start = [t.leaf_of(np.append(s.leaf_controls[leaf], hover)) for t, s, leaf in zip(trees, shorter, leaves)]
-        search = JointSearch(trees, targets, observation.sample_weights, sc, start)
-        search.incumbent(rounds=EXTEND_ROUNDS)
+        search = JointSearch(trees, targets, observation.sample_weights, sc, start, self.tuning)
+        search.incumbent(rounds=0)
         search.run()
         paths = [trees[i].leaf_controls[leaf] for i, leaf in enumerate(search.best)]
         return paths, search.best_value

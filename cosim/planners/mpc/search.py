@@ -19,6 +19,7 @@ from .kernels import bound_values, exact_values, leaves_separated
 from .pairs import pair_search
 from .targets import QosTable, Targets, optimistic_qos
 from .tree import TreeBuilder, UavState, UavTree, pieces_of
+from .tuning import DEFAULT_TUNING, MpcTuning
 
 
 def tie_tolerance(value):
@@ -27,28 +28,15 @@ def tie_tolerance(value):
     return 1e-12 * (1.0 + np.abs(value))
 
 
-#: the exact joint search (no budget) bounds a UAV's nodes once for all the leaves of the
-#: previous UAV's group, from its second leaf on (``core.joint_search``'s ``share``)
-SHARE_SIBLINGS = True
-
-#: the exact joint search of two UAVs (no budget; with the sibling bounds) over pairs of
-#: nodes, both trees refined in turn (``pairs.pair_search``) instead of the first UAV's tree
-#: down to its leaves first, where at least this share of the first UAV's sequences survive
-#: the bound with the other UAV free (``static_bounds``, known where the search order was
-#: chosen from them): that bound then tells little, and walking the second tree once per
-#: surviving sequence is what costs (measured on the benchmark's K = 2, N = 6 states,
-#: 2026-12-18: the pair search took 0.42-0.91x the walk's time where 70-100 % survived,
-#: 0.33-0.93x where 16-17 % did and 1.2-450x where 0-9 % did; docs/exact-planner-log.md)
-PAIR_SEARCH_FROM = 0.5
-
-
 class JointSearch:
     """Branch and bound over the UAVs' trees (see the module docstring)."""
 
     def __init__(self, trees: list[UavTree], targets: Targets, weights: np.ndarray, problem: PlanningProblem,
-                 start: list[int]) -> None:
-        """``start``: per UAV, the leaf of a feasible joint solution the incumbent starts from."""
+                 start: list[int], tuning: MpcTuning = DEFAULT_TUNING) -> None:
+        """``start``: per UAV, the leaf of a feasible joint solution the incumbent starts from;
+        ``tuning``: ``share_siblings`` and ``pair_search_from`` are read."""
         self.trees, self.targets, self.problem, self.start = list(trees), targets, problem, start
+        self.tuning = tuning
         self.w = weights  # (S,) sample weights [s]
         self.agg = problem.objective.aggregation
         self.beta, self.gamma = problem.objective.beta, problem.objective.gamma
@@ -255,12 +243,12 @@ class JointSearch:
         return self._static[i]
 
     def _mostly_surviving(self, i: int) -> bool:
-        """Whether at least ``PAIR_SEARCH_FROM`` of UAV i's sequences have a bound (every other
+        """Whether at least ``tuning.pair_search_from`` of UAV i's sequences have a bound (every other
         UAV free) that may beat the incumbent, where those bounds are known (False where not)."""
         if self._static is None or self._static[i] is None:
             return False
         floor = self.best_value - self.eps(self.best_value) if self.best is not None else -np.inf
-        return bool(np.count_nonzero(self._static[i] >= floor) >= PAIR_SEARCH_FROM * len(self._static[i]))
+        return bool(np.count_nonzero(self._static[i] >= floor) >= self.tuning.pair_search_from * len(self._static[i]))
 
     def _groups(self, i: int):
         """``tree_groups`` of UAV i's tree (kept until the tree is replaced)."""
@@ -314,7 +302,7 @@ class JointSearch:
         c = self.problem.constraints
         have = self.best is not None
         best = np.array(self.best if have else [0] * K, dtype=np.intp)
-        share = SHARE_SIBLINGS and not self.budget  # (the pair search takes the sibling bounds always)
+        share = self.tuning.share_siblings and not self.budget  # (the pair search takes the sibling bounds always)
         args = (
             *self._leaf_arrays(), np.ascontiguousarray(cat["q"]), np.ascontiguousarray(cat["b"]),
             cat["e"].astype(float), cat["first"].astype(np.intp), cat["lo"].astype(np.intp),

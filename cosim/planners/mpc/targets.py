@@ -240,7 +240,7 @@ class QosTable:
     held by reference: node l's first P samples are row ``parent[l]`` of ``prefix``
     (m, P, H) (the nodes one level up, shared by their children), its later ones
     ``own[l]`` (n, S - P, H).  A large last level of a tree is held so
-    (``tree.TIERED_FROM``): a leaf stores its last piece's samples, not its whole
+    (``MpcTuning.tiered_from``): a leaf stores its last piece's samples, not its whole
     sequence's; so is a large frontier's optimistic extension to the later samples
     (``followed_by``: the frontier's own table is the prefix).  With P = 0 (``whole``)
     ``own`` is the whole table.

@@ -21,6 +21,7 @@ from ..base import PlannerError, PlanningProblem, SearchTooLarge
 from .grow import grow_level, piece_end, standing_qos, state_slots
 from .kernels import pieces_clear_of_terrain, terminal_cost
 from .targets import QosTable, Targets, later_qos
+from .tuning import DEFAULT_TUNING, MpcTuning
 
 
 @dataclass(frozen=True, eq=False)
@@ -96,24 +97,14 @@ def pieces_of(tree: UavTree) -> tuple:
             np.ascontiguousarray(tree.leaf_controls, dtype=np.intp))
 
 
-#: children evaluated at once when a level grows (bounds the memory of the widest level)
-CHILDREN_PER_CHUNK = 200_000
-#: the least last level (frontier nodes x b, before cuts) whose leaves hold their own piece's QoS
-#: only (``targets.QosTable``; smaller ones hold it whole, which the kernels read faster), and a
-#: frontier of that many children its optimistic QoS at the later samples by reference (2026-12-17)
-TIERED_FROM = 500_000
-#: from this many frontier nodes, ``standing_qos`` is computed once per distinct end state (climbs in
-#: another order share it; 2026-12-18: line 3's hovering QoS 1.27 -> 0.37 s; fewer: no gain)
-STANDING_ONCE_FROM = 1000
-
 NodeFilter = Callable[[int, np.ndarray, np.ndarray, UavState, np.ndarray], np.ndarray]
 
 
 def build_tree(start: UavState, controls: Control, problem: PlanningProblem, terrain: Terrain, targets: Targets,
-               n_sub: int, node_filter: NodeFilter | None = None) -> UavTree:
+               n_sub: int, node_filter: NodeFilter | None = None, tuning: MpcTuning = DEFAULT_TUNING) -> UavTree:
     """Expand one UAV's tree level by level, cutting nodes that break (2) or (4)
     (and those ``node_filter`` drops, see ``TreeBuilder.expand``)."""
-    return TreeBuilder(start, controls, problem, terrain, targets, n_sub).grown(node_filter).tree()
+    return TreeBuilder(start, controls, problem, terrain, targets, n_sub, tuning).grown(node_filter).tree()
 
 
 class TreeBuilder:
@@ -127,8 +118,9 @@ class TreeBuilder:
     """
 
     def __init__(self, start: UavState, controls: Control, problem: PlanningProblem, terrain: Terrain,
-                 targets: Targets, n_sub: int) -> None:
+                 targets: Targets, n_sub: int, tuning: MpcTuning = DEFAULT_TUNING) -> None:
         self.controls, self.problem, self.terrain, self.targets, self.n_sub = controls, problem, terrain, targets, n_sub
+        self.tuning = tuning  # children_per_chunk, tiered_from, standing_once_from
         self.ends4 = np.column_stack([np.atleast_1d(a).astype(float) for a in (start.x, start.y, start.z,
                                                                               start.heading)])
         self.qos = QosTable.whole(np.zeros((1, 0, targets.count)))
@@ -147,7 +139,7 @@ class TreeBuilder:
 
     @classmethod
     def following(cls, tree: UavTree, leaf: int, controls: Control, problem: PlanningProblem, terrain: Terrain,
-                  targets: Targets, n_sub: int) -> "TreeBuilder":
+                  targets: Targets, n_sub: int, tuning: MpcTuning = DEFAULT_TUNING) -> "TreeBuilder":
         """A builder whose frontier is one leaf of a shorter horizon's tree over the same first
         samples (its inputs, pieces, QoS, effort), to grow on from there: what growing this
         problem's tree along that leaf's inputs would hold."""
@@ -156,7 +148,7 @@ class TreeBuilder:
             raise ValueError("a leaf of a tree of no levels has nothing to follow")
         starts = tree.pieces[tree.piece_offset + tree.leaf_nodes[:, leaf]]  # (N, 4)
         path = tree.leaf_controls[leaf]
-        builder = cls(_state(starts[:1]), controls, problem, terrain, targets, n_sub)
+        builder = cls(_state(starts[:1]), controls, problem, terrain, targets, n_sub, tuning)
         builder.ends4 = piece_end(np.ascontiguousarray(starts[-1]), tree.inputs[path[-1]], problem.planner.h)[None]
         builder.qos = QosTable.whole(tree.leaf_qos.row(leaf)[None])
         builder.effort = tree.leaf_effort[leaf:leaf + 1].copy()
@@ -174,7 +166,7 @@ class TreeBuilder:
         if grown.level == 0 or grown.qos.tiered:
             raise ValueError("a grown frontier of at least one level, its QoS whole, is continued")
         builder = cls(_state(grown.level_starts[0][:1]), grown.controls, problem, grown.terrain, targets,
-                      grown.n_sub)
+                      grown.n_sub, grown.tuning)
         builder.ends4, builder.effort, builder.path, builder.nodes = (
             a.copy() for a in (grown.ends4, grown.effort, grown.path, grown.nodes))
         builder.qos = QosTable.whole(grown.qos.own.copy())
@@ -211,7 +203,7 @@ class TreeBuilder:
             raise SearchTooLarge(f"level {self.level + 1} of a UAV's search tree would hold up to {n * b:,} "
                                  f"nodes, {need / 1e9:.1f} GB, above planner.max_memory = {ps.max_memory:g} GB: "
                                  f"lower planner.N or the levels, or use planner.mode = \"bounded\"")
-        per_chunk = max(1, CHILDREN_PER_CHUNK // b)  # bounded memory: children in chunks of parents
+        per_chunk = max(1, self.tuning.children_per_chunk // b)  # bounded memory: children in chunks of parents
         level = _Level()
         for lo in range(0, n, per_chunk):
             hi = min(lo + per_chunk, n)
@@ -231,12 +223,12 @@ class TreeBuilder:
         self._optimistic = self._extension(later) if len(later) == len(qos) and later.shape[1] else None
 
     def _large(self) -> bool:
-        """Whether the frontier's children would be at least ``TIERED_FROM``."""
-        return len(self.ends4) * len(self.controls.v) >= TIERED_FROM
+        """Whether the frontier's children would be at least ``tuning.tiered_from``."""
+        return len(self.ends4) * len(self.controls.v) >= self.tuning.tiered_from
 
     def _own_only(self) -> bool:
         """Whether the next level's children hold their own piece's QoS only, their parents' by
-        reference (``targets.QosTable``): a last level of at least ``TIERED_FROM`` children."""
+        reference (``targets.QosTable``): a last level of at least ``tuning.tiered_from`` children."""
         last = (self.level + 1) * self.problem.planner.samples_per_step == len(self.targets.positions)
         return last and self._large()
 
@@ -400,7 +392,7 @@ class TreeBuilder:
         same values as ``targets.node_qos`` of the end positions at each sample)."""
         k = self._constants()
         ends = self.ends4
-        if len(ends) < STANDING_ONCE_FROM:
+        if len(ends) < self.tuning.standing_once_from:
             return standing_qos(ends, first, k[6], k[7], k[8], k[9], k[10], k[12], k[15], k[16], k[17], k[18], k[11])
         slot = state_slots(ends, np.arange(len(ends)))  # nodes in the same state (climbs in another order)
         rows = np.unique(slot, return_index=True)[1]
