@@ -2,10 +2,10 @@
 
     python benchmarks/pair_bounds.py [--lines 1,8] [--steps 10]
 
-The trees are cut while they grow by ``search.NodeBound``: a node of one UAV against the
+The trees are cut while they grow by ``joint.NodeBound``: a node of one UAV against the
 other UAV's whole frontier, free.  A search that grew both trees together could bound a
 pair of nodes (one per UAV) instead, each with its exact QoS at the samples so far and the
-reachable-set bound at the later ones (``search.optimistic_frontier``): the exact value of
+reachable-set bound at the later ones (``joint.optimistic_frontier``): the exact value of
 (7) of those two optimistic leaves bounds every pair of sequences below them ((3) left
 out, so it is a bound).  Here every state of ``planner_table.py`` (K = 2) is planned to
 find its optimum, then both UAVs' trees are grown whole, level by level, and at each
@@ -33,9 +33,9 @@ from planner_table import line_scenario, table_states, with_samples  # noqa: E40
 
 from cosim.model.uav import control_indices  # noqa: E402
 from cosim.planners.mpc import MpcPlanner  # noqa: E402
-from cosim.planners.mpc.search import JointSearch, optimistic_frontier, tie_tolerance  # noqa: E402
-from cosim.planners.mpc.targets import Targets  # noqa: E402
-from cosim.planners.mpc.tree import TreeBuilder  # noqa: E402
+from cosim.planners.mpc.hypotheses import Targets  # noqa: E402
+from cosim.planners.mpc.search.joint import JointSearch, optimistic_frontier, tie_tolerance  # noqa: E402
+from cosim.planners.mpc.tree.builder import TreeBuilder  # noqa: E402
 
 #: the most node pairs bounded at one level (a matrix of that many bounds is held)
 MAX_PAIRS = 40_000_000

@@ -27,8 +27,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from planner_table import TABLE_I, line_scenario, table_states, with_samples  # noqa: E402
 
-import cosim.planners.mpc.planner as planner_module  # noqa: E402
-import cosim.planners.mpc.tree as tree_module  # noqa: E402
+import cosim.planners.mpc.exact as planner_module  # noqa: E402
+import cosim.planners.mpc.tree.builder as tree_module  # noqa: E402
 from cosim.model.uav import control_indices  # noqa: E402
 from cosim.planners.mpc import MpcPlanner  # noqa: E402
 

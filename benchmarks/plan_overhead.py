@@ -28,7 +28,7 @@ from planner_table import table_states, with_samples  # noqa: E402
 
 from cosim.model.uav import QuantisationLevels, state_violations  # noqa: E402
 from cosim.planners.mpc import MpcPlanner  # noqa: E402
-from cosim.planners.mpc.targets import Targets  # noqa: E402
+from cosim.planners.mpc.hypotheses import Targets  # noqa: E402
 
 
 def best_of(f, reps: int) -> float:

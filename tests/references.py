@@ -128,11 +128,11 @@ def search_values_reference(search, assignment: list, m: int, cands: np.ndarray)
 def numpy_tree_builder():
     """``TreeBuilder`` with its level grown by the plain numpy definition (the code the
     compiled ``grow.grow_level`` replaced): steps, (2), (4) by the compiled piece check,
-    QoS by ``tree.node_qos`` (distinct observers, ``Terrain.line_of_sight``), and the
+    QoS by ``builder.node_qos`` (distinct observers, ``Terrain.line_of_sight``), and the
     filter (a ``NodeBound`` called as the numpy bound) on the children that keep (2)."""
     from cosim.model.uav import Control, UavState, altitude_ok, step
-    from cosim.planners.mpc.targets import node_qos
-    from cosim.planners.mpc.tree import TreeBuilder
+    from cosim.planners.mpc.hypotheses import node_qos
+    from cosim.planners.mpc.tree.builder import TreeBuilder
 
     class NumpyTreeBuilder(TreeBuilder):
         def _children(self, parents, node_filter):
@@ -182,7 +182,7 @@ def numpy_tree_builder():
                 src, ctl, ends, rows = src[alive], ctl[alive], ends[alive], rows[alive]
                 qos, q, effort, path = qos[alive], q[alive], effort[alive], path[alive]
             four = lambda s: np.column_stack([s.x, s.y, s.z, s.heading])  # noqa: E731
-            # the last level's children hold their own piece's QoS (``targets.QosTable``)
+            # the last level's children hold their own piece's QoS (``qos_table.QosTable``)
             return (four(src), np.column_stack([ctl.v, ctl.omega, ctl.u]), four(ends), rows,
                     q if self._own_only() else qos, effort, path,
                     np.zeros((0, 0, targets.count)))

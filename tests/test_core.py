@@ -4,7 +4,7 @@
 through whole plans of the exact and the bounded mode (same plans, same counters);
 ``los_kernel.segment_visible`` against ``Terrain.line_of_sight``; the (4) shortcut over
 ``Terrain.blocks`` against the sampled check.  The joint search itself
-(``core.joint_search``) is held to the exhaustive search in ``test_mpc.py``.
+(``branch_and_bound.joint_search``) is held to the exhaustive search in ``test_mpc.py``.
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from cosim.model.los_kernel import highest_under, segment_visible
 from cosim.model.terrain import BLOCK, LOS_TOLERANCE
 from cosim.model.uav import control_set
 from cosim.planners.mpc import DEFAULT_TUNING, BoundedPlanner, MpcPlanner, MpcTuning
-from cosim.planners.mpc.kernels import piece_clear_fast, pieces_clear_of_terrain
+from cosim.planners.mpc.constraints import piece_clear_fast, pieces_clear_of_terrain
 
 from .helpers import hilly, random_instance, scenario
 from .references import numpy_tree_builder
@@ -29,7 +29,7 @@ from .references import numpy_tree_builder
 
 def _plain_trees(monkeypatch):
     builder, _ = numpy_tree_builder()
-    for module in ("cosim.planners.mpc.tree", "cosim.planners.mpc.planner", "cosim.planners.mpc.beam"):
+    for module in ("cosim.planners.mpc.tree.builder", "cosim.planners.mpc.exact", "cosim.planners.mpc.best_response"):
         monkeypatch.setattr(f"{module}.TreeBuilder", builder)
 
 
@@ -118,7 +118,7 @@ def _one_uav_case(seed: int, N: int):
     """A random one-UAV instance on hilly ground (free or under a ceiling), with or without
     the sight line (else the ablation: cone only): rng, terrain, scenario, problem, observation,
     planner, targets."""
-    from cosim.planners.mpc.targets import Targets
+    from cosim.planners.mpc.hypotheses import Targets
 
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
@@ -133,14 +133,14 @@ def _one_uav_case(seed: int, N: int):
 @given(seed=st.integers(0, 10**6))
 def test_compiled_full_trees_equal_the_plain_ones(seed):
     """Unfiltered trees: the same leaves with the same QoS, effort and piece states."""
-    from cosim.planners.mpc.targets import Targets
-    from cosim.planners.mpc.tree import build_tree
+    from cosim.planners.mpc.hypotheses import Targets
+    from cosim.planners.mpc.tree.builder import build_tree
 
     rng, terrain, sc, problem, obs, planner, targets = _one_uav_case(seed, N=2)
     fast = build_tree(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
     builder, _ = numpy_tree_builder()
     with pytest.MonkeyPatch.context() as m:
-        m.setattr("cosim.planners.mpc.tree.TreeBuilder", builder)
+        m.setattr("cosim.planners.mpc.tree.builder.TreeBuilder", builder)
         plain = build_tree(obs.uavs[0], planner.controls, problem, terrain, Targets.from_observation(obs),
                            planner.n_sub)
     assert np.array_equal(fast.leaf_controls, plain.leaf_controls)
@@ -160,7 +160,7 @@ def test_a_shorter_horizons_targets_are_those_of_the_cut_observation(seed, lift,
     same positions, owners' terminal weights, ``closest`` and sight-line end points, also
     where targets float above the DEM (``closest`` from the prefix's highest) or lie
     outside it (no ``closest``)."""
-    from cosim.planners.mpc.targets import Targets
+    from cosim.planners.mpc.hypotheses import Targets
 
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
@@ -195,8 +195,8 @@ def _whole_and_cut(seed: int):
     """``_one_uav_case`` at N = 3 with its whole tree, and the targets of its first two steps'
     samples (a shorter horizon's): rng, terrain, problem, observation, planner, targets, the
     whole tree, the shorter targets."""
-    from cosim.planners.mpc.targets import Targets
-    from cosim.planners.mpc.tree import build_tree
+    from cosim.planners.mpc.hypotheses import Targets
+    from cosim.planners.mpc.tree.builder import build_tree
 
     rng, terrain, sc, problem, obs, planner, targets = _one_uav_case(seed, N=3)
     whole = build_tree(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
@@ -213,7 +213,7 @@ def test_following_a_shorter_horizons_leaf_grows_what_the_whole_tree_holds(seed)
     """The best extension of the N - 1 step optimum grows on from that leaf of the shorter
     tree (``TreeBuilder.following``, its end state by ``grow.piece_end``): its children are,
     bit for bit, the leaves of the whole N-level tree below that leaf."""
-    from cosim.planners.mpc.tree import TreeBuilder, build_tree
+    from cosim.planners.mpc.tree.builder import TreeBuilder, build_tree
 
     rng, terrain, problem, obs, planner, targets, whole, cut = _whole_and_cut(seed)
     shorter = build_tree(obs.uavs[0], planner.controls, problem.with_horizon(2), terrain, cut, planner.n_sub)
@@ -237,7 +237,7 @@ def test_a_shorter_horizons_whole_tree_continued_is_the_whole_tree(seed):
     for the N-step problem (``TreeBuilder.continuing``) and grown one more level, is, bit for
     bit, the whole N-level tree: its leaves' inputs, QoS, effort, nodes and pieces; the grown
     builder is left as it was, and the continued one starts its counters at 0."""
-    from cosim.planners.mpc.tree import TreeBuilder
+    from cosim.planners.mpc.tree.builder import TreeBuilder
 
     rng, terrain, problem, obs, planner, targets, whole, cut = _whole_and_cut(seed)
     grown = TreeBuilder(obs.uavs[0], planner.controls, problem.with_horizon(2), terrain, cut, planner.n_sub)
@@ -268,7 +268,7 @@ def test_continuing_the_shorter_horizons_trees_gives_the_plans_of_growing_them_a
     Also with the N - 1 solution followed by hovering, of no known value, instead of its best
     extension (``MpcTuning.extend_up_to`` 0; by default above 3,000 last-input combinations, K = 3
     here): the frontiers are then cut after the raise, and no best extension was searched."""
-    from cosim.planners.mpc.tree import TreeBuilder
+    from cosim.planners.mpc.tree.builder import TreeBuilder
 
     extend_up_to = 0 if extend == "never" else DEFAULT_TUNING.extend_up_to
     extensions = []
@@ -309,9 +309,9 @@ def test_continuing_the_shorter_horizons_trees_gives_the_plans_of_growing_them_a
 @given(bounds=st.lists(st.one_of(st.sampled_from([-np.inf, -1.0, -0.0, 0.0, 0.5, np.inf, np.nan]),
                                  st.floats(-2, 2)), max_size=90))
 def test_a_frame_is_sorted_as_a_stable_argsort_would(bounds):
-    """``core._sort_best_first`` (insertion sort in place up to 64 children) orders a frame's
+    """``branch_and_bound._sort_best_first`` (insertion sort in place up to 64 children) orders a frame's
     children as ``np.argsort(-bounds, kind="mergesort")``: best first, ties in index order."""
-    from cosim.planners.mpc.core import _sort_best_first
+    from cosim.planners.mpc.search.branch_and_bound import _sort_best_first
 
     b = np.array(bounds, dtype=float)
     n = len(b)
@@ -328,9 +328,9 @@ def test_a_frame_is_sorted_as_a_stable_argsort_would(bounds):
 @given(seed=st.integers(0, 10**6), share=st.floats(0.0, 1.0))
 def test_state_slots_number_states_as_unique_rows_groups_them(seed, share):
     """Parents in the same state share a slot, others do not (-0.0 is 0.0, as for
-    ``targets.unique_rows``)."""
-    from cosim.planners.mpc.grow import state_slots
-    from cosim.planners.mpc.targets import unique_rows
+    ``hypotheses.unique_rows``)."""
+    from cosim.planners.mpc.hypotheses import unique_rows
+    from cosim.planners.mpc.tree.grow import state_slots
 
     rng = np.random.default_rng(seed)
     ends = rng.integers(0, 3, (60, 4)).astype(float)
@@ -346,9 +346,9 @@ def test_state_slots_number_states_as_unique_rows_groups_them(seed, share):
 @given(seed=st.integers(0, 10**6))
 def test_compiled_standing_qos_equals_the_plain_one(seed):
     """The QoS of frontier nodes that hover from their end states (raising the floor) is
-    ``targets.node_qos`` of those positions at each later sample."""
-    from cosim.planners.mpc.targets import node_qos
-    from cosim.planners.mpc.tree import TreeBuilder
+    ``hypotheses.node_qos`` of those positions at each later sample."""
+    from cosim.planners.mpc.hypotheses import node_qos
+    from cosim.planners.mpc.tree.builder import TreeBuilder
 
     rng, terrain, sc, problem, obs, planner, targets = _one_uav_case(seed, N=3)
     builder = TreeBuilder(obs.uavs[0], planner.controls, problem, terrain, targets, planner.n_sub)
@@ -371,8 +371,8 @@ def test_a_frontiers_optimistic_qos_is_its_qos_then_the_reachable_bound_across_c
     after each cut of the frontier (``prune``, in place) it is the frontier's QoS so far
     followed by the reachable-set bound from its end states, row for row, and a cut keeps
     the rows it had for the nodes kept."""
-    import cosim.planners.mpc.tree as tree
-    from cosim.planners.mpc.targets import optimistic_qos
+    import cosim.planners.mpc.tree.builder as tree
+    from cosim.planners.mpc.bounds.reachable import optimistic_qos
 
     rng, terrain, sc, problem, obs, planner, targets = _one_uav_case(seed, N=3)
     times = obs.sample_times
@@ -456,11 +456,11 @@ def test_the_terrain_shortcut_decides_like_the_sampled_check(seed):
 def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation):
     """``groups.tree_aggregates`` (what the bounds need of a tree) against the numpy formulas,
     with hypotheses of weight 0 among them, on a table of one tier and on the same QoS held
-    by reference to parents (``targets.QosTable``, a tree's last level)."""
+    by reference to parents (``qos_table.QosTable``, a tree's last level)."""
     from cosim.model.objective import aggregate_flat
-    from cosim.planners.mpc.groups import aggregate_groups, tree_aggregates
-    from cosim.planners.mpc.kernels import bound_values, exact_values
-    from cosim.planners.mpc.targets import QosTable
+    from cosim.planners.mpc.bounds.objective import bound_values, exact_values
+    from cosim.planners.mpc.qos_table import QosTable
+    from cosim.planners.mpc.search.groups import aggregate_groups, tree_aggregates
 
     rng = np.random.default_rng(seed)
     n, S, L = int(rng.integers(1, 60)), int(rng.integers(1, 5)), int(rng.integers(0, 4))
@@ -521,21 +521,21 @@ def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation
     for walk in ("siblings", "plain", "pairs") if walk != "pairs" or K == 2])
 def test_the_compiled_joint_search_equals_a_plain_search_over_every_combination(K, n_leaves, seed, walk,
                                                                                  monkeypatch):
-    """``core.joint_search`` through trees of three levels (two levels of groups), from no
+    """``branch_and_bound.joint_search`` through trees of three levels (two levels of groups), from no
     incumbent, with and without the sibling bounds (``MpcTuning.share_siblings``), and for two
-    UAVs ``pairs.pair_search``: the best value over every combination of leaves that keeps
+    UAVs ``two_trees.pair_search``: the best value over every combination of leaves that keeps
     (3), and the lexicographically first such combination (every tie among them checked)."""
     import itertools
 
-    from cosim.planners.mpc import search as search_module
-    from cosim.planners.mpc.search import JointSearch
+    from cosim.planners.mpc.search import joint as search_module
+    from cosim.planners.mpc.search.joint import JointSearch
 
     tuning = MpcTuning(share_siblings=walk != "plain", pair_search_from=0.0 if walk == "pairs" else 2.0)
     used = []
     real_pairs = search_module.pair_search
     monkeypatch.setattr(search_module, "pair_search", lambda *a: used.append(1) or real_pairs(*a))
-    from cosim.planners.mpc.targets import Targets
-    from cosim.planners.mpc.tree import build_tree
+    from cosim.planners.mpc.hypotheses import Targets
+    from cosim.planners.mpc.tree.builder import build_tree
 
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
@@ -573,9 +573,9 @@ def test_the_sibling_bounds_keep_the_exact_search_and_save_work(monkeypatch):
     with the sibling bounds (a UAV's nodes bounded once for every leaf of the previous
     UAV's group) finds the same sequences and value as without them, with fewer
     evaluations in all (the sibling bounds counted among them)."""
-    from cosim.planners.mpc.search import JointSearch
-    from cosim.planners.mpc.targets import Targets
-    from cosim.planners.mpc.tree import build_tree
+    from cosim.planners.mpc.hypotheses import Targets
+    from cosim.planners.mpc.search.joint import JointSearch
+    from cosim.planners.mpc.tree.builder import build_tree
 
     work = {True: 0, False: 0}
     for seed, K in [(11, 2), (12, 2), (13, 2), (14, 3)]:
@@ -606,12 +606,12 @@ def test_the_sibling_bounds_keep_the_exact_search_and_save_work(monkeypatch):
 def test_the_pair_search_finds_the_walks_solution_on_whole_trees(seed, tiered, monkeypatch):
     """Two whole trees (N = 3, 18 inputs, up to 5,832 leaves each), from a best-response
     incumbent or none, with every leaf's QoS held in full or through its parent
-    (``MpcTuning.tiered_from``): ``pairs.pair_search`` finds the sequences and value of the
-    walk of ``core.joint_search`` (itself held to the exhaustive search above), and its
+    (``MpcTuning.tiered_from``): ``two_trees.pair_search`` finds the sequences and value of the
+    walk of ``branch_and_bound.joint_search`` (itself held to the exhaustive search above), and its
     sibling bounds cut nodes."""
-    from cosim.planners.mpc.search import JointSearch
-    from cosim.planners.mpc.targets import Targets
-    from cosim.planners.mpc.tree import build_tree
+    from cosim.planners.mpc.hypotheses import Targets
+    from cosim.planners.mpc.search.joint import JointSearch
+    from cosim.planners.mpc.tree.builder import build_tree
 
     tiered_from = 0 if tiered else DEFAULT_TUNING.tiered_from
     rng = np.random.default_rng(seed)
@@ -658,15 +658,15 @@ def test_the_pair_search_finds_the_walks_solution_on_whole_trees(seed, tiered, m
                                         for seed in range(31, 35)])
 def test_the_pair_search_equals_every_combination_of_two_whole_trees(seed, shape, monkeypatch):
     """Two whole trees, from no incumbent and from one just below the optimum or tied with
-    it on the last pair of leaves: ``pairs.pair_search`` finds the best value over every
+    it on the last pair of leaves: ``two_trees.pair_search`` finds the best value over every
     pair of leaves that keeps (3) and the lexicographically first such pair.  Shapes: N = 2
     (up to 18 leaves per group, so the sibling bounds are taken); N = 3 with UAV 0's tree
     cut to one first input (its first level does not split, so UAV 0 reaches its leaves
     a level before UAV 1 and UAV 1's groups get sibling bounds too); N = 2 without
     vehicles and gamma = 0 (every feasible pair is worth 0: the first one wins)."""
-    from cosim.planners.mpc.search import JointSearch
-    from cosim.planners.mpc.targets import Targets
-    from cosim.planners.mpc.tree import build_tree
+    from cosim.planners.mpc.hypotheses import Targets
+    from cosim.planners.mpc.search.joint import JointSearch
+    from cosim.planners.mpc.tree.builder import build_tree
 
     pairs = MpcTuning(pair_search_from=0.0)
     rng = np.random.default_rng(seed)
@@ -715,15 +715,15 @@ def test_the_pair_search_equals_every_combination_of_two_whole_trees(seed, shape
 @pytest.mark.parametrize("K,seed,tables", [(2, 0, "whole"), (2, 5, "tiered"), (3, 0, "mixed"), (3, 7, "whole"),
                                            (4, 0, "tiered"), (4, 8, "mixed")])
 def test_the_compiled_incumbent_is_the_plain_loop_one_candidate_at_a_time(K, seed, tables, monkeypatch):
-    """``JointSearch.incumbent`` (``core.best_responses``, compiled) gives the solution, value,
+    """``JointSearch.incumbent`` (``branch_and_bound.best_responses``, compiled) gives the solution, value,
     and ``expanded`` and ``checked`` counters of the plain loop of best responses, one
     candidate at a time, each checked against the other UAVs until one fails, on UAVs that
     start close together (so that (3) rejects candidates), for 0, 1 and 4 rounds, with the
     leaves' QoS held whole, through their parents (``MpcTuning.tiered_from``), or one tree each
     way, under both aggregations over a vehicle's hypotheses."""
-    from cosim.planners.mpc.search import JointSearch
-    from cosim.planners.mpc.targets import Targets
-    from cosim.planners.mpc.tree import build_tree
+    from cosim.planners.mpc.hypotheses import Targets
+    from cosim.planners.mpc.search.joint import JointSearch
+    from cosim.planners.mpc.tree.builder import build_tree
 
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)

@@ -16,7 +16,7 @@ import pytest
 
 from cosim.model.uav import control_set
 from cosim.planners.mpc import MpcPlanner, MpcTuning
-from cosim.planners.mpc import planner as planner_module
+from cosim.planners.mpc import exact as planner_module
 
 from .helpers import brute_force, hilly, joint_row, random_instance, scenario
 
@@ -42,9 +42,9 @@ def test_the_last_level_against_a_floor_is_the_whole_one_without_its_hovering_tu
     hovering turns: the same frontier below; on the last level the same leaves (paths,
     QoS, effort) but those whose last inputs with v = 0 turn somewhere, of which there
     were some that turn last and some that hover straight last after a hovering turn."""
-    from cosim.planners.mpc.search import JointSearch, NodeBound, optimistic_frontier
-    from cosim.planners.mpc.targets import Targets
-    from cosim.planners.mpc.tree import TreeBuilder
+    from cosim.planners.mpc.hypotheses import Targets
+    from cosim.planners.mpc.search.joint import JointSearch, NodeBound, optimistic_frontier
+    from cosim.planners.mpc.tree.builder import TreeBuilder
 
     sc, terrain, obs = _instance(seed, K=1, N=2)
     planner = MpcPlanner(sc.problem, terrain)

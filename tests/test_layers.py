@@ -125,6 +125,30 @@ def test_no_import_cycle():
     assert cycles(import_graph()) == []
 
 
+#: the MPC package's own layers, in order (``cosim/planners/mpc/__init__.py``)
+MPC_LAYERS = ("tuning", "hypotheses", "qos_table", "constraints", "bounds", "tree", "search", "best_response",
+              "exact", "bounded")
+
+
+def mpc_upward_imports(graph) -> list[str]:
+    """Imports inside ``cosim.planners.mpc`` from a later layer of ``MPC_LAYERS``."""
+    bad = []
+    for name, targets in graph.items():
+        if not name.startswith("cosim.planners.mpc."):
+            continue
+        here = MPC_LAYERS.index(name.split(".")[3])
+        for line, target in targets:
+            if target.startswith("cosim.planners.mpc.") and MPC_LAYERS.index(target.split(".")[3]) > here:
+                bad.append(f"{name}:{line} imports {target}")
+    return bad
+
+
+def test_the_mpc_package_is_a_stack_of_its_layers():
+    modules = {n for n in import_graph() if n.startswith("cosim.planners.mpc.")}
+    assert all(n.split(".")[3] in MPC_LAYERS for n in modules)
+    assert mpc_upward_imports(import_graph()) == []
+
+
 def test_the_checks_catch_an_upward_import_and_a_cycle(tmp_path):
     """The same checks on a copy of the package with one import added from model to sim,
     and with a planner module importing the planner registry that imports it."""
@@ -136,7 +160,10 @@ def test_the_checks_catch_an_upward_import_and_a_cycle(tmp_path):
     uav.write_text(uav.read_text() + "\nfrom ..sim.records import SampleRecord  # noqa\n")
     voronoi = copy / "planners" / "tracking" / "voronoi.py"
     voronoi.write_text(voronoi.read_text() + "\nfrom ..registry import PLANNERS  # noqa\n")
+    bounds = copy / "planners" / "mpc" / "bounds" / "terminal.py"
+    bounds.write_text(bounds.read_text() + "\nfrom ..exact import MpcPlanner  # noqa\n")
     graph = import_graph(copy)
+    assert any("cosim.planners.mpc.bounds.terminal" in b for b in mpc_upward_imports(graph))
     assert any("cosim.model.uav" in b and "sim comes after model" in b for b in upward_imports(graph))
     assert any({"cosim.planners.registry", "cosim.planners.tracking.voronoi"} <= set(c) for c in cycles(graph))
 

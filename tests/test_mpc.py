@@ -44,7 +44,7 @@ PATHS = ((DEFAULT_TUNING.deepen_from,), (2,))
 
 
 #: the exhaustive cases as the planner runs them, and those of two UAVs again with every exact
-#: joint search over pairs of nodes (``pairs.pair_search``, ``pairs`` True)
+#: joint search over pairs of nodes (``two_trees.pair_search``, ``two_trees`` True)
 WALKS = [(*case, paths, pairs) for case in CASES for paths in PATHS
          for pairs in ((False, True) if case[0] == 2 else (False,))]
 
@@ -54,7 +54,7 @@ def test_optimum_equals_exhaustive_search(K, N, sps, aggregation, kind, paths, p
     used = []
     tuning = MpcTuning(deepen_from=paths[0], pair_search_from=0.0 if pairs else DEFAULT_TUNING.pair_search_from)
     if pairs:
-        from cosim.planners.mpc import search as search_module
+        from cosim.planners.mpc.search import joint as search_module
         real = search_module.pair_search
         monkeypatch.setattr(search_module, "pair_search", lambda *a: used.append(1) or real(*a))
     rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, aggregation, kind)).encode()))
@@ -150,9 +150,9 @@ TIERED_CASES = [(c, parts) for parts in (False, True) for c in [c for c in CASES
 def test_with_the_last_levels_held_by_reference_the_optimum_is_the_exhaustive_one(case, parts, monkeypatch):
     """Leaves holding their last piece's QoS only, the rest through their parents, and
     frontiers their optimistic QoS at the later samples through their own table
-    (``targets.QosTable``; lowered from 500 k children to every tree here): the plan is the
+    (``qos_table.QosTable``; lowered from 500 k children to every tree here): the plan is the
     exhaustive optimum, also with the last level in parts, and such tables were searched."""
-    from cosim.planners.mpc.targets import QosTable
+    from cosim.planners.mpc.qos_table import QosTable
 
     K, N, sps, aggregation, kind = case
     tuning = MpcTuning(tiered_from=0)
@@ -193,8 +193,8 @@ def test_hover_keeps_the_tree_non_empty(seed):
     terrain = hilly(rng)
     sc = scenario(N=3, K=1)
     obs = random_instance(rng, sc, terrain, str(rng.choice(["free", "ceiling"])))
-    from cosim.planners.mpc.targets import Targets
-    from cosim.planners.mpc.tree import build_tree
+    from cosim.planners.mpc.hypotheses import Targets
+    from cosim.planners.mpc.tree.builder import build_tree
 
     controls = control_set(sc.limits, sc.planner.levels)
     tree = build_tree(obs.uavs[0], controls, sc.problem, terrain, Targets.from_observation(obs),
@@ -216,7 +216,7 @@ def test_infeasible_current_state_fails_loudly():
 @settings(max_examples=40, deadline=None)
 @given(seed=st.integers(0, 10**6))
 def test_compiled_separation_check_decides_like_the_plain_one(seed):
-    from cosim.planners.mpc.kernels import pieces_separated
+    from cosim.planners.mpc.constraints import pieces_separated
 
     rng = np.random.default_rng(seed)
     sc = scenario()
@@ -296,7 +296,7 @@ def test_full_mpc_runs_never_break_the_constraints(seed, tmp_path_factory):
 @settings(max_examples=40, deadline=None)
 @given(seed=st.integers(0, 10**6))
 def test_compiled_terrain_check_decides_like_the_plain_one(seed):
-    from cosim.planners.mpc.kernels import pieces_clear_of_terrain
+    from cosim.planners.mpc.constraints import pieces_clear_of_terrain
 
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
@@ -318,7 +318,7 @@ def test_compiled_terrain_check_decides_like_the_plain_one(seed):
 
 
 def test_unique_rows_matches_numpy_unique():
-    from cosim.planners.mpc.targets import unique_rows
+    from cosim.planners.mpc.hypotheses import unique_rows
 
     rng = np.random.default_rng(0)
     a = rng.integers(0, 4, (500, 3)).astype(float) * 0.5
@@ -332,9 +332,9 @@ def test_unique_rows_matches_numpy_unique():
 @given(seed=st.integers(0, 10**6), K=st.integers(2, 4), aggregation=st.sampled_from(["worst", "mean"]))
 def test_compiled_bounds_equal_the_plain_ones(seed, K, aggregation):
     """The bound kernel computes the numpy definition for every fixed/free pattern."""
-    from cosim.planners.mpc.search import JointSearch
-    from cosim.planners.mpc.targets import Targets
-    from cosim.planners.mpc.tree import build_tree
+    from cosim.planners.mpc.hypotheses import Targets
+    from cosim.planners.mpc.search.joint import JointSearch
+    from cosim.planners.mpc.tree.builder import build_tree
 
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
@@ -363,7 +363,7 @@ def test_reachable_qos_bound_dominates_every_reachable_view(seed):
     ignored; -c outside) than the bound, towards random targets and targets just below
     points the UAVs reach (where the bound is tight)."""
     from cosim.model.uav import Control
-    from cosim.planners.mpc.targets import reachable_qos_bound
+    from cosim.planners.mpc.bounds.reachable import reachable_qos_bound
 
     rng = np.random.default_rng(seed)
     lim, con = BASE.limits, BASE.constraints
@@ -433,8 +433,7 @@ def in_cone_of(observers, targets, cone_angle):
 @settings(max_examples=30, deadline=None)
 @given(seed=st.integers(0, 10**6))
 def test_compiled_reachable_bound_equals_the_plain_one(seed):
-    from cosim.planners.mpc.kernels import reachable_qos
-    from cosim.planners.mpc.targets import reachable_qos_bound
+    from cosim.planners.mpc.bounds.reachable import reachable_qos, reachable_qos_bound
 
     rng = np.random.default_rng(seed)
     lim, con = BASE.limits, BASE.constraints
@@ -455,7 +454,7 @@ def test_compiled_reachable_bound_equals_the_plain_one(seed):
                          lim.u_max, con.z_min, con.z_max, np.tan(BASE.cone_angle / 2), BASE.objective.c)
     np.testing.assert_allclose(fast, plain, rtol=1e-9, atol=1e-12)
     # all targets of a state and delay at once (the turn's edges shared): the bits of one target at a time
-    from cosim.planners.mpc.kernels import reachable_row
+    from cosim.planners.mpc.bounds.reachable import reachable_row
     one = np.empty_like(fast)
     for m in range(M):
         for f in range(len(delays)):
@@ -472,9 +471,9 @@ def test_compiled_reachable_bound_equals_the_plain_one(seed):
 def test_branch_and_bound_alone_finds_the_optimum(K, N, sps, aggregation, kind):
     """The joint search from no incumbent at all (so every bound and cut of the search,
     not a good start, decides the answer) against the exhaustive search."""
-    from cosim.planners.mpc.search import JointSearch
-    from cosim.planners.mpc.targets import Targets
-    from cosim.planners.mpc.tree import build_tree
+    from cosim.planners.mpc.hypotheses import Targets
+    from cosim.planners.mpc.search.joint import JointSearch
+    from cosim.planners.mpc.tree.builder import build_tree
 
     rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, aggregation, kind, "bnb")).encode()))
     terrain = hilly(rng)
@@ -494,7 +493,7 @@ def test_the_closest_approach_floor_holds_for_every_point_above_the_margin(seed)
     """``Targets.with_closest``: no point keeping (4) is closer to a target than the floor the
     reachable-set bound uses (dense points around the targets, at s_m above the DEM and
     higher; targets on the DEM and up to 0.5 m above it)."""
-    from cosim.planners.mpc.targets import Targets
+    from cosim.planners.mpc.hypotheses import Targets
 
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
@@ -558,7 +557,7 @@ def test_a_raise_stopped_by_its_budget_keeps_the_optimum(monkeypatch):
     ``MpcTuning.raise_budget`` nodes with the best solution it found (lowered to one node here): any
     feasible value is a valid floor, so every plan is still the exhaustive optimum, on the
     exhaustive cases of two UAVs or more and two levels or more, some of whose raises stop."""
-    from cosim.planners.mpc.search import JointSearch
+    from cosim.planners.mpc.search.joint import JointSearch
 
     stopped = []
     real_run = JointSearch.run
@@ -574,7 +573,7 @@ def test_a_raise_stopped_by_its_budget_keeps_the_optimum(monkeypatch):
 def test_the_raise_stays_within_the_exact_searchs_node_cap(monkeypatch):
     """With ``planner.max_expanded`` set, the raise's joint search is capped by it too (its own
     ``MpcTuning.raise_budget`` is the larger here), as every joint search of the plan is."""
-    from cosim.planners.mpc.search import JointSearch
+    from cosim.planners.mpc.search.joint import JointSearch
 
     budgets = []
     real_run = JointSearch.run
@@ -594,9 +593,9 @@ def test_growing_a_level_in_chunks_of_parents_gives_the_same_trees_and_plan(seed
     gathering their children into buffers cut to size at the end: with chunks of one or
     four parents (so that some chunks keep no child) the plan, its value and its counters
     are those of growing each level at once, and so are the trees."""
-    import cosim.planners.mpc.tree as tree_module
-    from cosim.planners.mpc.targets import Targets
-    from cosim.planners.mpc.tree import build_tree
+    import cosim.planners.mpc.tree.builder as tree_module
+    from cosim.planners.mpc.hypotheses import Targets
+    from cosim.planners.mpc.tree.builder import build_tree
 
     rng = np.random.default_rng(100 + seed)
     terrain = hilly(rng)
@@ -639,9 +638,9 @@ def test_growing_a_level_in_chunks_of_parents_gives_the_same_trees_and_plan(seed
 @pytest.mark.parametrize("K,N,sps,aggregation,kind", PART_CASES)
 def test_the_last_level_searched_in_parts_keeps_the_optimum(K, N, sps, aggregation, kind, parents, monkeypatch):
     """With the largest tree's last level searched in parts of ``parents`` frontier nodes
-    (``chunks``; lowered from millions of children to every instance here), the plan is
+    (``in_parts``; lowered from millions of children to every instance here), the plan is
     still the exhaustive optimum, and the parts were searched."""
-    import cosim.planners.mpc.chunks as chunks
+    import cosim.planners.mpc.search.in_parts as chunks
 
     calls = []
     real = chunks.search_in_parts
@@ -650,7 +649,7 @@ def test_the_last_level_searched_in_parts_keeps_the_optimum(K, N, sps, aggregati
         calls.append(args[2])
         return real(*args, **kwargs)
 
-    monkeypatch.setattr("cosim.planners.mpc.planner.search_in_parts", spy)
+    monkeypatch.setattr("cosim.planners.mpc.exact.search_in_parts", spy)
     rng = np.random.default_rng(zlib.crc32(repr((K, N, sps, aggregation, kind, "parts")).encode()))
     terrain = hilly(rng)
     sc = scenario(N=N, K=K, sps=sps, aggregation=aggregation, gamma=float(rng.choice([0.0, 0.001, 0.05])))
@@ -669,9 +668,9 @@ def test_in_parts_ties_go_to_the_lexicographically_first_sequence(monkeypatch, o
     """No vehicles and gamma = 0, the last level in parts of one frontier node: every
     feasible sequence is worth 0, and the first one in the search's order wins across
     the parts.  The trees are alike, so UAV 0's is the one in parts; the search order
-    (``chunks.parts_order``, one for all parts) is forced to each of the two, the parts'
+    (``in_parts.parts_order``, one for all parts) is forced to each of the two, the parts'
     UAV first or last."""
-    import cosim.planners.mpc.chunks as chunks
+    import cosim.planners.mpc.search.in_parts as chunks
 
     used = []
     monkeypatch.setattr(chunks, "parts_order", lambda frontiers, c, *a: used.append(c) or list(order))
@@ -696,7 +695,7 @@ def test_three_uavs_with_the_last_level_in_parts_reach_the_whole_search_optimum(
     """K = 3 (two finished trees beside the one in parts; too large for the exhaustive
     table): the value with the last level in parts of 2 frontier nodes equals the exact
     planner's without parts (itself checked against the exhaustive search above)."""
-    import cosim.planners.mpc.chunks as chunks
+    import cosim.planners.mpc.search.in_parts as chunks
 
     rng = np.random.default_rng(zlib.crc32(repr(("parts K=3", seed)).encode()))
     terrain = hilly(rng)
@@ -705,7 +704,7 @@ def test_three_uavs_with_the_last_level_in_parts_reach_the_whole_search_optimum(
     whole = MpcPlanner(sc.problem, terrain, MpcTuning(deepen_from=2)).plan(obs)
     calls = []
     real = chunks.search_in_parts
-    monkeypatch.setattr("cosim.planners.mpc.planner.search_in_parts",
+    monkeypatch.setattr("cosim.planners.mpc.exact.search_in_parts",
                         lambda *a, **k: calls.append(a[2]) or real(*a, **k))
     tuning = MpcTuning(deepen_from=2, chunked_from=1, children_per_chunk=2 * 18)
     parts = MpcPlanner(sc.problem, terrain, tuning).plan(obs)
@@ -717,11 +716,11 @@ def test_three_uavs_with_the_last_level_in_parts_reach_the_whole_search_optimum(
 
 def tree_sight_lines(sc, terrain, obs):
     """Every leaf's QoS at every sample of UAV 0's tree against the plain model
-    (``targets.node_qos``, each sight line traced).  Returns how many (parent, horizontal
+    (``hypotheses.node_qos``, each sight line traced).  Returns how many (parent, horizontal
     path, sample, target) see the target from some of the path's heights and not others,
     and how many leaf values in the cone were compared: seen, and hidden by the terrain."""
-    from cosim.planners.mpc.targets import Targets, node_qos
-    from cosim.planners.mpc.tree import build_tree
+    from cosim.planners.mpc.hypotheses import Targets, node_qos
+    from cosim.planners.mpc.tree.builder import build_tree
 
     targets = Targets.from_observation(obs)
     planner = MpcPlanner(sc.problem, terrain)
@@ -792,7 +791,7 @@ def test_the_trees_sight_lines_are_the_traced_ones_at_a_ridges_edge(below):
     """A UAV hovering ``below`` [m] under the height from which a target behind a ridge comes
     into sight: of one path's climbs some see it and some do not, and each is decided as
     its own traced sight line is."""
-    from cosim.planners.mpc.targets import Targets, node_qos
+    from cosim.planners.mpc.hypotheses import Targets, node_qos
 
     from .helpers import wall_terrain
 

@@ -11,7 +11,7 @@ import numpy as np
 
 from cosim.app.run import execute, prepare
 from cosim.planners import make_planner
-from cosim.planners.mpc.targets import Targets, node_qos
+from cosim.planners.mpc.hypotheses import Targets, node_qos
 
 from .conftest import NETWORKS, read_csv
 from .helpers import wall_terrain
@@ -33,7 +33,7 @@ def test_the_compiled_standing_qos_sees_the_wall_as_the_plain_one_does():
     """``grow.standing_qos`` (hovering nodes' QoS, raising the MPC's floor) on the wall: the
     UAV behind it does not see the target with the line of sight, and does without."""
     from cosim.model.terrain import LOS_TOLERANCE
-    from cosim.planners.mpc.grow import standing_qos
+    from cosim.planners.mpc.tree.grow import standing_qos
 
     terrain = wall_terrain()
     uav = np.array([[14.0, 20.0, 25.0], [30.0, 20.0, 25.0]])
@@ -55,7 +55,7 @@ def test_the_compiled_standing_qos_decides_one_points_heights_as_the_plain_one_d
     both sides of where the target behind the wall comes into sight, in shuffled order and
     mixed with rows at other points, every value is the plain model's."""
     from cosim.model.terrain import LOS_TOLERANCE
-    from cosim.planners.mpc.grow import standing_qos
+    from cosim.planners.mpc.tree.grow import standing_qos
 
     terrain = wall_terrain(8.0)
     target = np.array([[[5.0, 20.0, 0.0]], [[4.0, 21.0, 0.0]]])  # two samples

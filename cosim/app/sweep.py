@@ -50,7 +50,7 @@ def identity(spec: RunSpec) -> dict[str, Any]:
 
 def run_task(spec: RunSpec, out: str, record: bool) -> dict[str, Any]:
     """Execute one run (in a worker process) and return its results row (never raises for
-    a failing run: the error goes into the row; see ``batch.execute_row``)."""
+    a failing run: the error goes into the row; see ``run.execute_row``)."""
     result = execute_row(BatchRun(spec.scenario, spec.params, Path(out) / "runs" / spec.slug, record))
     row = identity(spec)
     row.update({k: v for k, v in result.items() if k in (*METRICS, "status", "error", "wall_time")},

@@ -1,2 +1,2 @@
-"""Observers of a run: trace files (``trace``), metrics (``metrics``), Rerun recordings
-(``record``, the only importer of rerun), and the run directory's manifest (``rundir``)."""
+"""Observers of a run: the trace files and the run directory's manifest (``trace``), metrics
+(``metrics``), Rerun recordings (``record``, the only importer of rerun)."""

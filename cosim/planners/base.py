@@ -26,7 +26,7 @@ class PlannerSettings:
 
     ``mode`` of the MPC: ``"exact"`` (the optimum of the quantised problem, as an
     exhaustive search finds it) or ``"bounded"`` (``mpc.bounded``: the best plan found
-    within ``budget`` nodes per period, best response over beams of ``beam``
+    within ``budget`` nodes per period, best response over beams of ``best_response``
     sequences per level (0: sized to the problem), with a certified bound and gap; ``deadline`` > 0 also stops
     it after that many seconds of wall time, which is not reproducible).
     ``max_expanded`` (exact mode; 0: no limit) caps the exact search's joint nodes;

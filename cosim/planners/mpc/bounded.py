@@ -4,13 +4,13 @@ Per planner period, in this order, each step within ``planner.budget`` nodes (an
 optionally, before ``planner.deadline`` seconds of wall time):
 
 1. *Exact, when it is small.*  If one UAV's unpruned tree has at most
-   ``tuning.exact_leaves`` sequences (b^N; b = |set (8)|) and the team at most ``tuning.exact_uavs``
+   ``MpcTuning.exact_leaves`` sequences (b^N; b = |set (8)|) and the team at most ``MpcTuning.exact_uavs``
    UAVs, the exact planner runs with its joint search (its candidates and its checks of
-   (3)) capped at the budget (two UAVs) or 1/``tuning.exact_share`` of it (three).  When it
+   (3)) capped at the budget (two UAVs) or 1/``MpcTuning.exact_share`` of it (three).  When it
    finishes, its plan is the optimum
    (``stop = "optimal"``, gap 0) and nothing else runs: for the committed scenarios
    the bounded mode then flies exactly what the exact mode flies.
-2. *Best response over beams* (``beam.BestResponse``).  Otherwise (or when the cap bound), the UAVs improve
+2. *Best response over beams* (``best_response.BestResponse``).  Otherwise (or when the cap bound), the UAVs improve
    their sequences one at a time given the others' current sequences, in rounds until
    no UAV improves: each UAV's tree is grown level by level keeping the ``planner.beam``
    nodes with the best upper bound of (7) over their completions (the other UAVs
@@ -24,7 +24,7 @@ optionally, before ``planner.deadline`` seconds of wall time):
    returned keeps (2), (3) and (4) exactly as the exact planner checks them.
 3. *The bound.*  An upper bound of (7) over all feasible sequences: each UAV's QoS
    at each sample replaced by the best QoS from anywhere it can reach by then
-   (``targets.reachable_qos_bound``), efforts by 0 (each term of (7) is non-decreasing
+   (``reachable.reachable_qos_bound``), efforts by 0 (each term of (7) is non-decreasing
    in every QoS value); the exact search's own bound when it ran and is tighter.
    ``gap`` = bound - value: certified, and loose where the horizon is long.
 
@@ -47,12 +47,14 @@ from ...model.objective import aggregate_flat, combine
 from ...model.terrain import Terrain
 from ...model.uav import UavState, control_indices, state_violations, step
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
-from .beam import BestResponse, Work, add_counters
-from .kernels import terminal_cost
-from .planner import MpcPlanner
-from .search import tie_tolerance
-from .targets import Targets, reachable_qos_bound
+from .best_response import BestResponse, Work, add_counters
+from .bounds.reachable import reachable_qos_bound
+from .bounds.terminal import terminal_cost
+from .exact import MpcPlanner
+from .hypotheses import Targets
+from .search.joint import tie_tolerance
 from .tuning import DEFAULT_TUNING, MpcTuning
+
 
 class BoundedPlanner(BestResponse):
     """OS + MPC with a work budget (and optionally a deadline) per period; see the module docstring."""
@@ -98,7 +100,7 @@ class BoundedPlanner(BestResponse):
         return self._finish(result, value, bound, stop, started)
 
     def _exact_planner(self, K: int) -> MpcPlanner:
-        """The exact planner with its joint search capped (module docstring, 1; ``tuning.exact_share``)."""
+        """The exact planner with its joint search capped (module docstring, 1; ``MpcTuning.exact_share``)."""
         share = 1 if K <= 2 else self.tuning.exact_share
         if share not in self._exact:
             ps = self.problem.planner
@@ -140,5 +142,3 @@ class BoundedPlanner(BestResponse):
             xs.append(step(xs[-1], seq[:, k], self.problem.planner.h))
         predicted = UavState(*(np.stack([getattr(s, f) for s in xs], axis=1) for f in ("x", "y", "z", "heading")))
         return PlanResult(seq, predicted, objective=value, counters=counters)
-
-

@@ -4,8 +4,8 @@
 each level one call of the compiled ``grow.grow_level``), cutting the nodes whose piece
 breaks (2) or (4) and, when given a ``NodeFilter``, the nodes whose every continuation
 is provably no better than a known solution; each node's QoS towards every hypothesis
-(``targets.Targets``) is computed at its samples.  ``targets.optimistic_qos`` extends nodes
-to later samples with the compiled reachable-set bound (``targets.reachable_qos_bound``).
+(``hypotheses.Targets``) is computed at its samples.  ``reachable.optimistic_qos`` extends nodes
+to later samples with the compiled reachable-set bound (``reachable.reachable_qos_bound``).
 """
 
 from __future__ import annotations
@@ -15,13 +15,16 @@ from typing import Callable
 
 import numpy as np
 
-from ...model.terrain import BLOCK, LOS_TOLERANCE, Terrain
-from ...model.uav import Control, UavState
-from ..base import PlannerError, PlanningProblem, SearchTooLarge
+from ....model.terrain import BLOCK, LOS_TOLERANCE, Terrain
+from ....model.uav import Control, UavState
+from ...base import PlannerError, PlanningProblem, SearchTooLarge
+from ..bounds.reachable import later_qos
+from ..bounds.terminal import terminal_cost
+from ..constraints import pieces_clear_of_terrain
+from ..hypotheses import Targets
+from ..qos_table import QosTable
+from ..tuning import DEFAULT_TUNING, MpcTuning
 from .grow import grow_level, piece_end, standing_qos, state_slots
-from .kernels import pieces_clear_of_terrain, terminal_cost
-from .targets import QosTable, Targets, later_qos
-from .tuning import DEFAULT_TUNING, MpcTuning
 
 
 @dataclass(frozen=True, eq=False)
@@ -29,12 +32,12 @@ class UavTree:
     """The feasible part of one UAV's tree after N levels.
 
     Per leaf (a feasible sequence of N inputs): its control indices (n, N), its
-    QoS towards every hypothesis at every sample (n, S, H) (a ``targets.QosTable``: after
+    QoS towards every hypothesis at every sample (n, S, H) (a ``qos_table.QosTable``: after
     N levels the first N - 1 pieces' samples by reference to the leaf's parent), its
     integrated effort
     [(m/s + rad/s) s] (n,), and, per level, the index of its node at that level
     (N, n).  For the checks of (3), the pieces' start states (x, y, z, heading) by
-    reference, not per leaf: ``pieces`` (P, 4) holds every node's start state, level
+    reference, not per leaf: ``grow`` (P, 4) holds every node's start state, level
     after level, level k's from row ``piece_offset[k]`` on, so that leaf l's piece k
     starts at ``pieces[piece_offset[k] + leaf_nodes[k, l]]`` and its inputs (v, omega,
     u) are row ``leaf_controls[l, k]`` of ``inputs`` (b, 3), the input set (8).
@@ -112,7 +115,7 @@ class TreeBuilder:
     all UAVs can be cut against each other's frontiers as they grow.
 
     State: the frontier nodes (the ``level`` deepest, all feasible so far) with their end
-    states, QoS at the samples so far (n, level sps, H) (a ``targets.QosTable``: of one tier
+    states, QoS at the samples so far (n, level sps, H) (a ``qos_table.QosTable``: of one tier
     below the last level, by reference to the parents once every sample is covered), effort
     so far (n,), input indices (n, level) and, per level, each node's index at that level.
     """
@@ -131,7 +134,7 @@ class TreeBuilder:
         self.expanded = self.pruned_altitude = self.pruned_terrain = self.pruned_bound = 0
         self._optimistic: np.ndarray | None = None  # ``optimistic`` of the frontier as it stands
         self._kernel_args: tuple | None = None
-        #: whether the last level, grown against a floor (``search.NodeBound``), leaves out the
+        #: whether the last level, grown against a floor (``joint.NodeBound``), leaves out the
         #: leaves whose last inputs that hover (v = 0) turn somewhere: each moves as the one with
         #: those turns set to 0, at gamma h |omega| more cost per turn, so it is worse whatever
         #: the others fly (set by ``MpcPlanner`` where that beats the tie tolerance)
@@ -193,7 +196,7 @@ class TreeBuilder:
         children whose piece keeps (2) and (4) and that ``node_filter(k, qos, cost, ends, path)``
         keeps, when given (k the new level's index; the children's QoS so far, ``cost`` so far:
         gamma effort plus ``terminal_bound``, end states, input indices), (4) then checked on
-        those only.  A filter with ``bound_terms`` (``search.NodeBound``) runs in the kernel."""
+        those only.  A filter with ``bound_terms`` (``joint.NodeBound``) runs in the kernel."""
         b = len(self.controls.v)
         ps = self.problem.planner
         n = len(self.ends4)
@@ -223,12 +226,12 @@ class TreeBuilder:
         self._optimistic = self._extension(later) if len(later) == len(qos) and later.shape[1] else None
 
     def _large(self) -> bool:
-        """Whether the frontier's children would be at least ``tuning.tiered_from``."""
+        """Whether the frontier's children would be at least ``MpcTuning.tiered_from``."""
         return len(self.ends4) * len(self.controls.v) >= self.tuning.tiered_from
 
     def _own_only(self) -> bool:
         """Whether the next level's children hold their own piece's QoS only, their parents' by
-        reference (``targets.QosTable``): a last level of at least ``tuning.tiered_from`` children."""
+        reference (``qos_table.QosTable``): a last level of at least ``MpcTuning.tiered_from`` children."""
         last = (self.level + 1) * self.problem.planner.samples_per_step == len(self.targets.positions)
         return last and self._large()
 
@@ -261,7 +264,7 @@ class TreeBuilder:
         may cut nodes it kept before.  ``pairwise``: the optimistic QoS's pairwise terms when
         known (n, H).  Returns how many were dropped (also counted in ``pruned_bound``).  The
         frontier's arrays are cut in place (``_compact``): a frontier handed out before
-        (``search.optimistic_frontier``) is stale once this drops a node and must be replaced."""
+        (``joint.optimistic_frontier``) is stale once this drops a node and must be replaced."""
         if self.level == 0 or len(self.effort) == 0:
             return 0
         cost = self.frontier_cost()
@@ -294,7 +297,7 @@ class TreeBuilder:
     def children_tree(self, parents: np.ndarray, node_filter: NodeFilter | None) -> UavTree:
         """The children of some frontier nodes (``parents``, ascending rows) as the leaves of
         a tree, the frontier left as it is: ``expand`` then ``tree`` for those nodes only (the
-        last level searched in parts, ``chunks``).  Its counters are the builder's."""
+        last level searched in parts, ``in_parts``).  Its counters are the builder's."""
         src, _, ends, rows, qos, effort, path, _ = self._children(np.asarray(parents, dtype=np.intp), node_filter)
         qos = QosTable.below(self.qos.own, rows, qos) if self._own_only() else QosTable.whole(qos)
         nodes = np.concatenate([self.nodes[rows], np.arange(len(rows))[:, None]], axis=1)
@@ -389,7 +392,7 @@ class TreeBuilder:
     def standing_qos(self, first: int) -> np.ndarray:
         """The QoS of the frontier nodes if each stays at its end state (hovering), at the
         samples from ``first`` on: (n, S - first, H) (compiled ``grow.standing_qos``; the
-        same values as ``targets.node_qos`` of the end positions at each sample)."""
+        same values as ``hypotheses.node_qos`` of the end positions at each sample)."""
         k = self._constants()
         ends = self.ends4
         if len(ends) < self.tuning.standing_once_from:
@@ -406,7 +409,7 @@ class TreeBuilder:
     def terminal_bound(self, ends: UavState, level: int, hovering: bool = False) -> np.ndarray | None:
         """The terminal term's cost of nodes at ``level`` with end states ``ends``: exact at
         level N (or when ``hovering`` to the end), else a lower bound over their
-        completions (``kernels.terminal_cost``).  None without a terminal term."""
+        completions (``terminal.terminal_cost``).  None without a terminal term."""
         t = self.targets.terminal
         if t is None:
             return None

@@ -24,10 +24,12 @@ from ...model.objective import aggregate_flat, combine
 from ...model.terrain import Terrain
 from ...model.uav import UavState, control_set, hover_index, pair_substeps, substeps
 from ..base import Observation, PlanningProblem, SearchCounters
-from .kernels import leaves_separated
-from .search import optimistic_qos, tie_tolerance
-from .targets import QosTable, Targets
-from .tree import TreeBuilder, UavTree, pieces_of
+from .bounds.reachable import optimistic_qos
+from .constraints import leaves_separated
+from .hypotheses import Targets
+from .qos_table import QosTable
+from .search.joint import tie_tolerance
+from .tree.builder import TreeBuilder, UavTree, pieces_of
 from .tuning import DEFAULT_TUNING, MpcTuning
 
 
@@ -35,12 +37,11 @@ class _OutOfWork(Exception):
     """The work budget is spent or the wall-clock deadline passed."""
 
 
-
 class BestResponse:
     """Best response over beams for one planning problem (module docstring).
     ``previous``: (K, N) control indices of the last plan, the warm start (None: none).
-    ``pairs``: the automatic beam's (node, hypothesis) evaluations per round (None:
-    ``tuning.beam_pairs``; the exact mode's seed uses ``tuning.seed_beam_pairs``)."""
+    ``two_trees``: the automatic beam's (node, hypothesis) evaluations per round (None:
+    ``MpcTuning.beam_pairs``; the exact mode's seed uses ``MpcTuning.seed_beam_pairs``)."""
 
     def __init__(self, problem: PlanningProblem, terrain: Terrain, pairs: int | None = None,
                  tuning: MpcTuning = DEFAULT_TUNING) -> None:
@@ -104,7 +105,7 @@ class BestResponse:
         return np.array([t.leaf_controls[0] for t in current]), value, counters, turns < K
 
     def width(self, K: int, H: int) -> int:
-        """Sequences kept per level: ``planner.beam``, or automatic (``pairs``) when 0."""
+        """Sequences kept per level: ``planner.beam``, or automatic (``two_trees``) when 0."""
         beam = self.problem.planner.beam
         if beam == 0:
             lo, hi = self.tuning.beam_range
@@ -198,4 +199,3 @@ def _leaf(tree: UavTree, leaf: int) -> UavTree:
 def add_counters(a: SearchCounters, b: SearchCounters) -> SearchCounters:
     """The field-by-field sum of two work counters."""
     return SearchCounters(*(getattr(a, f.name) + getattr(b, f.name) for f in dataclasses.fields(SearchCounters)))
-

@@ -1,12 +1,12 @@
 """The compiled joint branch and bound (numba): one call per search, no Python per node.
 
-The search space is the product of the UAVs' trees (``tree.UavTree``: each UAV's
+The search space is the product of the UAVs' trees (``builder.UavTree``: each UAV's
 feasible sequences, numbered lexicographically).  Every tree is seen through its
 *groups*: at each level, the leaves that share their first inputs, with an aggregate
 that dominates every leaf in the group (elementwise maximum of the QoS and of the
 pairwise terms, minimum of the cost: ``groups.tree_groups``).  Because every term of (7) and
 every bound is non-decreasing in each QoS value and non-increasing in cost,
-``kernels.bound_one`` applied to a group's aggregate bounds every joint solution
+``bounds.objective.bound_one`` applied to a group's aggregate bounds every joint solution
 through any of its leaves.
 
 The search is depth first with an explicit stack of frames, one per (UAV, level):
@@ -16,7 +16,7 @@ bounds, sorted best first (ties: lower index first); a child is entered only if 
 bound may beat the best value found (``beats``: above it by more than the tie
 tolerance, or tied and holding a lexicographically smaller index tuple).  The UAVs
 not fixed yet enter every bound through their whole trees (``free`` terms); the last
-UAV's leaves are evaluated exactly (``kernels.exact_one``).  Constraint (3) is checked
+UAV's leaves are evaluated exactly (``bounds.objective.exact_one``).  Constraint (3) is checked
 when a leaf is fixed, against every UAV fixed before it.  Memory: the frames, K x
 levels x b numbers; the leaves that cannot win are never evaluated below a group
 whose bound cannot win.
@@ -31,10 +31,10 @@ leaf of the group can then tie) is cut without its own bound.  The same optimum 
 same tie winner; fewer evaluations where the groups' walks repeat.
 
 An exact search of two UAVs where most of the first UAV's sequences survive its root
-bound goes to ``pairs.pair_search`` instead, which refines both trees in turn
+bound goes to ``two_trees.pair_search`` instead, which refines both trees in turn
 (``MpcTuning.pair_search_from``).
 
-``best_responses``: the incumbent of ``search.JointSearch`` (best responses from a feasible
+``best_responses``: the incumbent of ``joint.JointSearch`` (best responses from a feasible
 joint solution, ``JointSearch.incumbent``) in one call over the same per-UAV arrays.
 
 Stopping rules of the search: none (exact) or a work budget (``budget`` > 0: candidates evaluated
@@ -47,12 +47,13 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .kernels import bound_one, exact_one, leaf_separated
+from ..bounds.objective import bound_one, exact_one
+from ..constraints import leaf_separated
 
 
 @njit(cache=True, inline="always")
 def _eps(value):
-    """``search.tie_tolerance`` of one float (0 when it is not finite)."""
+    """``joint.tie_tolerance`` of one float (0 when it is not finite)."""
     if np.isfinite(value):
         return 1e-12 * (1.0 + abs(value))
     return 0.0
@@ -71,7 +72,7 @@ def _smaller(chosen, m, first, best):
 def beats(bound, best_value, chosen, m, first, best, have_best):
     """Whether a branch with this bound (UAVs 0..m-1 at ``chosen``, UAV m at a node whose
     first leaf is ``first``) may hold a better solution, or an equal one that wins the
-    tie (``search.JointSearch.beats``)."""
+    tie (``joint.JointSearch.beats``)."""
     if abs(bound - best_value) <= _eps(bound):
         return (not have_best) or _smaller(chosen, m, first, best)
     return bound > best_value
@@ -118,8 +119,8 @@ def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_lea
     """The search (module docstring).
 
     Per UAV m (in search order; tuples of K arrays): its leaves' QoS leaf_qp, leaf_par,
-    leaf_q (``targets.QosTable.kernel``, every UAV's of the same form), leaf_b (n_m, H),
-    leaf_e (n_m,) (its cost), pieces: its ``tree.pieces_of`` (the pieces for (3), by reference;
+    leaf_q (``qos_table.QosTable.kernel``, every UAV's of the same form), leaf_b (n_m, H),
+    leaf_e (n_m,) (its cost), pieces: its ``builder.pieces_of`` (the pieces for (3), by reference;
     ``table`` (b, 3) the inputs).  Groups of all
     UAVs, flat: grp_q (G, S, H), grp_b (G, H), grp_e (G,), grp_first (G,) first leaf,
     child_lo/child_hi (G,) children (local indices in the next level, or leaf rows at the
@@ -362,12 +363,12 @@ def _fix_row(q_fix, m, qp, par, q, node):
 @njit(cache=True)
 def best_responses(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leaves, start, rounds,
                    w, starts, hyp_weights, worst, beta, dt, n_pair, safe_distance, expanded, checked):
-    """``search.JointSearch.incumbent`` in one call: best responses from the feasible joint
+    """``joint.JointSearch.incumbent`` in one call: best responses from the feasible joint
     solution ``start`` (K,), at most ``rounds`` rounds (0: ``start`` itself).
 
     The per-UAV arrays are those of ``joint_search`` (tuples of K, every table of one form).
     In a round each UAV m in turn takes its best leaf given the others': every leaf of m is
-    valued exactly (``kernels.exact_one``, the others' terms from ``_others_fixed``), those
+    valued exactly (``bounds.objective.exact_one``, the others' terms from ``_others_fixed``), those
     above the current value by more than the tie tolerance are taken best first (ties: the
     lower leaf), and the first that keeps (3) against every other UAV (checked in UAV order
     up to the first failure, each check counted) replaces m's leaf.  The rounds end early
@@ -429,7 +430,7 @@ def best_responses(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_l
 @njit(cache=True)
 def _others_fixed(q_fix, b_fix, leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, current, m):
     """The terms of every UAV but m at its leaf ``current[i]``, added in UAV order
-    (``search.JointSearch._fixed_terms``'s values): their QoS maxima into q_fix[0] (q_fix[1]
+    (``joint.JointSearch._fixed_terms``'s values): their QoS maxima into q_fix[0] (q_fix[1]
     a work row), their pairwise terms summed into b_fix; returns their summed cost."""
     q_fix[0] = -np.inf
     b_fix[:] = 0.0

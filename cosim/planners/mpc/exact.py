@@ -14,38 +14,38 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    the node's piece keeps (2) and (4) (the paper's Fig. 3 cuts), sharing prefixes:
    b + b^2 + ... + b^N nodes, not b^(NK).  Each node's QoS Lc_ijr towards every
    hypothesis r of every vehicle j is computed at the node's samples.
-2. *Cutting the trees while they grow* (from N = ``tuning.deepen_from`` on).  A known
+2. *Cutting the trees while they grow* (from N = ``MpcTuning.deepen_from`` on).  A known
    feasible solution comes first: this planner's solution over N - 1 steps
    (recursively: its trees grown against its own shorter solution, and the best
    responses over them, without the search that would prove them optimal; any
    feasible solution serves, ``_known_solution``) followed by the best joint last
-   inputs (hovering last keeps (2)-(4)), and from N = ``tuning.beam_from`` on the better of
-   that and the bounded mode's best response over beams (``beam``).  (Where the N - 1 step
+   inputs (hovering last keeps (2)-(4)), and from N = ``MpcTuning.beam_from`` on the better of
+   that and the bounded mode's best response over beams (``best_response``).  (Where the N - 1 step
    trees were grown in full, their frontiers cut by the node bound below are this horizon's
-   first N - 1 levels, ``tuning.continue_full``.)  The K trees then grow one level at a time, in
+   first N - 1 levels, ``MpcTuning.continue_full``.)  The K trees then grow one level at a time, in
    turn (smallest frontier first), each level in one compiled
    kernel (``grow.grow_level``), and a new node is dropped when an upper
    bound of every joint solution through it is below the known value: its exact QoS
    so far, at later samples the best QoS from anywhere it can reach by then
-   (``targets.reachable_qos_bound``: a sector of radius v_max t and half-angle
+   (``reachable.reachable_qos_bound``: a sector of radius v_max t and half-angle
    omega_max t, altitudes within u_max t and (2)), its effort so far, and the other
    UAVs through their current frontiers bounded the same way (first with every sight
    line taken as clear, so that no sight line is computed for the nodes that bound
    cuts).  After each level every frontier is cut again against the
-   others' (``TreeBuilder.prune``, once; frontiers of ``tuning.prune_from`` nodes
+   others' (``TreeBuilder.prune``, once; frontiers of ``MpcTuning.prune_from`` nodes
    or more).  Before each of the last levels the known solution is raised to the best
    one that hovers from there on (a joint search over the frontiers, stopped after
-   ``tuning.raise_budget`` nodes with the best it found: any feasible value serves), and on the
+   ``MpcTuning.raise_budget`` nodes with the best it found: any feasible value serves), and on the
    last level, before each UAV after the first grows, to the best responses over the last
-   levels grown so far and the other frontiers hovering last (``tuning.raise_between_from``).
+   levels grown so far and the other frontiers hovering last (``MpcTuning.raise_between_from``).
    (4) is checked only on the nodes the bound keeps.  The last level leaves out the
    leaves that turn while hovering at the end: such a leaf moves exactly as the one with
    those turns straightened does, at more effort, so it is worse whatever the others fly
-   (``tuning.turn_margin``).
-3. *Joint branch and bound* over the trees (``core.joint_search``, compiled, called
+   (``MpcTuning.turn_margin``).
+3. *Joint branch and bound* over the trees (``branch_and_bound.joint_search``, compiled, called
    once per search), from an incumbent: best responses from a feasible start
    (``JointSearch.incumbent``; one round where the start is a known solution, none for
-   the best extension, ``tuning.start_rounds`` from hovering).  UAVs are fixed one at a
+   the best extension, ``MpcTuning.start_rounds`` from hovering).  UAVs are fixed one at a
    time, each walked from its tree's root through its *groups* (the leaves sharing their first inputs) down to a leaf; a
    group's aggregate (elementwise maxima of QoS and pairwise terms, least cost)
    dominates its leaves.  For a partial assignment, every term of (7) is bounded
@@ -55,13 +55,13 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    value found is cut with everything below it; constraint (3) is checked for every
    pair of UAVs when a leaf is fixed (for the last UAV, in order of value until the
    first feasible one).  From a group's second leaf on, the next UAV's nodes are first
-   bounded once for the whole group, at its aggregate (``core``'s sibling bounds).
-   When the largest tree's last level would hold more than ``tuning.chunked_from``
+   bounded once for the whole group, at its aggregate (``branch_and_bound``'s sibling bounds).
+   When the largest tree's last level would hold more than ``MpcTuning.chunked_from``
    children, that level is never built at once: the other trees are finished first, and
    it is grown and searched in parts of its frontier, best part first, until the parts
-   left cannot beat the best value found (``chunks``).  A last
-   level of at least ``tuning.tiered_from`` children holds each leaf's QoS at its last
-   piece's samples only, the earlier ones through its parent (``targets.QosTable``), and a
+   left cannot beat the best value found (``in_parts``).  A last
+   level of at least ``MpcTuning.tiered_from`` children holds each leaf's QoS at its last
+   piece's samples only, the earlier ones through its parent (``qos_table.QosTable``), and a
    frontier that large its optimistic QoS at the later samples beside its own table.
 4. *Ties* are broken deterministically: among sequences of equal value (within
    1e-12 relative, which absorbs round-off) the one whose tuple of per-UAV sequence
@@ -69,9 +69,8 @@ sequences, as a plain exhaustive search would; the test suite checks this):
    lexicographically by their inputs' indices in set (8) (``uav.control_set``) and the
    tuple taken in the search's UAV order (``JointSearch.search_order``, which depends
    on the instance: same scenario and seed, same choice; with the last level in parts,
-   one order for all the parts, ``chunks.parts_order``).
+   one order for all the parts, ``in_parts.parts_order``).
 """
-
 
 from __future__ import annotations
 
@@ -83,14 +82,13 @@ import numpy as np
 from ...model.terrain import Terrain
 from ...model.uav import UavState, control_set, hover_index, state_violations, step, substeps
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
-from .beam import BestResponse, Work, add_counters
-from .chunks import chunked_uav, search_in_parts
-from .search import JointSearch, NodeBound, optimistic_frontier, tie_tolerance
-from .targets import Targets
-from .tree import TreeBuilder, UavTree, build_tree
+from .best_response import BestResponse, Work, add_counters
+from .hypotheses import Targets
+from .search.in_parts import chunked_uav, search_in_parts
+from .search.joint import JointSearch, NodeBound, optimistic_frontier, tie_tolerance
+from .tree.builder import TreeBuilder, UavTree
 from .tuning import DEFAULT_TUNING, MpcTuning
 
-__all__ = ["MpcPlanner", "JointSearch", "Targets", "UavTree", "build_tree"]
 
 class MpcPlanner:
     """OS + MPC (the paper's planner): the exact optimum of the quantised problem."""
@@ -144,7 +142,7 @@ class MpcPlanner:
         trees' builders where they were grown in full (else None; ``_grow_against``).
         ``prove=False``: the leaves are the incumbent's (best responses, ``JointSearch.incumbent``),
         feasible but not searched for optimality (a known solution for a longer horizon);
-        a last level searched in parts (``chunks``) is searched all the same.  ``targets``:
+        a last level searched in parts (``in_parts``) is searched all the same.  ``targets``:
         the observation's (``Targets.from_observation`` with ``with_closest``), when known."""
         sc = self.problem
         state = observation.uavs
@@ -163,7 +161,7 @@ class MpcPlanner:
             builders, frontiers, paths, value, chunked = self._grow_against(state, targets, observation, *known,
                                                                             seeds)
             del seeds
-            if chunked is not None:  # the largest last level in parts (``chunks``)
+            if chunked is not None:  # the largest last level in parts (``in_parts``)
                 trees, leaves, search = search_in_parts(builders, frontiers, chunked, paths, value,
                                                         observation.sample_times)
                 return trees, search, leaves, before, None
@@ -191,9 +189,9 @@ class MpcPlanner:
         against the best known solution (``paths``, ``value``), the other UAVs entering
         through their current frontiers.  Before each of the last levels the known
         solution is improved to the best one that hovers from there on (a joint search over
-        the frontiers, ``tuning.raise_budget``), and before each later UAV's last level to the best
+        the frontiers, ``MpcTuning.raise_budget``), and before each later UAV's last level to the best
         responses over the last levels already grown (``_raised``).  When one UAV's last
-        level is to be searched in parts (``chunks.chunked_uav``), the others grow their last
+        level is to be searched in parts (``in_parts.chunked_uav``), the others grow their last
         level and that UAV does not.  ``seeds``: the whole N - 1 step trees' builders to continue
         (``_continues``), whose frontiers, cut by the same bound, are the first N - 1 levels.
         Returns the builders, the frontier search, the paths and value of the best known
@@ -285,7 +283,7 @@ class MpcPlanner:
                 observation: Observation, paths: list, value: float):
         """The known solution (``paths``, ``value``) raised to the best found over ``trees`` (N-step
         sequences that keep (2)-(4)) from the leaves ``starts``: ``rounds`` rounds of best responses,
-        then with ``prove`` the joint search, ``tuning.raise_budget`` nodes at most; the paths and value kept."""
+        then with ``prove`` the joint search, ``MpcTuning.raise_budget`` nodes at most; the paths and value kept."""
         search = JointSearch(trees, targets, observation.sample_weights, self.problem, starts, self.tuning)
         search.incumbent(rounds=rounds)
         if prove:
@@ -301,7 +299,7 @@ class MpcPlanner:
                          grown: int) -> None:
         """Every UAV's frontier cut against the others' (``TreeBuilder.prune``) after UAV ``grown``
         grew a level, in one pass in index order; a frontier is cut when another one changed since
-        (one that shrinks tightens the others') and it holds at least ``tuning.prune_from`` nodes."""
+        (one that shrinks tightens the others') and it holds at least ``MpcTuning.prune_from`` nodes."""
         stale = [j != grown for j in range(len(builders))]
         for j, builder in enumerate(builders):
             if not stale[j] or len(builder.effort) < self.tuning.prune_from:
@@ -331,7 +329,7 @@ class MpcPlanner:
         ``deepen_from``): a solution over N - 1 steps (this planner, recursively, from the same
         feasible state: its trees and the best responses over them, ``_solve(prove=False)``;
         proving it optimal costs more than the cuts it sharpens) followed by the best last
-        inputs (hovering last keeps (2)-(4)) or, above ``tuning.extend_up_to``, by hovering of
+        inputs (hovering last keeps (2)-(4)) or, above ``MpcTuning.extend_up_to``, by hovering of
         value -inf.  Also the counters of the work it took and, where the N - 1 step trees
         were grown in full, their builders (this horizon's trees continue them)."""
         sc = self.problem

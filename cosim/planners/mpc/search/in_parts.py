@@ -5,13 +5,13 @@ one level up, N - 1, times b, the size of set (8)), its leaves are never all bui
 
 1. The other UAVs finish their trees first (``MpcPlanner._grow_against`` grows them
    before this one at the last level), so this UAV's frontier nodes are bounded
-   against their finished trees (``search.NodeBound``: every other UAV free).
+   against their finished trees (``joint.NodeBound``: every other UAV free).
 2. The frontier is split into *parts* of ``MpcTuning.children_per_chunk // b`` consecutive
    nodes; a part's bound is the largest bound of its nodes, which bounds every joint
    solution through any leaf below it.
 3. The parts are taken best first.  A part is grown (``TreeBuilder.children_tree``,
    cut against the best value so far) and searched jointly with the other trees
-   (``core.joint_search``: an exact search of the joint solutions through its leaves);
+   (``branch_and_bound.joint_search``: an exact search of the joint solutions through its leaves);
    once a part's bound is below the best value found, it and every later part are
    skipped.  The best over the parts is therefore the optimum.
 
@@ -28,7 +28,7 @@ leaves are compared by the key node * b + last input (``node``: the index of the
 leaf's parent at level N - 1, which numbers those nodes lexicographically), which
 orders them as the whole tree's lexicographic numbering does; the best solution so
 far enters each part's search with its key mapped into the part's numbering (below
-the part: -1, above it: the part's size), so that ``core.beats`` decides every tie
+the part: -1, above it: the part's size), so that ``branch_and_bound.beats`` decides every tie
 as one search over the whole tree would.
 """
 
@@ -38,14 +38,14 @@ import dataclasses
 
 import numpy as np
 
-from ..base import PlannerError, PlanningProblem
-from .search import JointSearch, NodeBound, tie_tolerance
-from .tree import TreeBuilder, UavTree
+from ...base import PlannerError, PlanningProblem
+from ..tree.builder import TreeBuilder, UavTree
+from .joint import JointSearch, NodeBound, tie_tolerance
 
 
 def chunked_uav(builders: list[TreeBuilder], problem: PlanningProblem) -> int | None:
     """The UAV whose last level is searched in parts: the one with the most last-level
-    children, if they are at least its ``tuning.chunked_from``; None otherwise, and when a node
+    children, if they are at least its ``MpcTuning.chunked_from``; None otherwise, and when a node
     budget (``planner.max_expanded``) stops the search (its open bound needs every
     branch built)."""
     if problem.planner.max_expanded or not builders:

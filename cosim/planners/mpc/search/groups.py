@@ -3,8 +3,8 @@ need of each UAV's tree.
 
 ``aggregate_groups``: per group of consecutive leaves, the elementwise maxima of the QoS
 and pairwise terms and the least cost; ``tree_groups``: a tree's group levels, coarse to
-fine, with their aggregates (``core.joint_search`` walks them); ``tree_aggregates``: the
-whole tree's maxima and the free UAVs' terms (``search.JointSearch._aggregate``).
+fine, with their aggregates (``branch_and_bound.joint_search`` walks them); ``tree_aggregates``: the
+whole tree's maxima and the free UAVs' terms (``joint.JointSearch._aggregate``).
 """
 
 from __future__ import annotations
@@ -12,13 +12,13 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .targets import QosTable
+from ..qos_table import QosTable
 
 
 @njit(cache=True)
 def aggregate_groups(qp, par, q, b, e, bounds):
     """Aggregates of groups of consecutive rows (``bounds``: G + 1 row boundaries) of
-    the QoS qp, par, q (n, S, H) (``targets.QosTable.kernel``), b (n, H), e (n,): the
+    the QoS qp, par, q (n, S, H) (``qos_table.QosTable.kernel``), b (n, H), e (n,): the
     elementwise maxima of the QoS and b, the minimum of e."""
     G = bounds.shape[0] - 1
     P = 0 if qp is None else qp.shape[1]
@@ -28,7 +28,7 @@ def aggregate_groups(qp, par, q, b, e, bounds):
     ea = np.empty(G)
     for g in range(G):
         lo, hi = bounds[g], bounds[g + 1]
-        if qp is None:  # the table's two forms (``kernels.exact_one``)
+        if qp is None:  # the table's two forms (``bounds.objective.exact_one``)
             for s in range(S):
                 for h in range(H):
                     x = q[lo, s, h]
@@ -66,7 +66,7 @@ def tree_groups(leaf_nodes: np.ndarray, q: QosTable, b: np.ndarray, e: np.ndarra
 
     ``leaf_nodes`` (N, n): each leaf's node index after 1..N inputs (non-decreasing down
     the leaves, which are in lexicographic order); q, b, e: the leaves' QoS (a
-    ``targets.QosTable``), pairwise terms and cost.  A level is kept when it has more
+    ``qos_table.QosTable``), pairwise terms and cost.  A level is kept when it has more
     than one group and fewer than the next finer kept level (a level that does not split
     is skipped), so the deepest kept level's children are leaves.
     """
@@ -102,10 +102,10 @@ def tree_groups(leaf_nodes: np.ndarray, q: QosTable, b: np.ndarray, e: np.ndarra
 
 @njit(cache=True)
 def tree_aggregates(qp, par, q, p, cost, w, starts, hyp_weights, worst, beta, c):
-    """What the bounds need of one tree's leaves (``search.JointSearch._aggregate``, its
-    numpy definition, in one pass): qp, par, q (n, S, H) QoS (``targets.QosTable.kernel``),
+    """What the bounds need of one tree's leaves (``joint.JointSearch._aggregate``, its
+    numpy definition, in one pass): qp, par, q (n, S, H) QoS (``qos_table.QosTable.kernel``),
     p (n, H) pairwise terms, or (0, H): computed here, sum_s w_s q in the order of the
-    samples (``kernels.weighted_sums``: ``np.einsum("nsh,s->nh")``'s bits when H > 1);
+    samples (``qos_table.weighted_sums``: ``np.einsum("nsh,s->nh")``'s bits when H > 1);
     cost (n,).
     Returns the elementwise maxima of q (S, H) and p (H,), the least cost, per vehicle
     the best coverage term alone (L,) (its aggregation of p over valid hypotheses, max
@@ -137,7 +137,7 @@ def tree_aggregates(qp, par, q, p, cost, w, starts, hyp_weights, worst, beta, c)
         for s in range(S):
             ws = w[s]
             for h in range(H):
-                if qp is None:  # the table's two forms (``kernels.exact_one``)
+                if qp is None:  # the table's two forms (``bounds.objective.exact_one``)
                     x = q[k, s, h]
                 else:
                     x = qp[pr, s, h] if s < P else q[k, s - P, h]

@@ -1,6 +1,6 @@
 """The exact joint search of two UAVs over pairs of nodes (numba): one call per search.
 
-``core.joint_search`` walks the first UAV's tree down to a leaf before it enters the
+``branch_and_bound.joint_search`` walks the first UAV's tree down to a leaf before it enters the
 second UAV's, so every leaf of the first UAV whose bound with the second UAV free may
 win is paired with the second tree from its root.  Where both UAVs can see the same
 vehicles that bound is loose, and on the slowest K = 2, N = 6 states hundreds of
@@ -10,21 +10,21 @@ Here the search space is the product of the two trees seen through their groups
 (``groups.tree_groups``) as a tree of *pairs*: a pair (node of UAV 0, node of UAV 1),
 each node a group or a leaf (or the whole tree), is split on one side into its
 children, the side whose node is coarser (UAV 0 on equal levels), so the two trees are
-refined in turn.  A pair's bound is ``kernels.bound_one`` with the node of the side not
+refined in turn.  A pair's bound is ``bounds.objective.bound_one`` with the node of the side not
 split as the fixed UAV (its aggregate dominates each of its leaves) and the child as the
-candidate; with both sides leaves it is ``kernels.exact_one``, the value (7), in the
-bits of ``core.joint_search`` (the fixed and the candidate UAV enter through a maximum
+candidate; with both sides leaves it is ``bounds.objective.exact_one``, the value (7), in the
+bits of ``branch_and_bound.joint_search`` (the fixed and the candidate UAV enter through a maximum
 and two sums, and IEEE addition commutes).  At the start, UAV 1 whole, UAV 0's first
-nodes are bounded with UAV 1 free (``core.joint_search``'s free terms).  The frames, the
-best-first order, the tie rule (``core.beats``: a pair region may win a tie when its
+nodes are bounded with UAV 1 free (``branch_and_bound.joint_search``'s free terms).  The frames, the
+best-first order, the tie rule (``branch_and_bound.beats``: a pair region may win a tie when its
 smallest index pair is lexicographically smaller than the best's) and the check of (3)
-on a pair of leaves are those of ``core.joint_search``; so are the sibling bounds: from
+on a pair of leaves are those of ``branch_and_bound.joint_search``; so are the sibling bounds: from
 the second leaf of a group of UAV 0 on, each node of UAV 1 is first bounded with that
 group's aggregate, once per group, and cut for every leaf of the group when that bound
 is below the best value by four tie tolerances.
 
-Exact searches of two UAVs only (``search.JointSearch.run``): a search with a budget
-(the bounded mode, raising the floor) keeps ``core.joint_search``, so its results and
+Exact searches of two UAVs only (``joint.JointSearch.run``): a search with a budget
+(the bounded mode, raising the floor) keeps ``branch_and_bound.joint_search``, so its results and
 certified gaps do not move.  Memory: the frames, (levels of both trees + 2) x b numbers,
 and the sibling bounds' stamps (one per group and per leaf of UAV 1).
 """
@@ -34,13 +34,14 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .core import _eps, _sort_best_first, beats
-from .kernels import bound_one, exact_one, leaf_separated
+from ..bounds.objective import bound_one, exact_one
+from ..constraints import leaf_separated
+from .branch_and_bound import _eps, _sort_best_first, beats
 
 
 @njit(cache=True)
 def _leaf_row(qp, par, q, b, e, node, q_out, b_out):
-    """q_out (S, H), b_out (H,) := leaf ``node``'s QoS (``targets.QosTable.kernel``) and
+    """q_out (S, H), b_out (H,) := leaf ``node``'s QoS (``qos_table.QosTable.kernel``) and
     pairwise terms; returns its cost."""
     S, H = q_out.shape
     if qp is None:
@@ -84,7 +85,7 @@ def pair_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leav
                 grp_q, grp_b, grp_e, grp_first, child_lo, child_hi, level_off, n_levels, root_hi,
                 q_free, b_free, e_free, alone, own_free, w, starts, hyp_weights, worst, beta, c,
                 dt, n_pair, safe_distance, best_value, best, expanded, checked, width):
-    """The search (module docstring), for K = 2; the arguments are ``core.joint_search``'s
+    """The search (module docstring), for K = 2; the arguments are ``branch_and_bound.joint_search``'s
     (without its budget and ``share``).  Returns best_value, best, the open bound (-inf:
     searched to the end), expanded, checked, pruned by bound, pruned by (3)."""
     S, H = w.shape[0], hyp_weights.shape[0]

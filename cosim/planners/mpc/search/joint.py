@@ -1,6 +1,7 @@
 """Joint branch and bound over the UAVs' trees (see ``mpc``'s module docstring): the bounds' terms
-of each tree, the incumbent, the UAV order, and the call into the compiled ``core.joint_search``;
-``NodeBound``, the filter that cuts the trees while they grow."""
+of each tree, the incumbent, the UAV order, and the call into the compiled ``branch_and_bound.joint_search``;
+``NodeBound``, the filter that cuts the trees while they grow.
+"""
 
 from __future__ import annotations
 
@@ -10,16 +11,19 @@ import math
 
 import numpy as np
 
-from ...model.objective import aggregate_flat, combine
-from ...model.uav import pair_substeps
-from ..base import PlanningProblem
-from .core import best_responses, joint_search
+from ....model.objective import aggregate_flat, combine
+from ....model.uav import UavState, pair_substeps
+from ...base import PlanningProblem
+from ..bounds.objective import bound_values, exact_values
+from ..bounds.reachable import optimistic_qos
+from ..constraints import leaves_separated
+from ..hypotheses import Targets
+from ..qos_table import QosTable
+from ..tree.builder import TreeBuilder, UavTree, pieces_of
+from ..tuning import DEFAULT_TUNING, MpcTuning
+from .branch_and_bound import best_responses, joint_search
 from .groups import tree_aggregates, tree_groups
-from .kernels import bound_values, exact_values, leaves_separated
-from .pairs import pair_search
-from .targets import QosTable, Targets, optimistic_qos
-from .tree import TreeBuilder, UavState, UavTree, pieces_of
-from .tuning import DEFAULT_TUNING, MpcTuning
+from .two_trees import pair_search
 
 
 def tie_tolerance(value):
@@ -173,7 +177,7 @@ class JointSearch:
         against them); repeated until nothing changes, at most ``rounds`` times (0: the
         start itself).  ``start`` is feasible (hovering for all, or a shorter horizon's
         solution followed by hovering), so this always yields a solution.  Compiled, one
-        call (``core.best_responses``; ``tests/test_core.py`` holds it to the plain loop,
+        call (``branch_and_bound.best_responses``; ``tests/test_core.py`` holds it to the plain loop,
         one candidate at a time).
         """
         c = self.problem.constraints
@@ -186,8 +190,8 @@ class JointSearch:
 
     def _leaf_arrays(self) -> tuple:
         """What the compiled searches read of the UAVs' leaves, as tuples over the UAVs (in
-        this search's order): QoS tables (``targets.QosTable.kernel``, every one in the form by
-        reference when any is), pairwise terms, costs, pieces (``tree.pieces_of``); then the
+        this search's order): QoS tables (``qos_table.QosTable.kernel``, every one in the form by
+        reference when any is), pairwise terms, costs, pieces (``builder.pieces_of``); then the
         input table and the number of leaves per UAV."""
         tiered = any(t.leaf_qos.tiered for t in self.trees)
         tables = [t.leaf_qos.kernel_as_tiered() if tiered else t.leaf_qos.kernel for t in self.trees]
@@ -243,7 +247,7 @@ class JointSearch:
         return self._static[i]
 
     def _mostly_surviving(self, i: int) -> bool:
-        """Whether at least ``tuning.pair_search_from`` of UAV i's sequences have a bound (every other
+        """Whether at least ``MpcTuning.pair_search_from`` of UAV i's sequences have a bound (every other
         UAV free) that may beat the incumbent, where those bounds are known (False where not)."""
         if self._static is None or self._static[i] is None:
             return False
@@ -259,7 +263,7 @@ class JointSearch:
         return self._group_cache[i]
 
     def run(self) -> None:
-        """The joint branch and bound from the incumbent (``core.joint_search``: compiled,
+        """The joint branch and bound from the incumbent (``branch_and_bound.joint_search``: compiled,
         the UAVs in this search's order, each tree through its groups ``tree_groups``)."""
         K = len(self.trees)
         if K == 0:
@@ -339,7 +343,6 @@ class JointSearch:
         """Values closer than this are ties (absorbs round-off between bound and value):
         ``tie_tolerance`` on one float, in plain Python (the same IEEE operations)."""
         return 1e-12 * (1.0 + abs(value)) if math.isfinite(value) else 0.0
-
 
 
 class NodeBound:

@@ -1,0 +1,2 @@
+"""Upper bounds of objective (7) that the exact search cuts with.
+"""
