@@ -174,3 +174,42 @@ def test_the_reference_check_catches_a_removed_module(tmp_path):
     run.write_text(run.read_text().replace('"""Runs:', '"""Runs (``rundir.prepare``):', 1))
     bad = stale_references(copy)
     assert any("in_parts" in b for b in bad) and any("rundir" in b for b in bad)
+
+
+PATH_REF = re.compile(r"`((?:cosim|tests|benchmarks|networks|sweeps|terrain|docs)/[\w./-]*)`")
+DOTTED_REF = re.compile(r"`(cosim(?:\.[a-z_][a-z0-9_]*)+)")
+LINK = re.compile(r"\]\(([^)#:\s]+)\)")
+
+
+def stale_paths(root: Path = ROOT) -> list[str]:
+    """Repository paths (`cosim/...`, `docs/...`), dotted modules (`cosim.x.y`) and relative
+    links in the README and the docs (not the design log, which is history) that do not exist."""
+    modules = {".".join(p.relative_to(root).with_suffix("").parts).removesuffix(".__init__")
+               for p in (root / "cosim").rglob("*.py")}
+    bad = []
+    for doc in [root / "README.md", *sorted((root / "docs").rglob("*.md"))]:
+        if doc.name == "exact-planner-log.md":
+            continue
+        text = doc.read_text()
+        for ref in PATH_REF.findall(text):
+            if not any(c in ref for c in "*<>") and not (root / ref.rstrip("/.")).exists():
+                bad.append(f"{doc.relative_to(root)}: `{ref}`")
+        for ref in DOTTED_REF.findall(text):
+            if not any(ref == m or ref.startswith(m + ".") for m in modules):
+                bad.append(f"{doc.relative_to(root)}: `{ref}`")
+        for ref in LINK.findall(text):
+            if not (doc.parent / ref).exists():
+                bad.append(f"{doc.relative_to(root)}: ({ref})")
+    return bad
+
+
+def test_the_readme_and_the_docs_name_only_files_and_modules_that_exist():
+    assert stale_paths() == []
+
+
+def test_the_path_check_catches_a_removed_module(tmp_path):
+    (tmp_path / "cosim" / "app").mkdir(parents=True)
+    (tmp_path / "cosim" / "app" / "run.py").write_text("")
+    (tmp_path / "docs").mkdir()
+    (tmp_path / "README.md").write_text("See `cosim/app/batch.py`, `cosim.app.run` and [the guide](docs/guide.md).\n")
+    assert stale_paths(tmp_path) == ["README.md: `cosim/app/batch.py`", "README.md: (docs/guide.md)"]
