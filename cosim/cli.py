@@ -17,13 +17,14 @@ from .app.check import run_check
 from .app.experiments import run_experiments
 from .app.figures import topdown
 from .app.importer import run_import
-from .app.run import execute, prepare
+from .app.run import execute, load, load_terrain
 from .app.sweep import run_sweep
 from .app.sweep_report import draw_figures, write_summary
 from .config.scenario import default_scenario
 from .config.sweep import load_sweep
 from .errors import InputError
 from .planners import PLANNERS
+from .traffic.scene import Scene
 
 
 class _Deprecated(argparse.Action):
@@ -104,7 +105,9 @@ def _parser() -> argparse.ArgumentParser:
 def cmd_run(args: argparse.Namespace) -> int:
     if args.planner is not None and args.planner not in PLANNERS:
         raise InputError("--planner", None, f"unknown planner {args.planner!r}: choose one of {', '.join(PLANNERS)}")
-    scenario, terrain = prepare(args.scenario or default_scenario(), planner=args.planner)
+    scenario = load(args.scenario or default_scenario(), planner=args.planner)
+    scene = Scene.read(scenario.sumo)  # the network and routes, read once for the whole run
+    terrain = load_terrain(scenario, scene)
     out = args.out or Path("runs") / f"{scenario.name}-{time.strftime('%Y%m%d-%H%M%S')}"
     say = (lambda *a: None) if args.quiet else print
     say(f"cosim: {scenario.name}: {scenario.uav_count} UAVs, planner {scenario.planner.name}, "
@@ -115,7 +118,7 @@ def cmd_run(args: argparse.Namespace) -> int:
             say(f"  t = {t:6.1f} s   vehicles {vehicles:3d}")
 
     outcome, summary = execute(scenario, terrain, out, args.overwrite, progress, record=args.record,
-                               spawn=args.spawn)
+                               spawn=args.spawn, scene=scene)
     shares = outcome.times
     say(f"cosim: finished {outcome.samples} samples in {shares.total:.2f} s wall "
         f"({scenario.duration / max(shares.total, 1e-9):.1f}x real time); SUMO {shares.sumo:.2f} s, "

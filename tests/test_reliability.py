@@ -18,6 +18,7 @@ from cosim.config.scenario import check_roads_on_surface, load_scenario
 from cosim.errors import InputError
 from cosim.model.dem import load_dem
 from cosim.model.terrain import Terrain
+from cosim.traffic.scene import Scene
 
 from .conftest import HILLS, NETWORKS, ROOT, read_csv, run_cli
 from .helpers import variant
@@ -163,14 +164,15 @@ def test_view_web_serves_on_localhost_only(tmp_path, monkeypatch, capsys):
 def test_an_undraped_network_is_refused(tmp_path):
     scenario = load_scenario(HILLS)
     terrain = load_dem(scenario.terrain_path)
-    check_roads_on_surface(scenario, terrain)  # the committed network lies on its DEM
+    scene = Scene.read(scenario.sumo)
+    check_roads_on_surface(scenario, terrain, scene)  # the committed network lies on its DEM
     higher = Terrain(terrain.heights + 400.0, terrain.x0, terrain.y0, terrain.dx, terrain.dy)
     with pytest.raises(InputError, match=r"files.terrain: the network's roads lie 400.0 m below the DEM .*"
                                          r"cosim import --net hills.net.xml"):
-        check_roads_on_surface(scenario, higher)
+        check_roads_on_surface(scenario, higher, scene)
     lower = Terrain(terrain.heights - 6.0, terrain.x0, terrain.y0, terrain.dx, terrain.dy)
     with pytest.raises(InputError, match="6.0 m above"):
-        check_roads_on_surface(scenario, lower)
+        check_roads_on_surface(scenario, lower, scene)
     check_roads_on_surface(scenario, Terrain(terrain.heights + 4.0, terrain.x0, terrain.y0, terrain.dx,
-                                             terrain.dy))  # within the tolerance
+                                             terrain.dy), scene)  # within the tolerance
     assert np.isfinite(terrain.heights).all()

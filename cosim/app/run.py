@@ -38,49 +38,60 @@ from ..planners import make_planner
 from ..planners.base import SearchTooLarge
 from ..sim.loop import StopRequest, run
 from ..sim.records import RunOutcome
-from ..traffic.georef import read_location
+from ..traffic.georef import NetLocation
+from ..traffic.scene import Scene
 from ..traffic.session import check_files
 
 
-def prepare(path: Path, planner: str | None = None, gamma: float | None = None) -> tuple[Scenario, Terrain]:
-    """Load and validate a scenario (optionally with another planner or gamma) and its DEM."""
+def load(path: Path, planner: str | None = None, gamma: float | None = None) -> Scenario:
+    """Load and validate a scenario (optionally with another planner or gamma)."""
     scenario = load_scenario(path)
     if planner:
         scenario = scenario.with_planner(planner)
     if gamma is not None:
         scenario = dataclasses.replace(scenario, objective=dataclasses.replace(scenario.objective, gamma=gamma))
+    return scenario
+
+
+def prepare(path: Path, planner: str | None = None, gamma: float | None = None) -> tuple[Scenario, Terrain]:
+    """Load and validate a scenario (optionally with another planner or gamma) and its DEM."""
+    scenario = load(path, planner, gamma)
     return scenario, load_terrain(scenario)
 
 
-def load_terrain(scenario: Scenario) -> Terrain:
-    """The scenario's DEM, checked against the network and the initial UAV states."""
+def load_terrain(scenario: Scenario, scene: Scene | None = None) -> Terrain:
+    """The scenario's DEM, checked against the network (``scene``: its files as read for the
+    run; read here when not given) and the initial UAV states."""
     terrain = load_dem(scenario.terrain_path)
-    check_against_terrain(scenario, terrain)
+    check_against_terrain(scenario, terrain, scene)
     return terrain
 
 
 def execute(scenario: Scenario, terrain: Terrain, run_dir: Path | None, overwrite: bool = False,
             progress: Callable[[float, int], None] | None = None, observers: tuple = (),
-            record: bool = False, spawn: bool = False) -> tuple[RunOutcome, RunSummary]:
+            record: bool = False, spawn: bool = False, scene: Scene | None = None) -> tuple[RunOutcome, RunSummary]:
     """Run to the end; write the run directory when one is given (with ``recording.rrd``
-    when ``record``; ``spawn`` also streams to a live viewer)."""
+    when ``record``; ``spawn`` also streams to a live viewer).  ``scene``: the scenario's
+    files as read once for the run (``traffic.scene.Scene``; read here when not given)."""
     try:
         planner = make_planner(scenario.problem, terrain)
     except ValueError as exc:
         raise InputError(scenario.path, "planner.name", str(exc)) from None
     observers = list(observers)
     check_files(scenario.sumo, scenario.step_length, scenario.seed, scenario.depart_offset)  # before any file
+    scene = scene if scene is not None else Scene.read(scenario.sumo)
     if run_dir is not None:
         run_dir = prepare_run_dir(run_dir, overwrite)
-        observers.insert(0, TraceWriter(run_dir, scenario, {"georeference": georeference(scenario, terrain)}))
+        observers.insert(0, TraceWriter(run_dir, scenario, {"georeference": georeference(scene.location, terrain)}))
         if record or spawn:
             from ..observers.record import Recorder  # rerun: a heavy import, only when recording
 
-            observers.append(Recorder(run_dir / "recording.rrd", scenario, terrain, spawn=spawn))
+            observers.append(Recorder(run_dir / "recording.rrd", scenario, terrain, spawn=spawn, scene=scene))
     metrics = MetricsObserver(scenario, planner.name, run_dir)
     with deferred_interrupts() as stop:
         try:
-            outcome = run(scenario, terrain, planner, [*observers, metrics], progress, stop, checked=True)
+            outcome = run(scenario, terrain, planner, [*observers, metrics], progress, stop, checked=True,
+                          scene=scene)
         except SearchTooLarge as exc:
             raise InputError(scenario.path, "planner.max_memory", str(exc)) from None
     return outcome, metrics.summary
@@ -109,18 +120,14 @@ def deferred_interrupts():
             signal.signal(sig, old)
 
 
-def georeference(scenario: Scenario, terrain: Terrain) -> dict[str, Any]:
+def georeference(loc: NetLocation, terrain: Terrain) -> dict[str, Any]:
     """What maps the trace's coordinates back to the Earth (for ``run.json``): the network's
-    projection and offset (``vehicles.csv``/``uavs.csv`` are in network coordinates) and the
-    DEM's own CRS and source."""
-    try:
-        loc = read_location(scenario.sumo.net)
-    except InputError:
-        loc = None
-    projected = loc is not None and loc.georeferenced
+    projection and offset ``loc`` (``vehicles.csv``/``uavs.csv`` are in network coordinates)
+    and the DEM's own CRS and source."""
+    projected = loc.georeferenced
     return {
         "network_projection": loc.proj if projected else "",
-        "net_offset": list(loc.offset) if loc is not None else [0.0, 0.0],
+        "net_offset": list(loc.offset),
         "coordinates": ("x, y [m] are network coordinates: (x - net_offset[0], y - net_offset[1]) in "
                         "network_projection" if projected else "x, y [m] are the network's local coordinates"),
         "terrain_crs": terrain.crs,
@@ -171,8 +178,9 @@ def execute_row(job: BatchRun) -> dict[str, Any]:
         try:
             scenario = resolve(job.scenario, job.params)
             row["planner"] = scenario.planner.name
-            terrain = load_terrain(scenario)
-            _, summary = execute(scenario, terrain, tmp, record=job.record)
+            scene = Scene.read(scenario.sumo)
+            terrain = load_terrain(scenario, scene)
+            _, summary = execute(scenario, terrain, tmp, record=job.record, scene=scene)
             values = dataclasses.asdict(summary)
             row.update({m: values[m] for m in METRICS}, summary=values, status="ok")
             if tmp is not None:

@@ -20,7 +20,7 @@ from ..model.terrain import Terrain
 from ..model.uav import FlightConstraints, QuantisationLevels, UavLimits, UavState, state_violations
 from ..planners import MPC_MODES, PLANNERS, PlannerSettings, PlanningProblem
 from ..traffic.predict import SPEED_MODELS, WEIGHTINGS, PredictionSettings
-from ..traffic.roads import lane_shapes, network_boundary
+from ..traffic.scene import Scene
 from ..traffic.sumo_files import SumoFiles, read_sumocfg
 from ..traffic.targets import TargetRule, TargetSettings
 from .summary import Expectations, parse_expectations
@@ -216,16 +216,18 @@ def load_scenario(path: str | Path) -> Scenario:
                     depart_offset=depart_offset, initial_jitter=initial_jitter, targets=targets)
 
 
-def check_against_terrain(scenario: Scenario, terrain: Terrain) -> None:
-    """The DEM covers the network, and the initial UAV states satisfy (2)-(4)."""
-    xmin, ymin, xmax, ymax = network_boundary(scenario.sumo.net)
+def check_against_terrain(scenario: Scenario, terrain: Terrain, scene: Scene | None = None) -> None:
+    """The DEM covers the network, and the initial UAV states satisfy (2)-(4).  ``scene``: the
+    scenario's files as read for the run (``traffic.scene.Scene``; read here when not given)."""
+    scene = scene if scene is not None else Scene.read(scenario.sumo)
+    xmin, ymin, xmax, ymax = scene.boundary
     txmin, tymin, txmax, tymax = terrain.bounds
     if xmin < txmin or ymin < tymin or xmax > txmax or ymax > tymax:
         raise InputError(scenario.path, "files.terrain",
                          f"DEM {scenario.terrain_path.name} covers x {txmin:.1f}..{txmax:.1f}, "
                          f"y {tymin:.1f}..{tymax:.1f} but the network spans x {xmin:.1f}..{xmax:.1f}, "
                          f"y {ymin:.1f}..{ymax:.1f}")
-    check_roads_on_surface(scenario, terrain)
+    check_roads_on_surface(scenario, terrain, scene)
     for v in state_violations(scenario.initial_state(), terrain, scenario.constraints):
         raise InputError(scenario.path, f"uav.initial[{v.uavs[0]}]", f"initial state breaks constraints: {v}")
 
@@ -236,11 +238,11 @@ def check_against_terrain(scenario: Scenario, terrain: Terrain) -> None:
 OFF_SURFACE = 5.0
 
 
-def check_roads_on_surface(scenario: Scenario, terrain: Terrain) -> None:
+def check_roads_on_surface(scenario: Scenario, terrain: Terrain, scene: Scene) -> None:
     """The network lies on the DEM: SUMO's vehicle heights come from the lanes' z, so a
     network that was never draped (z = 0) or a DEM of another place would put every vehicle
     under or above the surface."""
-    shapes = [s for s in lane_shapes(scenario.sumo.net) if len(s)]
+    shapes = [s for s in scene.lanes if len(s)]
     if not shapes:
         return
     pts = np.vstack(shapes)

@@ -55,8 +55,7 @@ import rerun.blueprint as rrb
 from ..config.scenario import Scenario
 from ..model.terrain import Terrain
 from ..sim.records import RunOutcome, SampleRecord
-from ..traffic.roads import lane_shapes
-from ..traffic.targets import defined_vehicles
+from ..traffic.scene import Scene
 from .trace import jsonable
 
 GREEN, RED, GREY = (40, 200, 70), (230, 40, 40), (150, 150, 150)
@@ -175,12 +174,12 @@ def live_viewer(port: int = 9876, wait: float = 5.0) -> bool:
                        else f"nothing listens on 127.0.0.1:{port}")
 
 
-def expected_targets(scenario: Scenario) -> int:
+def expected_targets(scenario: Scenario, scene: Scene) -> int:
     """How many targets the run will have at most (for the layout): the vehicles the route
     files define, or the ``[targets]`` table's count and ids (types and routes: many)."""
     t = scenario.targets
     if t.everyone:
-        return len(defined_vehicles(scenario.sumo.routes))
+        return len(scene.vehicles)
     return MANY_TARGETS + 1 if (t.types or t.routes) else t.count + len(t.ids)
 
 
@@ -195,7 +194,9 @@ class Recorder:
     """Observer writing a Rerun recording of one run."""
 
     def __init__(self, path: Path, scenario: Scenario, terrain: Terrain, spawn: bool = False,
-                 recording_id: str | None = None) -> None:
+                 recording_id: str | None = None, scene: Scene | None = None) -> None:
+        """``scene``: the scenario's files as read for the run (read here when not given)."""
+        scene = scene if scene is not None else Scene.read(scenario.sumo)
         self.path = Path(path)
         self.scenario, self.terrain = scenario, terrain
         self.rec = rr.RecordingStream("cosim", recording_id=recording_id or f"{scenario.name}")
@@ -203,7 +204,8 @@ class Recorder:
         sinks = [rr.FileSink(str(self.path))]
         if spawn and live_viewer():
             sinks.insert(0, rr.GrpcSink("rerun+http://127.0.0.1:9876/proxy"))
-        self.rec.set_sinks(*sinks, default_blueprint=blueprint(expected_targets(scenario) > MANY_TARGETS, eye, target))
+        many = expected_targets(scenario, scene) > MANY_TARGETS
+        self.rec.set_sinks(*sinks, default_blueprint=blueprint(many, eye, target))
         self.rec.log("scenario", rr.TextDocument("```json\n" + json.dumps(jsonable(scenario), indent=2) + "\n```",
                                                  media_type=rr.MediaType.MARKDOWN), static=True)
         uavs = ", ".join(f"UAV {i}: rgb{UAV_COLOURS[i % len(UAV_COLOURS)]}" for i in range(len(scenario.initial)))
@@ -212,7 +214,7 @@ class Recorder:
         self.rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
         self.rec.log("world/terrain", terrain_mesh(terrain), static=True)
         # lanes 0.3 m above their draped height: the mesh between its vertices is a plane, not the DEM
-        lanes = [shape + np.array([0.0, 0.0, 0.3]) for shape in lane_shapes(scenario.sumo.net)]
+        lanes = [shape + np.array([0.0, 0.0, 0.3]) for shape in scene.lanes]
         self.rec.log("world/roads", rr.LineStrips3D(lanes, colors=(60, 60, 60), radii=0.3 * self.scale), static=True)
         self.trails: list[list[np.ndarray]] = [[] for _ in scenario.initial]
         self.series: dict[str, list[tuple[float, list[float]]]] = defaultdict(list)

@@ -27,6 +27,7 @@ from ..model.visibility import Sight, sight
 from ..planners import Observation, Planner, PlanResult
 from ..traffic.information import InformationModel
 from ..traffic.predict import RoutePredictor, VehiclePrediction
+from ..traffic.scene import Scene
 from ..traffic.session import TrafficSession
 from ..traffic.sumo_files import TrafficSnapshot, VehicleState
 from ..traffic.targets import TargetRule
@@ -52,11 +53,11 @@ class _Loop:
     """One run's mutable bookkeeping (kept out of the pure parts)."""
 
     def __init__(self, scenario: Scenario, terrain: Terrain, planner: Planner, observers: Sequence[Observer],
-                 outcome: RunOutcome, traffic: TrafficSession) -> None:
+                 outcome: RunOutcome, traffic: TrafficSession, scene: Scene) -> None:
         self.scenario, self.terrain, self.planner, self.observers = scenario, terrain, planner, observers
         self.outcome, self.shares, self.traffic = outcome, outcome.times, traffic
         self.information = InformationModel(scenario.information)
-        self.predictor = RoutePredictor(scenario.sumo.net, scenario.prediction)
+        self.predictor = RoutePredictor(scene.network, scenario.prediction)
         self.times, self.weights = scenario.planner.sample_times()
         self.snapshot: TrafficSnapshot = traffic.snapshot()
 
@@ -118,10 +119,12 @@ class StopRequest:
 
 def run(scenario: Scenario, terrain: Terrain, planner: Planner, observers: Sequence[Observer] = (),
         progress: Callable[[float, int], None] | None = None, stop: StopRequest | None = None,
-        checked: bool = False) -> RunOutcome:
+        checked: bool = False, scene: Scene | None = None) -> RunOutcome:
     """Run a scenario to its duration.  SUMO is always closed; observers always finish.
     ``stop``: checked before every sample (KeyboardInterrupt when requested); ``checked``:
-    SUMO's preflight of the files already passed (``traffic.session.check_files``)."""
+    SUMO's preflight of the files already passed (``traffic.session.check_files``);
+    ``scene``: the scenario's files as read for the run (``traffic.scene.Scene``; read here
+    when not given)."""
     outcome = RunOutcome()
     started = time.perf_counter()
     h, dt = scenario.planner.h, scenario.step_length
@@ -130,9 +133,10 @@ def run(scenario: Scenario, terrain: Terrain, planner: Planner, observers: Seque
     period_start = scenario.initial_state()
     control = _hover(period_start)
     try:
-        rule = TargetRule(scenario.targets, scenario.sumo.routes, scenario.seed, scenario.path)
+        scene = scene if scene is not None else Scene.read(scenario.sumo)
+        rule = TargetRule(scenario.targets, scenario.sumo.routes, scenario.seed, scenario.path, scene.vehicles)
         with TrafficSession(scenario.sumo, dt, scenario.seed, scenario.depart_offset, rule, checked) as traffic:
-            loop = _Loop(scenario, terrain, planner, observers, outcome, traffic)
+            loop = _Loop(scenario, terrain, planner, observers, outcome, traffic, scene)
             for first in range(0, total, per_period):                    # slow clock: planner periods
                 steps = min(per_period, total - first)
                 for offset in range(steps):                              # fast clock: SUMO steps

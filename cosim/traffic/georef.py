@@ -39,6 +39,15 @@ class NetLocation:
     def georeferenced(self) -> bool:
         return bool(self.proj) and self.proj != "!"
 
+    @classmethod
+    def from_attributes(cls, attrs) -> "NetLocation":
+        """From the ``<location>`` element's attributes (a mapping of strings)."""
+        def four(key):
+            return tuple(float(v) for v in (attrs.get(key) or "0,0,0,0").split(","))
+
+        offset = tuple(float(v) for v in (attrs.get("netOffset") or "0,0").split(","))
+        return cls(offset, (attrs.get("projParameter") or "").strip(), four("convBoundary"), four("origBoundary"))
+
     def to_projected(self, x, y):
         """Network coordinates [m] to the projection's coordinates [m]."""
         return np.asarray(x, dtype=float) - self.offset[0], np.asarray(y, dtype=float) - self.offset[1]
@@ -49,12 +58,7 @@ def read_location(net: Path) -> NetLocation:
     with open_xml(net) as f:
         for _, elem in ET.iterparse(f, events=("start",)):
             if elem.tag == "location":
-                def four(key):
-                    return tuple(float(v) for v in elem.get(key, "0,0,0,0").split(","))
-
-                offset = tuple(float(v) for v in elem.get("netOffset", "0,0").split(","))
-                return NetLocation(offset, elem.get("projParameter", "").strip(), four("convBoundary"),
-                                   four("origBoundary"))
+                return NetLocation.from_attributes(elem.attrib)
     raise InputError(net, "location", "network file has no <location> element")
 
 

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
@@ -92,10 +93,12 @@ class _Path:
 class RoutePredictor:
     """Enumerates route hypotheses on one SUMO network."""
 
-    def __init__(self, net_path, settings: PredictionSettings = PredictionSettings()) -> None:
+    def __init__(self, network, settings: PredictionSettings = PredictionSettings()) -> None:
+        """``network``: a ``.net.xml`` path, or the sumolib network already read
+        (``scene.Scene.network``)."""
         self.settings = settings
         self._vclass_cache: dict[tuple[str, str], list[str]] = {}
-        net = read_network(net_path)
+        net = read_network(network) if isinstance(network, (str, Path)) else network
         self._net = net
         self.lanes: dict[str, _LaneGeometry] = {}
         for edge in net.getEdges(withInternal=True):

@@ -71,12 +71,16 @@ def defined_vehicles(route_files, with_departures: bool = False) -> list:
 class TargetRule:
     """Decides, once per vehicle, whether it is a target (see the module docstring)."""
 
-    def __init__(self, settings: TargetSettings, route_files, seed: int, source: Path | str = "scenario") -> None:
+    def __init__(self, settings: TargetSettings, route_files, seed: int, source: Path | str = "scenario",
+                 defined: list | tuple | None = None) -> None:
+        """``defined``: the route files' vehicles as (id, depart) pairs when already read
+        (``scene.Scene.vehicles``); else they are read from ``route_files``."""
         self.settings = settings
         self.drawn: frozenset[str] = frozenset()
         if settings.everyone:
             return
-        defined = defined_vehicles(route_files, with_departures=True)
+        if defined is None:
+            defined = defined_vehicles(route_files, with_departures=True)
         known = {i for i, _ in defined}
         missing = [i for i in settings.ids if i not in known]
         if missing:
