@@ -459,6 +459,7 @@ def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation
     by reference to parents (``qos_table.QosTable``, a tree's last level)."""
     from cosim.model.objective import aggregate_flat
     from cosim.planners.mpc.bounds.objective import bound_values, exact_values
+    from cosim.planners.mpc.bundles import Fixed, Free, Rows, Weights
     from cosim.planners.mpc.qos_table import QosTable
     from cosim.planners.mpc.search.groups import aggregate_groups, tree_aggregates
 
@@ -492,13 +493,15 @@ def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation
     cands = rng.permutation(n).astype(np.intp)
     q_fix = np.where(rng.uniform(size=(S, H)) < 0.5, -np.inf, rng.uniform(0.01, 0.2, (S, H)))
     b_fix, q_free = rng.uniform(0, 0.1, H), rng.uniform(0.01, 0.2, (S, H))
-    free = (q_free, rng.uniform(0, 0.1, H), 0.01, rng.uniform(0, 1, L), 0.02)
-    common = (cands, w, starts, weights, aggregation == "worst", beta, 1.0)
+    free = Free(q_free, rng.uniform(0, 0.1, H), 0.01, rng.uniform(0, 1, L), 0.02)
+    fixed = Fixed(q_fix, b_fix, 0.01)
+    kw = Weights(w, starts, weights, aggregation == "worst", beta, 1.0, c)
     for t in (table, QosTable.whole(q)):
-        np.testing.assert_array_equal(exact_values(q_fix, b_fix, 0.01, *t.kernel, p, cost, *common),
-                                      exact_values(q_fix, b_fix, 0.01, None, None, q, p, cost, *common))
-        np.testing.assert_array_equal(bound_values(q_fix, b_fix, 0.01, *free, *t.kernel, p, cost, *common, c),
-                                      bound_values(q_fix, b_fix, 0.01, *free, None, None, q, p, cost, *common, c))
+        qp, par, own = t.kernel
+        np.testing.assert_array_equal(exact_values(fixed, qp, par, Rows(own, p, cost), cands, kw),
+                                      exact_values(fixed, None, None, Rows(q, p, cost), cands, kw))
+        np.testing.assert_array_equal(bound_values(fixed, free, qp, par, Rows(own, p, cost), cands, kw),
+                                      bound_values(fixed, free, None, None, Rows(q, p, cost), cands, kw))
         bounds = np.unique(np.concatenate([[0, n], rng.integers(0, n, 3)])).astype(np.intp)
         for a, b in zip(aggregate_groups(*t.kernel, p, cost, bounds), aggregate_groups(None, None, q, p, cost, bounds)):
             np.testing.assert_array_equal(a, b)

@@ -126,8 +126,8 @@ def test_no_import_cycle():
 
 
 #: the MPC package's own layers, in order (``cosim/planners/mpc/__init__.py``)
-MPC_LAYERS = ("tuning", "hypotheses", "qos_table", "constraints", "bounds", "tree", "search", "best_response",
-              "exact", "bounded")
+MPC_LAYERS = ("tuning", "bundles", "hypotheses", "qos_table", "constraints", "bounds", "tree", "search",
+              "best_response", "exact", "bounded")
 
 
 def mpc_upward_imports(graph) -> list[str]:

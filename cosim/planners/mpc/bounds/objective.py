@@ -12,27 +12,28 @@ from numba import njit
 
 
 @njit(cache=True)
-def exact_values(q_fix, b_fix, e_fix, qp, par, q, b, e, cands, w, starts, hyp_weights, worst, beta, gamma):
+def exact_values(fixed, qp, par, rows, cands, weights):
     """(7) for candidates ``cands`` of one UAV.
 
-    q_fix (S, H), b_fix (H,), e_fix: the other UAVs' max QoS, summed pairwise terms,
-    summed effort; qp, par, q: the candidate UAV's leaves' QoS (``qos_table.QosTable.kernel``:
-    q (n, S, H) with qp and par None, or by reference: sample s < P of leaf l is
-    qp[par[l], s], later ones q[l, s - P]), b (n, H), e (n,) their pairwise terms and costs;
-    w (S,) sample weights; starts (L,) first hypothesis of each vehicle; hyp_weights
-    (H,) (<= 0: ignored); worst: aggregation "worst" (else "mean").
+    ``fixed`` (``bundles.Fixed``): the other UAVs' max QoS, summed pairwise terms and summed
+    effort; qp, par and ``rows`` (``bundles.Rows``): the candidate UAV's leaves' QoS
+    (``qos_table.QosTable.kernel``: rows.q (n, S, H) with qp and par None, or by reference:
+    sample s < P of leaf l is qp[par[l], s], later ones q[l, s - P]), pairwise terms and
+    costs; ``weights`` (``bundles.Weights``; its c is not read).
     """
     out = np.empty(cands.shape[0])
-    V = np.empty(q_fix.shape[1])
+    V = np.empty(fixed.q.shape[1])
     for k in range(cands.shape[0]):
-        out[k] = exact_one(q_fix, b_fix, e_fix, qp, par, q, b, e, cands[k], w, starts, hyp_weights, worst, beta,
-                           gamma, V)
+        out[k] = exact_one(fixed, qp, par, rows, cands[k], weights, V)
     return out
 
 
 @njit(cache=True)
-def exact_one(q_fix, b_fix, e_fix, qp, par, q, b, e, c, w, starts, hyp_weights, worst, beta, gamma, V):
+def exact_one(fixed, qp, par, rows, c, weights, V):
     """``exact_values`` of one candidate row ``c`` (V: a work array (H,))."""
+    q_fix, b_fix, e_fix = fixed
+    q, b, e = rows
+    w, starts, hyp_weights, worst, beta, gamma, _ = weights
     S, H = q_fix.shape
     L = starts.shape[0]
     # the same sums for both forms of the table; numba compiles the branch of the form it
@@ -91,33 +92,33 @@ def exact_one(q_fix, b_fix, e_fix, qp, par, q, b, e, c, w, starts, hyp_weights, 
 
 
 @njit(cache=True)
-def bound_values(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, qp, par, q, b, e, cands, w, starts,
-                 hyp_weights, worst, beta, gamma, c):
+def bound_values(fixed, free, qp, par, rows, cands, weights):
     """Upper bounds (a), (b), (c) of (7) for candidates ``cands`` of one UAV with some
     other UAVs free: what ``_Search.values_reference`` computes, in one pass.
 
-    q_fix, b_fix, e_fix: the fixed UAVs' max QoS (S, H) (-inf if none), summed pairwise
-    terms (H,), summed effort; q_free (S, H), b_free (H,), e_free: the free UAVs'
-    elementwise QoS maxima, summed pairwise maxima, summed effort minima; alone (L,):
-    bound (b)'s per-vehicle term of the free UAVs; own_free: bound (c)'s sum of the free
-    UAVs' best separable parts; qp, par, q (QoS as in ``exact_values``), b (n, H), e (n,):
-    the candidate UAV's leaves.
+    ``fixed`` (``bundles.Fixed``): the fixed UAVs' max QoS (-inf if none), summed pairwise
+    terms, summed effort; ``free`` (``bundles.Free``): the free UAVs' elementwise QoS maxima,
+    summed pairwise maxima, summed effort minima, bound (b)'s per-vehicle term and bound
+    (c)'s sum of their best separable parts; qp, par, ``rows``: the candidate UAV's leaves
+    (as in ``exact_values``).
     """
     out = np.empty(cands.shape[0])
-    V = np.empty(q_fix.shape[1])
-    G = np.empty(q_fix.shape[1])
+    V = np.empty(fixed.q.shape[1])
+    G = np.empty(fixed.q.shape[1])
     for k in range(cands.shape[0]):
-        out[k] = bound_one(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, qp, par, q, b, e, cands[k], w,
-                           starts, hyp_weights, worst, beta, gamma, c, V, G)
+        out[k] = bound_one(fixed, free, qp, par, rows, cands[k], weights, V, G)
     return out
 
 
 @njit(cache=True)
-def bound_one(q_fix, b_fix, e_fix, q_free, b_free, e_free, alone, own_free, qp, par, q, b, e, cd, w, starts,
-              hyp_weights, worst, beta, gamma, c, V, G):
+def bound_one(fixed, free, qp, par, rows, cd, weights, V, G):
     """``bound_values`` of one candidate row ``cd`` (V, G: work arrays (H,)).  A row that
     dominates some leaves (QoS and pairwise terms at least theirs, cost at most theirs:
     a group's aggregate) gets a bound of all of them (every term is monotone)."""
+    q_fix, b_fix, e_fix = fixed
+    q_free, b_free, e_free, alone, own_free = free
+    q, b, e = rows
+    w, starts, hyp_weights, worst, beta, gamma, c = weights
     S, H = q_fix.shape
     if qp is None:  # the table's two forms, as in ``exact_one``
         for h in range(H):

@@ -48,6 +48,7 @@ import numpy as np
 from numba import njit
 
 from ..bounds.objective import bound_one, exact_one
+from ..bundles import Fixed, Free, Rows
 from ..constraints import leaf_separated
 
 
@@ -111,27 +112,24 @@ def _sort_best_first(cand, bnd, n):
 
 
 @njit(cache=True)
-def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leaves,
-                 grp_q, grp_b, grp_e, grp_first, child_lo, child_hi, level_off, n_levels, root_hi,
-                 q_free, b_free, e_free, alone, own_free,
-                 w, starts, hyp_weights, worst, beta, c,
-                 dt, n_pair, safe_distance, best_value, best, budget, expanded, checked, width, share):
+def joint_search(trees, groups, free, weights, separation, best_value, best, budget, expanded, checked, width,
+                 share):
     """The search (module docstring).
 
-    Per UAV m (in search order; tuples of K arrays): its leaves' QoS leaf_qp, leaf_par,
-    leaf_q (``qos_table.QosTable.kernel``, every UAV's of the same form), leaf_b (n_m, H),
-    leaf_e (n_m,) (its cost), pieces: its ``builder.pieces_of`` (the pieces for (3), by reference;
-    ``table`` (b, 3) the inputs).  Groups of all
-    UAVs, flat: grp_q (G, S, H), grp_b (G, H), grp_e (G,), grp_first (G,) first leaf,
-    child_lo/child_hi (G,) children (local indices in the next level, or leaf rows at the
-    deepest group level); level_off (K, maxlev) offset of UAV m's level k groups; n_levels
-    (K,) group levels of UAV m (the leaves are level n_levels[m]); root_hi (K,) number of
-    nodes at the first level.  Free terms per m (UAVs m+1.. free; neutral for the last):
-    q_free (K, S, H), b_free (K, H), e_free (K,), alone (K, L), own_free (K,).
-    ``best``: the incumbent's leaves (K,), ``best_value`` its value (-inf: none).
-    ``share``: sibling bounds (``_sibling_bound``) from the second sibling on.
-    Returns best_value, best, open bound, expanded, checked, pruned by bound, pruned by (3).
+    ``trees`` (``bundles.Trees``): every UAV's leaves, in search order.  ``groups``
+    (``bundles.Groups``): every UAV's groups, flat (the leaves are level n_levels[m]).
+    ``free`` (``bundles.Free``, stacked per m: UAVs m+1.. free; neutral for the last).
+    ``weights`` (``bundles.Weights``, gamma 1: the costs hold gamma effort); ``separation``
+    (``bundles.Separation``) for (3).  ``best``: the incumbent's leaves (K,), ``best_value``
+    its value (-inf: none).  ``share``: sibling bounds (``_sibling_bound``) from the second
+    sibling on.  Returns best_value, best, open bound, expanded, checked, pruned by bound,
+    pruned by (3).
     """
+    leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leaves = trees
+    grp_q, grp_b, grp_e, grp_first, child_lo, child_hi, level_off, n_levels, root_hi = groups
+    q_free, b_free, e_free, alone, own_free = free
+    w, starts, hyp_weights, worst, beta, _, c = weights
+    dt, n_pair, safe_distance = separation
     K = n_leaves.shape[0]
     S, H = w.shape[0], hyp_weights.shape[0]
     have_best = np.isfinite(best_value)
@@ -211,10 +209,10 @@ def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_lea
                     if stamp_l[at] != gen[m]:
                         stamp_l[at] = gen[m]
                         expanded += 1
-                        value_l[at] = _sibling_bound(q_sib[m], b_sib[m], e_sib[m], q_free[m], b_free[m], e_free[m],
-                                                     alone[m], own_free[m], leaf_qp[m], leaf_par[m], leaf_q[m],
-                                                     leaf_b[m], leaf_e[m], node, m == K - 1, w, starts, hyp_weights,
-                                                     worst, beta, c, V, Gw)
+                        value_l[at] = _sibling_bound(Fixed(q_sib[m], b_sib[m], e_sib[m]),
+                                                     Free(q_free[m], b_free[m], e_free[m], alone[m], own_free[m]),
+                                                     leaf_qp[m], leaf_par[m], Rows(leaf_q[m], leaf_b[m], leaf_e[m]),
+                                                     node, m == K - 1, weights, V, Gw)
                     if value_l[at] < cut_below:
                         pruned_bound += 1
                         continue
@@ -223,24 +221,24 @@ def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_lea
                     if stamp_g[at] != gen[m]:
                         stamp_g[at] = gen[m]
                         expanded += 1
-                        value_g[at] = bound_one(q_sib[m], b_sib[m], e_sib[m], q_free[m], b_free[m], e_free[m],
-                                                alone[m], own_free[m], None, None, grp_q, grp_b, grp_e, at, w,
-                                                starts, hyp_weights, worst, beta, 1.0, c, V, Gw)
+                        value_g[at] = bound_one(Fixed(q_sib[m], b_sib[m], e_sib[m]),
+                                                Free(q_free[m], b_free[m], e_free[m], alone[m], own_free[m]),
+                                                None, None, Rows(grp_q, grp_b, grp_e), at, weights, V, Gw)
                     if value_g[at] < cut_below:
                         pruned_bound += 1
                         continue
             cand[d, n] = node
             if last_level and m == K - 1:
-                bnd[d, n] = exact_one(q_fix[m], b_fix[m], e_fix[m], leaf_qp[m], leaf_par[m], leaf_q[m], leaf_b[m],
-                                      leaf_e[m], node, w, starts, hyp_weights, worst, beta, 1.0, V)
+                bnd[d, n] = exact_one(Fixed(q_fix[m], b_fix[m], e_fix[m]), leaf_qp[m], leaf_par[m],
+                                      Rows(leaf_q[m], leaf_b[m], leaf_e[m]), node, weights, V)
             elif last_level:
-                bnd[d, n] = bound_one(q_fix[m], b_fix[m], e_fix[m], q_free[m], b_free[m], e_free[m], alone[m],
-                                      own_free[m], leaf_qp[m], leaf_par[m], leaf_q[m], leaf_b[m], leaf_e[m], node,
-                                      w, starts, hyp_weights, worst, beta, 1.0, c, V, Gw)
+                bnd[d, n] = bound_one(Fixed(q_fix[m], b_fix[m], e_fix[m]),
+                                      Free(q_free[m], b_free[m], e_free[m], alone[m], own_free[m]), leaf_qp[m],
+                                      leaf_par[m], Rows(leaf_q[m], leaf_b[m], leaf_e[m]), node, weights, V, Gw)
             else:
-                bnd[d, n] = bound_one(q_fix[m], b_fix[m], e_fix[m], q_free[m], b_free[m], e_free[m], alone[m],
-                                      own_free[m], None, None, grp_q, grp_b, grp_e, level_off[m, k] + node, w,
-                                      starts, hyp_weights, worst, beta, 1.0, c, V, Gw)
+                bnd[d, n] = bound_one(Fixed(q_fix[m], b_fix[m], e_fix[m]),
+                                      Free(q_free[m], b_free[m], e_free[m], alone[m], own_free[m]), None, None,
+                                      Rows(grp_q, grp_b, grp_e), level_off[m, k] + node, weights, V, Gw)
             n += 1
         expanded += n
         _sort_best_first(cand[d], bnd[d], n)
@@ -315,15 +313,13 @@ def joint_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_lea
 
 
 @njit(cache=True, inline="always")
-def _sibling_bound(q_sib, b_sib, e_sib, q_free, b_free, e_free, alone, own_free, qp, par, q, b, e, node, last, w,
-                   starts, hyp_weights, worst, beta, c, V, Gw):
-    """A bound of a leaf of UAV m for every leaf of UAV m - 1's group at once (``q_sib``,
-    ``b_sib``, ``e_sib``: the fixed terms with that group's aggregate, which dominates each
-    of its leaves, so every term is at least the leaf's): exact for the last UAV."""
+def _sibling_bound(sib, free, qp, par, rows, node, last, weights, V, Gw):
+    """A bound of a leaf of UAV m for every leaf of UAV m - 1's group at once (``sib``, a
+    ``bundles.Fixed``: the fixed terms with that group's aggregate, which dominates each of
+    its leaves, so every term is at least the leaf's): exact for the last UAV."""
     if last:
-        return exact_one(q_sib, b_sib, e_sib, qp, par, q, b, e, node, w, starts, hyp_weights, worst, beta, 1.0, V)
-    return bound_one(q_sib, b_sib, e_sib, q_free, b_free, e_free, alone, own_free, qp, par, q, b, e, node, w, starts,
-                     hyp_weights, worst, beta, 1.0, c, V, Gw)
+        return exact_one(sib, qp, par, rows, node, weights, V)
+    return bound_one(sib, free, qp, par, rows, node, weights, V, Gw)
 
 
 @njit(cache=True)
@@ -361,12 +357,11 @@ def _fix_row(q_fix, m, qp, par, q, node):
 
 
 @njit(cache=True)
-def best_responses(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leaves, start, rounds,
-                   w, starts, hyp_weights, worst, beta, dt, n_pair, safe_distance, expanded, checked):
+def best_responses(trees, start, rounds, weights, separation, expanded, checked):
     """``joint.JointSearch.incumbent`` in one call: best responses from the feasible joint
     solution ``start`` (K,), at most ``rounds`` rounds (0: ``start`` itself).
 
-    The per-UAV arrays are those of ``joint_search`` (tuples of K, every table of one form).
+    ``trees``, ``weights``, ``separation``: as for ``joint_search``.
     In a round each UAV m in turn takes its best leaf given the others': every leaf of m is
     valued exactly (``bounds.objective.exact_one``, the others' terms from ``_others_fixed``), those
     above the current value by more than the tie tolerance are taken best first (ties: the
@@ -374,8 +369,10 @@ def best_responses(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_l
     up to the first failure, each check counted) replaces m's leaf.  The rounds end early
     when one changes nothing.
     Returns the value (7), the leaves (K,), expanded (+ the leaves valued) and checked."""
+    leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leaves = trees
+    dt, n_pair, safe_distance = separation
     K = n_leaves.shape[0]
-    S, H = w.shape[0], hyp_weights.shape[0]
+    S, H = weights.w.shape[0], weights.hyp_weights.shape[0]
     current = start.copy()
     V = np.empty(H)
     q_fix = np.empty((2, S, H))
@@ -386,8 +383,8 @@ def best_responses(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_l
     vals = np.empty(width)
     ranked = np.empty(width, dtype=np.intp)
     e_fix = _others_fixed(q_fix, b_fix, leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, current, 0)
-    value = exact_one(q_fix[0], b_fix, e_fix, leaf_qp[0], leaf_par[0], leaf_q[0], leaf_b[0], leaf_e[0], current[0], w,
-                      starts, hyp_weights, worst, beta, 1.0, V)
+    value = exact_one(Fixed(q_fix[0], b_fix, e_fix), leaf_qp[0], leaf_par[0], Rows(leaf_q[0], leaf_b[0], leaf_e[0]),
+                      current[0], weights, V)
     for _ in range(rounds):
         changed = False
         for m in range(K):
@@ -396,9 +393,10 @@ def best_responses(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_l
             expanded += n
             cut = value + _eps(value)
             n_better = 0
+            fixed = Fixed(q_fix[0], b_fix, e_fix)
+            rows = Rows(leaf_q[m], leaf_b[m], leaf_e[m])
             for c in range(n):
-                vals[c] = exact_one(q_fix[0], b_fix, e_fix, leaf_qp[m], leaf_par[m], leaf_q[m], leaf_b[m],
-                                    leaf_e[m], c, w, starts, hyp_weights, worst, beta, 1.0, V)
+                vals[c] = exact_one(fixed, leaf_qp[m], leaf_par[m], rows, c, weights, V)
                 if vals[c] > cut:
                     ranked[n_better] = c
                     n_better += 1

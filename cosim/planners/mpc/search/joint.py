@@ -16,6 +16,7 @@ from ....model.uav import UavState, pair_substeps
 from ...base import PlanningProblem
 from ..bounds.objective import bound_values, exact_values
 from ..bounds.reachable import optimistic_qos
+from ..bundles import Fixed, Free, Groups, Rows, Separation, Trees, Weights
 from ..constraints import leaves_separated
 from ..hypotheses import Targets
 from ..qos_table import QosTable
@@ -42,6 +43,7 @@ class JointSearch:
         self.trees, self.targets, self.problem, self.start = list(trees), targets, problem, start
         self.tuning = tuning
         self.w = weights  # (S,) sample weights [s]
+        self._weights: Weights | None = None  # ``weights()``
         self.agg = problem.objective.aggregation
         self.beta, self.gamma = problem.objective.beta, problem.objective.gamma
         self.c = problem.objective.c
@@ -124,13 +126,18 @@ class JointSearch:
         free = [i for i, leaf in enumerate(assignment) if i != m and leaf is None]
         if not free:
             return self.exact(fixed, m, cands)
-        tm = self.trees[m]
-        return bound_values(*self._fixed_terms(fixed), *self._free_terms(tuple(free)), *tm.leaf_qos.kernel,
-                            self.pairwise[m], self.cost[m], np.asarray(cands, dtype=np.intp),
-                            np.asarray(self.w, dtype=float), self.targets.starts, self.targets.weights,
-                            self.agg == "worst", self.beta, 1.0, self.c)
+        qp, par, q = self.trees[m].leaf_qos.kernel
+        return bound_values(self._fixed_terms(fixed), self._free_terms(tuple(free)), qp, par,
+                            Rows(q, self.pairwise[m], self.cost[m]), np.asarray(cands, dtype=np.intp), self.weights())
 
-    def _fixed_terms(self, fixed) -> tuple[np.ndarray, np.ndarray, float]:
+    def weights(self) -> Weights:
+        """(7)'s weights as the kernels take them (gamma 1: the costs hold gamma effort)."""
+        if self._weights is None:
+            self._weights = Weights(np.asarray(self.w, dtype=float), self.targets.starts.astype(np.intp),
+                                    self.targets.weights.astype(float), self.agg == "worst", self.beta, 1.0, self.c)
+        return self._weights
+
+    def _fixed_terms(self, fixed) -> Fixed:
         """What fixed UAVs ((uav, leaf) pairs) contribute: their max QoS (S, H) (-inf if
         none), summed pairwise terms (H,), summed cost."""
         S, H = self.trees[0].leaf_qos.shape[1:]
@@ -139,7 +146,7 @@ class JointSearch:
             q_fix = np.maximum(q_fix, self.trees[i].leaf_qos.row(leaf))
             b_fix = b_fix + self.pairwise[i][leaf]
             e_fix += float(self.cost[i][leaf])
-        return q_fix, b_fix, e_fix
+        return Fixed(q_fix, b_fix, e_fix)
 
     def _free_terms(self, free: tuple[int, ...]):
         """What a set of free UAVs contributes to the bounds (cached: the search asks for
@@ -148,8 +155,8 @@ class JointSearch:
             (f,) = free
             gains = 0 + self.gain_max[f]
             alone = self.alone[f] + gains - self.gain_max[f] if len(self.targets.starts) else np.zeros(0)
-            self._free_cache[free] = (self.q_max[f], self.b_max[f].copy(), float(0 + self.e_min[f]),
-                                      np.asarray(alone, dtype=float), float(0 + self.own_max[f]))
+            self._free_cache[free] = Free(self.q_max[f], self.b_max[f].copy(), float(0 + self.e_min[f]),
+                                          np.asarray(alone, dtype=float), float(0 + self.own_max[f]))
         if free not in self._free_cache:  # elementwise in the order of ``free`` (np.max's and np.sum's values)
             q_free = functools.reduce(np.maximum, [self.q_max[i] for i in free])
             b_free = functools.reduce(np.add, [self.b_max[i] for i in free])
@@ -160,15 +167,14 @@ class JointSearch:
             else:
                 alone = np.zeros(0)
             own_free = float(sum(self.own_max[i] for i in free))
-            self._free_cache[free] = (q_free, b_free, e_free, np.asarray(alone, dtype=float), own_free)
+            self._free_cache[free] = Free(q_free, b_free, e_free, np.asarray(alone, dtype=float), own_free)
         return self._free_cache[free]
 
     def exact(self, fixed: list, m: int, cands: np.ndarray) -> np.ndarray:
         """(7) for candidates of UAV m with every other UAV fixed (compiled kernel)."""
-        tm = self.trees[m]
-        return exact_values(*self._fixed_terms(fixed), *tm.leaf_qos.kernel, self.pairwise[m], self.cost[m],
-                            np.asarray(cands, dtype=np.intp), np.asarray(self.w, dtype=float),
-                            self.targets.starts, self.targets.weights, self.agg == "worst", self.beta, 1.0)
+        qp, par, q = self.trees[m].leaf_qos.kernel
+        return exact_values(self._fixed_terms(fixed), qp, par, Rows(q, self.pairwise[m], self.cost[m]),
+                            np.asarray(cands, dtype=np.intp), self.weights())
 
     def incumbent(self, rounds: int = 4) -> None:
         """A good feasible solution to bound against: best responses from ``start``.
@@ -180,24 +186,26 @@ class JointSearch:
         call (``branch_and_bound.best_responses``; ``tests/test_core.py`` holds it to the plain loop,
         one candidate at a time).
         """
-        c = self.problem.constraints
         value, best, expanded, checked = best_responses(
-            *self._leaf_arrays(), np.asarray(self.start, dtype=np.intp), int(rounds), np.asarray(self.w, dtype=float),
-            self.targets.starts.astype(np.intp), self.targets.weights.astype(float), self.agg == "worst", self.beta,
-            self.problem.planner.h, self.n_pair, c.safe_distance, int(self.expanded), int(self.checked))
+            self._leaf_arrays(), np.asarray(self.start, dtype=np.intp), int(rounds), self.weights(), self._separation(),
+            int(self.expanded), int(self.checked))
         self.expanded, self.checked = int(expanded), int(checked)
         self.best_value, self.best = float(value), tuple(int(x) for x in best)
 
-    def _leaf_arrays(self) -> tuple:
+    def _separation(self) -> Separation:
+        """How the compiled searches check (3)."""
+        return Separation(self.problem.planner.h, self.n_pair, self.problem.constraints.safe_distance)
+
+    def _leaf_arrays(self) -> Trees:
         """What the compiled searches read of the UAVs' leaves, as tuples over the UAVs (in
         this search's order): QoS tables (``qos_table.QosTable.kernel``, every one in the form by
         reference when any is), pairwise terms, costs, pieces (``builder.pieces_of``); then the
         input table and the number of leaves per UAV."""
         tiered = any(t.leaf_qos.tiered for t in self.trees)
         tables = [t.leaf_qos.kernel_as_tiered() if tiered else t.leaf_qos.kernel for t in self.trees]
-        return (*(tuple(a[i] for a in tables) for i in range(3)), tuple(self.pairwise),
-                tuple(np.asarray(x, dtype=float) for x in self.cost), tuple(pieces_of(t) for t in self.trees),
-                self.trees[0].inputs, np.array([len(t.leaf_effort) for t in self.trees], dtype=np.intp))
+        return Trees(*(tuple(a[i] for a in tables) for i in range(3)), tuple(self.pairwise),
+                     tuple(np.asarray(x, dtype=float) for x in self.cost), tuple(pieces_of(t) for t in self.trees),
+                     self.trees[0].inputs, np.array([len(t.leaf_effort) for t in self.trees], dtype=np.intp))
 
     def separated_from(self, uavs: list[int], leaves: list[int], m: int, cands: np.ndarray) -> np.ndarray:
         """(3) between candidate leaves of UAV m and UAVs ``uavs`` at ``leaves``, along all N pieces
@@ -303,18 +311,14 @@ class JointSearch:
         own_free = np.zeros(K)
         for m in range(K - 1):
             q_free[m], b_free[m], e_free[m], alone[m], own_free[m] = self._free_terms(tuple(range(m + 1, K)))
-        c = self.problem.constraints
         have = self.best is not None
         best = np.array(self.best if have else [0] * K, dtype=np.intp)
         share = self.tuning.share_siblings and not self.budget  # (the pair search takes the sibling bounds always)
-        args = (
-            *self._leaf_arrays(), np.ascontiguousarray(cat["q"]), np.ascontiguousarray(cat["b"]),
-            cat["e"].astype(float), cat["first"].astype(np.intp), cat["lo"].astype(np.intp),
-            cat["hi"].astype(np.intp), level_off,
-            n_levels, root_hi, q_free, b_free, e_free, alone, own_free,
-            np.asarray(self.w, dtype=float), self.targets.starts.astype(np.intp), self.targets.weights.astype(float),
-            self.agg == "worst", self.beta, self.c, self.problem.planner.h, self.n_pair, c.safe_distance,
-            self.best_value if have else -np.inf, best)
+        groups = Groups(np.ascontiguousarray(cat["q"]), np.ascontiguousarray(cat["b"]), cat["e"].astype(float),
+                        cat["first"].astype(np.intp), cat["lo"].astype(np.intp), cat["hi"].astype(np.intp), level_off,
+                        n_levels, root_hi)
+        args = (self._leaf_arrays(), groups, Free(q_free, b_free, e_free, alone, own_free), self.weights(),
+                self._separation(), self.best_value if have else -np.inf, best)
         if share and K == 2 and self._mostly_surviving(0):
             found = pair_search(*args, int(self.expanded), int(self.checked), width)
         else:
@@ -394,14 +398,13 @@ class NodeBound:
             pairwise = qos.weighted(s.w)
         cands = np.arange(len(cost), dtype=np.intp)
         S, H = qos.shape[1:]
+        none = Fixed(np.full((S, H), -np.inf), np.zeros(H), 0.0)
+        qp, par, q = qos.kernel
         if not self.others:
-            bound = exact_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, *qos.kernel, pairwise, cost, cands,
-                                 np.asarray(s.w, dtype=float), s.targets.starts, s.targets.weights,
-                                 s.agg == "worst", s.beta, 1.0)
+            bound = exact_values(none, qp, par, Rows(q, pairwise, cost), cands, s.weights())
         else:
-            bound = bound_values(np.full((S, H), -np.inf), np.zeros(H), 0.0, *s._free_terms(self.others), *qos.kernel,
-                                 pairwise, cost, cands, np.asarray(s.w, dtype=float), s.targets.starts,
-                                 s.targets.weights, s.agg == "worst", s.beta, 1.0, s.c)
+            bound = bound_values(none, s._free_terms(self.others), qp, par, Rows(q, pairwise, cost), cands,
+                                 s.weights())
         return bound
 
 

@@ -35,6 +35,7 @@ import numpy as np
 from numba import njit
 
 from ..bounds.objective import bound_one, exact_one
+from ..bundles import Fixed, Free, Rows
 from ..constraints import leaf_separated
 from .branch_and_bound import _eps, _sort_best_first, beats
 
@@ -81,13 +82,15 @@ def _first(m, k, node, n_levels, level_off, grp_first):
 
 
 @njit(cache=True)
-def pair_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leaves,
-                grp_q, grp_b, grp_e, grp_first, child_lo, child_hi, level_off, n_levels, root_hi,
-                q_free, b_free, e_free, alone, own_free, w, starts, hyp_weights, worst, beta, c,
-                dt, n_pair, safe_distance, best_value, best, expanded, checked, width):
+def pair_search(trees, groups, free, weights, separation, best_value, best, expanded, checked, width):
     """The search (module docstring), for K = 2; the arguments are ``branch_and_bound.joint_search``'s
     (without its budget and ``share``).  Returns best_value, best, the open bound (-inf:
     searched to the end), expanded, checked, pruned by bound, pruned by (3)."""
+    leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leaves = trees
+    grp_q, grp_b, grp_e, grp_first, child_lo, child_hi, level_off, n_levels, root_hi = groups
+    q_free, b_free, e_free, alone, own_free = free
+    w, starts, hyp_weights, worst, beta, _, c = weights
+    dt, n_pair, safe_distance = separation
     S, H = w.shape[0], hyp_weights.shape[0]
     L = starts.shape[0]
     have_best = np.isfinite(best_value)
@@ -97,6 +100,9 @@ def pair_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leav
     q_none = np.full((S, H), -np.inf)
     b_none = np.zeros(H)
     alone_none = np.full(L, np.inf)
+    none = Fixed(q_none, b_none, 0.0)  # no UAV fixed
+    no_free = Free(q_none, b_none, 0.0, alone_none, 0.0)  # no UAV free
+    first_free = Free(q_free[0], b_free[0], e_free[0], alone[0], own_free[0])  # UAV 1 free
     fix_q = np.empty((S, H))
     fix_b = np.empty(H)
     fix_e = 0.0
@@ -163,8 +169,8 @@ def pair_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leav
                     if stamp_l[node] != gen:
                         stamp_l[node] = gen
                         expanded += 1
-                        value_l[node] = exact_one(sib_q, sib_b, sib_e, leaf_qp[1], leaf_par[1], leaf_q[1], leaf_b[1],
-                                                  leaf_e[1], node, w, starts, hyp_weights, worst, beta, 1.0, V)
+                        value_l[node] = exact_one(Fixed(sib_q, sib_b, sib_e), leaf_qp[1], leaf_par[1],
+                                                  Rows(leaf_q[1], leaf_b[1], leaf_e[1]), node, weights, V)
                     if value_l[node] < cut_below:
                         pruned_bound += 1
                         continue
@@ -173,33 +179,28 @@ def pair_search(leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leav
                     if stamp_g[at] != gen:
                         stamp_g[at] = gen
                         expanded += 1
-                        value_g[at] = bound_one(sib_q, sib_b, sib_e, q_none, b_none, 0.0, alone_none, 0.0, None, None,
-                                                grp_q, grp_b, grp_e, at, w, starts, hyp_weights, worst, beta, 1.0, c,
-                                                V, Gw)
+                        value_g[at] = bound_one(Fixed(sib_q, sib_b, sib_e), no_free,
+                                                None, None, Rows(grp_q, grp_b, grp_e), at, weights, V, Gw)
                     if value_g[at] < cut_below:
                         pruned_bound += 1
                         continue
             cand[d, n] = node
             if ko < 0:  # UAV 1 whole (the first frame): UAV 0's nodes with UAV 1 free
                 if leaves:
-                    bnd[d, n] = bound_one(q_none, b_none, 0.0, q_free[0], b_free[0], e_free[0], alone[0], own_free[0],
-                                          leaf_qp[0], leaf_par[0], leaf_q[0], leaf_b[0], leaf_e[0], node, w, starts,
-                                          hyp_weights, worst, beta, 1.0, c, V, Gw)
+                    bnd[d, n] = bound_one(none, first_free, leaf_qp[0], leaf_par[0],
+                                          Rows(leaf_q[0], leaf_b[0], leaf_e[0]), node, weights, V, Gw)
                 else:
-                    bnd[d, n] = bound_one(q_none, b_none, 0.0, q_free[0], b_free[0], e_free[0], alone[0], own_free[0],
-                                          None, None, grp_q, grp_b, grp_e, level_off[0, k] + node, w, starts,
-                                          hyp_weights, worst, beta, 1.0, c, V, Gw)
+                    bnd[d, n] = bound_one(none, first_free, None, None, Rows(grp_q, grp_b, grp_e),
+                                          level_off[0, k] + node, weights, V, Gw)
             elif leaves and ko == n_levels[o]:  # two leaves: the value (7)
-                bnd[d, n] = exact_one(fix_q, fix_b, fix_e, leaf_qp[side], leaf_par[side], leaf_q[side],
-                                      leaf_b[side], leaf_e[side], node, w, starts, hyp_weights, worst, beta, 1.0, V)
+                bnd[d, n] = exact_one(Fixed(fix_q, fix_b, fix_e), leaf_qp[side], leaf_par[side],
+                                      Rows(leaf_q[side], leaf_b[side], leaf_e[side]), node, weights, V)
             elif leaves:
-                bnd[d, n] = bound_one(fix_q, fix_b, fix_e, q_none, b_none, 0.0, alone_none, 0.0, leaf_qp[side],
-                                      leaf_par[side], leaf_q[side], leaf_b[side], leaf_e[side], node, w, starts,
-                                      hyp_weights, worst, beta, 1.0, c, V, Gw)
+                bnd[d, n] = bound_one(Fixed(fix_q, fix_b, fix_e), no_free, leaf_qp[side], leaf_par[side],
+                                      Rows(leaf_q[side], leaf_b[side], leaf_e[side]), node, weights, V, Gw)
             else:
-                bnd[d, n] = bound_one(fix_q, fix_b, fix_e, q_none, b_none, 0.0, alone_none, 0.0, None, None, grp_q,
-                                      grp_b, grp_e, level_off[side, k] + node, w, starts, hyp_weights, worst, beta,
-                                      1.0, c, V, Gw)
+                bnd[d, n] = bound_one(Fixed(fix_q, fix_b, fix_e), no_free, None, None, Rows(grp_q, grp_b, grp_e),
+                                      level_off[side, k] + node, weights, V, Gw)
             n += 1
         expanded += n
         _sort_best_first(cand[d], bnd[d], n)

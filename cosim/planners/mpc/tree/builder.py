@@ -15,11 +15,12 @@ from typing import Callable
 
 import numpy as np
 
-from ....model.terrain import BLOCK, LOS_TOLERANCE, Terrain
+from ....model.terrain import LOS_TOLERANCE, Terrain
 from ....model.uav import Control, UavState
 from ...base import PlannerError, PlanningProblem, SearchTooLarge
 from ..bounds.reachable import later_qos
 from ..bounds.terminal import terminal_cost
+from ..bundles import Flight, Free, Frontier, Grid, Inputs, LevelBound, Sight, Weights, grid_of
 from ..constraints import pieces_clear_of_terrain
 from ..hypotheses import Targets
 from ..qos_table import QosTable
@@ -133,7 +134,7 @@ class TreeBuilder:
         self.level_starts: list[np.ndarray] = []  # per level, each node's piece start state (n_k, 4)
         self.expanded = self.pruned_altitude = self.pruned_terrain = self.pruned_bound = 0
         self._optimistic: np.ndarray | None = None  # ``optimistic`` of the frontier as it stands
-        self._kernel_args: tuple | None = None
+        self._kernel_args: _KernelArgs | None = None
         #: whether the last level, grown against a floor (``joint.NodeBound``), leaves out the
         #: leaves whose last inputs that hover (v = 0) turn somewhere: each moves as the one with
         #: those turns set to 0, at gamma h |omega| more cost per turn, so it is worse whatever
@@ -313,7 +314,7 @@ class TreeBuilder:
         far, input indices.  Any filter without ``bound_terms`` is applied to the children
         that keep (2) (given their whole QoS), and (4) checked on those it keeps."""
         sc, targets = self.problem, self.targets
-        ps, lim = sc.planner, sc.limits
+        ps = sc.planner
         k = self.level
         S, H = len(targets.positions), targets.count
         terms = getattr(node_filter, "bound_terms", None)
@@ -327,15 +328,16 @@ class TreeBuilder:
             mode = 0 if node_filter is None else 2
         parents = np.ascontiguousarray(parents, dtype=np.intp)
         slot = state_slots(self.ends4, parents)  # the same state, the same slot
-        c = self._constants()
+        kernel = self._kernel()
         if self.qos.prefix.shape[1]:
             raise ValueError("a frontier that covers every sample has no next level")
         own_only = self._own_only()
+        free = Free(q_free, b_free, float(e_free), np.asarray(alone, dtype=float), float(own_free))
+        bound = LevelBound(mode, floor, np.asarray(times, dtype=float), free, kernel.terminal, (ps.N - (k + 1)) * ps.h)
         src, inputs, ends, rows, qos, effort, path, later, expanded, n_alt, n_ter, n_bnd = grow_level(
-            self.ends4, self.qos.own, self.effort, self.path, parents, slot, *c[:4], k, *c[4:24], mode, floor,
-            np.asarray(times, dtype=float), q_free, b_free, float(e_free), np.asarray(alone, dtype=float),
-            float(own_free), np.asarray(w, dtype=float), *c[24:30], (ps.N - (k + 1)) * ps.h, lim.v_max, lim.omega_max,
-            lim.u_max, targets.closest, own_only, not (self.drop_hovering_turns and mode == 1 and k == ps.N - 1))
+            Frontier(self.ends4, self.qos.own, self.effort, self.path), parents, slot, k, kernel.inputs, kernel.sight,
+            kernel.grid, kernel.flight, kernel.weights._replace(w=np.asarray(w, dtype=float)), bound, own_only,
+            not (self.drop_hovering_turns and mode == 1 and k == ps.N - 1))
         self.expanded += int(expanded)
         self.pruned_altitude += int(n_alt)
         self.pruned_terrain += int(n_ter)
@@ -354,20 +356,21 @@ class TreeBuilder:
             later = later[alive] if len(later) else later
         return src, inputs, ends, rows, qos, effort, path, later
 
-    def _constants(self) -> tuple:
+    def _kernel(self) -> "_KernelArgs":
         """``grow_level``'s arguments that do not change while the tree grows (built once)."""
         if self._kernel_args is None:
             sc, terrain, targets = self.problem, self.terrain, self.targets
-            terminal = targets.terminal if targets.terminal is not None else np.zeros(0)
-            self._kernel_args = (
-                *self.controls.rows,  # 0-3, then the level
-                sc.planner.h, sc.planner.samples_per_step, np.ascontiguousarray(targets.positions, dtype=float),
-                targets.lifted(terrain), float(np.tan(sc.cone_angle / 2)), sc.objective.c, sc.line_of_sight,
-                LOS_TOLERANCE, terrain.heights, terrain.blocks, BLOCK, float(terrain.x0), float(terrain.y0),
-                float(terrain.dx), float(terrain.dy), terrain.max_slope, self.n_sub,
-                sc.constraints.terrain_margin, sc.constraints.z_min, sc.constraints.z_max,  # 4-23, then the filter's
-                targets.starts.astype(np.intp), targets.weights.astype(float), sc.objective.aggregation == "worst",
-                sc.objective.beta, sc.objective.gamma, terminal)  # 24-29
+            con, lim, ob = sc.constraints, sc.limits, sc.objective
+            self._kernel_args = _KernelArgs(
+                Inputs(*self.controls.rows),
+                Sight(np.ascontiguousarray(targets.positions, dtype=float), targets.lifted(terrain),
+                      float(np.tan(sc.cone_angle / 2)), sc.line_of_sight, LOS_TOLERANCE, targets.closest),
+                grid_of(terrain),
+                Flight(sc.planner.h, sc.planner.samples_per_step, self.n_sub, con.terrain_margin, con.z_min, con.z_max,
+                       lim.v_max, lim.omega_max, lim.u_max),
+                Weights(np.zeros(0), targets.starts.astype(np.intp), targets.weights.astype(float),
+                        ob.aggregation == "worst", ob.beta, ob.gamma, ob.c),
+                targets.terminal if targets.terminal is not None else np.zeros(0))
         return self._kernel_args
 
     def _clear_of_terrain(self, src: UavState, ctl: Control) -> np.ndarray:
@@ -393,18 +396,18 @@ class TreeBuilder:
         """The QoS of the frontier nodes if each stays at its end state (hovering), at the
         samples from ``first`` on: (n, S - first, H) (compiled ``grow.standing_qos``; the
         same values as ``hypotheses.node_qos`` of the end positions at each sample)."""
-        k = self._constants()
+        k = self._kernel()
         ends = self.ends4
         if len(ends) < self.tuning.standing_once_from:
-            return standing_qos(ends, first, k[6], k[7], k[8], k[9], k[10], k[12], k[15], k[16], k[17], k[18], k[11])
+            return standing_qos(ends, first, k.sight, k.weights.c, k.grid)
         slot = state_slots(ends, np.arange(len(ends)))  # nodes in the same state (climbs in another order)
         rows = np.unique(slot, return_index=True)[1]
-        qos = standing_qos(ends[rows], first, k[6], k[7], k[8], k[9], k[10], k[12], k[15], k[16], k[17], k[18], k[11])
+        qos = standing_qos(ends[rows], first, k.sight, k.weights.c, k.grid)
         return qos if len(rows) == len(ends) else qos[slot]
 
     def inputs_table(self) -> np.ndarray:
         """The input set (8) as rows (v, omega, u) (b, 3), in the order of its indices."""
-        return self._constants()[0]
+        return self._kernel().inputs.controls
 
     def terminal_bound(self, ends: UavState, level: int, hovering: bool = False) -> np.ndarray | None:
         """The terminal term's cost of nodes at ``level`` with end states ``ends``: exact at
@@ -440,6 +443,20 @@ def _compact_table(t: QosTable, keep: np.ndarray) -> QosTable:
     """``_compact`` of a table's rows (its prefix shared, not cut)."""
     parent = _compact(t.parent, keep) if len(t.parent) else t.parent
     return QosTable(t.prefix, parent, _compact(t.own, keep))
+
+
+@dataclass(frozen=True)
+class _KernelArgs:
+    """What ``grow.grow_level`` reads of a builder that does not change while it grows: set
+    (8), the QoS's sight lines, the DEM, the piece and its constraints, the objective's
+    weights (their ``w`` set per level) and the terminal weights (empty: none)."""
+
+    inputs: Inputs
+    sight: Sight
+    grid: Grid
+    flight: Flight
+    weights: Weights
+    terminal: np.ndarray
 
 
 class _Level:

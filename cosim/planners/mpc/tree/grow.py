@@ -70,10 +70,14 @@ def _spots(controls, motion_of):
 
 
 @njit(cache=True, inline="always")
-def _motion_terms(mi, x, y, hd, v, om, ex, ey, h, sps, level, targets, mpx, mpy, mhyp, mhsq):
-    """The horizontal part of a piece's samples, shared by the inputs of motion ``mi``:
-    positions mpx, mpy [mi, s] (``exact_checks.position``'s, the end last), and towards
-    every target the horizontal distance (hypot) and its square's two terms summed."""
+def _motion_terms(mi, start, v, om, end, h, sps, level, targets, terms):
+    """The horizontal part of a piece's samples, shared by the inputs of motion ``mi`` (from
+    ``start`` (x, y, heading) to ``end`` (x, y)): ``terms`` (mpx, mpy, mhyp, mhsq): positions
+    mpx, mpy [mi, s] (``exact_checks.position``'s, the end last), and towards every target
+    the horizontal distance (hypot) and its square's two terms summed."""
+    x, y, hd = start
+    ex, ey = end
+    mpx, mpy, mhyp, mhsq = terms
     H = targets.shape[1]
     for s in range(sps):
         if s < sps - 1:
@@ -110,9 +114,10 @@ def _piece_qos(out, sl, k, mi, z, u, ez, h, sps, level, targets, tan_half, c, mh
 
 
 @njit(cache=True, inline="always")
-def _traced_from_clear(out, clear_q, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, c, heights, x0, y0, dx,
-                       dy, tolerance, mpx, mpy, sp, seen_lo, hidden_hi):
-    """The traced QoS from the clear ones ``clear_q`` (``_piece_qos``; may be ``out``): -c
+def _traced_from_clear(out, clear_q, sl, k, mi, heights_of, h, sps, level, sight, c, grid, positions, sp, bracket):
+    """The traced QoS from the clear ones ``clear_q`` (``_piece_qos``; may be ``out``) of the
+    piece whose altitudes are ``heights_of`` (z, u, ez) and horizontal positions ``positions``
+    (mpx, mpy; ``_motion_terms``), ``sight`` a ``bundles.Sight``, ``grid`` a ``bundles.Grid``: -c
     where the clear one is (outside the cone), -c where the sight line is blocked, the
     clear value elsewhere.  The kernel's one place that traces a sight line, so that it is
     compiled into it once.
@@ -120,10 +125,15 @@ def _traced_from_clear(out, clear_q, sl, k, mi, z, u, ez, h, sps, level, targets
     A sight line from the same horizontal point at a greater height lies above it all
     along (the same target end, the same horizontal path, so pointwise higher), so it is
     clear if the lower one is and blocked if the higher one is: per horizontal path ``sp``
-    of the parent (``_spots``), sample and target, ``seen_lo`` holds the lowest UAV height
-    [m] found clear and ``hidden_hi`` the highest found blocked, and a sight line between
-    them is traced (the decision is the traced one but within rounding at the tolerance's
-    edge)."""
+    of the parent (``_spots``), sample and target, ``bracket`` (seen_lo, hidden_hi): seen_lo
+    holds the lowest UAV height [m] found clear and hidden_hi the highest found blocked, and
+    a sight line between them is traced (the decision is the traced one but within rounding
+    at the tolerance's edge)."""
+    z, u, ez = heights_of
+    targets, lifted, _, _, tolerance, _ = sight
+    heights, _, _, x0, y0, dx, dy, _ = grid
+    mpx, mpy = positions
+    seen_lo, hidden_hi = bracket
     H = targets.shape[1]
     for s in range(sps):
         pz = z + u * (h * (s + 1) / sps) if s < sps - 1 else ez
@@ -176,12 +186,16 @@ def _parent_sums(qos, r, q_free, w, c, Vp, Gp, Bp):
 
 
 @njit(cache=True, inline="always")
-def _child_bound(Vp, Gp, Bp, P, new, later, cost, b_none, q_free, b_free, e_free, alone, own_free, w, starts,
-                 hyp_weights, worst, beta, c, V, G, B):
-    """``joint.NodeBound`` of one child: its parent's sums over the P samples so far
-    (``_parent_sums``), ``new`` (sps, H) its QoS at its piece's samples, ``later``
-    (S - P - sps, H) the reachable-set bound after, its ``cost``; the other UAVs through
-    their free terms (``bounds.objective.bound_one`` on the child's optimistic leaf)."""
+def _child_bound(sums, P, new, later, cost, b_none, free, weights, work):
+    """``joint.NodeBound`` of one child: its parent's sums ``sums`` (Vp, Gp, Bp) over the P
+    samples so far (``_parent_sums``), ``new`` (sps, H) its QoS at its piece's samples,
+    ``later`` (S - P - sps, H) the reachable-set bound after, its ``cost``; the other UAVs
+    through their ``free`` terms (``bounds.objective.bound_one`` on the child's optimistic
+    leaf); ``work`` (V, G, B): work arrays (H,)."""
+    Vp, Gp, Bp = sums
+    q_free, b_free, e_free, alone, own_free = free
+    w, starts, hyp_weights, worst, beta, _, c = weights
+    V, G, B = work
     H = new.shape[1]
     sps = new.shape[0]
     S = w.shape[0]
@@ -210,16 +224,19 @@ def _same_rows(a, b, sl, k):
 
 
 @njit(cache=True)
-def standing_qos(ends, first, targets, lifted, tan_half, c, los, heights, x0, y0, dx, dy, tolerance):
+def standing_qos(ends, first, sight, c, grid):
     """The QoS of UAVs that stay at their end states ``ends`` (n, 4) at the samples from
     ``first`` on: (n, S - first, H): at every sample and hypothesis, -c outside the cone
-    (5) or behind the terrain, else 1/d (the formulas of ``hypotheses.node_qos``).
+    (5) or behind the terrain of ``grid`` (``sight``'s sight lines), else 1/d (the formulas
+    of ``hypotheses.node_qos``).
 
     The rows at one horizontal point (climbs to other heights) are taken together: a sight
     line from higher up there lies above a lower one all along, so it is clear where a
     lower one is and blocked where a higher one is, and only a sight line between the
     lowest clear and the highest blocked height found so far is traced (as
     ``grow._traced_from_clear`` does for a parent's climbs)."""
+    targets, lifted, tan_half, los, tolerance, _ = sight
+    heights, _, _, x0, y0, dx, dy, _ = grid
     n, S, H = ends.shape[0], targets.shape[0], targets.shape[1]
     out = np.empty((n, S - first, H))
     flat = np.zeros((n, 4))
@@ -338,10 +355,10 @@ def state_slots(ends, parents):
 
 
 @njit(cache=True, inline="always")
-def _clear_once(clear, sl, k, start, control, h, n_sub, heights, blocks, block, x0, y0, dx, dy, max_slope,
-                terrain_margin):
+def _clear_once(clear, sl, k, start, control, h, n_sub, grid, terrain_margin):
     """(4) along the piece of input k from parent slot sl, decided once per slot and input
-    (``clear``: -1 not yet, 0 cut, 1 clear) by ``constraints.piece_clear_fast``."""
+    (``clear``: -1 not yet, 0 cut, 1 clear) by ``constraints.piece_clear_fast`` over ``grid``."""
+    heights, blocks, block, x0, y0, dx, dy, max_slope = grid
     if clear[sl, k] < 0:
         clear[sl, k] = piece_clear_fast(start, control, h, n_sub, heights, blocks, block, x0, y0, dx, dy,
                                         max_slope, terrain_margin)
@@ -349,22 +366,15 @@ def _clear_once(clear, sl, k, start, control, h, n_sub, heights, blocks, block, 
 
 
 @njit(cache=True)
-def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, turn_of, ctl_effort, level, h, sps,
-               targets, lifted, tan_half, c, los, los_tolerance, heights, blocks, block, x0, y0, dx, dy, max_slope,
-               n_sub, terrain_margin, z_min, z_max, mode, floor, times, q_free, b_free, e_free, alone, own_free, w,
-               starts, hyp_weights, worst, beta, gamma, terminal, tau, v_max, omega_max, u_max, closest, own_only,
-               hovering_turns):
-    """The surviving children of frontier rows ``parents``, whose states are numbered by
-    ``slot`` (the same number for the same state).
-
-    ends (n, 4) end states (x, y, z, heading); qos (n, P, H) QoS at the P = level sps
-    samples so far; effort (n,); path (n, level) input indices; controls (b, 3) set (8)
-    (v, omega, u) with ctl_effort (b,), its distinct turn rates ``turn_rates`` and each
-    input's index among them ``turn_of`` (b,); targets, lifted (S, H, 3) hypothesis positions and
-    sight-line end points; terminal (H,) this UAV's terminal weights (empty: none), tau
-    [s] the horizon left after this level.  ``mode`` 0: (2), (4), then QoS; 1: (2), QoS,
-    the node bound >= floor, then (4); 2: (2) and QoS only ((4) is left to the caller,
-    after its own filter).
+def grow_level(frontier, parents, slot, level, inputs, sight, grid, flight, weights, bound, own_only, hovering_turns):
+    """The surviving children of ``frontier`` (``bundles.Frontier``: P = level sps samples so
+    far) rows ``parents``, whose states are numbered by ``slot`` (the same number for the same
+    state), under set (8) (``bundles.Inputs``), with the QoS of ``sight`` (``bundles.Sight``)
+    over ``grid`` (``bundles.Grid``), the piece and constraints of ``flight``
+    (``bundles.Flight``), the objective's ``weights`` (``bundles.Weights``) and the cut of
+    ``bound`` (``bundles.LevelBound``: mode 0: (2), (4), then QoS; 1: (2), QoS, the node bound
+    >= floor, then (4); 2: (2) and QoS only ((4) is left to the caller, after its own
+    filter)).
 
     Returns piece starts (C, 4), inputs (C, 3), ends (C, 4), parent rows (C,), QoS
     (C, P + sps, H) (``own_only``: this piece's samples only, (C, sps, H): the parents'
@@ -375,6 +385,13 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
     are not made (counted as cut by the bound): on the last level they move as the same
     leaf with those turns set to 0 does, at more effort (``TreeBuilder.drop_hovering_turns``).
     """
+    ends, qos, effort, path = frontier
+    controls, turn_rates, turn_of, ctl_effort = inputs
+    targets, lifted, tan_half, los, los_tolerance, closest = sight
+    h, sps, n_sub, terrain_margin, z_min, z_max, v_max, omega_max, u_max = flight
+    w, starts, hyp_weights, worst, beta, gamma, c = weights
+    mode, floor, times, free, terminal, tau = bound
+    q_free = free[0]
     b = controls.shape[0]
     P, H = qos.shape[1], qos.shape[2]
     S = targets.shape[0]
@@ -416,6 +433,7 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
     mpy = np.empty((n_mot, sps))
     mhyp = np.empty((n_mot, sps, H))
     mhsq = np.empty((n_mot, sps, H))
+    terms = (mpx, mpy, mhyp, mhsq)
     mdone = np.zeros(n_mot, dtype=np.bool_)
     spot_of = _spots(controls, motion_of)
     seen_lo = np.empty((n_mot, sps, H))  # per horizontal path: ``_traced_from_clear``
@@ -468,8 +486,7 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                 ey = y + v * h * sin0
             eh = hd + om * h
             if mode == 0:
-                if not _clear_once(clear, sl, k, ends[r], controls[k], h, n_sub, heights, blocks, block, x0, y0,
-                                   dx, dy, max_slope, terrain_margin):
+                if not _clear_once(clear, sl, k, ends[r], controls[k], h, n_sub, grid, terrain_margin):
                     n_ter += 1
                     continue
             eff = effort[r] + h * ctl_effort[k]
@@ -497,20 +514,19 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                     if not known_c[sl, k]:
                         mi = motion_of[k]
                         if not mdone[mi]:
-                            _motion_terms(mi, x, y, hd, v, om, ex, ey, h, sps, level, targets, mpx, mpy, mhyp, mhsq)
+                            _motion_terms(mi, (x, y, hd), v, om, (ex, ey), h, sps, level, targets, terms)
                             mdone[mi] = True
                         _piece_qos(cache_c, sl, k, mi, z, u, ez, h, sps, level, targets, tan_half, c, mhyp, mhsq)
                         known_c[sl, k] = True
-                    bound = _child_bound(Vp, Gp, Bp, P, cache_c[sl, k], cache_r[sl, k], cost, b_none, q_free,
-                                         b_free, e_free, alone, own_free, w, starts, hyp_weights, worst, beta, c, V,
-                                         G, Bw)
-                    if not bound >= floor:
+                    value = _child_bound((Vp, Gp, Bp), P, cache_c[sl, k], cache_r[sl, k], cost, b_none, free,
+                                         weights, (V, G, Bw))
+                    if not value >= floor:
                         n_bnd += 1
                         continue
             if not known_q[sl, k]:  # QoS at this piece's samples
                 mi = motion_of[k]
                 if not mdone[mi]:
-                    _motion_terms(mi, x, y, hd, v, om, ex, ey, h, sps, level, targets, mpx, mpy, mhyp, mhsq)
+                    _motion_terms(mi, (x, y, hd), v, om, (ex, ey), h, sps, level, targets, terms)
                     mdone[mi] = True
                 if los and known_c.shape[0] and known_c[sl, k]:
                     clear_q = cache_c
@@ -523,20 +539,19 @@ def grow_level(ends, qos, effort, path, parents, slot, controls, turn_rates, tur
                         seen_lo[sp] = np.inf
                         hidden_hi[sp] = -np.inf
                         sdone[sp] = True
-                    _traced_from_clear(cache_q, clear_q, sl, k, mi, z, u, ez, h, sps, level, targets, lifted, c,
-                                       heights, x0, y0, dx, dy, los_tolerance, mpx, mpy, sp, seen_lo, hidden_hi)
+                    _traced_from_clear(cache_q, clear_q, sl, k, mi, (z, u, ez), h, sps, level, sight, c, grid,
+                                       (mpx, mpy), sp, (seen_lo, hidden_hi))
                 known_q[sl, k] = True
             if mode == 1:
                 # the bound again with the sight lines traced, unless none of them was blocked:
                 # then its QoS are the clear ones and so is its bound, bit for bit
                 if not (cleared and _same_rows(cache_q, cache_c, sl, k)):
-                    bound = _child_bound(Vp, Gp, Bp, P, cache_q[sl, k], cache_r[sl, k], cost, b_none, q_free, b_free,
-                                         e_free, alone, own_free, w, starts, hyp_weights, worst, beta, c, V, G, Bw)
-                if not bound >= floor:
+                    value = _child_bound((Vp, Gp, Bp), P, cache_q[sl, k], cache_r[sl, k], cost, b_none, free, weights,
+                                         (V, G, Bw))
+                if not value >= floor:
                     n_bnd += 1
                     continue
-                if not _clear_once(clear, sl, k, ends[r], controls[k], h, n_sub, heights, blocks, block, x0, y0,
-                                   dx, dy, max_slope, terrain_margin):
+                if not _clear_once(clear, sl, k, ends[r], controls[k], h, n_sub, grid, terrain_margin):
                     n_ter += 1
                     continue
             for s in range(first):
