@@ -201,6 +201,12 @@ def joint_search(trees, groups, free, weights, separation, best_value, best, bud
         if shared:
             cut_below = best_value - 4.0 * _eps(best_value)
         n = 0
+        # this frame's terms, the same for every child (built once: not per node)
+        fixed = Fixed(q_fix[m], b_fix[m], e_fix[m])
+        sibling = Fixed(q_sib[m], b_sib[m], e_sib[m])
+        free_m = Free(q_free[m], b_free[m], e_free[m], alone[m], own_free[m])
+        leaves = Rows(leaf_q[m], leaf_b[m], leaf_e[m])
+        aggregates = Rows(grp_q, grp_b, grp_e)
         for t in range(hi - lo):
             node = lo + t
             if shared:  # first the bound of every sibling at once (computed once per generation)
@@ -209,10 +215,8 @@ def joint_search(trees, groups, free, weights, separation, best_value, best, bud
                     if stamp_l[at] != gen[m]:
                         stamp_l[at] = gen[m]
                         expanded += 1
-                        value_l[at] = _sibling_bound(Fixed(q_sib[m], b_sib[m], e_sib[m]),
-                                                     Free(q_free[m], b_free[m], e_free[m], alone[m], own_free[m]),
-                                                     leaf_qp[m], leaf_par[m], Rows(leaf_q[m], leaf_b[m], leaf_e[m]),
-                                                     node, m == K - 1, weights, V, Gw)
+                        value_l[at] = _sibling_bound(sibling, free_m, leaf_qp[m], leaf_par[m], leaves, node,
+                                                     m == K - 1, weights, V, Gw)
                     if value_l[at] < cut_below:
                         pruned_bound += 1
                         continue
@@ -221,24 +225,17 @@ def joint_search(trees, groups, free, weights, separation, best_value, best, bud
                     if stamp_g[at] != gen[m]:
                         stamp_g[at] = gen[m]
                         expanded += 1
-                        value_g[at] = bound_one(Fixed(q_sib[m], b_sib[m], e_sib[m]),
-                                                Free(q_free[m], b_free[m], e_free[m], alone[m], own_free[m]),
-                                                None, None, Rows(grp_q, grp_b, grp_e), at, weights, V, Gw)
+                        value_g[at] = bound_one(sibling, free_m, None, None, aggregates, at, weights, V, Gw)
                     if value_g[at] < cut_below:
                         pruned_bound += 1
                         continue
             cand[d, n] = node
             if last_level and m == K - 1:
-                bnd[d, n] = exact_one(Fixed(q_fix[m], b_fix[m], e_fix[m]), leaf_qp[m], leaf_par[m],
-                                      Rows(leaf_q[m], leaf_b[m], leaf_e[m]), node, weights, V)
+                bnd[d, n] = exact_one(fixed, leaf_qp[m], leaf_par[m], leaves, node, weights, V)
             elif last_level:
-                bnd[d, n] = bound_one(Fixed(q_fix[m], b_fix[m], e_fix[m]),
-                                      Free(q_free[m], b_free[m], e_free[m], alone[m], own_free[m]), leaf_qp[m],
-                                      leaf_par[m], Rows(leaf_q[m], leaf_b[m], leaf_e[m]), node, weights, V, Gw)
+                bnd[d, n] = bound_one(fixed, free_m, leaf_qp[m], leaf_par[m], leaves, node, weights, V, Gw)
             else:
-                bnd[d, n] = bound_one(Fixed(q_fix[m], b_fix[m], e_fix[m]),
-                                      Free(q_free[m], b_free[m], e_free[m], alone[m], own_free[m]), None, None,
-                                      Rows(grp_q, grp_b, grp_e), level_off[m, k] + node, weights, V, Gw)
+                bnd[d, n] = bound_one(fixed, free_m, None, None, aggregates, level_off[m, k] + node, weights, V, Gw)
             n += 1
         expanded += n
         _sort_best_first(cand[d], bnd[d], n)

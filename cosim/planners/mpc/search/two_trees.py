@@ -162,6 +162,11 @@ def pair_search(trees, groups, free, weights, separation, best_value, best, expa
         if shared:
             cut_below = best_value - 4.0 * _eps(best_value)
         n = 0
+        # this frame's terms, the same for every child (built once: not per node)
+        fixed = Fixed(fix_q, fix_b, fix_e)
+        sibling = Fixed(sib_q, sib_b, sib_e)
+        mine = Rows(leaf_q[side], leaf_b[side], leaf_e[side])
+        aggregates = Rows(grp_q, grp_b, grp_e)
         for t in range(hi - lo):
             node = lo + t
             if shared:  # first the bound of every leaf of UAV 0's group at once
@@ -169,8 +174,7 @@ def pair_search(trees, groups, free, weights, separation, best_value, best, expa
                     if stamp_l[node] != gen:
                         stamp_l[node] = gen
                         expanded += 1
-                        value_l[node] = exact_one(Fixed(sib_q, sib_b, sib_e), leaf_qp[1], leaf_par[1],
-                                                  Rows(leaf_q[1], leaf_b[1], leaf_e[1]), node, weights, V)
+                        value_l[node] = exact_one(sibling, leaf_qp[1], leaf_par[1], mine, node, weights, V)
                     if value_l[node] < cut_below:
                         pruned_bound += 1
                         continue
@@ -179,28 +183,24 @@ def pair_search(trees, groups, free, weights, separation, best_value, best, expa
                     if stamp_g[at] != gen:
                         stamp_g[at] = gen
                         expanded += 1
-                        value_g[at] = bound_one(Fixed(sib_q, sib_b, sib_e), no_free,
-                                                None, None, Rows(grp_q, grp_b, grp_e), at, weights, V, Gw)
+                        value_g[at] = bound_one(sibling, no_free, None, None, aggregates, at, weights, V, Gw)
                     if value_g[at] < cut_below:
                         pruned_bound += 1
                         continue
             cand[d, n] = node
             if ko < 0:  # UAV 1 whole (the first frame): UAV 0's nodes with UAV 1 free
                 if leaves:
-                    bnd[d, n] = bound_one(none, first_free, leaf_qp[0], leaf_par[0],
-                                          Rows(leaf_q[0], leaf_b[0], leaf_e[0]), node, weights, V, Gw)
+                    bnd[d, n] = bound_one(none, first_free, leaf_qp[0], leaf_par[0], mine, node, weights, V, Gw)
                 else:
-                    bnd[d, n] = bound_one(none, first_free, None, None, Rows(grp_q, grp_b, grp_e),
-                                          level_off[0, k] + node, weights, V, Gw)
+                    bnd[d, n] = bound_one(none, first_free, None, None, aggregates, level_off[0, k] + node, weights,
+                                          V, Gw)
             elif leaves and ko == n_levels[o]:  # two leaves: the value (7)
-                bnd[d, n] = exact_one(Fixed(fix_q, fix_b, fix_e), leaf_qp[side], leaf_par[side],
-                                      Rows(leaf_q[side], leaf_b[side], leaf_e[side]), node, weights, V)
+                bnd[d, n] = exact_one(fixed, leaf_qp[side], leaf_par[side], mine, node, weights, V)
             elif leaves:
-                bnd[d, n] = bound_one(Fixed(fix_q, fix_b, fix_e), no_free, leaf_qp[side], leaf_par[side],
-                                      Rows(leaf_q[side], leaf_b[side], leaf_e[side]), node, weights, V, Gw)
+                bnd[d, n] = bound_one(fixed, no_free, leaf_qp[side], leaf_par[side], mine, node, weights, V, Gw)
             else:
-                bnd[d, n] = bound_one(Fixed(fix_q, fix_b, fix_e), no_free, None, None, Rows(grp_q, grp_b, grp_e),
-                                      level_off[side, k] + node, weights, V, Gw)
+                bnd[d, n] = bound_one(fixed, no_free, None, None, aggregates, level_off[side, k] + node, weights, V,
+                                      Gw)
             n += 1
         expanded += n
         _sort_best_first(cand[d], bnd[d], n)
