@@ -459,7 +459,7 @@ def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation
     by reference to parents (``qos_table.QosTable``, a tree's last level)."""
     from cosim.model.objective import aggregate_flat
     from cosim.planners.mpc.bounds.objective import bound_values, exact_values
-    from cosim.planners.mpc.bundles import Fixed, Free, Rows, Weights
+    from cosim.planners.mpc.bundles import Fixed, Free, Rows, Weights, plain
     from cosim.planners.mpc.qos_table import QosTable
     from cosim.planners.mpc.search.groups import aggregate_groups, tree_aggregates
 
@@ -498,10 +498,10 @@ def test_compiled_tree_aggregates_equal_their_numpy_definition(seed, aggregation
     kw = Weights(w, starts, weights, aggregation == "worst", beta, 1.0, c)
     for t in (table, QosTable.whole(q)):
         qp, par, own = t.kernel
-        np.testing.assert_array_equal(exact_values(fixed, qp, par, Rows(own, p, cost), cands, kw),
-                                      exact_values(fixed, None, None, Rows(q, p, cost), cands, kw))
-        np.testing.assert_array_equal(bound_values(fixed, free, qp, par, Rows(own, p, cost), cands, kw),
-                                      bound_values(fixed, free, None, None, Rows(q, p, cost), cands, kw))
+        np.testing.assert_array_equal(exact_values(*plain(fixed, qp, par, Rows(own, p, cost), cands, kw)),
+                                      exact_values(*plain(fixed, None, None, Rows(q, p, cost), cands, kw)))
+        np.testing.assert_array_equal(bound_values(*plain(fixed, free, qp, par, Rows(own, p, cost), cands, kw)),
+                                      bound_values(*plain(fixed, free, None, None, Rows(q, p, cost), cands, kw)))
         bounds = np.unique(np.concatenate([[0, n], rng.integers(0, n, 3)])).astype(np.intp)
         for a, b in zip(aggregate_groups(*t.kernel, p, cost, bounds), aggregate_groups(None, None, q, p, cost, bounds)):
             np.testing.assert_array_equal(a, b)

@@ -34,6 +34,7 @@ def test_the_compiled_standing_qos_sees_the_wall_as_the_plain_one_does():
     UAV behind it does not see the target with the line of sight, and does without."""
     from cosim.model.terrain import LOS_TOLERANCE
     from cosim.planners.mpc.bundles import Sight, grid_of
+    from cosim.planners.mpc.bundles import plain as kernel_args
     from cosim.planners.mpc.tree.grow import standing_qos
 
     terrain = wall_terrain()
@@ -43,7 +44,7 @@ def test_the_compiled_standing_qos_sees_the_wall_as_the_plain_one_does():
     ends = np.column_stack([uav, np.zeros(2)])
     for los in (True, False):
         sight = Sight(target, target.copy(), float(np.tan(np.pi / 4)), los, LOS_TOLERANCE, np.zeros(1))
-        fast = standing_qos(ends, 0, sight, 0.1, grid_of(terrain))
+        fast = standing_qos(*kernel_args(ends, 0, sight, 0.1, grid_of(terrain)))
         plain = node_qos(uav, sample, terrain, np.pi / 2, 0.1, line_of_sight=los)
         assert np.array_equal(fast[:, 0, :], plain)
     assert fast[0, 0, 0] > 0 and plain[0, 0] > 0  # without the line of sight: seen through the wall
@@ -57,6 +58,7 @@ def test_the_compiled_standing_qos_decides_one_points_heights_as_the_plain_one_d
     mixed with rows at other points, every value is the plain model's."""
     from cosim.model.terrain import LOS_TOLERANCE
     from cosim.planners.mpc.bundles import Sight, grid_of
+    from cosim.planners.mpc.bundles import plain as kernel_args
     from cosim.planners.mpc.tree.grow import standing_qos
 
     terrain = wall_terrain(8.0)
@@ -67,7 +69,7 @@ def test_the_compiled_standing_qos_decides_one_points_heights_as_the_plain_one_d
     uav = uav[np.random.default_rng(7).permutation(len(uav))]
     ends = np.column_stack([uav, np.zeros(len(uav))])
     sight = Sight(target, target.copy(), float(np.tan(np.pi / 4)), True, LOS_TOLERANCE, np.zeros(2))
-    fast = standing_qos(ends, 0, sight, 0.1, grid_of(terrain))
+    fast = standing_qos(*kernel_args(ends, 0, sight, 0.1, grid_of(terrain)))
     for g in range(2):
         sample = Targets(target[g:g + 1], np.ones(1), np.zeros(1, dtype=np.intp)).sample(0, terrain)
         plain = node_qos(uav, sample, terrain, np.pi / 2, 0.1)

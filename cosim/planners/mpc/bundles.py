@@ -1,10 +1,13 @@
 """The named tuples the compiled kernels take, so that no kernel signature needs an index comment.
 
-Numba compiles a ``NamedTuple`` of arrays and scalars as a struct: a kernel unpacks the
-fields it reads at its top, at no cost.  One exception shapes the signatures: numba drops
-the branch of ``if qp is None`` at compile time only when ``qp`` is an argument of its own,
-so a QoS table's reference part (``qp``, ``par``; ``qos_table.QosTable.kernel``) is passed
-beside a bundle, never inside one.
+The Python side builds them by name; a kernel receives each as a plain tuple (``plain``:
+numba resolves a plain tuple's type in its compiled dispatcher, a ``NamedTuple``'s in Python,
+about 10 us a call) and unpacks the fields it reads at its top, in the order documented
+here, at no cost.  Kernels calling kernels pass plain tuples too, so that each kernel is
+compiled for one type.  One exception shapes the signatures: numba drops the branch of
+``if qp is None`` at compile time only when ``qp`` is an argument of its own, so a QoS
+table's reference part (``qp``, ``par``; ``qos_table.QosTable.kernel``) is passed beside a
+bundle, never inside one.
 """
 
 from __future__ import annotations
@@ -29,6 +32,13 @@ class Grid(NamedTuple):
     dx: float
     dy: float
     max_slope: float
+
+
+def plain(*args) -> tuple:
+    """``args`` with every bundle among them as a plain tuple, for a kernel's call:
+    ``kernel(*plain(a, b, ...))`` (one level: a bundle inside a bundle, ``LevelBound.free``,
+    is given as a plain tuple when built)."""
+    return tuple(tuple(a) if type(a) in BUNDLES else a for a in args)
 
 
 def grid_of(terrain: Terrain) -> Grid:
@@ -182,12 +192,17 @@ class Flight(NamedTuple):
 class LevelBound(NamedTuple):
     """How a tree level is cut: ``mode`` 0 ((2), (4), then QoS), 1 ((2), QoS, the node bound
     >= ``floor``, then (4)) or 2 ((2) and QoS only); the objective's sample ``times`` [s]; the
-    other UAVs' ``free`` terms (``Free``); this UAV's terminal weights ``terminal`` (H,)
+    other UAVs' ``free`` terms (a ``Free`` as a plain tuple); this UAV's terminal weights ``terminal`` (H,)
     (empty: none) and the horizon left after the level ``tau`` [s]."""
 
     mode: int
     floor: float
     times: np.ndarray
-    free: Free
+    free: tuple
     terminal: np.ndarray
     tau: float
+
+
+#: the bundles ``plain`` converts
+BUNDLES = frozenset({Grid, Weights, Fixed, Free, Rows, Trees, Groups, Separation, Frontier, Inputs, Sight, Flight,
+                     LevelBound})

@@ -22,7 +22,7 @@ def exact_values(fixed, qp, par, rows, cands, weights):
     costs; ``weights`` (``bundles.Weights``; its c is not read).
     """
     out = np.empty(cands.shape[0])
-    V = np.empty(fixed.q.shape[1])
+    V = np.empty(fixed[0].shape[1])
     for k in range(cands.shape[0]):
         out[k] = exact_one(fixed, qp, par, rows, cands[k], weights, V)
     return out
@@ -103,8 +103,8 @@ def bound_values(fixed, free, qp, par, rows, cands, weights):
     (as in ``exact_values``).
     """
     out = np.empty(cands.shape[0])
-    V = np.empty(fixed.q.shape[1])
-    G = np.empty(fixed.q.shape[1])
+    V = np.empty(fixed[0].shape[1])
+    G = np.empty(fixed[0].shape[1])
     for k in range(cands.shape[0]):
         out[k] = bound_one(fixed, free, qp, par, rows, cands[k], weights, V, G)
     return out

@@ -48,7 +48,6 @@ import numpy as np
 from numba import njit
 
 from ..bounds.objective import bound_one, exact_one
-from ..bundles import Fixed, Free, Rows
 from ..constraints import leaf_separated
 
 
@@ -202,11 +201,11 @@ def joint_search(trees, groups, free, weights, separation, best_value, best, bud
             cut_below = best_value - 4.0 * _eps(best_value)
         n = 0
         # this frame's terms, the same for every child (built once: not per node)
-        fixed = Fixed(q_fix[m], b_fix[m], e_fix[m])
-        sibling = Fixed(q_sib[m], b_sib[m], e_sib[m])
-        free_m = Free(q_free[m], b_free[m], e_free[m], alone[m], own_free[m])
-        leaves = Rows(leaf_q[m], leaf_b[m], leaf_e[m])
-        aggregates = Rows(grp_q, grp_b, grp_e)
+        fixed = (q_fix[m], b_fix[m], e_fix[m])
+        sibling = (q_sib[m], b_sib[m], e_sib[m])
+        free_m = (q_free[m], b_free[m], e_free[m], alone[m], own_free[m])
+        leaves = (leaf_q[m], leaf_b[m], leaf_e[m])
+        aggregates = (grp_q, grp_b, grp_e)
         for t in range(hi - lo):
             node = lo + t
             if shared:  # first the bound of every sibling at once (computed once per generation)
@@ -369,7 +368,7 @@ def best_responses(trees, start, rounds, weights, separation, expanded, checked)
     leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, pieces, table, n_leaves = trees
     dt, n_pair, safe_distance = separation
     K = n_leaves.shape[0]
-    S, H = weights.w.shape[0], weights.hyp_weights.shape[0]
+    S, H = weights[0].shape[0], weights[2].shape[0]
     current = start.copy()
     V = np.empty(H)
     q_fix = np.empty((2, S, H))
@@ -380,7 +379,7 @@ def best_responses(trees, start, rounds, weights, separation, expanded, checked)
     vals = np.empty(width)
     ranked = np.empty(width, dtype=np.intp)
     e_fix = _others_fixed(q_fix, b_fix, leaf_qp, leaf_par, leaf_q, leaf_b, leaf_e, current, 0)
-    value = exact_one(Fixed(q_fix[0], b_fix, e_fix), leaf_qp[0], leaf_par[0], Rows(leaf_q[0], leaf_b[0], leaf_e[0]),
+    value = exact_one((q_fix[0], b_fix, e_fix), leaf_qp[0], leaf_par[0], (leaf_q[0], leaf_b[0], leaf_e[0]),
                       current[0], weights, V)
     for _ in range(rounds):
         changed = False
@@ -390,8 +389,8 @@ def best_responses(trees, start, rounds, weights, separation, expanded, checked)
             expanded += n
             cut = value + _eps(value)
             n_better = 0
-            fixed = Fixed(q_fix[0], b_fix, e_fix)
-            rows = Rows(leaf_q[m], leaf_b[m], leaf_e[m])
+            fixed = (q_fix[0], b_fix, e_fix)
+            rows = (leaf_q[m], leaf_b[m], leaf_e[m])
             for c in range(n):
                 vals[c] = exact_one(fixed, leaf_qp[m], leaf_par[m], rows, c, weights, V)
                 if vals[c] > cut:

@@ -16,7 +16,7 @@ from ....model.uav import UavState, pair_substeps
 from ...base import PlanningProblem
 from ..bounds.objective import bound_values, exact_values
 from ..bounds.reachable import optimistic_qos
-from ..bundles import Fixed, Free, Groups, Rows, Separation, Trees, Weights
+from ..bundles import Fixed, Free, Groups, Rows, Separation, Trees, Weights, plain
 from ..constraints import leaves_separated
 from ..hypotheses import Targets
 from ..qos_table import QosTable
@@ -43,7 +43,7 @@ class JointSearch:
         self.trees, self.targets, self.problem, self.start = list(trees), targets, problem, start
         self.tuning = tuning
         self.w = weights  # (S,) sample weights [s]
-        self._weights: Weights | None = None  # ``weights()``
+        self._weights: tuple | None = None  # ``weights()``
         self.agg = problem.objective.aggregation
         self.beta, self.gamma = problem.objective.beta, problem.objective.gamma
         self.c = problem.objective.c
@@ -127,14 +127,17 @@ class JointSearch:
         if not free:
             return self.exact(fixed, m, cands)
         qp, par, q = self.trees[m].leaf_qos.kernel
-        return bound_values(self._fixed_terms(fixed), self._free_terms(tuple(free)), qp, par,
-                            Rows(q, self.pairwise[m], self.cost[m]), np.asarray(cands, dtype=np.intp), self.weights())
+        return bound_values(*plain(self._fixed_terms(fixed), self._free_terms(tuple(free)), qp, par,
+                                   Rows(q, self.pairwise[m], self.cost[m]), np.asarray(cands, dtype=np.intp),
+                                   self.weights()))
 
-    def weights(self) -> Weights:
-        """(7)'s weights as the kernels take them (gamma 1: the costs hold gamma effort)."""
+    def weights(self) -> tuple:
+        """(7)'s ``bundles.Weights`` as the kernels take them (a plain tuple, made once; gamma 1:
+        the costs hold gamma effort)."""
         if self._weights is None:
-            self._weights = Weights(np.asarray(self.w, dtype=float), self.targets.starts.astype(np.intp),
-                                    self.targets.weights.astype(float), self.agg == "worst", self.beta, 1.0, self.c)
+            self._weights = plain(Weights(np.asarray(self.w, dtype=float), self.targets.starts.astype(np.intp),
+                                          self.targets.weights.astype(float), self.agg == "worst", self.beta, 1.0,
+                                          self.c))[0]
         return self._weights
 
     def _fixed_terms(self, fixed) -> Fixed:
@@ -173,8 +176,8 @@ class JointSearch:
     def exact(self, fixed: list, m: int, cands: np.ndarray) -> np.ndarray:
         """(7) for candidates of UAV m with every other UAV fixed (compiled kernel)."""
         qp, par, q = self.trees[m].leaf_qos.kernel
-        return exact_values(self._fixed_terms(fixed), qp, par, Rows(q, self.pairwise[m], self.cost[m]),
-                            np.asarray(cands, dtype=np.intp), self.weights())
+        return exact_values(*plain(self._fixed_terms(fixed), qp, par, Rows(q, self.pairwise[m], self.cost[m]),
+                                   np.asarray(cands, dtype=np.intp), self.weights()))
 
     def incumbent(self, rounds: int = 4) -> None:
         """A good feasible solution to bound against: best responses from ``start``.
@@ -186,9 +189,9 @@ class JointSearch:
         call (``branch_and_bound.best_responses``; ``tests/test_core.py`` holds it to the plain loop,
         one candidate at a time).
         """
-        value, best, expanded, checked = best_responses(
+        value, best, expanded, checked = best_responses(*plain(
             self._leaf_arrays(), np.asarray(self.start, dtype=np.intp), int(rounds), self.weights(), self._separation(),
-            int(self.expanded), int(self.checked))
+            int(self.expanded), int(self.checked)))
         self.expanded, self.checked = int(expanded), int(checked)
         self.best_value, self.best = float(value), tuple(int(x) for x in best)
 
@@ -317,8 +320,8 @@ class JointSearch:
         groups = Groups(np.ascontiguousarray(cat["q"]), np.ascontiguousarray(cat["b"]), cat["e"].astype(float),
                         cat["first"].astype(np.intp), cat["lo"].astype(np.intp), cat["hi"].astype(np.intp), level_off,
                         n_levels, root_hi)
-        args = (self._leaf_arrays(), groups, Free(q_free, b_free, e_free, alone, own_free), self.weights(),
-                self._separation(), self.best_value if have else -np.inf, best)
+        args = plain(self._leaf_arrays(), groups, Free(q_free, b_free, e_free, alone, own_free), self.weights(),
+                     self._separation(), self.best_value if have else -np.inf, best)
         if share and K == 2 and self._mostly_surviving(0):
             found = pair_search(*args, int(self.expanded), int(self.checked), width)
         else:
@@ -401,10 +404,10 @@ class NodeBound:
         none = Fixed(np.full((S, H), -np.inf), np.zeros(H), 0.0)
         qp, par, q = qos.kernel
         if not self.others:
-            bound = exact_values(none, qp, par, Rows(q, pairwise, cost), cands, s.weights())
+            bound = exact_values(*plain(none, qp, par, Rows(q, pairwise, cost), cands, s.weights()))
         else:
-            bound = bound_values(none, s._free_terms(self.others), qp, par, Rows(q, pairwise, cost), cands,
-                                 s.weights())
+            bound = bound_values(*plain(none, s._free_terms(self.others), qp, par, Rows(q, pairwise, cost), cands,
+                                        s.weights()))
         return bound
 
 

@@ -35,7 +35,6 @@ import numpy as np
 from numba import njit
 
 from ..bounds.objective import bound_one, exact_one
-from ..bundles import Fixed, Free, Rows
 from ..constraints import leaf_separated
 from .branch_and_bound import _eps, _sort_best_first, beats
 
@@ -100,9 +99,9 @@ def pair_search(trees, groups, free, weights, separation, best_value, best, expa
     q_none = np.full((S, H), -np.inf)
     b_none = np.zeros(H)
     alone_none = np.full(L, np.inf)
-    none = Fixed(q_none, b_none, 0.0)  # no UAV fixed
-    no_free = Free(q_none, b_none, 0.0, alone_none, 0.0)  # no UAV free
-    first_free = Free(q_free[0], b_free[0], e_free[0], alone[0], own_free[0])  # UAV 1 free
+    none = (q_none, b_none, 0.0)  # no UAV fixed
+    no_free = (q_none, b_none, 0.0, alone_none, 0.0)  # no UAV free
+    first_free = (q_free[0], b_free[0], e_free[0], alone[0], own_free[0])  # UAV 1 free
     fix_q = np.empty((S, H))
     fix_b = np.empty(H)
     fix_e = 0.0
@@ -163,10 +162,10 @@ def pair_search(trees, groups, free, weights, separation, best_value, best, expa
             cut_below = best_value - 4.0 * _eps(best_value)
         n = 0
         # this frame's terms, the same for every child (built once: not per node)
-        fixed = Fixed(fix_q, fix_b, fix_e)
-        sibling = Fixed(sib_q, sib_b, sib_e)
-        mine = Rows(leaf_q[side], leaf_b[side], leaf_e[side])
-        aggregates = Rows(grp_q, grp_b, grp_e)
+        fixed = (fix_q, fix_b, fix_e)
+        sibling = (sib_q, sib_b, sib_e)
+        mine = (leaf_q[side], leaf_b[side], leaf_e[side])
+        aggregates = (grp_q, grp_b, grp_e)
         for t in range(hi - lo):
             node = lo + t
             if shared:  # first the bound of every leaf of UAV 0's group at once

@@ -20,7 +20,7 @@ from ....model.uav import Control, UavState
 from ...base import PlannerError, PlanningProblem, SearchTooLarge
 from ..bounds.reachable import later_qos
 from ..bounds.terminal import terminal_cost
-from ..bundles import Flight, Free, Frontier, Grid, Inputs, LevelBound, Sight, Weights, grid_of
+from ..bundles import Flight, Free, Frontier, Inputs, LevelBound, Sight, Weights, grid_of, plain
 from ..constraints import pieces_clear_of_terrain
 from ..hypotheses import Targets
 from ..qos_table import QosTable
@@ -332,12 +332,13 @@ class TreeBuilder:
         if self.qos.prefix.shape[1]:
             raise ValueError("a frontier that covers every sample has no next level")
         own_only = self._own_only()
-        free = Free(q_free, b_free, float(e_free), np.asarray(alone, dtype=float), float(own_free))
+        free = tuple(Free(q_free, b_free, float(e_free), np.asarray(alone, dtype=float), float(own_free)))
         bound = LevelBound(mode, floor, np.asarray(times, dtype=float), free, kernel.terminal, (ps.N - (k + 1)) * ps.h)
-        src, inputs, ends, rows, qos, effort, path, later, expanded, n_alt, n_ter, n_bnd = grow_level(
+        weights = (np.asarray(w, dtype=float), *kernel.weights[1:])  # its Weights with this level's sample weights
+        src, inputs, ends, rows, qos, effort, path, later, expanded, n_alt, n_ter, n_bnd = grow_level(*plain(
             Frontier(self.ends4, self.qos.own, self.effort, self.path), parents, slot, k, kernel.inputs, kernel.sight,
-            kernel.grid, kernel.flight, kernel.weights._replace(w=np.asarray(w, dtype=float)), bound, own_only,
-            not (self.drop_hovering_turns and mode == 1 and k == ps.N - 1))
+            kernel.grid, kernel.flight, weights, bound, own_only,
+            not (self.drop_hovering_turns and mode == 1 and k == ps.N - 1)))
         self.expanded += int(expanded)
         self.pruned_altitude += int(n_alt)
         self.pruned_terrain += int(n_ter)
@@ -361,7 +362,7 @@ class TreeBuilder:
         if self._kernel_args is None:
             sc, terrain, targets = self.problem, self.terrain, self.targets
             con, lim, ob = sc.constraints, sc.limits, sc.objective
-            self._kernel_args = _KernelArgs(
+            self._kernel_args = _KernelArgs(*plain(
                 Inputs(*self.controls.rows),
                 Sight(np.ascontiguousarray(targets.positions, dtype=float), targets.lifted(terrain),
                       float(np.tan(sc.cone_angle / 2)), sc.line_of_sight, LOS_TOLERANCE, targets.closest),
@@ -370,7 +371,7 @@ class TreeBuilder:
                        lim.v_max, lim.omega_max, lim.u_max),
                 Weights(np.zeros(0), targets.starts.astype(np.intp), targets.weights.astype(float),
                         ob.aggregation == "worst", ob.beta, ob.gamma, ob.c),
-                targets.terminal if targets.terminal is not None else np.zeros(0))
+                targets.terminal if targets.terminal is not None else np.zeros(0), ob.c))
         return self._kernel_args
 
     def _clear_of_terrain(self, src: UavState, ctl: Control) -> np.ndarray:
@@ -399,15 +400,15 @@ class TreeBuilder:
         k = self._kernel()
         ends = self.ends4
         if len(ends) < self.tuning.standing_once_from:
-            return standing_qos(ends, first, k.sight, k.weights.c, k.grid)
+            return standing_qos(ends, first, k.sight, k.c, k.grid)
         slot = state_slots(ends, np.arange(len(ends)))  # nodes in the same state (climbs in another order)
         rows = np.unique(slot, return_index=True)[1]
-        qos = standing_qos(ends[rows], first, k.sight, k.weights.c, k.grid)
+        qos = standing_qos(ends[rows], first, k.sight, k.c, k.grid)
         return qos if len(rows) == len(ends) else qos[slot]
 
     def inputs_table(self) -> np.ndarray:
         """The input set (8) as rows (v, omega, u) (b, 3), in the order of its indices."""
-        return self._kernel().inputs.controls
+        return Inputs(*self._kernel().inputs).controls
 
     def terminal_bound(self, ends: UavState, level: int, hovering: bool = False) -> np.ndarray | None:
         """The terminal term's cost of nodes at ``level`` with end states ``ends``: exact at
@@ -451,12 +452,13 @@ class _KernelArgs:
     (8), the QoS's sight lines, the DEM, the piece and its constraints, the objective's
     weights (their ``w`` set per level) and the terminal weights (empty: none)."""
 
-    inputs: Inputs
-    sight: Sight
-    grid: Grid
-    flight: Flight
-    weights: Weights
+    inputs: tuple  # a bundles.Inputs as a plain tuple (bundles.plain), and so on
+    sight: tuple
+    grid: tuple
+    flight: tuple
+    weights: tuple
     terminal: np.ndarray
+    c: float  # the QoS of an unseen vehicle is -c
 
 
 class _Level:
