@@ -45,8 +45,8 @@ class KernelTimer:
         self._inside = False
         wrapped = {}
         for package in packages:
-            for info in pkgutil.iter_modules(package.__path__):
-                module = importlib.import_module(f"{package.__name__}.{info.name}")
+            for info in pkgutil.walk_packages(package.__path__, f"{package.__name__}."):  # subpackages too
+                module = importlib.import_module(info.name)
                 for name, f in list(vars(module).items()):
                     if isinstance(f, CPUDispatcher):
                         if id(f) not in wrapped:
