@@ -80,6 +80,8 @@ def _parser() -> argparse.ArgumentParser:
     imp.add_argument("--uavs", type=int, default=3, help="K")
     imp.add_argument("--targets", type=int, default=0,
                      help="surveillance targets drawn among the vehicles (default 0: every vehicle)")
+    imp.add_argument("--duration", type=float, default=60.0,
+                     help="the scenario's run.duration [s] (default 60); targets depart in its first tenth")
     imp.add_argument("--overwrite", action="store_true", help="replace an existing --out")
     plot = sub.add_parser("plot", help="a top-down picture of a run: terrain, roads, paths, blocked sight lines")
     plot.add_argument("run_dir", type=Path)
@@ -182,7 +184,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "import":
             path = run_import(args.net, args.out, dem=args.dem, flat=args.flat, routes=args.routes,
                               vehicles=args.vehicles, seed=args.seed, uavs=args.uavs, overwrite=args.overwrite,
-                              osm=args.osm, targets=args.targets, period=args.period)
+                              osm=args.osm, targets=args.targets, period=args.period, duration=args.duration)
             print(f"cosim: wrote {args.out} (network, DEM, routes, sumocfg, scenario.toml); "
                   f"run it with: cosim run {path}")
             return 0

@@ -10,6 +10,8 @@ Usage (from the repository root):
     python networks/build.py braunschweig  # terrain/braunschweig.tif (a generated relief in EPSG:4326
                                          # at the place of SUMO's Braunschweig network), then
                                          # networks/braunschweig/ by `cosim import` (BRAUNSCHWEIG_IMPORT)
+    python networks/build.py berlin      # networks/berlin/: a 1.5 km square of SUMO's Berlin OSM network
+                                         # (tools/game/DRT) cut by netconvert, then `cosim import` (BERLIN_IMPORT)
 
 Both are deterministic (fixed seeds).  The scenario files (``scenario.toml``) are
 written by hand and are not touched.
@@ -226,10 +228,32 @@ def build_braunschweig() -> None:
                **BRAUNSCHWEIG_IMPORT)
 
 
+#: the city-scale team scenario (issue 43), chosen before any run: 8 UAVs (the real-time target's
+#: K), 24 targets (3 per UAV, more than the team can keep in view) among 400 vehicles departing
+#: one every 0.3 s (all within the 120 s run: 376 background vehicles), flat ground (no DEM of
+#: the place is at hand), randomTrips seed 0.  The equivalent command line, on BERLIN_CUT's output:
+#: cosim import --net berlin.net.xml --flat --out networks/berlin --vehicles 400 --period 0.3
+#:   --targets 24 --uavs 8 --duration 120 --seed 0 --overwrite
+BERLIN_IMPORT = dict(vehicles=400, period=0.3, targets=24, uavs=8, seed=0, duration=120.0)
+#: netconvert's cut: the 1.5 km square around the centre of SUMO's tools/game/DRT/osm.net.xml
+#: (Berlin-Adlershof, OpenStreetMap), passenger roads, its largest connected part
+BERLIN_CUT = ["--keep-edges.in-boundary", "564,917,2064,2417", "--keep-edges.by-vclass", "passenger",
+              "--remove-edges.isolated", "--keep-edges.components", "1", "--no-warnings"]
+
+
+def build_berlin() -> None:
+    source = roads.sumo_home() / "tools" / "game" / "DRT" / "osm.net.xml"
+    with tempfile.TemporaryDirectory() as tmp:
+        net = Path(tmp) / "berlin.net.xml"
+        roads.run_sumo("netconvert", ["-s", source, *BERLIN_CUT, "-o", net])
+        run_import(net, ROOT / "networks" / "berlin", flat=True, overwrite=True, **BERLIN_IMPORT)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     builders = {"hills": build_hills, "jacksboro": build_jacksboro, "hills40": build_hills40,
-                "canyon": build_canyon, "urban": build_urban, "braunschweig": build_braunschweig}
+                "canyon": build_canyon, "urban": build_urban, "braunschweig": build_braunschweig,
+                "berlin": build_berlin}
     parser.add_argument("scenario", choices=list(builders))
     builders[parser.parse_args().scenario]()
 

@@ -83,8 +83,11 @@ def _spread(points: np.ndarray, k: int, min_distance: float) -> np.ndarray:
     return points[chosen]
 
 
-def scenario_text(name: str, terrain: Terrain, net: Path, georef: str, uavs: int, seed: int) -> str:
-    """A commented scenario for the imported network (see the module docstring)."""
+def scenario_text(name: str, terrain: Terrain, net: Path, georef: str, uavs: int, seed: int,
+                  watched: int = 0, duration: float = 60.0) -> str:
+    """A commented scenario for the imported network (see the module docstring); ``watched``:
+    the number of vehicles to watch (the targets, or every vehicle): above ``uavs``, the team
+    planner is the scenario's planner."""
     nodes = []
     with open_xml(net) as f:
         for _, elem in ET.iterparse(f, events=("end",)):
@@ -111,6 +114,7 @@ y = {y:.2f}
 z = {z:.2f}
 heading = 0.0
 """ for (x, y), z in zip(start, z0))
+    planner = PLANNER_TEAM.format(watched=watched, uavs=uavs) if watched > uavs else PLANNER_MPC
     return f'''# {name}: imported by `cosim import`. Georeference of the network: {georef}.
 # Network coordinates (x east, y north, metres) are the projection's minus netOffset; the DEM
 # {name}.dem.tif is in the same frame (no CRS in the file).
@@ -138,7 +142,7 @@ sumocfg = "{name}.sumocfg"
 terrain = "{name}.dem.tif"
 
 [run]
-duration = 60.0               # [s]
+duration = {duration!r}               # [s]
 step_length = 0.1             # SUMO step [s]
 seed = {seed}
 
@@ -163,12 +167,21 @@ terminal = 1.0                # beyond the paper: values the plan's end state by
                               # vehicles each UAV owns (their Voronoi cell), kappa c / (Delta1 L) per m;
                               # 1 estimates the coverage lost after the horizon (README); 0: the paper's (7)
 
-[planner]
-name = "mpc"
+{planner}
 h = 1.0                       # h [s]
 N = 4                         # N; the bounded mode (default) plans over T = 4 s in real time
 '''
 
+
+PLANNER_MPC = '[planner]\nname = "mpc"'
+
+PLANNER_TEAM = '''[planner]
+# {watched} vehicles to watch, {uavs} UAVs: more vehicles than UAVs, so some are out of every
+# UAV's reach within the horizon.  The paper's MPC ("mpc") is myopic there (its worst-vehicle
+# term is -c for every plan, nothing draws a UAV toward vehicles beyond the horizon's flight);
+# "team" first assigns each UAV a vehicle by reach time and time unseen, then plans with the
+# MPC toward it (docs/model.md, "The team planner").
+name = "team"'''
 
 TARGETS = """
 [targets]
@@ -178,15 +191,16 @@ count = {count}                     # surveillance targets, drawn with run.seed 
 depart_before = {before!r}           # [s]: a tenth of the run, so that the targets are there most of it
 """
 
-#: the import's targets are drawn among the vehicles departing before this [s] (a tenth of its 60 s run)
-TARGETS_DEPART_BEFORE = 6.0
+#: the import's targets are drawn among the vehicles departing in this share of the run
+TARGETS_DEPART_SHARE = 0.1
 
 
 def run_import(net: Path | None, out: Path, dem: Path | None = None, flat: bool = False, routes: Path | None = None,
                vehicles: int = 30, seed: int = 0, uavs: int = 3, overwrite: bool = False, osm: Path | None = None,
-               targets: int = 0, period: float = 1.0) -> Path:
+               targets: int = 0, period: float = 1.0, duration: float = 60.0) -> Path:
     """Build the scenario directory ``out`` (see the module docstring); returns the scenario file.
-    ``targets`` > 0: that many surveillance targets drawn among the vehicles (``[targets]``)."""
+    ``targets`` > 0: that many surveillance targets drawn among the vehicles (``[targets]``)
+    departing in the first tenth of ``duration`` [s], the scenario's ``run.duration``."""
     out = Path(out)
     if (net is None) == (osm is None):
         raise InputError("--net", None, "give exactly one of --net NET.net.xml and --osm FILE.osm")
@@ -196,6 +210,8 @@ def run_import(net: Path | None, out: Path, dem: Path | None = None, flat: bool 
         raise InputError(net, "--net", "network file does not exist")
     if not period > 0:
         raise InputError("--period", None, "must be > 0")
+    if not (math.isfinite(duration) and duration > 0 and round(duration * 10) == duration * 10):
+        raise InputError("--duration", None, "must be a positive whole multiple of 0.1 s (the SUMO step)")
     if targets < 0:
         raise InputError("--targets", None, "must be >= 0")
     if routes is None and targets > vehicles:
@@ -235,15 +251,17 @@ def run_import(net: Path | None, out: Path, dem: Path | None = None, flat: bool 
         for written in (f"{name}.net.xml", f"{name}.rou.xml"):
             roads.strip_generated_comments(tmp / written)
         (tmp / f"{name}.sumocfg").write_text(SUMOCFG.format(name=name))
-        text = scenario_text(name, terrain, tmp / f"{name}.net.xml", georef, uavs, seed)
+        watched = targets or len(defined_vehicles([tmp / f"{name}.rou.xml"]))
+        text = scenario_text(name, terrain, tmp / f"{name}.net.xml", georef, uavs, seed, watched, duration)
         if targets:
+            before = duration * TARGETS_DEPART_SHARE
             early = [i for i, depart in defined_vehicles([tmp / f"{name}.rou.xml"], with_departures=True)
-                     if depart < TARGETS_DEPART_BEFORE]
+                     if depart < before]
             if targets > len(early):
                 raise InputError("--targets", None, f"only {len(early)} vehicles depart in the first "
-                                 f"{TARGETS_DEPART_BEFORE:g} s, among which the targets are drawn: lower --targets "
+                                 f"{before:g} s, among which the targets are drawn: lower --targets "
                                  "or --period")
-            text += TARGETS.format(count=targets, before=TARGETS_DEPART_BEFORE)
+            text += TARGETS.format(count=targets, before=round(before, 6))
         (tmp / "scenario.toml").write_text(text)
         check_against_terrain(load_scenario(tmp / "scenario.toml"), terrain)
         (tmp / ".osm-converted.net.xml").unlink(missing_ok=True)

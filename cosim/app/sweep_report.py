@@ -130,14 +130,18 @@ def write_summary(sweep: Sweep, out: Path, command: str = "") -> Path:
     return path
 
 
-#: metrics compared seed by seed in ``paired`` (higher is better for all but the last two)
-PAIRED = ("objective", "worst_seen_fraction", "mean_seen_fraction", "occluded_share", "longest_unseen")
+#: metrics compared seed by seed in ``paired``
+PAIRED = ("objective", "worst_seen_fraction", "mean_seen_fraction", "occluded_share", "longest_unseen",
+          "longest_unseen_mean", "unseen_interval_mean", "idle_time_max")
+#: those of them where lower is better
+LOWER_BETTER = frozenset(("occluded_share", "longest_unseen", "longest_unseen_mean", "unseen_interval_mean",
+                          "idle_time_max"))
 
 
 def paired(group: list[Cell]) -> list[str]:
     """Where a group compares planners over the same seeds: the first planner minus each other,
     seed by seed (the same initial state and traffic), mean difference [95 % CI, Student's t]
-    and on how many seeds the first is ahead (for the two lower-is-better metrics: behind)."""
+    and on how many seeds the first is ahead (for the ``LOWER_BETTER`` metrics: lower)."""
     planners = list(dict.fromkeys(dict(c.values)["planner"] for c in group))
     rest = {tuple((n, v) for n, v in c.values if n != "planner") for c in group}
     seeded = all(r.get("seed") not in (None, "") for c in group for r in c.rows)
@@ -146,7 +150,7 @@ def paired(group: list[Cell]) -> list[str]:
     by_planner = {dict(c.values)["planner"]: {r["seed"]: r for r in c.rows} for c in group}
     first = planners[0]
     out = [f"Paired by seed: {first} minus each other planner (mean difference [95 % CI]; ahead on: seeds "
-           f"where {first} is better, lower being better for the occluded share and the longest unseen time).",
+           f"where {first} is better, lower being better for the occluded share, unseen times and idle time).",
            "", "| " + " | ".join(["planner"] + [LABELS[m] for m in PAIRED]) + " |", "|" + "---|" * (1 + len(PAIRED))]
     for other in planners[1:]:
         seeds = sorted(set(by_planner[first]) & set(by_planner[other]), key=int)
@@ -155,7 +159,7 @@ def paired(group: list[Cell]) -> list[str]:
             d = [float(by_planner[first][k][m]) - float(by_planner[other][k][m]) for k in seeds]
             d = [x for x in d if math.isfinite(x)]
             e = Estimate.of(d)
-            ahead = sum((x < 0) if m in PAIRED[-2:] else (x > 0) for x in d)
+            ahead = sum((x < 0) if m in LOWER_BETTER else (x > 0) for x in d)
             cells_.append("n/a" if e.n == 0 else f"{e.mean:+.3g} [{e.low:+.3g}, {e.high:+.3g}], ahead on {ahead}/{e.n}")
         out.append(f"| {other} | " + " | ".join(cells_) + " |")
     return out + [""]

@@ -19,6 +19,7 @@ from ..model.objective import AGGREGATIONS, ObjectiveWeights
 from ..model.terrain import Terrain
 from ..model.uav import FlightConstraints, QuantisationLevels, UavLimits, UavState, state_violations
 from ..planners import MPC_MODES, PLANNERS, PlannerSettings, PlanningProblem
+from ..planners.base import TeamSettings
 from ..traffic.predict import SPEED_MODELS, WEIGHTINGS, PredictionSettings
 from ..traffic.scene import Scene
 from ..traffic.sumo_files import SumoFiles, read_sumocfg
@@ -63,6 +64,7 @@ class Scenario:
     depart_offset: float = 0.0
     initial_jitter: float = 0.0
     targets: TargetSettings = TargetSettings()
+    team: TeamSettings = TeamSettings()
 
     @property
     def uav_count(self) -> int:
@@ -71,7 +73,8 @@ class Scenario:
     @property
     def problem(self) -> PlanningProblem:
         """What the planner reads of this scenario."""
-        return PlanningProblem(self.limits, self.constraints, self.cone_angle, self.objective, self.planner)
+        return PlanningProblem(self.limits, self.constraints, self.cone_angle, self.objective, self.planner,
+                               team=self.team)
 
     @property
     def steps_per_period(self) -> int:
@@ -202,6 +205,12 @@ def load_scenario(path: str | Path) -> Scenario:
         raise InputError(path, "planner.N", f"the exact search's tree would hold b^N = {b}^{planner.N} = "
                          f"{b ** planner.N:,} sequences per UAV, above planner.max_sequences = "
                          f"{planner.max_sequences:,}: lower planner.N or the levels, or use planner.mode = \"bounded\"")
+    tm = top.table("team", required=False)
+    team = TeamSettings(age_weight=tm.get("age_weight", float, TeamSettings.age_weight, *non_negative),
+                        keep_bonus=tm.get("keep_bonus", float, TeamSettings.keep_bonus, *non_negative),
+                        every=tm.get("every", int, TeamSettings.every, *at_least_one),
+                        pull=tm.get("pull", float, TeamSettings.pull, *non_negative))
+    tm.done()
     top.seen.add("expect")
     expect = parse_expectations(path, data.get("expect"))
     if not whole_multiple(duration, step_length):
@@ -213,7 +222,7 @@ def load_scenario(path: str | Path) -> Scenario:
                     step_length=step_length, seed=seed, limits=limits, constraints=constraints,
                     cone_angle=cone_angle, initial=tuple(initial), objective=weights, planner=planner,
                     information=information, prediction=prediction, description=description, expect=expect,
-                    depart_offset=depart_offset, initial_jitter=initial_jitter, targets=targets)
+                    depart_offset=depart_offset, initial_jitter=initial_jitter, targets=targets, team=team)
 
 
 def check_against_terrain(scenario: Scenario, terrain: Terrain, scene: Scene | None = None) -> None:

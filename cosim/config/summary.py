@@ -55,6 +55,12 @@ class RunSummary:
     mean_distance_seen: float = metric(float("nan"), "mean distance when seen [m]", reported=True)
     occluded_share: float = metric(float("nan"), "share of in-cone samples the terrain occludes", reported=True)
     longest_unseen: float = metric(0.0, "longest time a vehicle stayed unseen [s]", reported=True)
+    longest_unseen_mean: float = metric(float("nan"), "mean over vehicles of each one's longest unseen time [s]",
+                                        reported=True)
+    unseen_interval_mean: float = metric(float("nan"), "mean unseen interval (revisit time) [s]", reported=True)
+    age_mean: float = metric(float("nan"), "mean age of information (time since last seen) [s]")
+    idle_time_max: float = metric(float("nan"), "idle time of the most idle UAV [s] (still, seeing nothing, "
+                                  "a vehicle unseen)", reported=True)
     min_separation: float = metric(float("inf"), "min separation [m]")
     min_clearance: float = metric(float("inf"), "min terrain clearance [m]")
     planner_time_mean: float = metric(0.0, "planner time per step [s]", reported=True)
@@ -65,6 +71,9 @@ class RunSummary:
     gap_max: float = metric(float("nan"), "worst optimality gap of a period's plan")
     fallback_periods: int = metric(0, "planner periods that fell back to hovering or the previous plan")
     seen_fraction: dict = field(default_factory=dict)
+    longest_unseen_by_vehicle: dict = field(default_factory=dict)
+    age_integral_by_vehicle: dict = field(default_factory=dict)
+    idle_time_by_uav: list = field(default_factory=list)
 
     def table(self) -> str:
         """A short human-readable summary."""
@@ -72,6 +81,10 @@ class RunSummary:
                 ("  coverage / pairwise / energy",
                  f"{self.coverage:.4f} / {self.pairwise:.4f} / {self.energy_term:.4f}"),
                 ("worst / mean vehicle seen", f"{self.worst_seen_fraction:.3f} / {self.mean_seen_fraction:.3f}"),
+                ("longest unseen: max / mean per vehicle [s]",
+                 f"{self.longest_unseen:.1f} / {self.longest_unseen_mean:.1f}"),
+                ("mean revisit / mean age [s]", f"{self.unseen_interval_mean:.1f} / {self.age_mean:.1f}"),
+                ("idle time, the most idle UAV [s]", f"{self.idle_time_max:.1f}"),
                 ("mean distance while seen [m]", f"{self.mean_distance_seen:.2f}"),
                 ("energy, integral of |v|+|w|+|u|", f"{self.energy:.1f}"),
                 ("min separation / clearance [m]", f"{self.min_separation:.2f} / {self.min_clearance:.2f}"),

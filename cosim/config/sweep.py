@@ -59,6 +59,10 @@ def _levels(field: str):
         s, planner=dataclasses.replace(s.planner, levels=dataclasses.replace(s.planner.levels, **{field: v})))
 
 
+def _team(field: str):
+    return lambda s, v: dataclasses.replace(s, team=dataclasses.replace(s.team, **{field: v}))
+
+
 def _top(field: str):
     return lambda s, v: dataclasses.replace(s, **{field: v})
 
@@ -85,6 +89,9 @@ AXES = {a.name: a for a in (
          "planner.mode"),
     Axis("budget", int, *_POS, _planner("budget"), "planner.budget [nodes]"),
     Axis("beam", int, *_NON_NEG, _planner("beam"), "planner.beam (0: automatic)"),
+    Axis("age_weight", float, *_NON_NEG, _team("age_weight"), "team.age_weight [s of flight per s of age]"),
+    Axis("keep_bonus", float, *_NON_NEG, _team("keep_bonus"), "team.keep_bonus [s]"),
+    Axis("pull", float, *_NON_NEG, _team("pull"), "team.pull (the team planner's pull toward its vehicle)"),
     Axis("uavs", int, *_ONE, lambda s, v: s.with_uav_count(v), "K: the first K states of uav.initial"),
     Axis("information", str, lambda v: v in INFORMATION, f"must be one of {', '.join(INFORMATION)}",
          _top("information"), "information"),

@@ -14,6 +14,15 @@ over the samples at which it was in the network.  The occluded share counts the
 (UAV, vehicle, sample) triples in the cone whose line of sight the terrain blocks,
 over all triples in the cone; the longest unseen time is the longest run of
 consecutive samples at which one vehicle was seen by no UAV, times the sample step.
+
+Revisit (beyond the paper), per vehicle: its unseen intervals (the maximal runs of
+samples at which no UAV saw it, the time before it is first seen included, a run still
+open when it leaves or the run ends counted as it stands), their longest and mean
+length [s], and its age of information, the time since it was last seen (since it
+appeared, before it is first seen) integrated over its presence [s^2].  Per UAV, its idle
+time [s]: the samples at which it did not move (v = 0 and u = 0: turning on the spot does
+not move the footprint) and saw no vehicle while some vehicle present was unseen, times
+the sample step (a UAV hovering over a vehicle it watches is working, not idle).
 """
 
 from __future__ import annotations
@@ -49,6 +58,10 @@ class MetricsObserver:
         self._occluded = 0
         self._unseen_run = defaultdict(int)  # per vehicle: samples unseen in a row, now
         self._unseen_longest = 0
+        self._longest = defaultdict(int)     # per vehicle: its longest unseen run [samples]
+        self._intervals = defaultdict(list)  # per vehicle: its closed unseen runs [samples]
+        self._age = defaultdict(int)         # per vehicle: sum of its unseen runs' lengths over samples
+        self._idle = None                    # per UAV: idle samples
         self._period: list[SampleRecord] = []
         self._plan_times: list[float] = []
         self._stops: list[tuple[str, float]] = []
@@ -73,13 +86,26 @@ class MetricsObserver:
         self._occluded += int((r.sight.in_cone & ~r.sight.clear).sum())
         for j, v in enumerate(r.vehicles):
             self._present[v.id] += 1
-            run = 0 if seen[:, j].any() else self._unseen_run[v.id] + 1
+            previous = self._unseen_run[v.id]
+            run = 0 if seen[:, j].any() else previous + 1
+            if run == 0 and previous > 0:
+                self._intervals[v.id].append(previous)
             self._unseen_run[v.id] = run
             self._unseen_longest = max(self._unseen_longest, run)
+            self._longest[v.id] = max(self._longest[v.id], run)
+            self._age[v.id] += run
             if seen[:, j].any():
                 self._seen[v.id] += 1
                 self._distance_sum += float(r.sight.distance[seen[:, j], j].min())
                 self._distance_count += 1
+        if self._idle is None:
+            self._idle = np.zeros(len(r.uavs.x), dtype=int)
+        if len(r.vehicles) and not seen.any(axis=0).all():
+            self._idle += (r.controls.v == 0.0) & (r.controls.u == 0.0) & ~seen.any(axis=1)
+        for vid in r.left:  # a vehicle that left closes its open run
+            if self._unseen_run.get(vid, 0) > 0:
+                self._intervals[vid].append(self._unseen_run[vid])
+                self._unseen_run[vid] = 0
         if self._control is not None:
             self._period.append(r)  # a period's samples run from after its start to its end, inclusive
         if r.plan is not None:
@@ -138,6 +164,7 @@ class MetricsObserver:
         if self._in_cone:
             s.occluded_share = self._occluded / self._in_cone
         s.longest_unseen = round(self._unseen_longest * self._dt, 9)
+        self._revisit(s)
         if self._plan_times:
             s.planner_time_first = self._plan_times[0]
             steady = self._plan_times[1:] or self._plan_times
@@ -150,6 +177,23 @@ class MetricsObserver:
         if self.run_dir is not None:
             self._objective_file.close()
             write_summary(self.run_dir, s, outcome.status, self._last_time)
+
+
+    def _revisit(self, s: RunSummary) -> None:
+        """The revisit metrics (module docstring) into ``s``."""
+        dt = self._dt
+        intervals = {vid: self._intervals[vid] + ([run] if run > 0 else []) for vid, run in self._unseen_run.items()}
+        ids = sorted(self._present)
+        s.longest_unseen_by_vehicle = {vid: round(self._longest[vid] * dt, 9) for vid in ids}
+        s.age_integral_by_vehicle = {vid: round(self._age[vid] * dt * dt, 9) for vid in ids}
+        if ids:
+            s.longest_unseen_mean = float(np.mean([self._longest[vid] for vid in ids])) * dt
+            s.age_mean = sum(self._age.values()) * dt / sum(self._present.values())
+        every = [n for vid in ids for n in intervals.get(vid, [])]
+        s.unseen_interval_mean = float(np.mean(every)) * dt if every else 0.0
+        if self._idle is not None:
+            s.idle_time_by_uav = [round(float(n) * dt, 9) for n in self._idle]
+            s.idle_time_max = max(s.idle_time_by_uav)
 
 
 def _clean(value):

@@ -68,6 +68,24 @@ class PlannerSettings:
 
 
 @dataclass(frozen=True)
+class TeamSettings:
+    """The team layer's settings (``[team]`` in a scenario; ``team.assignment`` has the cost).
+
+    ``age_weight`` [s of flight per s of age]: 1 counts a second a vehicle has waited as
+    much as a second of flight toward it; ``keep_bonus`` [s]: the cost taken off the
+    current pairing; ``every``: the layer decides every this many planner periods;
+    ``pull`` [dimensionless]: the weight of the team planner's pull toward the assigned
+    vehicle (``team.planner.TeamPlanner``): c / Delta1 per metre beyond the footprint, times
+    ``pull`` (0.3: chosen on held-out scenarios, ``sweeps/team_calibration.toml``).
+    """
+
+    age_weight: float = 1.0
+    keep_bonus: float = 5.0
+    every: int = 1
+    pull: float = 0.3
+
+
+@dataclass(frozen=True)
 class PlanningProblem:
     """Exactly what a planner reads of a scenario (paper symbols in brackets).
 
@@ -77,6 +95,7 @@ class PlanningProblem:
     h [s], N, levels (8), samples per step, node budget).  ``line_of_sight``: whether the
     planner's model of visibility includes the terrain's line of sight (False: the cone
     only, the ablation planner ``mpc-nolos``; the simulation always judges the true one).
+    ``team``: the team layer's settings (the ``assign`` and ``team`` planners).
     """
 
     limits: UavLimits
@@ -85,6 +104,7 @@ class PlanningProblem:
     objective: ObjectiveWeights
     planner: PlannerSettings
     line_of_sight: bool = True
+    team: TeamSettings = TeamSettings()
 
     def with_horizon(self, N: int) -> "PlanningProblem":
         """The same problem over N steps."""
@@ -140,7 +160,8 @@ class PlanResult:
     cut before it could improve on a feasible fallback (hovering or the shifted previous
     plan), which is returned.  ``terminal``: the terminal term's cost (beyond the paper;
     0 without it), which ``objective`` includes: objective = coverage + pairwise - energy
-    - terminal where the terms are evaluated.
+    - terminal where the terms are evaluated.  ``assignment``: the vehicle id each UAV is
+    sent to by a planner with a team layer (None: none), () for the others.
     """
 
     sequence: Control
@@ -152,6 +173,7 @@ class PlanResult:
     stop: str = "optimal"
     fallback: bool = False
     terminal: float = 0.0
+    assignment: tuple = ()
 
     @property
     def bound(self) -> float:

@@ -7,6 +7,7 @@ import dataclasses
 from ..model.terrain import Terrain
 from .base import Planner, PlanningProblem
 from .mpc import BoundedPlanner, MpcPlanner
+from .team import AssignPlanner, TeamPlanner
 from .tracking import NearestPlanner, StandoffPlanner, VoronoiPlanner
 
 #: The MPC's modes (``planner.mode``).
@@ -27,7 +28,7 @@ def _mpc_nolos(problem: PlanningProblem, terrain: Terrain) -> Planner:
 
 #: Planner factories by name, in the order the CLI and the docs list them.
 REGISTRY = {"mpc": _mpc, "mpc-nolos": _mpc_nolos,
-            **{p.name: p for p in (VoronoiPlanner, StandoffPlanner, NearestPlanner)}}
+            **{p.name: p for p in (VoronoiPlanner, StandoffPlanner, NearestPlanner, AssignPlanner, TeamPlanner)}}
 PLANNERS = tuple(REGISTRY)
 
 

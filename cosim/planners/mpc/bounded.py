@@ -77,8 +77,7 @@ class BoundedPlanner(BestResponse):
         broken = state_violations(state, self.terrain, self.problem.constraints)
         if broken:
             raise PlannerError(f"t={observation.time:.2f} s: current state infeasible: {broken[0]}")
-        targets = Targets.from_observation(observation, self.problem).with_closest(self.terrain,
-                                                                                   self.problem.constraints)
+        targets = self.targets_of(observation)
         bound = self.root_bound(observation, targets)
         exact = None
         if self.exact_possible and len(state.x) <= self.tuning.exact_uavs:
@@ -98,6 +97,11 @@ class BoundedPlanner(BestResponse):
         if value >= bound - tie_tolerance(bound):
             stop = "optimal"
         return self._finish(result, value, bound, stop, started)
+
+    def targets_of(self, observation: Observation) -> Targets:
+        """The vehicles as this period's search sees them: their hypotheses, the terminal term's
+        owners (``Targets.from_observation``) and the least distance to them (``with_closest``)."""
+        return Targets.from_observation(observation, self.problem).with_closest(self.terrain, self.problem.constraints)
 
     def _exact_planner(self, K: int) -> MpcPlanner:
         """The exact planner with its joint search capped (module docstring, 1; ``MpcTuning.exact_share``)."""

@@ -1,0 +1,124 @@
+"""The team layer: which UAV watches which vehicle, decided from reach times and ages.
+
+Every ``TeamSettings.every`` planner periods the layer solves an assignment problem
+(scipy's ``linear_sum_assignment``, the Hungarian method) on the cost
+
+    cost_ij = reach_ij - age_weight * age_j - keep_bonus * [UAV i watched vehicle j before]   [s]
+
+``reach_ij`` [s]: the least time in which UAV i, flying straight at Delta1, can bring
+vehicle j under its camera footprint (radius ``radius_j`` [m] at the cruise altitude),
+the vehicle moving along its predicted mean path (the route hypotheses' weighted mean at
+the objective's samples; after the horizon it is taken to stay where the path ends).
+``age_j`` [s]: the time since vehicle j was last under some UAV's footprint (since the
+layer first knew it, before then), judged at the plan times from the known positions, so
+that in the observed-information mode a vehicle lost from view grows older and is
+revisited.  The keep bonus is a hysteresis: without it UAVs swap vehicles whenever two
+costs cross.  With more UAVs than vehicles the vehicles are repeated, so every UAV has
+one and none idles; with more vehicles than UAVs each UAV gets one, the rest wait and
+age until they outweigh the ones being watched.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from ..base import Observation, TeamSettings
+
+
+def mean_paths(observation: Observation) -> np.ndarray:
+    """(L, S + 1, 3) [m]: each known vehicle's hypotheses' weighted mean position at now and
+    at the objective's samples."""
+    if not observation.predictions:
+        return np.zeros((0, len(observation.sample_times) + 1, 3))
+    return np.array([np.einsum("n,nsd->sd", p.weights / p.weights.sum(), p.positions)
+                     for p in observation.predictions])
+
+
+def reach_times(x: np.ndarray, y: np.ndarray, paths: np.ndarray, times: np.ndarray, v_max: float,
+                radius: np.ndarray) -> np.ndarray:
+    """(K, L) [s]: the first time t among ``times`` (S + 1,) [s] at which UAV i at (x_i, y_i)
+    [m], flying straight at ``v_max`` [m/s], can be within ``radius`` (L,) [m] of vehicle j's
+    path ``paths`` (L, S + 1, 3) [m]; beyond the last time, that time plus the distance
+    still missing at ``v_max``."""
+    K, L = len(x), len(paths)
+    if L == 0:
+        return np.zeros((K, 0))
+    d = np.hypot(x[:, None, None] - paths[None, :, :, 0], y[:, None, None] - paths[None, :, :, 1])
+    missing = d - radius[None, :, None] - v_max * times[None, None, :]  # (K, L, S + 1)
+    reached = missing <= 0.0
+    first = np.argmax(reached, axis=2)
+    out = np.where(reached.any(axis=2), times[first], times[-1] + np.maximum(missing[:, :, -1], 0.0) / v_max)
+    return out
+
+
+def assign(cost: np.ndarray) -> np.ndarray:
+    """(K,): the vehicle index each UAV is given, minimising the summed cost (K, L); with
+    more UAVs than vehicles the vehicles are repeated (each at most ceil(K / L) times), so
+    every UAV has one; -1 for all when there is no vehicle."""
+    K, L = cost.shape
+    if L == 0:
+        return np.full(K, -1)
+    copies = max(1, math.ceil(K / L))
+    rows, cols = linear_sum_assignment(np.tile(cost, (1, copies)))
+    out = np.full(K, -1)
+    out[rows] = cols % L
+    return out
+
+
+class Assigner:
+    """The team layer's state over a run: when each vehicle was last under a footprint,
+    the current pairing, and the periods since the last decision."""
+
+    def __init__(self, settings: TeamSettings, cone_angle: float, v_max: float, cruise: float,
+                 predicted: bool = True) -> None:
+        """``cone_angle`` alpha [rad], ``v_max`` Delta1 [m/s], ``cruise`` [m]: the altitude
+        footprints are judged at for reach times; ``predicted``: reach the predicted paths
+        (False: the vehicles' positions now only, radius 0, the reference ``assign`` rule)."""
+        self.settings, self.tan_half, self.v_max, self.cruise = settings, math.tan(cone_angle / 2), v_max, cruise
+        self.predicted = predicted
+        self.last_seen: dict[str, float] = {}
+        self.pairing: tuple[str | None, ...] = ()
+        self._periods = 0
+
+    def ages(self, observation: Observation, now: np.ndarray) -> np.ndarray:
+        """(L,) [s]: each known vehicle's age, after updating who is under a footprint now
+        (``now`` (L, 3) [m], the vehicles' estimated positions)."""
+        s, t = observation.uavs, observation.time
+        horizontal = np.hypot(s.x[:, None] - now[None, :, 0], s.y[:, None] - now[None, :, 1])
+        under = (horizontal <= (s.z[:, None] - now[None, :, 2]) * self.tan_half).any(axis=0)
+        out = np.zeros(len(now))
+        for j, p in enumerate(observation.predictions):
+            if under[j] or p.id not in self.last_seen:
+                self.last_seen[p.id] = t
+            out[j] = t - self.last_seen[p.id]
+        return out
+
+    def cost(self, observation: Observation) -> np.ndarray:
+        """(K, L) [s]: the assignment's cost (module docstring)."""
+        paths = mean_paths(observation)
+        times = np.concatenate([[0.0], observation.sample_times])
+        if not self.predicted:
+            paths, times = paths[:, :1], times[:1]
+        radius = (np.maximum(self.cruise - paths[:, 0, 2], 0.0) * self.tan_half if self.predicted
+                  else np.zeros(len(paths)))
+        s = observation.uavs
+        cost = reach_times(s.x, s.y, paths, times, self.v_max, radius)
+        cost -= self.settings.age_weight * self.ages(observation, paths[:, 0])[None, :]
+        ids = [p.id for p in observation.predictions]
+        for i, vid in enumerate(self.pairing):
+            if vid in ids and i < len(s.x):
+                cost[i, ids.index(vid)] -= self.settings.keep_bonus
+        return cost
+
+    def decide(self, observation: Observation) -> tuple[str | None, ...]:
+        """The vehicle id each UAV watches this period (None: no vehicle known)."""
+        ids = [p.id for p in observation.predictions]
+        cost = self.cost(observation)  # updates the ages every period
+        stale = any(vid is not None and vid not in ids for vid in self.pairing) or len(self.pairing) != len(cost)
+        if self._periods % self.settings.every == 0 or stale:
+            self.pairing = tuple(ids[j] if j >= 0 else None for j in assign(cost))
+        self._periods += 1
+        return self.pairing

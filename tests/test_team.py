@@ -1,0 +1,178 @@
+"""The team layer and the team planner (beyond the paper): the assignment against brute force,
+reach times against a plain loop, the revisit metrics against a recount of the traces, the
+planners' constraints and determinism, and the ``[team]`` keys."""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import math
+import zlib
+from collections import defaultdict
+
+import numpy as np
+import pytest
+
+from cosim.app.run import execute, prepare
+from cosim.errors import InputError
+from cosim.planners.team.assignment import assign, reach_times
+
+from .conftest import NETWORKS, read_csv
+from .helpers import variant
+
+
+def brute_force(cost: np.ndarray) -> float:
+    """The least summed cost over every map of the K UAVs to the L vehicles in which no vehicle
+    has more than ceil(K / L) UAVs (each at most once when K <= L)."""
+    K, L = cost.shape
+    cap = max(1, math.ceil(K / L))
+    best = math.inf
+    for pick in itertools.product(range(L), repeat=K):
+        if max(pick.count(j) for j in set(pick)) <= cap:
+            best = min(best, sum(cost[i, j] for i, j in enumerate(pick)))
+    return best
+
+
+@pytest.mark.parametrize("K, L", [(1, 1), (2, 3), (3, 3), (4, 6), (4, 2), (3, 1), (4, 5)])
+def test_the_assignment_is_the_least_cost_one_brute_force(K, L):
+    rng = np.random.default_rng(zlib.crc32(f"assign {K} {L}".encode()))
+    for _ in range(20):
+        cost = rng.uniform(-10.0, 30.0, size=(K, L)).round(1)  # ties happen
+        pick = assign(cost)
+        assert pick.shape == (K,) and (pick >= 0).all()
+        counts = np.bincount(pick, minlength=L)
+        assert counts.max() <= max(1, math.ceil(K / L))
+        assert cost[np.arange(K), pick].sum() == pytest.approx(brute_force(cost), abs=1e-9)
+
+
+def test_no_vehicle_no_assignment():
+    assert (assign(np.zeros((3, 0))) == -1).all()
+
+
+def test_reach_times_against_a_plain_loop():
+    rng = np.random.default_rng(zlib.crc32(b"reach"))
+    x, y = rng.uniform(0, 200, 4), rng.uniform(0, 200, 4)
+    paths = rng.uniform(0, 200, (5, 4, 3))
+    times = np.array([0.0, 1.0, 2.0, 3.0])
+    radius = rng.uniform(0, 20, 5)
+    got = reach_times(x, y, paths, times, 5.0, radius)
+    for i in range(4):
+        for j in range(5):
+            want = None
+            for s, t in enumerate(times):
+                if math.hypot(x[i] - paths[j, s, 0], y[i] - paths[j, s, 1]) - radius[j] <= 5.0 * t:
+                    want = t
+                    break
+            if want is None:
+                missing = math.hypot(x[i] - paths[j, -1, 0], y[i] - paths[j, -1, 1]) - radius[j] - 5.0 * times[-1]
+                want = times[-1] + missing / 5.0
+            assert got[i, j] == pytest.approx(want, abs=1e-12)
+
+
+def recount(run_dir, dt):
+    """The revisit metrics from the trace files alone (the metrics module's definitions)."""
+    vehicles = read_csv(run_dir / "vehicles.csv")
+    uavs = read_csv(run_dir / "uavs.csv")
+    sees = defaultdict(bool)
+    for r in read_csv(run_dir / "visibility.csv"):
+        if r["in_cone"] == "1" and r["los_clear"] == "1":
+            sees[r["t"], r["uav"]] = True
+    runs, longest, age, intervals, present = defaultdict(int), defaultdict(int), defaultdict(int), defaultdict(list), \
+        defaultdict(int)
+    unseen_at = set()
+    for r in vehicles:
+        vid = r["vehicle"]
+        present[vid] += 1
+        if r["observed"] == "1":
+            if runs[vid]:
+                intervals[vid].append(runs[vid])
+            runs[vid] = 0
+        else:
+            runs[vid] += 1
+            unseen_at.add(r["t"])
+        longest[vid] = max(longest[vid], runs[vid])
+        age[vid] += runs[vid]
+    for vid, n in runs.items():
+        if n:
+            intervals[vid].append(n)
+    idle = defaultdict(int)
+    for r in uavs:
+        if r["t"] in unseen_at and float(r["v"]) == 0.0 and float(r["u"]) == 0.0 and not sees[r["t"], r["uav"]]:
+            idle[r["uav"]] += 1
+    every = [n for v in intervals.values() for n in v]
+    return dict(longest_unseen_mean=np.mean(list(longest.values())) * dt,
+                unseen_interval_mean=np.mean(every) * dt,
+                age_mean=sum(age.values()) * dt / sum(present.values()),
+                idle_time_max=max([idle[str(i)] for i in range(len({r["uav"] for r in uavs}))]) * dt,
+                longest=({v: round(n * dt, 9) for v, n in longest.items()}),
+                age=({v: round(n * dt * dt, 9) for v, n in age.items()}))
+
+
+@pytest.mark.parametrize("planner", ["team", "mpc"])
+def test_revisit_metrics_agree_with_a_recount_of_the_traces(tmp_path, planner):
+    """hills40 for 20 s: the team planner, and the paper's MPC (where a UAV idles)."""
+    scenario, terrain = prepare(NETWORKS / "hills40" / "scenario.toml", planner=planner)
+    scenario = dataclasses.replace(scenario, duration=20.0)
+    _, summary = execute(scenario, terrain, tmp_path / "run")
+    want = recount(tmp_path / "run", scenario.step_length)
+    for key in ("longest_unseen_mean", "unseen_interval_mean", "age_mean", "idle_time_max"):
+        assert getattr(summary, key) == pytest.approx(want[key], abs=1e-9), key
+    assert summary.longest_unseen_by_vehicle == want["longest"]
+    assert summary.age_integral_by_vehicle == pytest.approx(want["age"], abs=1e-9)
+    assert summary.longest_unseen == max(want["longest"].values())
+    if planner == "mpc":
+        assert summary.idle_time_max > 0  # the MPC leaves a UAV with nothing near it hovering
+
+
+@pytest.mark.parametrize("planner", ["team", "assign"])
+def test_the_team_planners_keep_the_constraints_and_repeat_with_a_seed(tmp_path, planner):
+    scenario, terrain = prepare(NETWORKS / "hills40" / "scenario.toml", planner=planner)
+    scenario = dataclasses.replace(scenario, duration=15.0, seed=3, initial_jitter=5.0)
+    traces = []
+    for k in range(2):
+        outcome, summary = execute(scenario, terrain, tmp_path / f"run{k}")  # raises on a violation of (2)-(4)
+        assert outcome.status == "finished"
+        assert summary.min_separation >= scenario.constraints.safe_distance
+        traces.append([(tmp_path / f"run{k}" / n).read_bytes() for n in ("uavs.csv", "vehicles.csv", "visibility.csv")])
+    assert traces[0] == traces[1]
+
+
+def test_the_team_planner_gives_every_uav_a_vehicle_and_draws_it_there():
+    """6 UAVs, 40 vehicles: each period every UAV is sent to a distinct known vehicle; the
+    UAV farthest from any vehicle at the start still moves (the paper's MPC leaves it still)."""
+    from cosim.planners import make_planner
+
+    scenario, terrain = prepare(NETWORKS / "hills40" / "scenario.toml", planner="team")
+    scenario = dataclasses.replace(scenario, duration=12.0)
+    seen = []
+
+    class Assignments:
+        def sample(self, r):
+            if r.plan is not None and r.predictions:
+                seen.append((r.plan.assignment, {p.id for p in r.predictions}, r.controls))
+
+        def finish(self, outcome):
+            pass
+
+    execute(scenario, terrain, None, observers=(Assignments(),))
+    assert seen
+    for pairing, known, _ in seen:
+        assert len(pairing) == scenario.uav_count and set(pairing) <= known
+        if len(known) >= scenario.uav_count:
+            assert len(set(pairing)) == scenario.uav_count
+    assert make_planner(scenario.problem, terrain).name == "team"
+
+
+def test_team_keys_are_validated(tmp_path):
+    path = variant(tmp_path, (r"^\[planner\]", "[team]\nage_weight = -1.0\n\n[planner]"))
+    with pytest.raises(InputError, match=r"team\.age_weight: must be >= 0"):
+        prepare(path)
+    path = variant(tmp_path, (r"^\[planner\]", "[team]\nevery = 0\n\n[planner]"))
+    with pytest.raises(InputError, match=r"team\.every: must be >= 1"):
+        prepare(path)
+    path = variant(tmp_path, (r"^\[planner\]", "[team]\nspeed = 1.0\n\n[planner]"))
+    with pytest.raises(InputError, match=r"team\.speed"):
+        prepare(path)
+    path = variant(tmp_path, (r"^\[planner\]", "[team]\nage_weight = 0.5\nevery = 3\n\n[planner]"))
+    scenario, _ = prepare(path)
+    assert scenario.problem.team.age_weight == 0.5 and scenario.problem.team.every == 3
