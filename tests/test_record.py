@@ -139,3 +139,29 @@ def test_vehicles_hidden_by_terrain_are_marked(tmp_path):
             assert label.endswith("(hidden by terrain)") == (cone[key] and not seen[key])
             hidden += cone[key] and not seen[key]
     assert hidden > 0
+
+
+def test_team_runs_draw_the_assignment_and_every_target_s_age(tmp_path):
+    """hills40 with the team planner, 5 s: one assignment line per UAV at every sample after the
+    first plan knew vehicles, from the UAV to its vehicle; an age series per target, 0 when seen."""
+    rr.set_strict_mode(True)
+    scenario, terrain = prepare(NETWORKS / "hills40" / "scenario.toml", planner="team")
+    scenario = dataclasses.replace(scenario, duration=5.0)
+    out = tmp_path / "team"
+    execute(scenario, terrain, out, record=True)
+    rrd = out / "recording.rrd"
+    n, data = rows(rrd, "/world/assignment")
+    assert n > 0 and all(len(strips) == scenario.uav_count for strips in data["LineStrips3D:strips"])
+    uavs = {(r["t"], r["uav"]): (float(r["x"]), float(r["y"])) for r in read_csv(out / "uavs.csv")}
+    step = data["step"][-1]
+    first = data["LineStrips3D:strips"][-1][0][0]
+    t = f"{step * scenario.step_length:.3f}"
+    assert first[:2] == pytest.approx(uavs[t, "0"], abs=1e-5)
+    vehicles = read_csv(out / "vehicles.csv")
+    for vid in {r["vehicle"] for r in vehicles}:
+        n, ages = rows(rrd, f"/metrics/age/{vid}")
+        mine = [r for r in vehicles if r["vehicle"] == vid]
+        assert n == len(mine)
+        values = [a[0] for a in ages["Scalars:scalars"]]
+        assert all((v == 0.0) == (r["observed"] == "1") or (v == 0.0 and i == 0)
+                   for i, (v, r) in enumerate(zip(values, mine)))

@@ -20,6 +20,8 @@ Entities (one per kind, many instances each; few entity paths keep the viewer fa
                               green when clear, red when the terrain occludes them
     world/predictions         route hypotheses over the horizon (per planner period)
     world/plans               planned UAV trajectories over the horizon (per planner period)
+    world/assignment          (team planners: ``team``, ``assign``) a line from each UAV to the
+                              vehicle the team layer sent it to, in the UAV's colour
     metrics/objective/*       planned objective (7), its terms (and the terminal term's, when on) and its
                               certified bound (per planner period)
     planner                   text log per planner period: why the search stopped (optimal, budget,
@@ -27,6 +29,8 @@ Entities (one per kind, many instances each; few entity paths keep the viewer fa
     world/background          background traffic (not targets: the scenario's [targets]), dimmed
     metrics/best_qos/<id>     each target's best QoS max_i Lc_ij (out of the layout with many targets)
     metrics/targets           over the targets: worst and mean best QoS, share seen
+    metrics/age/<id>          each target's age of information: the time since some UAV last saw
+                              it (since it appeared, before then) [s]
     metrics/separation        min pairwise UAV distance and delta_s
     metrics/clearance         min terrain clearance and s_m
     metrics/planner_time      planner wall time per step [s], from the second period on
@@ -109,6 +113,7 @@ LEGEND = """### Colour code
 - **targets**: green = seen, red = in a camera cone but hidden by the terrain (labelled), grey = unseen
 - **background traffic** (not targets): small dark grey points
 - **sight lines**: green = clear, red = blocked by the terrain
+- **assignment** (team planners): a line from each UAV to the vehicle it is sent to, in its colour
 - **route predictions**: pink lines over the horizon; pink points: predicted positions of known,
   unseen vehicles (observed information mode)
 - time series: `sim_time` (seconds) and `step` (sample index) timelines
@@ -132,6 +137,7 @@ def blueprint(many: bool = False, eye: np.ndarray | None = None, target: np.ndar
                 rrb.TimeSeriesView(origin="metrics/objective", name="objective (7), planned"),
                 *per_vehicle,
                 rrb.TimeSeriesView(origin="metrics/targets", name="targets: worst and mean best QoS, share seen"),
+                rrb.TimeSeriesView(origin="metrics/age", name="age of information per target [s]"),
                 rrb.TimeSeriesView(origin="metrics/separation", name="min separation"),
                 rrb.TimeSeriesView(origin="metrics/clearance", name="min terrain clearance"),
                 rrb.TimeSeriesView(origin="metrics/planner_time", name="planner time (after the first period)"),
@@ -220,6 +226,8 @@ class Recorder:
         self.series: dict[str, list[tuple[float, list[float]]]] = defaultdict(list)
         self.tan = math.tan(scenario.cone_angle / 2)
         self.had_background = False
+        self.last_seen: dict[str, float] = {}   # per target: when some UAV last saw it [s]
+        self.assignment: tuple = ()             # the latest plan's vehicle per UAV
 
     # --------------------------------------------------------------- per sample
     def sample(self, r: SampleRecord) -> None:
@@ -263,7 +271,16 @@ class Recorder:
             self.trails[k].append(uavs[k])
         if r.plan is not None:
             self._period(r)
+        if self.assignment:
+            self._assignment(r, uavs, cars, colours)
         self._scalars(r)
+
+    def _assignment(self, r: SampleRecord, uavs: np.ndarray, cars: np.ndarray, colours: list) -> None:
+        where = {v.id: j for j, v in enumerate(r.vehicles)}
+        pairs = [(i, where[vid]) for i, vid in enumerate(self.assignment) if vid in where and i < len(uavs)]
+        self.rec.log("world/assignment", rr.LineStrips3D(
+            np.array([[uavs[i], cars[j]] for i, j in pairs]).reshape(-1, 2, 3),
+            colors=np.array([colours[i] for i, _ in pairs], dtype=np.uint8).reshape(-1, 3), radii=0.12 * self.scale))
 
     def _predicted(self, r: SampleRecord) -> None:
         unseen = {v.id for v, seen in zip(r.vehicles, r.observed) if not seen}
@@ -286,6 +303,7 @@ class Recorder:
         plans = [np.column_stack([pred.x[i], pred.y[i], pred.z[i]]) for i in range(len(pred.x))]
         light = [tuple(int(c + 0.6 * (255 - c)) for c in UAV_COLOURS[i % 6]) for i in range(len(plans))]
         rec.log("world/plans", rr.LineStrips3D(plans, colors=light, radii=0.08 * self.scale))
+        self.assignment = r.plan.assignment
         coverage, pairwise, energy = r.plan.terms
         terminal = -r.plan.terminal if self.scenario.objective.terminal > 0 else float("nan")
         for name, value in (("coverage", coverage), ("pairwise", pairwise), ("energy", -energy),
@@ -305,6 +323,9 @@ class Recorder:
         lc = r.qos
         for j, v in enumerate(r.vehicles):
             self.series[f"metrics/best_qos/{v.id}"].append((r.time, [float(lc[:, j].max())]))
+            if r.observed[j] or v.id not in self.last_seen:
+                self.last_seen[v.id] = r.time
+            self.series[f"metrics/age/{v.id}"].append((r.time, [r.time - self.last_seen[v.id]]))
         if len(r.vehicles):
             best = lc.max(axis=0)
             self.series["metrics/targets"].append((r.time, [float(best.min()), float(best.mean()),
