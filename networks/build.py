@@ -241,12 +241,26 @@ BERLIN_CUT = ["--keep-edges.in-boundary", "564,917,2064,2417", "--keep-edges.by-
               "--remove-edges.isolated", "--keep-edges.components", "1", "--no-warnings"]
 
 
-def build_berlin() -> None:
+#: appended to the imported scenario: regression gates for `cosim check`, set from the committed
+#: run (team: (7) -92.40, mean seen 0.339, longest unseen 73.6 s, separation 10.5 m, clearance
+#: 10 m; the paper's MPC: (7) -93.58) with room for the solver's ties, not claims
+BERLIN_EXPECT = """
+[expect]
+min_separation = ">= 10.0"
+min_clearance = "> 2.0"
+mean_seen_fraction = ">= 0.3"
+longest_unseen = "<= 90"
+beats = ["mpc"]                 # the paper's MPC, on (7)
+"""
+
+
+def build_berlin(out: Path = ROOT / "networks" / "berlin") -> None:
     source = roads.sumo_home() / "tools" / "game" / "DRT" / "osm.net.xml"
     with tempfile.TemporaryDirectory() as tmp:
         net = Path(tmp) / "berlin.net.xml"
         roads.run_sumo("netconvert", ["-s", source, *BERLIN_CUT, "-o", net])
-        run_import(net, ROOT / "networks" / "berlin", flat=True, overwrite=True, **BERLIN_IMPORT)
+        path = run_import(net, out, flat=True, overwrite=True, **BERLIN_IMPORT)
+    path.write_text(path.read_text() + BERLIN_EXPECT)
 
 
 def main() -> None:
