@@ -134,12 +134,12 @@ def test_bad_osm_and_target_input_is_one_line_exit_2_nothing_written(tmp_path, c
     cases = [
         (["--net", str(bogus), "--dem", str(geo)], "unknown projection '+proj=nonsense +zone=99'"),
         (["--net", str(net), "--dem", str(no_crs)], "the DEM has no CRS"),
-        (["--osm", str(garbage), "--flat"], "netconvert could not convert it"),
+        (["--osm", str(garbage), "--flat"], "--osm: netconvert failed on it: Error: Attribute 'lon' is missing"),
         (["--osm", str(tmp_path / "missing.osm"), "--flat"], "OSM file does not exist"),
         (["--osm", str(TINY_OSM), "--net", str(net), "--flat"], "give exactly one of --net"),
         (["--flat"], "give exactly one of --net"),
         (["--osm", str(TINY_OSM), "--flat", "--vehicles", "5", "--targets", "6"], "must be at most --vehicles"),
-        (["--osm", str(TINY_OSM), "--flat", "--period", "0"], "--period: must be > 0"),
+        (["--osm", str(TINY_OSM), "--flat", "--period", "0"], "--period: must be a finite number > 0"),
         (["--osm", str(TINY_OSM), "--flat", "--vehicles", "20", "--targets", "7"],
          "--targets: only 6 vehicles depart in the first 6 s"),
     ]
@@ -204,3 +204,22 @@ def test_the_committed_braunschweig_example_is_what_the_import_writes_and_it_run
     assert outcome.status == "finished" and max(background) > 50
     assert summary.min_separation >= scenario.constraints.safe_distance
     assert summary.min_clearance > scenario.constraints.terrain_margin
+
+
+def test_the_committed_berlin_scenario_is_what_its_build_writes(tmp_path):
+    """networks/berlin: netconvert's cut of SUMO's Berlin OSM network, then `cosim import` with
+    BERLIN_IMPORT (team planner: 24 targets, 8 UAVs), then the [expect] rows, byte for byte."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("build", ROOT / "networks" / "build.py")
+    build = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(build)
+    out = tmp_path / "berlin"
+    build.build_berlin(out)
+    committed = ROOT / "networks" / "berlin"
+    assert sorted(p.name for p in out.iterdir()) == sorted(p.name for p in committed.iterdir())
+    for name in ("berlin.net.xml", "berlin.rou.xml", "berlin.sumocfg", "scenario.toml"):
+        assert (out / name).read_bytes() == (committed / name).read_bytes(), name
+    scenario, _ = prepare(committed / "scenario.toml")
+    assert scenario.planner.name == "team" and scenario.uav_count == 8 and scenario.targets.count == 24
+    assert scenario.duration == 120.0

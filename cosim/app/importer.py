@@ -1,10 +1,12 @@
 """``cosim import``: a georeferenced SUMO network and a DEM (or flat ground) into a scenario directory.
 
-    cosim import (--net NET.net.xml[.gz] | --osm FILE.osm[.gz]) (--dem DEM | --flat) --out DIR
+    cosim import (--net NET.net.xml[.gz] | --osm FILE.osm[.gz|.pbf|.bz2]) (--dem DEM | --flat) --out DIR
                  [--routes FILE] [--vehicles N] [--seed S] [--uavs K] [--targets T] [--overwrite]
 
 An OSM extract is first converted by netconvert with ``traffic.roads.OSM_OPTIONS``
-(passenger roads, junctions joined, ramps, roundabouts and traffic lights guessed, UTM).
+(passenger roads, junctions joined, ramps, roundabouts and traffic lights guessed, UTM); a
+``.osm.pbf`` or ``.osm.bz2`` one (netconvert reads neither) is written as OSM XML by pyosmium
+first, in the temporary folder.
 
 Writes into ``DIR`` (named after it): ``NAME.net.xml`` (the network draped over the DEM in
 its own coordinates: z from the DEM at every node and shape point, see
@@ -195,59 +197,104 @@ depart_before = {before!r}           # [s]: a tenth of the run, so that the targ
 TARGETS_DEPART_SHARE = 0.1
 
 
-def run_import(net: Path | None, out: Path, dem: Path | None = None, flat: bool = False, routes: Path | None = None,
-               vehicles: int = 30, seed: int = 0, uavs: int = 3, overwrite: bool = False, osm: Path | None = None,
-               targets: int = 0, period: float = 1.0, duration: float = 60.0) -> Path:
-    """Build the scenario directory ``out`` (see the module docstring); returns the scenario file.
-    ``targets`` > 0: that many surveillance targets drawn among the vehicles (``[targets]``)
-    departing in the first tenth of ``duration`` [s], the scenario's ``run.duration``."""
-    out = Path(out)
+#: the OSM formats read through pyosmium into the OSM XML netconvert takes
+PYOSMIUM_SUFFIXES = (".osm.pbf", ".pbf", ".osm.bz2")
+
+
+def _check_options(net, out: Path, dem, flat: bool, routes, vehicles: int, seed: int, uavs: int, overwrite: bool,
+                   osm, targets: int, period: float, duration: float) -> None:
+    """Every option as the user typed it, before anything is written (one-line InputErrors)."""
     if (net is None) == (osm is None):
         raise InputError("--net", None, "give exactly one of --net NET.net.xml and --osm FILE.osm")
     if osm is not None and not Path(osm).is_file():
         raise InputError(osm, "--osm", "OSM file does not exist")
     if net is not None and not Path(net).is_file():
         raise InputError(net, "--net", "network file does not exist")
-    if not period > 0:
-        raise InputError("--period", None, "must be > 0")
-    if not (math.isfinite(duration) and duration > 0 and round(duration * 10) == duration * 10):
-        raise InputError("--duration", None, "must be a positive whole multiple of 0.1 s (the SUMO step)")
-    if targets < 0:
-        raise InputError("--targets", None, "must be >= 0")
-    if routes is None and targets > vehicles:
-        raise InputError("--targets", None, f"must be at most --vehicles ({vehicles})")
     if (dem is None) == (not flat):
         raise InputError("--dem", None, "give exactly one of --dem DEM and --flat")
+    if dem is not None and not Path(dem).is_file():
+        raise InputError(dem, "--dem", "DEM file does not exist")
     if routes is not None and not Path(routes).is_file():
         raise InputError(routes, "--routes", "route file does not exist")
+    for option, value, least in (("--uavs", uavs, 1), ("--vehicles", vehicles, 1), ("--targets", targets, 0),
+                                 ("--seed", seed, 0)):
+        if value < least:
+            raise InputError(option, None, f"must be >= {least}, got {value}")
+    if not (math.isfinite(period) and period > 0):
+        raise InputError("--period", None, f"must be a finite number > 0, got {period!r}")
+    if not (math.isfinite(duration) and duration > 0 and round(duration * 10) == duration * 10):
+        raise InputError("--duration", None, "must be a positive whole multiple of 0.1 s (the SUMO step)")
+    if routes is None and targets > vehicles:
+        raise InputError("--targets", None, f"must be at most --vehicles ({vehicles})")
+    if out.exists() and not out.is_dir():
+        raise InputError(out, "--out", "exists and is not a directory")
     if out.exists() and not overwrite:
         raise InputError(out, "--out", "exists (use --overwrite to replace it)")
-    name = out.name
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{name}.", dir=out.parent))
+
+
+def _existing_ancestor(path: Path) -> Path:
+    """The nearest folder above ``path`` that exists (where the import works until it succeeds)."""
+    here = path.absolute().parent
+    while not here.is_dir():
+        here = here.parent
+    return here
+
+
+def osm_xml(osm: Path, tmp: Path) -> Path:
+    """``osm`` as OSM XML netconvert reads: as it is (.osm, .osm.gz), or written from a PBF or
+    bzip2 file by pyosmium into ``tmp``."""
+    if not str(osm).lower().endswith(PYOSMIUM_SUFFIXES):
+        return osm
+    import osmium
+
+    xml = tmp / ".osm-extract.osm"
     try:
-        if osm is not None:
-            net = tmp / ".osm-converted.net.xml"
-            try:
-                roads.osm_to_net(Path(osm), net)
-            except roads.SumoToolError as exc:
-                raise InputError(osm, "--osm", f"netconvert could not convert it: {exc}") from None
-        net = Path(net)
-        location = read_location(net)
-        georef = (f"projParameter {location.proj!r}, netOffset {location.offset}" if location.georeferenced
-                  else "none (local coordinates)")
-        terrain = _flat(net) if flat else dem_in_network_frame(Path(dem), net)
-        save_geotiff(terrain, tmp / f"{name}.dem.tif")
-        roads.drape_network(net, terrain, tmp / f"{name}.net.xml", max_spacing=max(terrain.cell_size, 2.0))
-        if routes is not None:
-            shutil.copyfile(routes, tmp / f"{name}.rou.xml")
-        else:
-            roads.run_sumo("randomTrips.py", ["-n", tmp / f"{name}.net.xml", "-r", tmp / f"{name}.rou.xml",
-                                              "-o", tmp / "trips.xml", "--seed", str(seed), "-b", "0",
-                                              "-e", repr((vehicles - 0.5) * period), "--period", repr(period),
-                                              "--validate"])
-            for extra in ("trips.xml", f"{name}.rou.alt.xml"):
-                (tmp / extra).unlink(missing_ok=True)
+        with osmium.SimpleWriter(str(xml)) as writer:
+            for obj in osmium.FileProcessor(str(osm)):
+                writer.add(obj)
+    except Exception as exc:  # pyosmium's reader: a RuntimeError naming what it could not read
+        raise InputError(osm, "--osm", f"pyosmium could not read it: {' '.join(str(exc).split())}") from None
+    return xml
+
+
+def run_import(net: Path | None, out: Path, dem: Path | None = None, flat: bool = False, routes: Path | None = None,
+               vehicles: int = 30, seed: int = 0, uavs: int = 3, overwrite: bool = False, osm: Path | None = None,
+               targets: int = 0, period: float = 1.0, duration: float = 60.0) -> Path:
+    """Build the scenario directory ``out`` (see the module docstring); returns the scenario file.
+    ``targets`` > 0: that many surveillance targets drawn among the vehicles (``[targets]``)
+    departing in the first tenth of ``duration`` [s], the scenario's ``run.duration``.  The
+    options are checked first, as the user typed them; the work happens in a temporary folder
+    beside the nearest existing folder above ``out``, and ``out``'s missing parents are made
+    only when it succeeded.  A SUMO tool's failure is one line naming the tool and its first
+    error line."""
+    out = Path(out)
+    _check_options(net, out, dem, flat, routes, vehicles, seed, uavs, overwrite, osm, targets, period, duration)
+    name = out.name
+    tmp = Path(tempfile.mkdtemp(prefix=f".{name}.", dir=_existing_ancestor(out)))
+    source, option = (osm, "--osm") if osm is not None else (net, "--net")
+    try:
+        try:
+            if osm is not None:
+                net = tmp / ".osm-converted.net.xml"
+                roads.osm_to_net(osm_xml(Path(osm), tmp), net)
+            net = Path(net)
+            location = read_location(net)
+            georef = (f"projParameter {location.proj!r}, netOffset {location.offset}" if location.georeferenced
+                      else "none (local coordinates)")
+            terrain = _flat(net) if flat else dem_in_network_frame(Path(dem), net, label=Path(source))
+            save_geotiff(terrain, tmp / f"{name}.dem.tif")
+            roads.drape_network(net, terrain, tmp / f"{name}.net.xml", max_spacing=max(terrain.cell_size, 2.0))
+            if routes is not None:
+                shutil.copyfile(routes, tmp / f"{name}.rou.xml")
+            else:
+                roads.run_sumo("randomTrips.py", ["-n", tmp / f"{name}.net.xml", "-r", tmp / f"{name}.rou.xml",
+                                                  "-o", tmp / "trips.xml", "--seed", str(seed), "-b", "0",
+                                                  "-e", repr((vehicles - 0.5) * period), "--period", repr(period),
+                                                  "--validate"])
+                for extra in ("trips.xml", f"{name}.rou.alt.xml"):
+                    (tmp / extra).unlink(missing_ok=True)
+        except roads.SumoToolError as exc:
+            raise InputError(source, option, f"{exc.program} failed on it: {exc.first}") from None
         for written in (f"{name}.net.xml", f"{name}.rou.xml"):
             roads.strip_generated_comments(tmp / written)
         (tmp / f"{name}.sumocfg").write_text(SUMOCFG.format(name=name))
@@ -263,8 +310,13 @@ def run_import(net: Path | None, out: Path, dem: Path | None = None, flat: bool 
                                  "or --period")
             text += TARGETS.format(count=targets, before=round(before, 6))
         (tmp / "scenario.toml").write_text(text)
-        check_against_terrain(load_scenario(tmp / "scenario.toml"), terrain)
-        (tmp / ".osm-converted.net.xml").unlink(missing_ok=True)
+        try:
+            check_against_terrain(load_scenario(tmp / "scenario.toml"), terrain)
+        except InputError as exc:  # the scenario the import wrote: say it in the user's terms
+            raise InputError(source, option, f"the imported scenario fails its own check: {exc.rule}") from None
+        for extra in (".osm-converted.net.xml", ".osm-extract.osm"):
+            (tmp / extra).unlink(missing_ok=True)
+        out.parent.mkdir(parents=True, exist_ok=True)  # only now: a failed import leaves no folder behind
         if out.exists():
             shutil.rmtree(out)
         tmp.rename(out)
@@ -273,3 +325,4 @@ def run_import(net: Path | None, out: Path, dem: Path | None = None, flat: bool 
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     return out / "scenario.toml"
+

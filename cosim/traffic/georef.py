@@ -62,47 +62,62 @@ def read_location(net: Path) -> NetLocation:
     raise InputError(net, "location", "network file has no <location> element")
 
 
-def dem_in_network_frame(dem: Path, net: Path, cell: float | None = None, margin: float = 50.0) -> Terrain:
+def dem_in_network_frame(dem: Path, net: Path, cell: float | None = None, margin: float = 50.0,
+                         label: Path | None = None) -> Terrain:
     """The DEM ``dem`` resampled on a regular grid in ``net``'s coordinates, covering the
     network's boundary plus ``margin`` [m], every ``cell`` [m] (default: the DEM's own
     resolution in metres, at most 10 m).  A network without a projection is accepted only
     with a DEM in a local metric frame (no CRS), used as it is.  A DEM that does not cover
-    the network is an InputError naming both extents in the DEM's CRS."""
+    the network is an InputError naming both extents (in the DEM's CRS, or the local frame).
+    ``label``: the network as the user named it, for messages (default ``net``).  GDAL's and
+    PROJ's own error lines are kept off stderr (``rasterio.Env``): the InputError says it."""
+    import rasterio
     import rasterio.crs
     import rasterio.warp
 
+    label = Path(label) if label is not None else Path(net)
     loc = read_location(net)
     native = load_dem(dem, native=True)
     if not loc.georeferenced:
         if native.crs:
-            raise InputError(net, "location", f"the network has no projection (projParameter), so the DEM "
+            raise InputError(label, "location", f"the network has no projection (projParameter), so the DEM "
                              f"{Path(dem).name} in a CRS cannot be placed on it; use a DEM in the network's "
                              "local frame (no CRS)")
-        return load_dem(dem)
+        terrain = load_dem(dem)
+        xmin, ymin, xmax, ymax = loc.conv_boundary
+        tx0, ty0, tx1, ty1 = terrain.bounds
+        if xmin < tx0 or ymin < ty0 or xmax > tx1 or ymax > ty1:
+            raise InputError(dem, None, f"does not cover the network {label.name}: the DEM spans x "
+                             f"{tx0:.1f}..{tx1:.1f}, y {ty0:.1f}..{ty1:.1f} and the network x {xmin:.1f}..{xmax:.1f}, "
+                             f"y {ymin:.1f}..{ymax:.1f} (both in the network's local frame, no CRS)")
+        return terrain
     if not native.crs:
         raise InputError(dem, None, "the DEM has no CRS, so it cannot be placed on a georeferenced network")
-    try:
-        net_crs = rasterio.crs.CRS.from_user_input(loc.proj)
-        dem_crs = rasterio.crs.CRS.from_user_input(native.crs)
-    except rasterio.errors.CRSError as exc:
-        raise InputError(net, "location.projParameter", f"unknown projection {loc.proj!r} ({exc})") from None
-    xmin, ymin, xmax, ymax = loc.conv_boundary
-    xmin, ymin, xmax, ymax = xmin - margin, ymin - margin, xmax + margin, ymax + margin
-    if cell is None:
-        cell = _metric_resolution(native, dem_crs)
-    nx = int(math.ceil((xmax - xmin) / cell)) + 1
-    ny = int(math.ceil((ymax - ymin) / cell)) + 1
-    X, Y = np.meshgrid(xmin + cell * np.arange(nx), ymin + cell * np.arange(ny))
-    E, N = loc.to_projected(X.ravel(), Y.ravel())
-    u, v = rasterio.warp.transform(net_crs, dem_crs, E, N)
-    heights = native.height(np.asarray(u), np.asarray(v)).reshape(ny, nx)
-    if np.isnan(heights).any():
-        bu, bv = rasterio.warp.transform(net_crs, dem_crs, *loc.to_projected([xmin, xmax, xmax, xmin],
-                                                                           [ymin, ymin, ymax, ymax]))
-        tx0, ty0, tx1, ty1 = native.bounds
-        raise InputError(dem, None, f"does not cover the network: the DEM spans {tx0:.6g}..{tx1:.6g}, "
-                         f"{ty0:.6g}..{ty1:.6g} and the network (with {margin:g} m around it) "
-                         f"{min(bu):.6g}..{max(bu):.6g}, {min(bv):.6g}..{max(bv):.6g} in {dem_crs.to_string()}")
+    with rasterio.Env():  # routes GDAL's and PROJ's own messages away from stderr
+        try:
+            net_crs = rasterio.crs.CRS.from_user_input(loc.proj)
+            dem_crs = rasterio.crs.CRS.from_user_input(native.crs)
+        except rasterio.errors.CRSError as exc:
+            raise InputError(label, "location.projParameter",
+                             f"unknown projection {loc.proj!r} ({' '.join(str(exc).split())})") from None
+        xmin, ymin, xmax, ymax = loc.conv_boundary
+        xmin, ymin, xmax, ymax = xmin - margin, ymin - margin, xmax + margin, ymax + margin
+        if cell is None:
+            cell = _metric_resolution(native, dem_crs)
+        nx = int(math.ceil((xmax - xmin) / cell)) + 1
+        ny = int(math.ceil((ymax - ymin) / cell)) + 1
+        X, Y = np.meshgrid(xmin + cell * np.arange(nx), ymin + cell * np.arange(ny))
+        E, N = loc.to_projected(X.ravel(), Y.ravel())
+        u, v = rasterio.warp.transform(net_crs, dem_crs, E, N)
+        heights = native.height(np.asarray(u), np.asarray(v)).reshape(ny, nx)
+        if np.isnan(heights).any():
+            bu, bv = rasterio.warp.transform(net_crs, dem_crs, *loc.to_projected([xmin, xmax, xmax, xmin],
+                                                                               [ymin, ymin, ymax, ymax]))
+            tx0, ty0, tx1, ty1 = native.bounds
+            raise InputError(dem, None, f"does not cover the network {label.name}: the DEM spans "
+                             f"{tx0:.6g}..{tx1:.6g}, {ty0:.6g}..{ty1:.6g} and the network (with {margin:g} m "
+                             f"around it) {min(bu):.6g}..{max(bu):.6g}, {min(bv):.6g}..{max(bv):.6g} in "
+                             f"{dem_crs.to_string()}")
     return Terrain(heights, xmin, ymin, cell, cell, crs=f"{loc.proj} shifted by netOffset {loc.offset}",
                    source=f"{dem} resampled in the frame of {Path(net).name}")
 

@@ -32,7 +32,12 @@ from .sumo_files import open_xml
 
 
 class SumoToolError(RuntimeError):
-    """A SUMO binary or tool failed; the message carries its stderr."""
+    """A SUMO binary or tool failed; the message carries its stderr.  ``program``: its name;
+    ``first``: its first error line (the first line saying "Error", else its first line)."""
+
+    def __init__(self, message: str, program: str = "", first: str = "") -> None:
+        super().__init__(message)
+        self.program, self.first = program, first or message
 
 
 def sumo_home() -> Path:
@@ -63,7 +68,8 @@ def run_sumo(program: str, args: list[str]) -> None:
         detail = [line.strip() for line in (proc.stderr or proc.stdout).splitlines() if line.strip()]
         if not detail:
             detail = [f"exited with code {proc.returncode} and no message"]
-        raise SumoToolError(f"{program} failed: {' | '.join(detail[-5:])}")
+        errors = [line for line in detail if "error" in line.lower()]
+        raise SumoToolError(f"{program} failed: {' | '.join(detail[-5:])}", program, (errors or detail)[0])
 
 
 # ----------------------------------------------------------------------- layouts
