@@ -1,4 +1,4 @@
-"""Command line: ``cosim run|check|sweep|experiments|view|plot|import`` (``cosim -h``).
+"""Command line: ``cosim run|planners|check|sweep|experiments|view|plot|import`` (``cosim -h``).
 
 Bad input (scenario, files, options) is one line on stderr and exit code 2,
 with nothing written.
@@ -17,13 +17,14 @@ from .app.check import run_check
 from .app.experiments import run_experiments
 from .app.figures import topdown
 from .app.importer import run_import
-from .app.run import execute, load, load_terrain
+from .app.run import load, load_terrain, run_scenario
 from .app.sweep import run_sweep
 from .app.sweep_report import draw_figures, write_summary
 from .config.scenario import default_scenario
 from .config.sweep import load_sweep
 from .errors import InputError
-from .planners import PLANNERS
+from .planners import PLANNERS, PlannerNotFound, resolve
+from .planners.registry import describe, plugins
 from .traffic.scene import Scene
 
 
@@ -47,11 +48,13 @@ def _parser() -> argparse.ArgumentParser:
                      help="scenario TOML (default: networks/hills/scenario.toml)")
     run.add_argument("--out", type=Path, help="run directory (default: runs/<name>-<timestamp>)")
     run.add_argument("--overwrite", action="store_true", help="replace the files of an existing run directory")
-    run.add_argument("--planner", help=f"override the scenario's planner ({', '.join(PLANNERS)})")
+    run.add_argument("--planner", help=f"override the scenario's planner: {', '.join(PLANNERS)}, an installed "
+                                       "plugin or module:Class (cosim planners lists them)")
     run.add_argument("--quiet", action="store_true", help="no progress lines")
     run.add_argument("--record", action=argparse.BooleanOptionalAction, default=True,
                      help="write recording.rrd (default: yes)")
     run.add_argument("--spawn", action="store_true", help="also stream the recording live to a Rerun viewer")
+    sub.add_parser("planners", help="list the planners --planner and planner.name take: built-in and installed")
     chk = sub.add_parser("check", help="run scenarios headless and check their [expect] tables")
     chk.add_argument("paths", nargs="*", type=Path, default=[Path("networks")],
                      help="scenario files or directories (searched for *.toml; default: networks)")
@@ -68,7 +71,8 @@ def _parser() -> argparse.ArgumentParser:
     imp = sub.add_parser("import", help="a georeferenced SUMO network or an OSM extract, and a DEM, into a "
                                         "scenario directory")
     imp.add_argument("--net", type=Path, help="SUMO network (.net.xml or .net.xml.gz)")
-    imp.add_argument("--osm", type=Path, help="OSM extract (.osm or .osm.gz), converted by netconvert: passenger "
+    imp.add_argument("--osm", type=Path, help="OSM extract (.osm, .osm.gz, .osm.pbf, .osm.bz2), converted by "
+                                              "netconvert: passenger "
                                               "roads, junctions joined, ramps, roundabouts and signals guessed")
     imp.add_argument("--dem", type=Path, help="DEM raster in any CRS GDAL reads")
     imp.add_argument("--flat", action="store_true", help="flat ground at z = 0 instead of a DEM")
@@ -105,8 +109,11 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    if args.planner is not None and args.planner not in PLANNERS:
-        raise InputError("--planner", None, f"unknown planner {args.planner!r}: choose one of {', '.join(PLANNERS)}")
+    if args.planner is not None:
+        try:
+            resolve(args.planner)
+        except PlannerNotFound as exc:
+            raise InputError("--planner", None, str(exc)) from None
     scenario = load(args.scenario or default_scenario(), planner=args.planner)
     scene = Scene.read(scenario.sumo)  # the network and routes, read once for the whole run
     terrain = load_terrain(scenario, scene)
@@ -119,8 +126,9 @@ def cmd_run(args: argparse.Namespace) -> int:
         if abs(t / 5 - round(t / 5)) < 1e-9 or t >= scenario.duration:
             say(f"  t = {t:6.1f} s   vehicles {vehicles:3d}")
 
-    outcome, summary = execute(scenario, terrain, out, args.overwrite, progress, record=args.record,
-                               spawn=args.spawn, scene=scene)
+    done = run_scenario(scenario, out=out, overwrite=args.overwrite, progress=progress, record=args.record,
+                        spawn=args.spawn, scene=scene, terrain=terrain, arrays=False)
+    outcome, summary = done.outcome, done.summary
     shares = outcome.times
     say(f"cosim: finished {outcome.samples} samples in {shares.total:.2f} s wall "
         f"({scenario.duration / max(shares.total, 1e-9):.1f}x real time); SUMO {shares.sumo:.2f} s, "
@@ -128,6 +136,18 @@ def cmd_run(args: argparse.Namespace) -> int:
         f"observers (trace, metrics, recording) {shares.observers:.2f} s")
     say(summary.table())
     say(f"cosim: wrote {out}")
+    return 0
+
+
+def cmd_planners(args: argparse.Namespace) -> int:
+    names = list(PLANNERS)
+    width = max(len(n) for n in [*names, *plugins()])
+    for name in names:
+        print(f"{name:<{width}}  built-in: {describe(name)}")
+    for name, spec in plugins().items():
+        print(f"{name:<{width}}  plugin ({spec}): {describe(name)}")
+    print(f"{'module:Class':<{width}}  any class implementing the Planner protocol, importable from here "
+          "(docs/dev/adding-a-planner.md)")
     return 0
 
 
@@ -175,6 +195,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "run":
             return cmd_run(args)
+        if args.command == "planners":
+            return cmd_planners(args)
         if args.command == "experiments":
             return cmd_experiments(args)
         if args.command == "sweep":

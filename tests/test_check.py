@@ -52,7 +52,7 @@ def test_failing_expectation_exits_1_with_a_readable_row(tmp_path, capsys):
     ('[expect]\nworst_seen = ">= 0.8"\n', "expect.worst_seen: unknown metric"),
     ('[expect]\nobjective = "at least 3"\n', 'expect.objective: must be a bound like ">= 0.8"'),
     ('[expect]\nobjective = 3\n', 'expect.objective: must be a bound like ">= 0.8"'),
-    ('[expect]\nbeats = ["magic"]\n', "expect.beats: must be a list of planners"),
+    ('[expect]\nbeats = ["magic"]\n', "expect.beats: planner 'magic': not a built-in name"),
     ('[expect]\nbeats = ["voronoi"]\nbeats_by = "smaller"\n', 'expect.beats_by: must be "higher" or "lower"'),
 ])
 def test_malformed_expectations_exit_2(tmp_path, capsys, expect, message):

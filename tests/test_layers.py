@@ -1,6 +1,6 @@
 """The package's layers: each imports only the layers before it, no module cycle, no libsumo below sim.
 
-    errors <- model <- traffic <- planners <- config <- sim <- observers <- app <- cli
+    errors <- model <- traffic <- planners <- config <- sim <- observers <- app <- api <- envs <- cli
 
 Every ``import`` and ``from ... import`` of every module is read from its source
 (the ones inside functions included), resolved to the ``cosim`` module it names,
@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 PACKAGE = Path(__file__).resolve().parent.parent / "cosim"
-LAYERS = ("errors", "model", "traffic", "planners", "config", "sim", "observers", "app", "cli")
+LAYERS = ("errors", "model", "traffic", "planners", "config", "sim", "observers", "app", "api", "envs", "cli")
 
 
 def module_name(path: Path, root: Path = PACKAGE) -> str:

@@ -120,7 +120,7 @@ def test_cli_input_errors_are_one_line(tmp_path, capsys):
     assert run_cli("run", str(HILLS), "--out", str(blocker / "run"), "--quiet") == 2
     one_line_error(capsys, "--out: cannot write the run directory here")
     assert run_cli("run", str(HILLS), "--planner", "astar", "--quiet") == 2
-    err = one_line_error(capsys, "unknown planner 'astar'")
+    err = one_line_error(capsys, "--planner: planner 'astar': not a built-in name")
     assert "voronoi" in err and "mpc" in err
     odd = variant(tmp_path, (r"^duration = 30.0", "duration = 2.05"))
     assert run_cli("run", str(odd), "--out", str(tmp_path / "odd"), "--quiet") == 2

@@ -43,7 +43,7 @@ CASES = {
     "zero max_memory": ([(r"^\[planner\]", "[planner]\nmax_memory = 0.0")], "planner.max_memory: must be > 0"),
     "N below 1": ([(r"^N = 3", "N = 0")], "planner.N: must be >= 1"),
     "N not an integer": ([(r"^N = 3", "N = 2.5")], "planner.N: must be an integer"),
-    "unknown planner": ([(r'^name = "mpc"', 'name = "magic"')], "planner.name: must be one of"),
+    "unknown planner": ([(r'^name = "mpc"', 'name = "magic"')], "planner.name: planner 'magic': not a built-in name"),
     "missing terrain": ([(r"^terrain = .*$", 'terrain = "/nonexistent/dem.tif"')], "files.terrain: file"),
     "missing sumocfg": ([(r"^sumocfg = .*$", 'sumocfg = "/nonexistent/x.sumocfg"')], "files.sumocfg: file"),
     "missing required key": ([(r"^duration = 30.0.*$", "")], "run.duration: is required"),

@@ -79,7 +79,7 @@ lu = 2
     ("gamma = [0.1, -1]", "axes.gamma", "must be >= 0"),
     ('gamma = ["high"]', "axes.gamma", "must be numbers"),
     ("N = [1.5]", "axes.N", "must be integers"),
-    ('planner = ["mpc", "fancy"]', "axes.planner", "must be one of"),
+    ('planner = ["mpc", "fancy"]', "axes.planner", "must be a built-in planner, an installed plugin or module:Class"),
     ("seed = [1, 1]", "axes.seed", "listed twice"),
     ("uavs = [3]", "axes.uavs", "lists 2 states"),
     ("h = [0.25]", "axes.h", "whole multiple"),

@@ -26,16 +26,17 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable
 
-from ..config.scenario import Scenario, check_against_terrain, load_scenario
+from ..config.scenario import Scenario, check_against_terrain, check_planner_name, load_scenario
 from ..config.summary import METRICS, RunSummary
 from ..config.sweep import resolve
 from ..errors import InputError
 from ..model.dem import load_dem
 from ..model.terrain import Terrain
 from ..observers.metrics import MetricsObserver
-from ..observers.trace import TraceWriter, prepare_run_dir
-from ..planners import make_planner
+from ..observers.trace import ArrayTrace, TraceWriter, prepare_run_dir
+from ..planners import Planner, PluginFailure, make_planner
 from ..planners.base import SearchTooLarge
+from ..planners.registry import CheckedPlanner
 from ..sim.loop import StopRequest, run
 from ..sim.records import RunOutcome
 from ..traffic.georef import NetLocation
@@ -69,12 +70,21 @@ def load_terrain(scenario: Scenario, scene: Scene | None = None) -> Terrain:
 
 def execute(scenario: Scenario, terrain: Terrain, run_dir: Path | None, overwrite: bool = False,
             progress: Callable[[float, int], None] | None = None, observers: tuple = (),
-            record: bool = False, spawn: bool = False, scene: Scene | None = None) -> tuple[RunOutcome, RunSummary]:
+            record: bool = False, spawn: bool = False, scene: Scene | None = None,
+            planner: Planner | None = None) -> tuple[RunOutcome, RunSummary]:
     """Run to the end; write the run directory when one is given (with ``recording.rrd``
     when ``record``; ``spawn`` also streams to a live viewer).  ``scene``: the scenario's
-    files as read once for the run (``traffic.scene.Scene``; read here when not given)."""
+    files as read once for the run (``traffic.scene.Scene``; read here when not given).
+    ``planner``: a planner object to fly instead of the one ``planner.name`` names (checked
+    each period as a plugin is, ``planners.registry.CheckedPlanner``).  A plugin that fails
+    mid-run stops it with an ``InputError`` saying so; the run directory keeps the samples
+    before it (status "failed")."""
     try:
-        planner = make_planner(scenario.problem, terrain)
+        if planner is None:
+            planner = make_planner(scenario.problem, terrain)
+        elif not isinstance(planner, CheckedPlanner):
+            planner = CheckedPlanner(planner, str(getattr(planner, "name", type(planner).__name__)),
+                                     scenario.problem, terrain)
     except ValueError as exc:
         raise InputError(scenario.path, "planner.name", str(exc)) from None
     observers = list(observers)
@@ -94,7 +104,72 @@ def execute(scenario: Scenario, terrain: Terrain, run_dir: Path | None, overwrit
                           scene=scene)
         except SearchTooLarge as exc:
             raise InputError(scenario.path, "planner.max_memory", str(exc)) from None
+        except PluginFailure as exc:
+            kept = f"; {run_dir} keeps the samples up to t={metrics.time_reached:g} s" if run_dir else ""
+            raise InputError(scenario.path, "planner.name", f"{exc}: the run stopped{kept}") from None
     return outcome, metrics.summary
+
+
+@dataclass(frozen=True, eq=False)
+class Run:
+    """One finished run: its scenario, outcome (status, samples, wall times), summary (the
+    metrics of ``summary.json``), run directory (None when none was written) and traces:
+    ``uavs``, ``vehicles``, ``visibility``, each a dict of numpy arrays, one per column of the
+    CSV file of that name (empty dicts when the run kept none)."""
+
+    scenario: Scenario
+    outcome: RunOutcome
+    summary: RunSummary
+    run_dir: Path | None
+    traces: dict
+
+    @property
+    def uavs(self) -> dict:
+        return self.traces.get("uavs", {})
+
+    @property
+    def vehicles(self) -> dict:
+        return self.traces.get("vehicles", {})
+
+    @property
+    def visibility(self) -> dict:
+        return self.traces.get("visibility", {})
+
+    def frame(self, name: str):
+        """The trace ``name`` (uavs, vehicles, visibility) as a pandas DataFrame."""
+        try:
+            import pandas
+        except ImportError:
+            raise ImportError('Run.frame needs pandas: pip install "cosim[pandas]"') from None
+        return pandas.DataFrame(self.traces[name])
+
+
+def run_scenario(scenario: Scenario, planner: Any = None, out: Path | None = None, *, overwrite: bool = False,
+                 record: bool = False, spawn: bool = False, progress: Callable[[float, int], None] | None = None,
+                 scene: Scene | None = None, terrain: Terrain | None = None, arrays: bool = True) -> Run:
+    """The one way a scenario is run (``cosim run``, the batch runs, the Python API): its DEM
+    loaded and checked, then ``execute``.  ``planner``: None (the scenario's), a name, a class
+    or factory built with ``(problem, terrain)``, or a planner object (the last two checked as
+    plugins are); ``scene``, ``terrain``: the scenario's files and DEM when already read (the
+    DEM checked); ``arrays``: keep the traces in memory (``Run.traces``)."""
+    if isinstance(planner, str):
+        check_planner_name("planner", None, planner)
+        scenario, planner = scenario.with_planner(planner), None
+    scene = scene if scene is not None else Scene.read(scenario.sumo)
+    terrain = terrain if terrain is not None else load_terrain(scenario, scene)
+    if planner is not None and (isinstance(planner, type) or not callable(getattr(planner, "plan", None))):
+        label = getattr(planner, "__name__", type(planner).__name__)
+        try:
+            built = planner(scenario.problem, terrain)
+        except Exception as exc:
+            raise InputError("planner", None, f"building {label} raised {type(exc).__name__}: {exc}") from None
+        if not callable(getattr(built, "plan", None)):
+            raise InputError("planner", None, f"{label} builds an object with no plan(observation) method")
+        planner = CheckedPlanner(built, str(getattr(built, "name", label)), scenario.problem, terrain)
+    trace = ArrayTrace() if arrays else None
+    outcome, summary = execute(scenario, terrain, out, overwrite, progress, (trace,) if trace else (), record=record,
+                               spawn=spawn, scene=scene, planner=planner)
+    return Run(scenario, outcome, summary, out, trace.tables() if trace else {})
 
 
 @contextlib.contextmanager
@@ -178,9 +253,7 @@ def execute_row(job: BatchRun) -> dict[str, Any]:
         try:
             scenario = resolve(job.scenario, job.params)
             row["planner"] = scenario.planner.name
-            scene = Scene.read(scenario.sumo)
-            terrain = load_terrain(scenario, scene)
-            _, summary = execute(scenario, terrain, tmp, record=job.record, scene=scene)
+            summary = run_scenario(scenario, out=tmp, record=job.record, arrays=False).summary
             values = dataclasses.asdict(summary)
             row.update({m: values[m] for m in METRICS}, summary=values, status="ok")
             if tmp is not None:

@@ -169,8 +169,9 @@ def _running(client) -> int:
 
 
 def run_sweep(sweep: Sweep, out: Path, scheduler: str | None = None, workers: int | None = None,
-              resume: bool = False, record: bool = False, stream: TextIO = sys.stderr) -> list[dict]:
+              resume: bool = False, record: bool = False, stream: TextIO | None = None) -> list[dict]:
     """Run every run of the sweep not finished yet; returns the rows of this sweep's runs."""
+    stream = stream if stream is not None else sys.stderr  # the current one (it may be replaced)
     if workers is not None and workers < 1:
         raise InputError("--jobs", None, f"must be >= 1, got {workers}")
     out = Path(out)

@@ -18,7 +18,7 @@ from ..errors import InputError
 from ..model.objective import AGGREGATIONS, ObjectiveWeights
 from ..model.terrain import Terrain
 from ..model.uav import FlightConstraints, QuantisationLevels, UavLimits, UavState, state_violations
-from ..planners import MPC_MODES, PLANNERS, PlannerSettings, PlanningProblem
+from ..planners import MPC_MODES, PlannerNotFound, PlannerSettings, PlanningProblem, resolve
 from ..planners.base import TeamSettings
 from ..traffic.predict import SPEED_MODELS, WEIGHTINGS, PredictionSettings
 from ..traffic.scene import Scene
@@ -104,6 +104,15 @@ class Scenario:
         return replace(self, planner=replace(self.planner, name=name))
 
 
+def check_planner_name(source, key: str, name: str) -> None:
+    """``name`` names a built-in planner, an installed plugin or an importable ``module:Class``
+    (``planners.registry``); else an ``InputError`` naming ``source`` and ``key``."""
+    try:
+        resolve(name)
+    except PlannerNotFound as exc:
+        raise InputError(source, key, str(exc)) from None
+
+
 def load_scenario(path: str | Path) -> Scenario:
     """Read and validate a scenario file (everything but the checks against the DEM)."""
     path, data = read_toml(path, "scenario")
@@ -185,7 +194,7 @@ def load_scenario(path: str | Path) -> Scenario:
 
     plan = top.table("planner")
     planner = PlannerSettings(
-        name=plan.get("name", str, "mpc", lambda v: v in PLANNERS, f"must be one of {', '.join(PLANNERS)}"),
+        name=plan.get("name", str, "mpc"),
         h=plan.get("h", float, check=positive[0], rule=positive[1]),
         N=plan.get("N", int, check=at_least_one[0], rule=at_least_one[1]),
         levels=QuantisationLevels(lv=plan.get("lv", int, 1, *at_least_one), lw=plan.get("lw", int, 1, *at_least_one),
@@ -199,6 +208,7 @@ def load_scenario(path: str | Path) -> Scenario:
         max_sequences=plan.get("max_sequences", int, PlannerSettings.max_sequences, *non_negative),
         max_memory=plan.get("max_memory", float, PlannerSettings.max_memory, *positive))
     plan.done()
+    check_planner_name(path, "planner.name", planner.name)
     b = (2 * planner.levels.lw + 1) * (planner.levels.lv + 1) * (2 * planner.levels.lu + 1)
     if planner.name in ("mpc", "mpc-nolos") and planner.mode == "exact" and planner.max_sequences \
             and b ** planner.N > planner.max_sequences:
@@ -211,6 +221,9 @@ def load_scenario(path: str | Path) -> Scenario:
                         every=tm.get("every", int, TeamSettings.every, *at_least_one),
                         pull=tm.get("pull", float, TeamSettings.pull, *non_negative))
     tm.done()
+    top.seen.add("env")  # the learning environments' settings: read and checked by cosim.envs
+    if not isinstance(data.get("env", {}), dict):
+        raise InputError(path, "env", "must be a table")
     top.seen.add("expect")
     expect = parse_expectations(path, data.get("expect"))
     if not whole_multiple(duration, step_length):

@@ -24,7 +24,7 @@ from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 from ..errors import InputError
-from ..planners import PLANNERS
+from ..planners import PlannerNotFound, resolve
 
 
 def metric(default, label: str, reported: bool = False):
@@ -142,8 +142,13 @@ def parse_expectations(source: Path, table) -> Expectations:
     bounds, beats, metric, by = [], (), "objective", "higher"
     for key, value in table.items():
         if key == "beats":
-            if not isinstance(value, list) or not all(isinstance(v, str) and v in PLANNERS for v in value):
-                raise InputError(source, "expect.beats", f"must be a list of planners from {', '.join(PLANNERS)}")
+            if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+                raise InputError(source, "expect.beats", "must be a list of planner names")
+            for name in value:
+                try:
+                    resolve(name)
+                except PlannerNotFound as exc:
+                    raise InputError(source, "expect.beats", str(exc)) from None
             beats = tuple(value)
         elif key == "beats_metric":
             if value not in METRICS:

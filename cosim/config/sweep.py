@@ -29,7 +29,8 @@ from typing import Any, Callable
 
 from ..errors import InputError
 from ..model.objective import AGGREGATIONS
-from ..planners import MPC_MODES, PLANNERS
+from ..planners import MPC_MODES, PlannerNotFound
+from ..planners import resolve as resolve_planner
 from .scenario import INFORMATION, Scenario, load_scenario
 from .toml import Table, at_least_one, non_negative, positive, read_toml, whole_multiple
 
@@ -68,9 +69,17 @@ def _top(field: str):
 
 
 _NON_NEG, _POS, _ONE = non_negative, positive, at_least_one
+
+
+def _is_planner(name: str) -> bool:
+    try:
+        resolve_planner(name)
+    except PlannerNotFound:
+        return False
+    return True
 AXES = {a.name: a for a in (
     Axis("seed", int, *_NON_NEG, _top("seed"), "run.seed (SUMO's seed, depart offsets, initial jitter)"),
-    Axis("planner", str, lambda v: v in PLANNERS, f"must be one of {', '.join(PLANNERS)}",
+    Axis("planner", str, _is_planner, "must be a built-in planner, an installed plugin or module:Class",
          lambda s, v: s.with_planner(v), "planner.name"),
     Axis("gamma", float, *_NON_NEG, _objective("gamma"), "objective.gamma"),
     Axis("beta", float, *_NON_NEG, _objective("beta"), "objective.beta"),
@@ -107,6 +116,26 @@ def format_value(value: Any) -> str:
     return repr(value) if isinstance(value, float) else str(value)
 
 
+def with_overrides(scenario: Scenario | Path, overrides: dict[str, Any]) -> Scenario:
+    """``scenario`` (or the scenario file at that path) with one value per axis name
+    (``AXES``: the sweep axes, the same names, types and rules), applied in ``AXES``'s order
+    (raises InputError naming the file and the override)."""
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario)
+    path = scenario.path
+    unknown = sorted(set(overrides) - set(AXES))
+    if unknown:
+        raise InputError(path, unknown[0], f"unknown override (choose from {', '.join(AXES)})")
+    params = []
+    for name in AXES:
+        if name in overrides:
+            raw = overrides[name]
+            if isinstance(raw, list) or (name == "seed" and isinstance(raw, str)):
+                raise InputError(path, name, f"an override is one value, got {raw!r}")
+            params.append((name, _axis_values(path, name, name, raw)[0]))
+    return apply(scenario, tuple(params))
+
+
 @dataclass(frozen=True)
 class RunSpec:
     """One run of a sweep: group, base scenario, one value per axis (in axis order) and
@@ -138,7 +167,12 @@ class RunSpec:
 
 def resolve(path: Path, params: tuple[tuple[str, Any], ...] = ()) -> Scenario:
     """The scenario file at ``path`` with axis values applied, in order (raises InputError)."""
-    scenario = load_scenario(path)
+    return apply(load_scenario(path), params)
+
+
+def apply(scenario: Scenario, params: tuple[tuple[str, Any], ...]) -> Scenario:
+    """``scenario`` with axis values applied, in order (raises InputError naming its file)."""
+    path = scenario.path
     for name, value in params:
         if name not in AXES:
             raise InputError(path, name, f"unknown axis (choose from {', '.join(AXES)})")

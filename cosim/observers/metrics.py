@@ -76,6 +76,11 @@ class MetricsObserver:
             self._objective.writeheader()
             self._objective_file.flush()
 
+    @property
+    def time_reached(self) -> float:
+        """The last sample's time [s]."""
+        return self._last_time
+
     def sample(self, r: SampleRecord) -> None:
         s = self.summary
         self._last_time = r.time
@@ -118,24 +123,12 @@ class MetricsObserver:
     def _close_period(self) -> None:
         if self._control is None or not self._period:
             return
-        sc = self.scenario
         h = self._period[-1].time - self._start
-        ids = set.intersection(*[{v.id for v in r.vehicles} for r in self._period])
-        V = defaultdict(float)
-        B = 0.0
-        for r in self._period:
-            lc = r.qos  # (K, L)
-            for j, v in enumerate(r.vehicles):
-                if v.id in ids:
-                    V[v.id] += self._dt * float(lc[:, j].max())
-                    B += self._dt * float(lc[:, j].sum())
-        effort = float(self._control.effort().sum()) * h
-        coverage = min(V.values()) if V else 0.0
-        pairwise = sc.objective.beta * B
-        energy_term = sc.objective.gamma * effort
-        total = coverage + pairwise - energy_term
+        row = period_objective([([v.id for v in r.vehicles], r.qos) for r in self._period], self._dt,
+                               float(self._control.effort().sum()) * h, self.scenario.objective)
+        coverage, pairwise, energy_term, total, count = row
         row = dict(t=round(self._start, 6), coverage=coverage, pairwise=pairwise, energy=energy_term,
-                   objective=total, vehicles=len(ids))
+                   objective=total, vehicles=count)
         self.steps.append(row)
         if self._objective is not None:
             self._objective.writerow({k: (f"{v:.9g}" if isinstance(v, float) else v) for k, v in row.items()})
@@ -144,7 +137,7 @@ class MetricsObserver:
         s.coverage += coverage
         s.pairwise += pairwise
         s.energy_term += energy_term
-        s.energy += effort
+        s.energy += float(self._control.effort().sum()) * h
         s.objective += total
         s.periods += 1
         self._period = []
@@ -194,6 +187,26 @@ class MetricsObserver:
         if self._idle is not None:
             s.idle_time_by_uav = [round(float(n) * dt, 9) for n in self._idle]
             s.idle_time_max = max(s.idle_time_by_uav)
+
+
+def period_objective(samples: list, dt: float, effort: float, weights) -> tuple[float, float, float, float, int]:
+    """The realised objective (7) of one planner period (module docstring): ``samples``, the
+    period's samples after its start through its end as (vehicle ids, QoS Lc_ij (K, L)) pairs;
+    ``dt`` [s] each sample's weight; ``effort`` the flown sum_i integral (|v|+|omega|+|u|) dt;
+    ``weights`` the objective's (beta, gamma).  Returns (coverage, pairwise, energy term,
+    objective, number of vehicles present through the period)."""
+    ids = set.intersection(*[set(names) for names, _ in samples])
+    V = defaultdict(float)
+    B = 0.0
+    for names, lc in samples:
+        for j, vid in enumerate(names):
+            if vid in ids:
+                V[vid] += dt * float(lc[:, j].max())
+                B += dt * float(lc[:, j].sum())
+    coverage = min(V.values()) if V else 0.0
+    pairwise = weights.beta * B
+    energy_term = weights.gamma * effort
+    return coverage, pairwise, energy_term, coverage + pairwise - energy_term, len(ids)
 
 
 def _clean(value):

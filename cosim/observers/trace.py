@@ -26,6 +26,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from .. import __version__
 from ..config.scenario import Scenario
 from ..errors import InputError
@@ -160,3 +162,39 @@ class TraceWriter:
         self.info.update(status=outcome.status, error=outcome.error, samples=self.samples,
                          periods=outcome.periods, wall_time=dataclasses.asdict(outcome.times))
         write_json(self.run_dir / "run.json", self.info)
+
+
+class ArrayTrace:
+    """Observer keeping the trace files' columns in memory: ``tables()`` gives, for
+    ``uavs``, ``vehicles`` and ``visibility``, one numpy array per column of the CSV file of
+    that name (``COLUMNS``; the same values, unrounded; ids as strings, flags as bool)."""
+
+    def __init__(self) -> None:
+        self._rows: dict[str, list] = {"uavs": [], "vehicles": [], "visibility": []}
+
+    def sample(self, r: SampleRecord) -> None:
+        u, c, t = r.uavs, r.controls, r.time
+        K = len(u.x)
+        self._rows["uavs"] += [(t, i, u.x[i], u.y[i], u.z[i], u.heading[i], c.v[i], c.omega[i], c.u[i])
+                               for i in range(K)]
+        self._rows["vehicles"] += [(t, v.id, v.x, v.y, v.z, v.speed, v.edge, bool(seen), bool(known))
+                                   for v, seen, known in zip(r.vehicles, r.observed, r.known)]
+        self._rows["visibility"] += [(t, i, v.id, bool(r.sight.in_cone[i, j]), bool(r.sight.clear[i, j]),
+                                      float(r.sight.distance[i, j]))
+                                     for i in range(K) for j, v in enumerate(r.vehicles)]
+
+    def finish(self, outcome: RunOutcome) -> None:
+        pass
+
+    def tables(self) -> dict[str, dict[str, np.ndarray]]:
+        out = {}
+        for name, rows in self._rows.items():
+            columns = COLUMNS[f"{name}.csv"]
+            values = list(zip(*rows)) if rows else [()] * len(columns)
+            out[name] = {col: np.array(v, dtype=_KINDS.get(col, float)) for col, v in zip(columns, values)}
+        return out
+
+
+#: column types of ``ArrayTrace`` (float unless named)
+_KINDS = {"uav": int, "vehicle": str, "edge": str, "observed": bool, "known": bool, "in_cone": bool,
+          "los_clear": bool}

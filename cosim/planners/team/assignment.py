@@ -5,11 +5,11 @@ Every ``TeamSettings.every`` planner periods the layer solves an assignment prob
 
     cost_ij = reach_ij - age_weight * age_j - keep_bonus * [UAV i watched vehicle j before]   [s]
 
-``reach_ij`` [s]: the least time in which UAV i, flying straight at Delta1, can bring
-vehicle j under its camera footprint (radius ``radius_j`` [m] at the cruise altitude),
+reach_ij [s]: the least time in which UAV i, flying straight at Delta1, can bring
+vehicle j under its camera footprint (its radius at the cruise altitude),
 the vehicle moving along its predicted mean path (the route hypotheses' weighted mean at
 the objective's samples; after the horizon it is taken to stay where the path ends).
-``age_j`` [s]: the time since vehicle j was last under some UAV's footprint (since the
+age_j [s]: the time since vehicle j was last under some UAV's footprint (since the
 layer first knew it, before then), judged at the plan times from the known positions, so
 that in the observed-information mode a vehicle lost from view grows older and is
 revisited.  The keep bonus is a hysteresis: without it UAVs swap vehicles whenever two

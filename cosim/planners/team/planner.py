@@ -54,7 +54,8 @@ def pull_weights(pairing: tuple, observation: Observation, targets: Targets, sca
 
 
 class TeamPlanner(BoundedPlanner):
-    """The team layer over the bounded MPC (module docstring)."""
+    """The team layer's assignment of vehicles to UAVs over the MPC's bounded mode, with a pull
+    toward each UAV's vehicle; the module docstring has the objective."""
 
     name = "team"
 
