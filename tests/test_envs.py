@@ -120,3 +120,22 @@ def test_the_random_rollout_example_runs():
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert done.stdout.startswith("return ") and "changed" in done.stdout
+
+
+def test_render_mode_rerun_records_the_episode(tmp_path, monkeypatch, capsys):
+    """Headless (no display): one warning line, and the episode in the recording file."""
+    from rerun.chunk import RrdReader
+
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    rrd = tmp_path / "episode.rrd"
+    env = SurveillanceEnv(HILLS, render_mode="rerun", record=rrd, overrides={"duration": 3.0})
+    env.reset(seed=0)
+    done = False
+    while not done:
+        _, _, _, done, _ = env.step(env.action_space.sample())
+    assert env.render() is None
+    env.close()
+    assert "no Rerun viewer" in capsys.readouterr().err
+    chunks = RrdReader(str(rrd)).stream().filter(content="/world/uavs").to_chunks()
+    assert sum(c.num_rows for c in chunks) == 31  # every sample of the 3 s episode

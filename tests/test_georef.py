@@ -54,8 +54,8 @@ def test_a_dem_that_does_not_cover_the_network_names_both_extents(tmp_path):
     net = utm_network(tmp_path)
     small = tmp_path / "small.tif"
     save_geotiff(Terrain(np.zeros((10, 10)), LON0 + 0.5, LAT0, 0.0001, 0.0001), small, crs="EPSG:4326")
-    with pytest.raises(InputError, match=r"small.tif: does not cover the network utm.net.xml: the DEM spans .* and the network "
-                                         r".* in EPSG:4326"):
+    with pytest.raises(InputError, match=r"small.tif: does not cover the network utm.net.xml: the DEM spans .* "
+                                         r"and the network .* in EPSG:4326"):
         dem_in_network_frame(small, net)
 
 

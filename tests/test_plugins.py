@@ -113,7 +113,8 @@ def test_cosim_check_and_a_dask_sweep_find_the_plugin(plugin_dir, capsys):
                      'seed = "0..1"\n')
     assert run_cli("sweep", str(sweep), "--out", str(plugin_dir / "sw"), "--jobs", "2") == 0
     rows = read_csv(plugin_dir / "sw" / "results.csv")
-    assert sorted(r["planner"] for r in rows if r["status"] == "ok") == ["myplanner:LongestUnseen"] * 2 + ["nearest"] * 2
+    ok = sorted(r["planner"] for r in rows if r["status"] == "ok")
+    assert ok == ["myplanner:LongestUnseen"] * 2 + ["nearest"] * 2
 
 
 @pytest.mark.parametrize("name, says", [

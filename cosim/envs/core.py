@@ -92,13 +92,15 @@ class SurveillanceCore:
     """One scenario as an episode stepped by planner periods (module docstring)."""
 
     def __init__(self, scenario: str | Path | None = None, *, record: str | Path | None = None,
-                 out: str | Path | None = None, overrides: dict | None = None, **settings: Any) -> None:
+                 spawn: bool = False, out: str | Path | None = None, overrides: dict | None = None,
+                 **settings: Any) -> None:
         """``scenario``: a scenario file (default: the default scenario); ``overrides``: sweep
         axis values applied to it (``duration``, ``uavs``, ...; ``seed`` is ``reset``'s);
-        ``record``: write a Rerun recording of each episode to this file (the last episode's
-        is kept); ``out``: write each episode's trace files there, as ``cosim run`` writes a run
-        directory (the last episode's are kept); ``settings``: ``EnvSettings`` keys over the
-        file's ``[env]`` table."""
+        ``record``: write a Rerun recording of each episode to this file (the last episode's is
+        kept), also streamed to a live Rerun viewer with ``spawn`` (when one can be started:
+        ``observers.record.live_viewer``); ``out``: write each episode's trace files there, as
+        ``cosim run`` writes a run directory (the last episode's are kept); ``settings``:
+        ``EnvSettings`` keys over the file's ``[env]`` table."""
         from ..config.scenario import default_scenario
 
         path = Path(scenario) if scenario is not None else default_scenario()
@@ -114,6 +116,7 @@ class SurveillanceCore:
         self.filter = SafetyFilter(self.problem, self.terrain, continuous=self.settings.action == "continuous")
         self.inputs = control_set(self.problem.limits, self.problem.planner.levels)
         self.record = Path(record) if record is not None else None
+        self.spawn = spawn
         self.out = Path(out) if out is not None else None
         self.sim: Simulation | None = None
         self.scenario: Scenario | None = None
@@ -132,7 +135,7 @@ class SurveillanceCore:
         if self.record is not None:
             from ..observers.record import Recorder
 
-            observers.append(Recorder(self.record, self.scenario, self.terrain, scene=self.scene))
+            observers.append(Recorder(self.record, self.scenario, self.terrain, spawn=self.spawn, scene=self.scene))
         self.sim = Simulation(self.scenario, self.terrain, observers, scene=self.scene).__enter__()
         self.observation = self.sim.observe()
         return self.observe(), {"time": self.sim.time}

@@ -8,7 +8,9 @@
 Action: (K, 3) ``Box`` (continuous) or ``MultiDiscrete([b] * K)`` (set (8)); observation:
 (K, 5 + 3 (K - 1) + 6 M) float32 ``Box``, one row per UAV.  An episode ends at the scenario's
 duration: truncated (a time limit, not a terminal state), never terminated.
-``render_mode="rerun"`` records each episode (``record=`` the .rrd file) for the Rerun viewer.
+``render_mode="rerun"`` records each episode (``record=``: the .rrd file, default runs/env.rrd)
+and streams it to a live Rerun viewer when one can be started (a display; otherwise one
+warning line, and the file only).
 """
 
 from __future__ import annotations
@@ -34,7 +36,8 @@ class SurveillanceEnv(gymnasium.Env):
         if render_mode == "rerun" and record is None:
             record = Path("runs") / "env.rrd"
         self.render_mode = render_mode
-        self.core = SurveillanceCore(scenario, record=record if render_mode else None, out=out,
+        self.core = SurveillanceCore(scenario, record=record if render_mode else None, spawn=render_mode == "rerun",
+                                     out=out,
                                      overrides=overrides, **settings)
         lim, K = self.core.problem.limits, self.core.K
         if self.core.settings.action == "discrete":

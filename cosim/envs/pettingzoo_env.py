@@ -37,7 +37,8 @@ class SurveillanceParallelEnv(ParallelEnv):
         if render_mode == "rerun" and record is None:
             record = Path("runs") / "env.rrd"
         self.render_mode = render_mode
-        self.core = SurveillanceCore(scenario, record=record if render_mode else None, out=out,
+        self.core = SurveillanceCore(scenario, record=record if render_mode else None, spawn=render_mode == "rerun",
+                                     out=out,
                                      overrides=overrides, **settings)
         self.possible_agents = [f"uav_{i}" for i in range(self.core.K)]
         self.agents: list[str] = []
