@@ -95,8 +95,11 @@ def random_instance(rng, sc, terrain, kind):
     return Observation(0.0, state, tuple(preds), times, weights)
 
 
-def brute_force(sc, terrain, obs):
-    """Every joint sequence of the quantised problem, evaluated plainly. Returns (values, sequences)."""
+def brute_force(sc, terrain, obs, dense: int = 0):
+    """Every joint sequence of the quantised problem, evaluated plainly. Returns (values, sequences).
+    ``dense`` > 0: (3) and (4) judged at that many points per piece with no margin at all
+    (independent of ``model.exact_checks``; exact for pieces whose clearance and separation
+    do not dip between the points, as the margin probes' constant ones)."""
     controls = control_set(sc.limits, sc.planner.levels)
     b, N, K = len(controls.v), sc.planner.N, sc.uav_count
     h, sps, c = sc.planner.h, sc.planner.samples_per_step, sc.constraints
@@ -112,9 +115,13 @@ def brute_force(sc, terrain, obs):
         effort = np.zeros(len(seqs))
         for k in range(N):
             ctl = controls[seqs[:, k]]
-            piece = sample_piece(state, ctl, h, n_sub)
+            piece = sample_piece(state, ctl, h, dense or n_sub)
             end = step(state, ctl, h)
-            feasible &= altitude_ok(end, c) & terrain_ok(piece, ctl, h, terrain, c)
+            if dense:
+                clear = (piece.z - terrain.height(piece.x, piece.y) - c.terrain_margin > 0).all(axis=-1)
+                feasible &= altitude_ok(end, c) & clear
+            else:
+                feasible &= altitude_ok(end, c) & terrain_ok(piece, ctl, h, terrain, c)
             for s in range(sps):
                 pos = step(state, ctl, h * (s + 1) / sps).position()
                 lc = []
@@ -123,7 +130,7 @@ def brute_force(sc, terrain, obs):
                     sg = sight(pos, tgt, terrain, sc.cone_angle)
                     lc.append(np.where(sg.seen, 1.0 / sg.distance, -sc.objective.c))  # (n_seq, n_j)
                 lcs.append(lc)
-            samples.append(sample_piece(state, ctl, h, n_pair))
+            samples.append(sample_piece(state, ctl, h, dense or n_pair))
             ctrls.append(ctl)
             effort += h * (np.abs(ctl.v) + np.abs(ctl.omega) + np.abs(ctl.u))
             state = end
@@ -135,7 +142,11 @@ def brute_force(sc, terrain, obs):
         for k in range(N):
             pa, ca = per_uav[a][1][k][combos[:, a]], per_uav[a][2][k][combos[:, a]]
             pb, cb = per_uav[bb][1][k][combos[:, bb]], per_uav[bb][2][k][combos[:, bb]]
-            ok &= separation_ok(pa, ca, pb, cb, h, c)
+            if dense:
+                ok &= (np.sqrt((pa.x - pb.x) ** 2 + (pa.y - pb.y) ** 2 + (pa.z - pb.z) ** 2)
+                       >= c.safe_distance).all(axis=-1)
+            else:
+                ok &= separation_ok(pa, ca, pb, cb, h, c)
     w = obs.sample_weights
     coverage = np.full(len(combos), np.inf)
     pairwise = np.zeros(len(combos))

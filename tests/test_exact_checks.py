@@ -153,3 +153,99 @@ def test_descending_to_just_above_the_margin_is_the_optimum():
     values, _, _ = brute_force(sc, terrain, low)
     assert not np.isfinite(values[down])
     assert MpcPlanner(sc.problem, terrain).plan(low).first.u[0] != -sc.limits.u_max
+
+
+# ------------------------------------------------------------------ the margin probes (issue 45, item 9)
+def slope_terrain(gradient=0.0, level=0.0, wall=True):
+    """A plane p = level + gradient x on 1 m cells (gradient 0: flat ground), with (``wall``) a
+    steep step far from where the probes fly (x >= 190 m: 1 m up per metre), so the DEM's
+    global largest slope is 1 whatever the ground under the probe."""
+    xs = np.arange(0.0, 201.0)
+    row = level + gradient * xs + (np.maximum(xs - 190.0, 0.0) if wall else 0.0)
+    return Terrain(np.tile(row, (201, 1)), 0.0, 0.0, 1.0, 1.0)
+
+
+@pytest.mark.parametrize("gradient, heading, omega", [(0.0, 0.3, 0.0), (0.0, 0.3, 0.5), (0.0, 2.0, -0.5),
+                                                      (0.8, np.pi / 2, 0.0), (0.8, -np.pi / 2, 0.0)])
+def test_a_piece_at_a_constant_clearance_of_1e4_above_s_m_is_kept_and_1e4_below_rejected(gradient, heading, omega):
+    """Level flight 1e-4 m above s_m over flat ground (straight and turning), and along the
+    contour of a 0.8 slope (straight): kept (the global-slope bisection ran out of evaluations
+    and rejected them); 1e-4 m below s_m: rejected. Dense sampling agrees."""
+    terrain = slope_terrain(gradient, level=5.0)
+    sc = scenario(N=1, K=1)
+    lim, c = sc.limits, sc.constraints
+    n = substeps(1.0, lim, c, terrain)
+    x, y = 100.0, 100.0
+    ground = float(terrain.height(np.array([x]), np.array([y]))[0])
+    ctl = (lim.v_max, omega, 0.0)
+    for above, want in ((1e-4, KEPT), (-1e-4, VIOLATED)):
+        z = ground + c.terrain_margin + above
+        verdict = certify_clearance(np.array([x, y, z, heading]), np.array(ctl), 1.0, n,
+                                    np.ascontiguousarray(terrain.heights), terrain.x0, terrain.y0, terrain.dx,
+                                    terrain.dy, max(terrain.max_slope, 1.0), c.terrain_margin)
+        f = dense_clearance(terrain, (x, y, z, heading), ctl, 1.0, c.terrain_margin)
+        assert verdict == want and (f.min() > 0) == (want == KEPT), (above, verdict, f.min())
+
+
+@pytest.mark.parametrize("omega, climb", [(0.0, 0.0), (0.5, 0.0), (-0.5, 0.5), (0.0, -0.5)])
+def test_two_uavs_side_by_side_at_delta_s_plus_3e4_are_kept(omega, climb):
+    """The same inputs, side by side at delta_s + 3e-4 m (straight, turning, climbing): the
+    distance never changes, kept; at delta_s - 3e-4 m: rejected. Dense sampling agrees."""
+    sc = scenario(N=1, K=2)
+    lim, c = sc.limits, sc.constraints
+    n = pair_substeps(1.0, lim, c)
+    ts = np.linspace(0.0, 1.0, DENSE + 1)
+    ctl = np.array([lim.v_max, omega, climb])
+    for gap, want in ((3e-4, KEPT), (-3e-4, VIOLATED)):
+        a = np.array([0.0, 0.0, 20.0, 0.4])
+        b = np.array([-np.sin(0.4) * (c.safe_distance + gap), np.cos(0.4) * (c.safe_distance + gap), 20.0, 0.4])
+        verdict = certify_separation(a, ctl, b, ctl, 1.0, n, c.safe_distance)
+        full = np.ones(len(ts))
+        pa = step(UavState(*(a[k] * full for k in range(4))), control_set_one(ctl), ts)
+        pb = step(UavState(*(b[k] * full for k in range(4))), control_set_one(ctl), ts)
+        d = np.sqrt((pa.x - pb.x) ** 2 + (pa.y - pb.y) ** 2 + (pa.z - pb.z) ** 2) - c.safe_distance
+        assert verdict == want and (d.min() >= 0) == (want == KEPT), (gap, verdict, d.min())
+
+
+def probe(kind):
+    """The planner-level probes: flat ground (a steep step far away) where Zmin leaves the
+    clearance s_m + 1e-4 ("clearance": one UAV at Zmin, a vehicle 6 m ahead), or two UAVs side by side at
+    delta_s + 3e-4 m at Zmin, heading to a vehicle 13 m ahead ("separation"); two steps for
+    the one UAV, one for the pair (the dense brute force holds every joint sequence)."""
+    K = 1 if kind == "clearance" else 2
+    sc = scenario(N=2 if K == 1 else 1, K=K, gamma=0.001)
+    c = sc.constraints
+    if kind == "clearance":
+        ground = c.z_min - c.terrain_margin - 1e-4
+        terrain = slope_terrain(0.0, level=ground)
+        state = UavState(np.array([100.0]), np.array([100.0]), np.array([c.z_min]), np.array([0.0]))
+        target = np.array([106.0, 100.0, ground])
+    else:
+        ground = 0.0
+        terrain = slope_terrain(0.0, level=ground)
+        side = c.safe_distance + 3e-4
+        state = UavState(np.array([100.0, 100.0]), np.array([100.0, 100.0 + side]), np.array([c.z_min, c.z_min]),
+                         np.array([0.0, 0.0]))
+        target = np.array([113.0, 100.0 + side / 2, ground])  # out of both cones until they fly toward it
+    times, weights = sc.planner.sample_times()
+    pos = np.tile(target, (1, len(times) + 1, 1))
+    pred = VehiclePrediction("v", pos, np.array([1.0]), (("l",),), 0.0)
+    return sc, terrain, Observation(0.0, state, (pred,), times, weights)
+
+
+@pytest.mark.parametrize("mode", ["exact", "bounded"])
+@pytest.mark.parametrize("kind", ["clearance", "separation"])
+def test_the_margin_probes_return_the_optimum_of_a_dense_brute_force_with_gap_0(kind, mode):
+    from cosim.planners.mpc import BoundedPlanner
+
+    sc, terrain, obs = probe(kind)
+    values, combos, seqs = brute_force(sc, terrain, obs, dense=4000)
+    best = values.max()
+    optimum = seqs[combos[int(np.argmax(values))]]
+    controls = control_set(sc.limits, sc.planner.levels)
+    first = optimum[:, 0]
+    assert (controls.v[first] > 0).all() and (controls.u[first] == 0).all()  # level flight at the margin
+    planner = (MpcPlanner if mode == "exact" else BoundedPlanner)(sc.problem, terrain)
+    plan = planner.plan(obs)
+    assert plan.objective == pytest.approx(best, abs=1e-9)
+    assert plan.gap == 0.0 and plan.stop == "optimal"
