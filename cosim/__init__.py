@@ -4,11 +4,15 @@ Implements Savkin & Huang, *Multi-UAV Navigation for Optimized Video Surveillanc
 Ground Vehicles on Uneven Terrains*, with SUMO (libsumo) driving the vehicles.
 """
 
+import importlib.metadata
 import importlib.util
 import os
 from pathlib import Path
 
-__version__ = "0.1.0"
+try:
+    __version__ = importlib.metadata.version("cosim")  # one place: the package metadata (pyproject.toml)
+except importlib.metadata.PackageNotFoundError:  # run from a checkout that is not installed
+    __version__ = "0+unknown"
 
 
 def _pin_proj_database() -> None:

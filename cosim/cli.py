@@ -1,4 +1,5 @@
-"""Command line: ``cosim run|planners|check|sweep|experiments|view|plot|import`` (``cosim -h``).
+"""Command line: ``cosim run|planners|examples|check|sweep|experiments|view|plot|import`` (``cosim -h``,
+``cosim --version``).
 
 Bad input (scenario, files, options) is one line on stderr and exit code 2,
 with nothing written.
@@ -13,7 +14,9 @@ import sys
 import time
 from pathlib import Path
 
+from . import __version__
 from .app.check import run_check
+from .app.examples import copy_examples
 from .app.experiments import run_experiments
 from .app.figures import topdown
 from .app.importer import run_import
@@ -42,7 +45,11 @@ class _Deprecated(argparse.Action):
 
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="cosim", description="Multi-UAV surveillance of SUMO traffic on terrain")
+    parser.add_argument("--version", action="version", version=f"cosim {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
+    exm = sub.add_parser("examples", help="copy the example scenarios and their DEMs into a folder to edit")
+    exm.add_argument("dest", type=Path, help="folder to write (DEST/hills/scenario.toml, ..., DEST/terrain/)")
+    exm.add_argument("--overwrite", action="store_true", help="replace an existing non-empty folder")
     run = sub.add_parser("run", help="run one scenario headless and write a run directory")
     run.add_argument("scenario", nargs="?", type=Path,
                      help="scenario TOML (default: networks/hills/scenario.toml)")
@@ -195,6 +202,11 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "run":
             return cmd_run(args)
+        if args.command == "examples":
+            names = copy_examples(args.dest, overwrite=args.overwrite)
+            print(f"cosim: wrote {len(names)} example scenarios to {args.dest} ({', '.join(names)}) and their DEMs "
+                  f"to {args.dest / 'terrain'}; run one with: cosim run {args.dest / 'hills' / 'scenario.toml'}")
+            return 0
         if args.command == "planners":
             return cmd_planners(args)
         if args.command == "experiments":

@@ -282,15 +282,32 @@ def check_roads_on_surface(scenario: Scenario, terrain: Terrain, scene: Scene) -
 
 
 # --------------------------------------------------------------------- committed scenarios
-def scenarios_dir() -> Path:
-    """The ``networks/`` folder of the committed scenarios (InputError when none is found)."""
-    for root in (Path(__file__).resolve().parents[2], Path.cwd()):
+def examples_root() -> Path | None:
+    """The folder holding the example scenarios (``networks/``) and their DEMs (``terrain/``):
+    the wheel's copy inside the package (``cosim/_examples``, found through importlib.resources),
+    else the repository's root of a checkout (an editable install); None when neither exists."""
+    from importlib.resources import files
+
+    packaged = Path(str(files("cosim") / "_examples"))
+    for root in (packaged, Path(__file__).resolve().parents[2]):
         if (root / "networks" / "hills" / "scenario.toml").is_file():
-            return root / "networks"
-    raise InputError("networks", None, "the committed scenarios are not here: run from the repository's "
-                     "root, or name a scenario file")
+            return root
+    return None
+
+
+def scenarios_dir() -> Path:
+    """The ``networks/`` folder of the committed scenarios: the working directory's, else the
+    installed examples' (``examples_root``); InputError when there is none."""
+    here = Path.cwd() / "networks"
+    if (here / "hills" / "scenario.toml").is_file():
+        return here
+    root = examples_root()
+    if root is not None:
+        return root / "networks"
+    raise InputError("networks", None, "the example scenarios are not here and not installed: name a scenario "
+                     "file, or reinstall cosim")
 
 
 def default_scenario() -> Path:
-    """``networks/hills/scenario.toml``."""
+    """``networks/hills/scenario.toml`` (``scenarios_dir``)."""
     return scenarios_dir() / "hills" / "scenario.toml"
