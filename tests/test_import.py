@@ -18,7 +18,7 @@ from cosim.model.dem import save_geotiff
 from cosim.model.terrain import Terrain
 from cosim.traffic.targets import TargetRule
 
-from .conftest import ROOT, run_cli
+from .conftest import NETWORKS, ROOT, run_cli
 from .helpers import LAT0, LON0, dems, utm_network
 
 
@@ -223,3 +223,86 @@ def test_the_committed_berlin_scenario_is_what_its_build_writes(tmp_path):
     scenario, _ = prepare(committed / "scenario.toml")
     assert scenario.planner.name == "team" and scenario.uav_count == 8 and scenario.targets.count == 24
     assert scenario.duration == 120.0
+
+
+def test_import_refuses_bad_options_in_the_user_s_terms_before_writing(tmp_path, capfd):
+    """Issue 45, items 1-6: one line naming what the user typed, exit 2, nothing written
+    (no folder either); GDAL's and PROJ's own lines do not reach stderr."""
+    local = NETWORKS / "hills" / "hills.net.xml"  # no projection: local coordinates
+    small = tmp_path / "small.tif"
+    save_geotiff(Terrain(np.zeros((10, 10)), 0.0, 0.0, 5.0, 5.0), small)  # 45 x 45 m, no CRS
+    net = utm_network(tmp_path)
+    geo, _ = dems(tmp_path, net)
+    bogus = tmp_path / "bogus.net.xml"
+    text = net.read_text()
+    start = text.index('projParameter="') + len('projParameter="')
+    bogus.write_text(text[:start] + "+proj=nonsense +zone=99" + text[text.index('"', start):])
+    afile = tmp_path / "afile"
+    afile.write_text("not a folder")
+    cases = [
+        (["--net", str(local), "--dem", str(small)], "small.tif: does not cover the network hills.net.xml: the DEM "
+         "spans x 0.0..45.0, y 0.0..45.0 and the network x "),
+        (["--net", str(bogus), "--dem", str(geo)], "unknown projection '+proj=nonsense +zone=99'"),
+        (["--net", str(local), "--flat", "--period", "inf"], "--period: must be a finite number > 0, got inf"),
+        (["--net", str(local), "--flat", "--uavs", "0"], "--uavs: must be >= 1, got 0"),
+        (["--net", str(local), "--flat", "--uavs", "-2"], "--uavs: must be >= 1, got -2"),
+        (["--net", str(local), "--flat", "--vehicles", "0"], "--vehicles: must be >= 1, got 0"),
+    ]
+    for extra, message in cases:
+        out = tmp_path / "new" / "deeper" / "city"
+        assert run_cli("import", "--out", str(out), *extra) == 2, extra
+        err = capfd.readouterr().err.strip()
+        assert len(err.splitlines()) == 1 and message in err, err
+        assert "cosim-drape" not in err and ".city." not in err and "ERROR 1" not in err
+        assert not (tmp_path / "new").exists()  # no parent folder made for a failed import
+    assert run_cli("import", "--net", str(local), "--flat", "--out", str(afile), "--overwrite") == 2
+    err = capfd.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "afile: --out: exists and is not a directory" in err
+    assert afile.read_text() == "not a folder"
+
+
+def test_a_sumo_tool_failure_is_one_line_naming_the_tool(tmp_path, capfd):
+    """randomTrips on a network whose only road is a footway has no edge to start a trip from:
+    one line naming the network, the tool and its first error line, exit 2, nothing written."""
+    from cosim.traffic.roads import run_sumo
+
+    (tmp_path / "lone.nod.xml").write_text('<nodes><node id="a" x="0" y="0"/><node id="b" x="50" y="0"/></nodes>')
+    (tmp_path / "lone.edg.xml").write_text('<edges><edge id="e" from="a" to="b" numLanes="1" speed="10" '
+                                           'allow="pedestrian"/></edges>')
+    net = tmp_path / "lone.net.xml"
+    run_sumo("netconvert", ["--node-files", tmp_path / "lone.nod.xml", "--edge-files", tmp_path / "lone.edg.xml",
+                            "-o", net])
+    capfd.readouterr()
+    out = tmp_path / "lonely"
+    assert run_cli("import", "--net", str(net), "--flat", "--out", str(out), "--vehicles", "3", "--uavs", "1") == 2
+    err = capfd.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err, err
+    assert "lone.net.xml: --net: randomTrips.py failed on it: Error: no valid edges" in err
+    assert not out.exists() and not [p for p in tmp_path.iterdir() if p.name.startswith(".lonely.")]
+
+
+@pytest.mark.parametrize("suffix", [".osm.pbf", ".osm.bz2"])
+def test_pbf_and_bz2_extracts_import_through_pyosmium_and_run(tmp_path, capsys, suffix):
+    import osmium
+
+    extract = tmp_path / f"tiny{suffix}"
+    with osmium.SimpleWriter(str(extract)) as writer:
+        for obj in osmium.FileProcessor(str(TINY_OSM)):
+            writer.add(obj)
+    out = tmp_path / "tiny"
+    assert run_cli("import", "--osm", str(extract), "--flat", "--out", str(out), "--vehicles", "10",
+                   "--uavs", "2", "--seed", "3") == 0
+    capsys.readouterr()
+    assert sorted(p.name for p in out.iterdir()) == ["scenario.toml", "tiny.dem.tif", "tiny.net.xml", "tiny.rou.xml",
+                                                     "tiny.sumocfg"]
+    scenario, terrain = prepare(out / "scenario.toml")
+    outcome, summary = execute(dataclasses.replace(scenario, duration=10.0), terrain, tmp_path / "run")
+    assert outcome.status == "finished"  # (2)-(4) are checked at every sample: a violation raises
+    assert summary.min_separation >= scenario.constraints.safe_distance
+    assert summary.min_clearance > scenario.constraints.terrain_margin
+    garbage = tmp_path / f"garbage{suffix}"
+    garbage.write_bytes(b"\x00\x01 not osm at all")
+    assert run_cli("import", "--osm", str(garbage), "--flat", "--out", str(tmp_path / "g")) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "--osm: pyosmium could not read it" in err
+    assert not (tmp_path / "g").exists()
