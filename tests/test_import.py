@@ -77,6 +77,15 @@ def test_bad_input_is_one_line_exit_2_nothing_written(tmp_path, capsys):
 TINY_OSM = Path(__file__).parent / "data" / "tiny.osm"
 
 
+def unknown_projection(tmp_path, net):
+    """``net`` with its projParameter replaced by a projection PROJ does not know."""
+    bogus = tmp_path / "bogus.net.xml"
+    text = net.read_text()
+    start = text.index('projParameter="') + len('projParameter="')
+    bogus.write_text(text[:start] + "+proj=nonsense +zone=99" + text[text.index('"', start):])
+    return bogus
+
+
 def test_a_tiny_osm_extract_imports_and_runs_with_targets_among_background_traffic(tmp_path, capsys):
     """netconvert turns the hand-made extract into a UTM network of passenger roads (the
     footway is dropped); 3 targets among 50 vehicles: only they are predicted, seen and
@@ -125,10 +134,7 @@ def test_bad_osm_and_target_input_is_one_line_exit_2_nothing_written(tmp_path, c
     garbage.write_text("<osm><node id='1' lat='nope'/>not xml at all")
     net = utm_network(tmp_path)
     geo, _ = dems(tmp_path, net)
-    bogus = tmp_path / "bogus.net.xml"
-    text = net.read_text()
-    start = text.index('projParameter="') + len('projParameter="')
-    bogus.write_text(text[:start] + "+proj=nonsense +zone=99" + text[text.index('"', start):])
+    bogus = unknown_projection(tmp_path, net)
     no_crs = tmp_path / "nocrs.tif"
     save_geotiff(Terrain(np.zeros((10, 10)), 0.0, 0.0, 10.0, 10.0), no_crs)
     cases = [
@@ -233,10 +239,7 @@ def test_import_refuses_bad_options_in_the_user_s_terms_before_writing(tmp_path,
     save_geotiff(Terrain(np.zeros((10, 10)), 0.0, 0.0, 5.0, 5.0), small)  # 45 x 45 m, no CRS
     net = utm_network(tmp_path)
     geo, _ = dems(tmp_path, net)
-    bogus = tmp_path / "bogus.net.xml"
-    text = net.read_text()
-    start = text.index('projParameter="') + len('projParameter="')
-    bogus.write_text(text[:start] + "+proj=nonsense +zone=99" + text[text.index('"', start):])
+    bogus = unknown_projection(tmp_path, net)
     afile = tmp_path / "afile"
     afile.write_text("not a folder")
     cases = [

@@ -121,6 +121,17 @@ class SurveillanceCore:
         self.sim: Simulation | None = None
         self.scenario: Scenario | None = None
 
+    @classmethod
+    def rendered(cls, scenario, render_mode: str | None, record, out, overrides, settings: dict) -> "SurveillanceCore":
+        """The core for an environment with ``render_mode`` None or ``"rerun"`` (a recording of
+        each episode in ``record``, default runs/env.rrd, streamed live when a viewer starts)."""
+        if render_mode not in (None, "rerun"):
+            raise ValueError(f"render_mode must be None or 'rerun', got {render_mode!r}")
+        if render_mode == "rerun" and record is None:
+            record = Path("runs") / "env.rrd"
+        return cls(scenario, record=record if render_mode else None, spawn=render_mode == "rerun", out=out,
+                   overrides=overrides, **settings)
+
     # ------------------------------------------------------------------ episode
     def reset(self, seed: int | None = None) -> tuple[np.ndarray, dict]:
         """A new episode: the scenario with ``seed`` as its run.seed (None: the file's)."""

@@ -31,14 +31,8 @@ class SurveillanceEnv(gymnasium.Env):
     def __init__(self, scenario: str | Path | None = None, *, render_mode: str | None = None,
                  record: str | Path | None = None, out: str | Path | None = None, overrides: dict | None = None,
                  **settings: Any) -> None:
-        if render_mode not in (None, "rerun"):
-            raise ValueError(f"render_mode must be None or 'rerun', got {render_mode!r}")
-        if render_mode == "rerun" and record is None:
-            record = Path("runs") / "env.rrd"
         self.render_mode = render_mode
-        self.core = SurveillanceCore(scenario, record=record if render_mode else None, spawn=render_mode == "rerun",
-                                     out=out,
-                                     overrides=overrides, **settings)
+        self.core = SurveillanceCore.rendered(scenario, render_mode, record, out, overrides, settings)
         lim, K = self.core.problem.limits, self.core.K
         if self.core.settings.action == "discrete":
             self.action_space = spaces.MultiDiscrete([len(self.core.inputs.v)] * K)

@@ -32,14 +32,8 @@ class SurveillanceParallelEnv(ParallelEnv):
     def __init__(self, scenario: str | Path | None = None, *, render_mode: str | None = None,
                  record: str | Path | None = None, out: str | Path | None = None, overrides: dict | None = None,
                  **settings: Any) -> None:
-        if render_mode not in (None, "rerun"):
-            raise ValueError(f"render_mode must be None or 'rerun', got {render_mode!r}")
-        if render_mode == "rerun" and record is None:
-            record = Path("runs") / "env.rrd"
         self.render_mode = render_mode
-        self.core = SurveillanceCore(scenario, record=record if render_mode else None, spawn=render_mode == "rerun",
-                                     out=out,
-                                     overrides=overrides, **settings)
+        self.core = SurveillanceCore.rendered(scenario, render_mode, record, out, overrides, settings)
         self.possible_agents = [f"uav_{i}" for i in range(self.core.K)]
         self.agents: list[str] = []
 
