@@ -182,7 +182,7 @@ PLANNER_TEAM = '''[planner]
 # UAV's reach within the horizon.  The paper's MPC ("mpc") is myopic there (its worst-vehicle
 # term is -c for every plan, nothing draws a UAV toward vehicles beyond the horizon's flight);
 # "team" first assigns each UAV a vehicle by reach time and time unseen, then plans with the
-# MPC toward it (docs/model.md, "The team planner").
+# MPC toward it (docs/user-guide.md, "The team planners").
 name = "team"'''
 
 TARGETS = """
