@@ -25,13 +25,31 @@ def test_the_gymnasium_env_passes_check_env(action):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the unbounded observation Box: positions have no bound
         check_env(env, skip_render_check=True)
+    obs, info = env.reset(seed=1)
+    assert env.observation_space.contains(obs) and info["time"] == 0.0
+    steps, done = 0, False
+    while not done:
+        obs, reward, terminated, done, _ = env.step(env.action_space.sample())
+        assert env.observation_space.contains(obs) and np.isfinite(reward) and not terminated
+        steps += 1
+    assert steps == 6  # one step per planner period of the 6 s episode, then truncated
     env.close()
 
 
 @pytest.mark.parametrize("action", ["continuous", "discrete"])
 def test_the_parallel_env_passes_parallel_api_test(action):
     env = SurveillanceParallelEnv(HILLS, action=action, overrides={"duration": 6.0})
-    parallel_api_test(env, num_cycles=20)
+    parallel_api_test(env, num_cycles=20)  # raises on any breach of the ParallelEnv API
+    observations, _ = env.reset(seed=1)
+    assert sorted(observations) == env.possible_agents == ["uav_0", "uav_1"]
+    steps = 0
+    while env.agents:
+        actions = {a: env.action_space(a).sample() for a in env.agents}
+        observations, rewards, terminations, truncations, _ = env.step(actions)
+        assert all(env.observation_space(a).contains(o) for a, o in observations.items())
+        assert len(set(rewards.values())) == 1 and not any(terminations.values())  # one shared team reward
+        steps += 1
+    assert steps == 6 and all(truncations.values()) and env.agents == []
     env.close()
 
 

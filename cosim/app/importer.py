@@ -298,12 +298,12 @@ def run_import(net: Path | None, out: Path, dem: Path | None = None, flat: bool 
         for written in (f"{name}.net.xml", f"{name}.rou.xml"):
             roads.strip_generated_comments(tmp / written)
         (tmp / f"{name}.sumocfg").write_text(SUMOCFG.format(name=name))
-        watched = targets or len(defined_vehicles([tmp / f"{name}.rou.xml"]))
+        departures = defined_vehicles([tmp / f"{name}.rou.xml"], with_departures=True)
+        watched = targets or len(departures)
         text = scenario_text(name, terrain, tmp / f"{name}.net.xml", georef, uavs, seed, watched, duration)
         if targets:
             before = duration * TARGETS_DEPART_SHARE
-            early = [i for i, depart in defined_vehicles([tmp / f"{name}.rou.xml"], with_departures=True)
-                     if depart < before]
+            early = [i for i, depart in departures if depart < before]
             if targets > len(early):
                 raise InputError("--targets", None, f"only {len(early)} vehicles depart in the first "
                                  f"{before:g} s, among which the targets are drawn: lower --targets "

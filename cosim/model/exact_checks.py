@@ -202,17 +202,18 @@ def certify_clearance(start, control, dt, n, heights, x0, y0, dx, dy, max_slope,
     the DEM's largest slope, a bound for the local one."""
     times = np.empty(n + 1)
     values = np.empty(n + 1)
-    xs = np.empty(n + 1)
-    ys = np.empty(n + 1)
     for i in range(n + 1):
         times[i] = dt if i == n else i * (dt / n)
         values[i] = _clearance(start, control, times[i], heights, x0, y0, dx, dy, terrain_margin)
-        xs[i], ys[i], _ = position(start[0], start[1], start[2], start[3], control[0], control[1], control[2],
-                                   times[i])
         if not values[i] > 0.0:
             return VIOLATED
     if abs(control[1]) <= 1e-12:
         return _straight_clearance(start, control, dt, heights, x0, y0, dx, dy, terrain_margin)
+    xs = np.empty(n + 1)
+    ys = np.empty(n + 1)
+    for i in range(n + 1):  # the sampled path, for the cells it can reach
+        xs[i], ys[i], _ = position(start[0], start[1], start[2], start[3], control[0], control[1], control[2],
+                                   times[i])
     slope = min(max_slope, local_slope(xs, ys, abs(control[0]) * dt / n, heights, x0, y0, dx, dy))
     rate = abs(control[2]) + slope * abs(control[0])
     return _bisect(values, times, rate, True, 0, start, control, start, control, heights, x0, y0, dx, dy,

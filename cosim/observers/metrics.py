@@ -124,8 +124,9 @@ class MetricsObserver:
         if self._control is None or not self._period:
             return
         h = self._period[-1].time - self._start
-        row = period_objective([([v.id for v in r.vehicles], r.qos) for r in self._period], self._dt,
-                               float(self._control.effort().sum()) * h, self.scenario.objective)
+        effort = float(self._control.effort().sum()) * h
+        row = period_objective([([v.id for v in r.vehicles], r.qos) for r in self._period], self._dt, effort,
+                               self.scenario.objective)
         coverage, pairwise, energy_term, total, count = row
         row = dict(t=round(self._start, 6), coverage=coverage, pairwise=pairwise, energy=energy_term,
                    objective=total, vehicles=count)
@@ -137,7 +138,7 @@ class MetricsObserver:
         s.coverage += coverage
         s.pairwise += pairwise
         s.energy_term += energy_term
-        s.energy += float(self._control.effort().sum()) * h
+        s.energy += effort
         s.objective += total
         s.periods += 1
         self._period = []
