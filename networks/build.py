@@ -12,6 +12,9 @@ Usage (from the repository root):
                                          # networks/braunschweig/ by `cosim import` (BRAUNSCHWEIG_IMPORT)
     python networks/build.py berlin      # networks/berlin/: a 1.5 km square of SUMO's Berlin OSM network
                                          # (tools/game/DRT) cut by netconvert, then `cosim import` (BERLIN_IMPORT)
+    python networks/build.py wusterhausen  # networks/wusterhausen/: the same for SUMO's A10KW network
+                                         # (tools/game/A10KW, near Koenigs Wusterhausen), held out
+                                         # for choosing the team planner's settings
 
 Both are deterministic (fixed seeds).  The scenario files (``scenario.toml``) are
 written by hand and are not touched.
@@ -242,14 +245,16 @@ BERLIN_CUT = ["--keep-edges.in-boundary", "564,917,2064,2417", "--keep-edges.by-
 
 
 #: appended to the imported scenario: regression gates for `cosim check`, set from the committed
-#: run (team: (7) -92.40, mean seen 0.339, longest unseen 73.6 s, separation 10.5 m, clearance
-#: 10 m; the paper's MPC: (7) -93.58) with room for the solver's ties, not claims
+#: run (team: (7) -93.64, mean seen 0.395, longest unseen 30.1 s, mean longest unseen per target
+#: 22.9 s; the paper's MPC: (7) -93.58) with room for the solver's ties, and the issue's
+#: revisit targets (60 s, 30 s) as the limits; not claims (docs/studies.md has the 20-seed study)
 BERLIN_EXPECT = """
 [expect]
 min_separation = ">= 10.0"
 min_clearance = "> 2.0"
-mean_seen_fraction = ">= 0.3"
-longest_unseen = "<= 90"
+mean_seen_fraction = ">= 0.35"
+longest_unseen = "<= 60"
+longest_unseen_mean = "<= 30"
 beats = ["mpc"]                 # the paper's MPC, on (7)
 """
 
@@ -263,11 +268,26 @@ def build_berlin(out: Path = ROOT / "networks" / "berlin") -> None:
     path.write_text(path.read_text() + BERLIN_EXPECT)
 
 
+#: a second city-scale scenario, for choosing the team planner's settings on a scenario outside its
+#: comparison (sweeps/team_calibration.toml): SUMO's other Berlin-area OpenStreetMap network
+#: (tools/game/A10KW: the A10 motorway and the town beside it), cut and imported exactly as
+#: berlin is (the 1.5 km square around its centre, BERLIN_IMPORT's options)
+WUSTERHAUSEN_CUT = ["--keep-edges.in-boundary", "824,837,2324,2337", *BERLIN_CUT[2:]]
+
+
+def build_wusterhausen(out: Path = ROOT / "networks" / "wusterhausen") -> None:
+    source = roads.sumo_home() / "tools" / "game" / "A10KW" / "osm.net.xml"
+    with tempfile.TemporaryDirectory() as tmp:
+        net = Path(tmp) / "wusterhausen.net.xml"
+        roads.run_sumo("netconvert", ["-s", source, *WUSTERHAUSEN_CUT, "-o", net])
+        run_import(net, out, flat=True, overwrite=True, **BERLIN_IMPORT)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     builders = {"hills": build_hills, "jacksboro": build_jacksboro, "hills40": build_hills40,
                 "canyon": build_canyon, "urban": build_urban, "braunschweig": build_braunschweig,
-                "berlin": build_berlin}
+                "berlin": build_berlin, "wusterhausen": build_wusterhausen}
     parser.add_argument("scenario", choices=list(builders))
     builders[parser.parse_args().scenario]()
 

@@ -4,7 +4,8 @@
 
 - prints, per scenario, each planner's mean [95 % CI] of (7), mean seen, worst seen, longest
   unseen (max over targets), mean longest unseen per target, mean revisit and idle time, and
-  the paired differences team minus each other planner (seed by seed) with their 95 % CIs and
+  the paired differences team minus each other planner (seed by seed; the team planner's runs
+  of the scenario's first group against the MPC's of the -terminal and -age groups) with their 95 % CIs and
   a verdict per metric: "better", "worse" or "not distinguishable" (the CI contains 0);
 - ``seen_vs_unseen.png``: mean seen fraction against the longest unseen time, one point per
   planner (mean and 95 % CI over the seeds), one panel per scenario.
@@ -25,7 +26,7 @@ SCENARIOS = ("hills40", "canyon", "urban", "berlin", "braunschweig")
 #: (label, group suffix, planner)
 PLANNERS = (("team", "", "team"), ("assign", "", "assign"), ("nearest", "", "nearest"),
             ("voronoi", "", "voronoi"), ("standoff", "", "standoff"), ("mpc", "", "mpc"),
-            ("mpc k=1", "-terminal", "mpc"))
+            ("mpc k=1", "-terminal", "mpc"), ("mpc eta=0.05", "-age", "mpc"))
 METRICS = (("objective", "(7)", True), ("mean_seen_fraction", "mean seen", True),
            ("worst_seen_fraction", "worst seen", True), ("longest_unseen", "longest unseen [s]", False),
            ("longest_unseen_mean", "mean longest unseen [s]", False),
@@ -65,7 +66,7 @@ def main() -> None:
     print("|---|---|" + "---|" * len(METRICS))
     for scenario in SCENARIOS:
         for label, suffix, planner in PLANNERS[1:]:
-            team, other = runs(scenario, suffix, "team"), runs(scenario, suffix, planner)
+            team, other = runs(scenario, "", "team"), runs(scenario, suffix, planner)
             seeds = sorted(set(team) & set(other), key=int)
             cells = []
             for metric, _, higher in METRICS:

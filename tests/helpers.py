@@ -30,6 +30,7 @@ from cosim.model.uav import (
 )
 from cosim.model.visibility import sight
 from cosim.planners import Observation
+from cosim.planners.mpc.tree.builder import reach_time
 from cosim.traffic.predict import VehiclePrediction
 
 from . import tiny_networks as nets
@@ -95,11 +96,16 @@ def random_instance(rng, sc, terrain, kind):
     return Observation(0.0, state, tuple(preds), times, weights)
 
 
-def brute_force(sc, terrain, obs, dense: int = 0):
+def brute_force(sc, terrain, obs, dense: int = 0, age_values=None, climb: float = 0.0, turning: bool = False):
     """Every joint sequence of the quantised problem, evaluated plainly. Returns (values, sequences).
     ``dense`` > 0: (3) and (4) judged at that many points per piece with no margin at all
     (independent of ``model.exact_checks``; exact for pieces whose clearance and separation
-    do not dip between the points, as the margin probes' constant ones)."""
+    do not dip between the points, as the margin probes' constant ones).  ``age_values`` (L,):
+    adds the age-of-information term, sum_j age_values[j] times the time vehicle j is seen by
+    some UAV (per hypothesis, combined as V_j is); ``climb``: subtracts climb times each UAV's
+    distance below Zmax at the end (the team planner's climb term); ``turning``: the terminal
+    term also counts, per hypothesis beyond the footprint, the turn on the spot toward its end
+    point (the team planner's pull)."""
     controls = control_set(sc.limits, sc.planner.levels)
     b, N, K = len(controls.v), sc.planner.N, sc.uav_count
     h, sps, c = sc.planner.h, sc.planner.samples_per_step, sc.constraints
@@ -150,30 +156,38 @@ def brute_force(sc, terrain, obs, dense: int = 0):
     w = obs.sample_weights
     coverage = np.full(len(combos), np.inf)
     pairwise = np.zeros(len(combos))
+    aged = np.zeros(len(combos))
     for j, p in enumerate(obs.predictions):
         V = np.zeros((len(combos), p.count))
         B = np.zeros((len(combos), p.count))
+        A = np.zeros((len(combos), p.count))
         for s in range(N * sps):
             lc = np.stack([per_uav[i][3][s][j][combos[:, i]] for i in range(K)])  # (K, combos, n_j)
             V += w[s] * lc.max(axis=0)
             B += w[s] * lc.sum(axis=0)
+            A += w[s] * (lc.max(axis=0) > 0)
         if sc.objective.aggregation == "worst":
-            Vj, Bj = V.min(axis=1), B.min(axis=1)
+            Vj, Bj, Aj = V.min(axis=1), B.min(axis=1), A.min(axis=1)
         else:
-            Vj, Bj = V @ p.weights, B @ p.weights
+            Vj, Bj, Aj = V @ p.weights, B @ p.weights, A @ p.weights
         coverage = np.minimum(coverage, Vj)
         pairwise += Bj
+        if age_values is not None:
+            aged += age_values[j] * Aj
     if not obs.predictions:
         coverage = np.zeros(len(combos))
     effort = np.sum([per_uav[i][4][combos[:, i]] for i in range(K)], axis=0)
-    value = coverage + sc.objective.beta * pairwise - sc.objective.gamma * effort
+    value = coverage + sc.objective.beta * pairwise - sc.objective.gamma * effort + aged
+    if climb:
+        value = value - climb * sum(np.maximum(0.0, sc.constraints.z_max - per_uav[i][5].z[combos[:, i]])
+                                    for i in range(K))
     if sc.objective.terminal > 0 and obs.predictions:
         ends = [per_uav[i][5] for i in range(K)]
-        value = value - sum(terminal_reference(sc, obs, i, ends[i])[combos[:, i]] for i in range(K))
+        value = value - sum(terminal_reference(sc, obs, i, ends[i], turning)[combos[:, i]] for i in range(K))
     return np.where(ok, value, -np.inf), combos, seqs
 
 
-def terminal_reference(sc, obs, i, end):
+def terminal_reference(sc, obs, i, end, turning=False):
     """The terminal term's cost of UAV i ending at ``end`` (one state per sequence), from its
     definition (``cosim.model.objective``): kappa c / (Delta1 L) times, over the vehicles whose
     estimated position now is horizontally nearest to UAV i, the weight-normalised sum over
@@ -189,8 +203,11 @@ def terminal_reference(sc, obs, i, end):
         for r in range(p.count):
             P = p.positions[r, -1]
             radius = np.maximum(end.z - P[2], 0.0) * np.tan(sc.cone_angle / 2)
-            total += scale * p.weights[r] / p.weights.sum() * np.maximum(np.hypot(end.x - P[0], end.y - P[1]) - radius,
-                                                                          0.0)
+            beyond = np.maximum(np.hypot(end.x - P[0], end.y - P[1]) - radius, 0.0)
+            if turning:  # the time to bring it into view, turning first (tested against a simulation)
+                t = reach_time(end.x, end.y, end.heading, P[0], P[1], radius, sc.limits.v_max, sc.limits.omega_max)
+                beyond = np.where(beyond > 0, sc.limits.v_max * t, 0.0)
+            total += scale * p.weights[r] / p.weights.sum() * beyond
     return total
 
 

@@ -4,6 +4,7 @@ certified bounds above it, the exact optimum when the budget allows, determinism
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 import pytest
@@ -11,7 +12,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from cosim.model.uav import control_set
-from cosim.planners.mpc import BoundedPlanner, MpcTuning
+from cosim.planners.mpc import BoundedPlanner, MpcPlanner, MpcTuning
+from cosim.planners.mpc.hypotheses import Targets
+from cosim.planners.mpc.tree.builder import climb_cost, reach_time
 
 from .helpers import brute_force, hilly, random_instance, scenario
 
@@ -123,3 +126,117 @@ def test_same_instance_same_plan_and_warm_start_never_worse():
     values, _, _ = brute_force(sc, terrain, later)
     assert np.isfinite(values[joint_index(sc, shifted)])
     assert one.plan(later).objective >= values[joint_index(sc, shifted)] - 1e-9
+
+
+class _Aged(BoundedPlanner):
+    """The bounded mode with given vehicle ages (the test's, not the tracker's) and, for the
+    team planner's climb term, a climb weight."""
+
+    def __init__(self, problem, terrain, ages, climb, turning, tuning):
+        super().__init__(problem, terrain, tuning)
+        self.given, self.climb, self.turning = ages, climb, turning
+
+    def targets_of(self, observation):
+        targets = self.with_ages(Targets.from_observation(observation, self.problem), self.given)
+        targets = dataclasses.replace(targets, climb=self.climb, turning=self.turning)
+        return targets.with_closest(self.terrain, self.problem.constraints)
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 10**6), shape=st.sampled_from(SHAPES),
+       kind=st.sampled_from(["free", "ceiling", "close", "far"]), agg=st.sampled_from(["worst", "mean"]),
+       eta=st.sampled_from([0.0, 0.05, 1.0]), climb=st.sampled_from([0.0, 0.01]),
+       turning=st.sampled_from([False, True]), budget=st.sampled_from([50, 10**7]))
+def test_the_team_terms_are_the_plain_ones_and_the_bound_stays_above_the_optimum(seed, shape, kind, agg, eta, climb,
+                                                                                 turning, budget):
+    """With the age-of-information term (model.objective), the climb term and the pull's
+    turn (the team planner's; here on the terminal term's owners): the plan's value is the
+    plain value of its sequences with these terms (brute force), at most the optimum, and
+    the bound at least the optimum; with eta = 0 the plan and its value are those of (7)
+    alone, exactly."""
+    rng = np.random.default_rng(seed)
+    terrain = hilly(rng)
+    K, N = shape
+    sc = bounded(scenario(N=N, K=K, aggregation=agg, gamma=0.001, terminal=2.0 if turning else 0.0), budget=budget)
+    sc = dataclasses.replace(sc, objective=dataclasses.replace(sc.objective, age=eta))
+    obs = random_instance(rng, sc, terrain, kind)
+    ages = rng.uniform(0.0, 60.0, len(obs.predictions))
+    values, _, _ = brute_force(sc, terrain, obs, age_values=eta * sc.objective.c * ages, climb=climb, turning=turning)
+    planner = _Aged(sc.problem, terrain, ages, climb, turning, MpcTuning(exact_leaves=0))
+    plan = planner.plan(obs)
+    assert planner.root_bound(obs, planner.targets_of(obs)) >= values.max() - 1e-9
+    mine = values[joint_index(sc, plan)]
+    assert np.isfinite(mine), "the plan breaks (2), (3) or (4)"
+    assert plan.objective == pytest.approx(mine, abs=1e-9)
+    assert plan.objective <= values.max() + 1e-9
+    assert plan.bound >= values.max() - 1e-9
+    if eta == 0.0 and climb == 0.0 and not turning:
+        plain = BoundedPlanner(sc.problem, terrain, MpcTuning(exact_leaves=0)).plan(obs)
+        assert plain.objective == plan.objective and plain.bound == plan.bound
+        for f in ("v", "omega", "u"):
+            assert np.array_equal(getattr(plain.sequence, f), getattr(plan.sequence, f))
+
+
+def test_the_age_term_needs_the_bounded_mode():
+    """The exact mode's bounds do not have the age-of-information term: building it so is refused."""
+    sc = scenario(N=2, K=2)
+    sc = dataclasses.replace(sc, objective=dataclasses.replace(sc.objective, age=0.1),
+                             planner=dataclasses.replace(sc.planner, mode="exact"))
+    with pytest.raises(ValueError, match="objective.age"):
+        MpcPlanner(sc.problem, hilly(np.random.default_rng(0)))
+    assert not BoundedPlanner(bounded(sc).problem, hilly(np.random.default_rng(0))).exact_possible
+
+
+@settings(max_examples=50, deadline=None)
+@given(z=st.floats(10.0, 30.0), steps=st.integers(0, 4), climb=st.floats(0.0, 2.0))
+def test_the_climb_term_is_a_lower_bound_over_the_completions_and_exact_at_the_end(z, steps, climb):
+    """``climb_cost`` with tau = steps h left is at most the climb term of every sequence of
+    climb inputs the UAV can still fly within (2), the least of them when climbing all the
+    way stays below Zmax, and the term itself when nothing is left."""
+    sc = scenario()
+    c, u, h = sc.constraints, sc.limits.u_max, sc.planner.h
+    ends = [z]
+    for _ in range(steps):
+        ends = [e + d * h for e in ends for d in (-u, 0.0, u) if c.z_min <= e + d * h <= c.z_max]
+    least = min(climb * max(0.0, c.z_max - e) for e in ends)
+    bound = float(climb_cost(np.array([z]), steps * h, climb, u, c.z_max)[0])
+    assert bound <= least + 1e-12
+    if z + steps * h * u <= c.z_max:
+        assert bound == pytest.approx(least, abs=1e-12)
+    assert float(climb_cost(np.array([z]), 0.0, climb, u, c.z_max)[0]) == pytest.approx(climb * (c.z_max - z))
+
+
+def simulated_reach(x, y, heading, px, py, radius, v, omega, dt=2e-4):
+    """``reach_time``'s two ways flown step by step: on the spot (turn toward the point, then
+    straight) and on the tightest circle toward its side until it is straight ahead, then
+    straight; the quicker, until the point is within ``radius``."""
+    def straight(x, y, t):
+        return t + max(0.0, math.hypot(px - x, py - y) - radius) / v
+
+    if math.hypot(px - x, py - y) <= radius:
+        return 0.0
+    phi = abs((math.atan2(py - y, px - x) - heading + math.pi) % (2 * math.pi) - math.pi)
+    best = straight(x, y, phi / omega)
+    side = 1.0 if math.cos(heading) * (py - y) - math.sin(heading) * (px - x) >= 0 else -1.0
+    t, last = 0.0, None
+    while t < 2 * math.pi / omega + dt:
+        off = (math.atan2(py - y, px - x) - heading + math.pi) % (2 * math.pi) - math.pi
+        if last is not None and side * off <= 0 < side * last:  # straight ahead now
+            return min(best, straight(x, y, t))
+        last = off
+        x, y = x + v * dt * math.cos(heading), y + v * dt * math.sin(heading)
+        heading += side * omega * dt
+        t += dt
+    return best  # never straight ahead on the circle: the point is inside it
+
+
+@settings(max_examples=40, deadline=None)
+@given(px=st.floats(-150, 150), py=st.floats(-150, 150), heading=st.floats(-math.pi, math.pi),
+       radius=st.floats(0.0, 30.0))
+def test_reach_time_is_the_quicker_way_flown_step_by_step(px, py, heading, radius):
+    v, omega = 20.0, 0.5  # the tightest circle's radius: 40 m
+    got = float(reach_time(np.array([0.0]), np.array([0.0]), np.array([heading]), px, py, np.array([radius]), v,
+                           omega)[0])
+    want = simulated_reach(0.0, 0.0, heading, px, py, radius, v, omega)
+    assert got == pytest.approx(want, abs=0.02)
+    assert v * got >= math.hypot(px, py) - radius - 1e-9  # never less than flying straight there

@@ -212,20 +212,22 @@ def test_the_committed_braunschweig_example_is_what_the_import_writes_and_it_run
     assert summary.min_clearance > scenario.constraints.terrain_margin
 
 
-def test_the_committed_berlin_scenario_is_what_its_build_writes(tmp_path):
-    """networks/berlin: netconvert's cut of SUMO's Berlin OSM network, then `cosim import` with
-    BERLIN_IMPORT (team planner: 24 targets, 8 UAVs), then the [expect] rows, byte for byte."""
+@pytest.mark.parametrize("name", ["berlin", "wusterhausen"])
+def test_the_committed_city_scenarios_are_what_their_build_writes(tmp_path, name):
+    """networks/berlin and networks/wusterhausen: netconvert's cut of SUMO's Berlin-area OSM
+    networks, then `cosim import` with BERLIN_IMPORT (team planner: 24 targets, 8 UAVs), then
+    (berlin) the [expect] rows, byte for byte."""
     import importlib.util
 
     spec = importlib.util.spec_from_file_location("build", ROOT / "networks" / "build.py")
     build = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(build)
-    out = tmp_path / "berlin"
-    build.build_berlin(out)
-    committed = ROOT / "networks" / "berlin"
+    out = tmp_path / name
+    getattr(build, f"build_{name}")(out)
+    committed = ROOT / "networks" / name
     assert sorted(p.name for p in out.iterdir()) == sorted(p.name for p in committed.iterdir())
-    for name in ("berlin.net.xml", "berlin.rou.xml", "berlin.sumocfg", "scenario.toml"):
-        assert (out / name).read_bytes() == (committed / name).read_bytes(), name
+    for file in (f"{name}.net.xml", f"{name}.rou.xml", f"{name}.sumocfg", "scenario.toml"):
+        assert (out / file).read_bytes() == (committed / file).read_bytes(), file
     scenario, _ = prepare(committed / "scenario.toml")
     assert scenario.planner.name == "team" and scenario.uav_count == 8 and scenario.targets.count == 24
     assert scenario.duration == 120.0

@@ -176,3 +176,60 @@ def test_team_keys_are_validated(tmp_path):
     path = variant(tmp_path, (r"^\[planner\]", "[team]\nage_weight = 0.5\nevery = 3\n\n[planner]"))
     scenario, _ = prepare(path)
     assert scenario.problem.team.age_weight == 0.5 and scenario.problem.team.every == 3
+
+
+def test_ages_against_a_plain_recount():
+    """``AgeTracker``: each vehicle's age at each plan time is the time since the last plan
+    time at which it was within some UAV's footprint radius (z_i - z_j) tan(alpha / 2), or
+    since it was first known, recounted by a plain loop over random UAV and vehicle paths
+    (vehicles appearing and leaving)."""
+    from cosim.model.uav import UavState
+    from cosim.planners import Observation
+    from cosim.planners.ages import AgeTracker
+    from cosim.traffic.predict import VehiclePrediction
+
+    rng = np.random.default_rng(zlib.crc32(b"ages"))
+    alpha, K, T = math.pi / 2, 3, 40
+    tracker = AgeTracker(alpha)
+    uav = rng.uniform(0, 200, (T, K, 2)).cumsum(axis=0) * 0.05
+    alt = rng.uniform(10, 30, (T, K))
+    cars = {f"v{j}": (int(rng.integers(0, T // 2)), int(rng.integers(T // 2, T)),
+                      rng.uniform(0, 100, (T, 3)) * [1, 1, 0.1]) for j in range(6)}
+    first, last, ages = {}, {}, []
+    for t in range(T):
+        present = [vid for vid, (a, b, _) in cars.items() if a <= t <= b]
+        preds = tuple(VehiclePrediction(vid, cars[vid][2][t][None, None, :].repeat(2, axis=1), np.ones(1),
+                                        (("l",),), float(t)) for vid in present)
+        obs = Observation(float(t), UavState.of(uav[t, :, 0], uav[t, :, 1], alt[t], np.zeros(K)), preds,
+                          np.array([1.0]), np.array([1.0]))
+        got = tracker.update(obs, obs.vehicle_positions())
+        for j, vid in enumerate(present):
+            p = cars[vid][2][t]
+            first.setdefault(vid, t)
+            if any(math.hypot(uav[t, i, 0] - p[0], uav[t, i, 1] - p[1]) <= (alt[t, i] - p[2]) * math.tan(alpha / 2)
+                   for i in range(K)):
+                last[vid] = t
+            assert got[j] == pytest.approx(t - last.get(vid, first[vid]))
+            ages.append((got[j], t > first[vid]))
+    # both cases occurred: vehicles seen again after they were first known, and vehicles waiting
+    assert any(a == 0 and later for a, later in ages) and max(a for a, _ in ages) > 5
+
+
+def test_the_age_term_keys_are_validated(tmp_path):
+    """objective.age and team.climb, team.age: >= 0; objective.age > 0 with the exact mode is
+    refused in one line (its bounds do not have the term)."""
+    for table, key in (("objective", "age"), ("team", "climb"), ("team", "age")):
+        if table == "objective":
+            path = variant(tmp_path, (r"^\[objective\]", f"[objective]\n{key} = -0.1"))
+        else:
+            path = variant(tmp_path, (r"^\[planner\]", f"[team]\n{key} = -0.1\n\n[planner]"))
+        with pytest.raises(InputError, match=rf"{table}\.{key}: must be >= 0"):
+            prepare(path)
+    path = variant(tmp_path, (r"^\[objective\]", "[objective]\nage = 0.05"),
+                   (r"^\[planner\]", "[planner]\nmode = \"exact\""))
+    with pytest.raises(InputError, match=r"objective\.age: the age-of-information term needs planner\.mode"):
+        prepare(path)
+    path = variant(tmp_path, (r"^\[objective\]", "[objective]\nage = 0.05"),
+                   (r"^\[planner\]", "[team]\nclimb = 1.0\nage = 0.02\n\n[planner]"))
+    scenario, _ = prepare(path)
+    assert scenario.objective.age == 0.05 and scenario.problem.team.climb == 1.0 and scenario.problem.team.age == 0.02

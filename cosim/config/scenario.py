@@ -168,7 +168,8 @@ def load_scenario(path: str | Path) -> Scenario:
                                c=obj.get("c", float, check=positive[0], rule=positive[1]),
                                aggregation=obj.get("aggregation", str, "worst", lambda v: v in AGGREGATIONS,
                                                    f"must be one of {', '.join(AGGREGATIONS)}"),
-                               terminal=obj.get("terminal", float, 0.0, check=non_negative[0], rule=non_negative[1]))
+                               terminal=obj.get("terminal", float, 0.0, check=non_negative[0], rule=non_negative[1]),
+                               age=obj.get("age", float, 0.0, check=non_negative[0], rule=non_negative[1]))
     obj.done()
 
     pred = top.table("prediction", required=False)
@@ -215,11 +216,16 @@ def load_scenario(path: str | Path) -> Scenario:
         raise InputError(path, "planner.N", f"the exact search's tree would hold b^N = {b}^{planner.N} = "
                          f"{b ** planner.N:,} sequences per UAV, above planner.max_sequences = "
                          f"{planner.max_sequences:,}: lower planner.N or the levels, or use planner.mode = \"bounded\"")
+    if weights.age > 0 and planner.name in ("mpc", "mpc-nolos") and planner.mode == "exact":
+        raise InputError(path, "objective.age", "the age-of-information term needs planner.mode = \"bounded\" "
+                         "(the exact search's bounds do not have it)")
     tm = top.table("team", required=False)
     team = TeamSettings(age_weight=tm.get("age_weight", float, TeamSettings.age_weight, *non_negative),
                         keep_bonus=tm.get("keep_bonus", float, TeamSettings.keep_bonus, *non_negative),
                         every=tm.get("every", int, TeamSettings.every, *at_least_one),
-                        pull=tm.get("pull", float, TeamSettings.pull, *non_negative))
+                        pull=tm.get("pull", float, TeamSettings.pull, *non_negative),
+                        climb=tm.get("climb", float, TeamSettings.climb, *non_negative),
+                        age=tm.get("age", float, TeamSettings.age, *non_negative))
     tm.done()
     top.seen.add("env")  # the learning environments' settings: read and checked by cosim.envs
     if not isinstance(data.get("env", {}), dict):

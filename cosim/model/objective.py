@@ -24,6 +24,19 @@ vehicle into its footprint, during which the vehicle's QoS is -c: with kappa = 1
 term estimates the coverage term's loss after the horizon, averaged over the L
 vehicles.  It is additive over UAVs and every planner bound includes it
 (``terminal_cost``), so the exact mode stays exact for the extended objective.
+
+Beyond the paper too, an optional age-of-information term (``age`` = eta >= 0 [1/s]; 0, the
+paper's objective, by default) values seeing a vehicle by how long it went unseen before:
+    objective + eta * c * sum_j a_j A_j,
+a_j [s] the vehicle's age at the plan time (the time since it was last under some UAV's
+footprint, ``planners.ages``), A_j [s] the time over the horizon at which some UAV sees
+it (sum_s w_s [max_i Lc_ij(s) > 0] per hypothesis, combined by ``aggregation`` as V_j is).
+With eta = 1/a a second of view of a vehicle unseen for a seconds is worth c, what a second
+of it unseen costs the coverage term; with many vehicles and few UAVs it tells the plan
+which of the vehicles within reach is the stale one.  It is not additive over UAVs (the
+max), like V_j, and only the MPC's bounded mode (and the team planner) evaluates it: the
+exact mode's compiled bounds do not have it.  The realised objective of a run (metrics)
+stays (7).
 """
 
 from __future__ import annotations
@@ -38,14 +51,16 @@ AGGREGATIONS = ("worst", "mean")
 @dataclass(frozen=True)
 class ObjectiveWeights:
     """Weights of objective (7): beta (pairwise QoS sum), gamma (energy), c (QoS of unseen = -c),
-    how a vehicle's route hypotheses are combined ("worst" or "mean"), and the terminal
-    term's weight kappa (0: the paper's objective; module docstring)."""
+    how a vehicle's route hypotheses are combined ("worst" or "mean"), the terminal
+    term's weight kappa and the age-of-information weight eta [1/s] (0: the paper's
+    objective; module docstring)."""
 
     beta: float
     gamma: float
     c: float
     aggregation: str = "worst"
     terminal: float = 0.0
+    age: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -108,3 +123,9 @@ def combine(Vj: np.ndarray, Bj: np.ndarray, effort, beta: float, gamma: float) -
     """Objective (7) from per-vehicle terms (..., L) and the integrated effort (...)."""
     coverage = Vj.min(axis=-1) if Vj.shape[-1] else np.zeros(Vj.shape[:-1])
     return ObjectiveTerms(coverage, beta * Bj.sum(axis=-1), gamma * np.asarray(effort, dtype=float))
+
+
+def seen_time(seen: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """A = sum_s w_s seen[..., s, h] (..., H) [s]: the time a hypothesis is seen, from the
+    seen flags (..., S, H) (some UAV's Lc > 0) and the sample weights (S,) [s]."""
+    return np.einsum("...sh,s->...h", seen.astype(float), w)

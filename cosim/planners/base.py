@@ -73,16 +73,26 @@ class TeamSettings:
 
     ``age_weight`` [s of flight per s of age]: 1 counts a second a vehicle has waited as
     much as a second of flight toward it; ``keep_bonus`` [s]: the cost taken off the
-    current pairing; ``every``: the layer decides every this many planner periods;
-    ``pull`` [dimensionless]: the weight of the team planner's pull toward the assigned
-    vehicle (``team.planner.TeamPlanner``): c / Delta1 per metre beyond the footprint, times
-    ``pull`` (0.3: chosen on held-out scenarios, ``sweeps/team_calibration.toml``).
+    current pairing; ``every``: the layer decides every this many planner periods.
+    The team planner's fast layer (``team.planner.TeamPlanner``, whose docstring has the
+    objective): ``pull`` [dimensionless], the weight of its pull toward the assigned
+    vehicle, c / Delta1 per metre beyond the footprint, times ``pull``; ``climb``
+    [dimensionless], the weight of its pull up to Zmax, where the footprint is widest,
+    c / Delta3 per metre below Zmax at the end of the horizon, times ``climb``; ``age``
+    eta [1/s], its age-of-information weight (``objective.age``'s term, ``model.objective``;
+    the team planner reads this one, as its pull replaces the terminal term).  The three
+    defaults were chosen on held-out scenarios (``sweeps/team_calibration.toml``,
+    docs/studies.md): pull 1 (each second before the assigned vehicle can be seen costs c),
+    climb 1 (each second of climb missing costs c), age 1/20 [1/s] (a second of view of a
+    vehicle unseen for 20 s is worth c).
     """
 
     age_weight: float = 1.0
     keep_bonus: float = 5.0
     every: int = 1
-    pull: float = 0.3
+    pull: float = 1.0
+    climb: float = 1.0
+    age: float = 0.05
 
 
 @dataclass(frozen=True)

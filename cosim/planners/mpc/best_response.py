@@ -20,7 +20,7 @@ import time
 
 import numpy as np
 
-from ...model.objective import aggregate_flat, combine
+from ...model.objective import aggregate_flat, combine, seen_time
 from ...model.terrain import Terrain
 from ...model.uav import UavState, control_set, hover_index, pair_substeps, substeps
 from ..base import Observation, PlanningProblem, SearchCounters
@@ -155,10 +155,16 @@ class BestResponse:
             q_fix = np.maximum(q_fix, t.leaf_qos.row(0)[:s])
             b_fix = b_fix + np.einsum("sh,s->h", t.leaf_qos.row(0)[:s], w)
             e_fix += float(t.cost(obj.gamma)[0]) if s == t.leaf_qos.shape[1] else 0.0
-        V = np.einsum("nsh,s->nh", np.maximum(qos[:, :s], q_fix), w)
+        best = np.maximum(qos[:, :s], q_fix)
+        V = np.einsum("nsh,s->nh", best, w)
         B = np.einsum("nsh,s->nh", qos[:, :s], w) + b_fix
         Vj, Bj = aggregate_flat(V, B, targets.starts, targets.weights, obj.aggregation)
-        return combine(Vj, Bj, cost + e_fix, obj.beta, 1.0).total
+        total = combine(Vj, Bj, cost + e_fix, obj.beta, 1.0).total
+        if targets.age_value is not None:  # the age-of-information term (model.objective)
+            A = seen_time(best > 0.0, w)
+            Aj = aggregate_flat(A, A, targets.starts, targets.weights, obj.aggregation)[0]
+            total = total + Aj @ targets.age_value
+        return total
 
     def _value(self, trees: list[UavTree], targets: Targets, w) -> float:
         """(7) of one leaf per UAV."""

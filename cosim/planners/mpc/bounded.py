@@ -43,9 +43,10 @@ import time
 
 import numpy as np
 
-from ...model.objective import aggregate_flat, combine
+from ...model.objective import aggregate_flat, combine, seen_time
 from ...model.terrain import Terrain
 from ...model.uav import UavState, control_indices, state_violations, step
+from ..ages import AgeTracker
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
 from .best_response import BestResponse, Work, add_counters
 from .bounds.reachable import reachable_qos_bound
@@ -53,6 +54,7 @@ from .bounds.terminal import terminal_cost
 from .exact import MpcPlanner
 from .hypotheses import Targets
 from .search.joint import tie_tolerance
+from .tree.builder import climb_cost
 from .tuning import DEFAULT_TUNING, MpcTuning
 
 
@@ -65,8 +67,10 @@ class BoundedPlanner(BestResponse):
         """``tuning``: the search's settings (``MpcTuning``; ``exact_leaves = 0`` tests best
         response alone)."""
         super().__init__(problem, terrain, tuning=tuning)
-        self.exact_possible = self.b ** problem.planner.N <= tuning.exact_leaves
+        # the exact stage's bounds do not have the age-of-information term (model.objective)
+        self.exact_possible = self.b ** problem.planner.N <= tuning.exact_leaves and problem.objective.age == 0
         self._exact: dict[int, MpcPlanner] = {}  # the capped exact planner, by its share of the budget
+        self.ages = AgeTracker(problem.cone_angle)  # read only with the age-of-information term
 
     # ------------------------------------------------------------------ the period
     def plan(self, observation: Observation) -> PlanResult:
@@ -100,8 +104,20 @@ class BoundedPlanner(BestResponse):
 
     def targets_of(self, observation: Observation) -> Targets:
         """The vehicles as this period's search sees them: their hypotheses, the terminal term's
-        owners (``Targets.from_observation``) and the least distance to them (``with_closest``)."""
-        return Targets.from_observation(observation, self.problem).with_closest(self.terrain, self.problem.constraints)
+        owners (``Targets.from_observation``), the age-of-information term's values
+        (``with_ages``) and the least distance to them (``with_closest``)."""
+        targets = Targets.from_observation(observation, self.problem)
+        if self.problem.objective.age > 0:
+            targets = self.with_ages(targets, self.ages.update(observation, observation.vehicle_positions()))
+        return targets.with_closest(self.terrain, self.problem.constraints)
+
+    def with_ages(self, targets: Targets, ages: np.ndarray) -> Targets:
+        """``targets`` with the age-of-information term's value eta c a_j of each second
+        vehicle j is seen, from the vehicles' ages ``ages`` (L,) [s] (unchanged when eta = 0)."""
+        obj = self.problem.objective
+        if obj.age == 0:
+            return targets
+        return dataclasses.replace(targets, age_value=obj.age * obj.c * np.asarray(ages, dtype=float))
 
     def _exact_planner(self, K: int) -> MpcPlanner:
         """The exact planner with its joint search capped (module docstring, 1; ``MpcTuning.exact_share``)."""
@@ -131,13 +147,20 @@ class BoundedPlanner(BestResponse):
         V = np.einsum("sh,s->h", q.max(axis=0), w)
         B = np.einsum("ksh,s->h", q, w)
         Vj, Bj = aggregate_flat(V, B, targets.starts, targets.weights, obj.aggregation)
+        aged = 0.0
+        if targets.age_value is not None:  # seen wherever the bound's QoS is: an upper bound too
+            A = seen_time(q.max(axis=0) > 0.0, w)
+            aged = float(aggregate_flat(A, A, targets.starts, targets.weights, obj.aggregation)[0] @ targets.age_value)
         terminal = 0.0
         if targets.owned is not None:  # its lower bound from anywhere the UAVs can reach by the end
             s, ends = observation.uavs, np.ascontiguousarray(targets.positions[-1])
             tau, tan_half = self.problem.planner.horizon, float(np.tan(self.problem.cone_angle / 2))
             terminal = sum(float(terminal_cost(s.x[i:i + 1], s.y[i:i + 1], s.z[i:i + 1], tau, ends, targets.owned[i],
                                                lim.v_max, lim.u_max, c.z_max, tan_half)[0]) for i in range(len(s.x)))
-        return float(combine(Vj, Bj, 0.0, obj.beta, obj.gamma).total) - terminal
+        if targets.climb != 0.0:  # its lower bound likewise: each UAV climbing all the way
+            terminal += float(climb_cost(observation.uavs.z, self.problem.planner.horizon, targets.climb, lim.u_max,
+                                         c.z_max).sum())
+        return float(combine(Vj, Bj, 0.0, obj.beta, obj.gamma).total) + aged - terminal
 
     def _result(self, state: UavState, sequence: np.ndarray, value: float, counters: SearchCounters) -> PlanResult:
         seq = self.controls[sequence]

@@ -98,6 +98,9 @@ class MpcPlanner:
     def __init__(self, problem: PlanningProblem, terrain: Terrain, tuning: MpcTuning = DEFAULT_TUNING) -> None:
         """``tuning``: the search's settings (``MpcTuning``; the oracle tests lower
         ``deepen_from`` to cover the cut trees on small cases)."""
+        if problem.objective.age > 0:
+            raise ValueError("objective.age: the age-of-information term needs planner.mode = \"bounded\" (the "
+                             "exact search's bounds do not have it)")
         self.tuning = tuning
         self.deepen_from = max(2, tuning.deepen_from)
         self.problem, self.terrain = problem, terrain

@@ -25,7 +25,11 @@ class Targets:
     term (``objective`` module docstring): ``owned`` (K, H), each UAV's weights of the
     hypotheses of the vehicles it owns, kappa c / (Delta1 L) folded in (None: no
     terminal term); ``terminal`` (H,): the row of the UAV a tree is grown for
-    (``for_uav``).
+    (``for_uav``); ``climb`` [objective units per m]: the team planner's cost of each metre a
+    UAV ends the horizon below Zmax (0: none; ``team.planner``), and ``turning``: whether
+    its pull also counts the turn toward the vehicle (``tree.builder.turn_cost``); ``age_value`` (L,)
+    [objective units per s seen]: eta c a_j, the age-of-information term's value of each
+    second vehicle j is seen (``model.objective``; None: no such term).
     """
 
     positions: np.ndarray
@@ -35,6 +39,9 @@ class Targets:
     owned: np.ndarray | None = None
     terminal: np.ndarray | None = None
     closest: float = 1e-9
+    climb: float = 0.0
+    age_value: np.ndarray | None = None
+    turning: bool = False
 
     def with_closest(self, terrain: Terrain, constraints) -> "Targets":
         """The same targets with ``closest`` [m]: the least distance from any point that keeps
@@ -64,7 +71,8 @@ class Targets:
         with their own ``closest`` and the sight-line end points read from this one's:
         the same as ``from_observation`` of the observation cut to S samples followed by
         ``with_closest``, without computing the DEM heights again."""
-        cut = Targets(self.positions[:S], self.weights, self.starts, owned=self.owned)
+        cut = Targets(self.positions[:S], self.weights, self.starts, owned=self.owned, climb=self.climb,
+                      age_value=self.age_value, turning=self.turning)
         cut._samples["lifted"] = self.lifted(terrain)[:S]
         if "above" not in self._samples:
             return cut.with_closest(terrain, constraints)

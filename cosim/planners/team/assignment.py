@@ -25,6 +25,7 @@ import math
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
+from ..ages import AgeTracker
 from ..base import Observation, TeamSettings
 
 
@@ -79,22 +80,17 @@ class Assigner:
         (False: the vehicles' positions now only, radius 0, the reference ``assign`` rule)."""
         self.settings, self.tan_half, self.v_max, self.cruise = settings, math.tan(cone_angle / 2), v_max, cruise
         self.predicted = predicted
-        self.last_seen: dict[str, float] = {}
+        self.tracker = AgeTracker(cone_angle)
+        self.last_ages = np.zeros(0)
         self.pairing: tuple[str | None, ...] = ()
         self._periods = 0
 
     def ages(self, observation: Observation, now: np.ndarray) -> np.ndarray:
-        """(L,) [s]: each known vehicle's age, after updating who is under a footprint now
-        (``now`` (L, 3) [m], the vehicles' estimated positions)."""
-        s, t = observation.uavs, observation.time
-        horizontal = np.hypot(s.x[:, None] - now[None, :, 0], s.y[:, None] - now[None, :, 1])
-        under = (horizontal <= (s.z[:, None] - now[None, :, 2]) * self.tan_half).any(axis=0)
-        out = np.zeros(len(now))
-        for j, p in enumerate(observation.predictions):
-            if under[j] or p.id not in self.last_seen:
-                self.last_seen[p.id] = t
-            out[j] = t - self.last_seen[p.id]
-        return out
+        """(L,) [s]: each known vehicle's age (``planners.ages``), after updating who is under
+        a footprint now (``now`` (L, 3) [m], the vehicles' estimated positions); kept as
+        ``last_ages`` for the fast layer."""
+        self.last_ages = self.tracker.update(observation, now)
+        return self.last_ages
 
     def cost(self, observation: Observation) -> np.ndarray:
         """(K, L) [s]: the assignment's cost (module docstring)."""

@@ -7,18 +7,33 @@ is out of every reach, and the pairwise term rewards only vehicles within the ho
 flight.  The team layer (``assignment``: an assignment on reach times and ages, scipy's
 Hungarian method) gives every UAV a vehicle to watch, and the fast layer maximises
 
-    (7) - pull * c / Delta1 * sum_i sum_r w_r e_ir
+    (7) + eta c sum_j a_j A_j - pull c / Delta1 sum_i sum_r w_r (e_ir + [e_ir > 0] Delta1 |phi_ir| / Delta2)
+        - climb c / Delta3 sum_i (Zmax - z_i)
 
-where e_ir is the horizontal distance from UAV i at the end of the horizon to the end
-point of hypothesis r of its assigned vehicle, beyond the camera footprint there [m] (the
-terminal term's e, ``model.objective``, with the owner given by the assignment instead of
-the nearest UAV, and not averaged over the vehicles), w_r the hypothesis weights
-normalised per vehicle.  e / Delta1 is the least time [s] before the vehicle can be seen
-by its UAV; with pull = 1 each such second costs c, a second of the coverage term at -c.
-A UAV over its vehicle pays nothing, and (7) alone decides how it watches it.  The term
-replaces the terminal term (``objective.terminal`` is not read).  The exact stage of the
-bounded mode is not run (its terminal owners would be the nearest UAVs); best response,
-its bound and its gap are those of the extended objective.
+- the age-of-information term (``model.objective``; eta = the key team.age): a_j the vehicle's
+  age (``planners.ages``), A_j the time over the horizon some UAV sees it.  Among the
+  vehicles within reach it tells the plan which one has waited;
+- the pull: e_ir the horizontal distance from UAV i at the end of the horizon to the end
+  point of hypothesis r of its assigned vehicle, beyond the camera footprint there [m] (the
+  terminal term's e, with the owner given by the assignment instead of the nearest UAV,
+  and not averaged over the vehicles), w_r the hypothesis weights normalised per vehicle.
+  While e_ir > 0, phi_ir [rad] is the angle between the UAV's end heading and the bearing
+  to that end point (``tree.builder.turn_cost``): (e + Delta1 |phi| / Delta2) / Delta1 is
+  the time [s] of turning on the spot toward the vehicle and flying straight until it can
+  be seen; with pull = 1 each such second costs c, a second of the coverage term at -c.
+  Without the turn the term does not see a UAV facing away from its vehicle, and such a
+  UAV hovers (every move within a few seconds takes it farther).  A UAV over its vehicle
+  pays nothing, and the rest decides how it watches it;
+- the climb: z_i UAV i's altitude at the end of the horizon [m]; (Zmax - z_i) / Delta3 is
+  the least time [s] before it flies at Zmax, where its footprint (the team layer's reach
+  times are judged with it) is widest.  A horizon of a few seconds climbs Delta3 h per
+  step, too little for (7) to see what a wider footprint is worth over the next minute,
+  while its 1/d rewards flying low: without this term the UAVs sink to Zmin.
+
+The pull replaces the terminal term (``objective.terminal`` is not read) and the key team.age
+replaces ``objective.age``.  The exact stage of the bounded mode is not run (its terminal
+owners would be the nearest UAVs, and its bounds have neither term); best response, its
+bound and its gap are those of the extended objective.
 """
 
 from __future__ import annotations
@@ -60,7 +75,8 @@ class TeamPlanner(BoundedPlanner):
     name = "team"
 
     def __init__(self, problem: PlanningProblem, terrain: Terrain, tuning: MpcTuning = DEFAULT_TUNING) -> None:
-        problem = dataclasses.replace(problem, objective=dataclasses.replace(problem.objective, terminal=0.0))
+        problem = dataclasses.replace(problem, objective=dataclasses.replace(problem.objective, terminal=0.0,
+                                                                             age=problem.team.age))
         super().__init__(problem, terrain, tuning)
         self.exact_possible = False
         self.assigner = Assigner(problem.team, problem.cone_angle, problem.limits.v_max, problem.constraints.z_max)
@@ -71,7 +87,10 @@ class TeamPlanner(BoundedPlanner):
         targets = Targets.from_observation(observation)
         scale = self.problem.team.pull * self.problem.objective.c / self.problem.limits.v_max
         owned = pull_weights(self._pairing, observation, targets, scale)
-        return dataclasses.replace(targets, owned=owned).with_closest(self.terrain, self.problem.constraints)
+        climb = self.problem.team.climb * self.problem.objective.c / self.problem.limits.u_max
+        targets = dataclasses.replace(targets, owned=owned, climb=climb, turning=True)
+        targets = self.with_ages(targets, self.assigner.last_ages)
+        return targets.with_closest(self.terrain, self.problem.constraints)
 
     def plan(self, observation: Observation) -> PlanResult:
         return dataclasses.replace(super().plan(observation), assignment=self._pairing)
