@@ -1,8 +1,8 @@
 """The team planner's settings from the calibration sweep (``cosim sweep sweeps/team_calibration.toml --out DIR``).
 
-    python sweeps/team_calibration.py DIR
+    python sweeps/team_calibration.py DIR [--axes pull,climb,team_age]
 
-Prints, per group and setting (pull, climb, team_age), the means over the seeds of (7), mean
+Prints, per group and setting (the values of ``--axes``; default pull, climb, team_age), the means over the seeds of (7), mean
 seen and longest unseen, each setting's rank on each (1: best; (7) and mean seen higher is
 better, longest unseen lower), and the settings by their mean rank over the groups and the
 three metrics: the first one is the one sweeps/team.toml uses (the rule the sweep file states).
@@ -30,16 +30,18 @@ METRICS = (("objective", "(7)", True), ("mean_seen_fraction", "mean seen", True)
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("sweep_dir", type=Path)
+    parser.add_argument("--axes", default=",".join(AXES), help="the swept axes, comma-separated")
     args = parser.parse_args()
+    axes = tuple(args.axes.split(","))
     rows = [r for r in read_results(args.sweep_dir / "results.csv") if r["status"] == "ok"]
     groups = sorted({r["group"] for r in rows})
     runs = defaultdict(list)
     for r in rows:
-        runs[r["group"], tuple(float(r[a]) for a in AXES)].append(r)
+        runs[r["group"], tuple(float(r[a]) for a in axes)].append(r)
     settings = sorted({k[1] for k in runs})
     ranks = defaultdict(list)
-    print("| group | pull | climb | team_age | seeds | " + " | ".join(f"{m} (rank)" for _, m, _ in METRICS) + " |")
-    print("|---|---|---|---|---|" + "---|" * len(METRICS))
+    print("| group | " + " | ".join(axes) + " | seeds | " + " | ".join(f"{m} (rank)" for _, m, _ in METRICS) + " |")
+    print("|---|" + "---|" * len(axes) + "---|" + "---|" * len(METRICS))
     for g in groups:
         means = {s: [np.mean([float(r[c]) for r in runs[g, s]]) for c, _, _ in METRICS] for s in settings}
         cells = {s: [] for s in settings}
@@ -50,12 +52,12 @@ def main() -> None:
                 ranks[s].append(rank)
                 cells[s].append(f"{means[s][m]:.4g} ({rank})")
         for s in settings:
-            print(f"| {g} | {s[0]:g} | {s[1]:g} | {s[2]:.4g} | {len(runs[g, s])} | " + " | ".join(cells[s]) + " |")
+            print(f"| {g} | " + " | ".join(f"{v:.4g}" for v in s) + f" | {len(runs[g, s])} | " + " | ".join(cells[s]) + " |")
     print()
-    print("| pull | climb | team_age | mean rank |")
-    print("|---|---|---|---|")
+    print("| " + " | ".join(axes) + " | mean rank |")
+    print("|" + "---|" * (len(axes) + 1))
     for s in sorted(settings, key=lambda s: (np.mean(ranks[s]), s)):
-        print(f"| {s[0]:g} | {s[1]:g} | {s[2]:.4g} | {np.mean(ranks[s]):.2f} |")
+        print("| " + " | ".join(f"{v:.4g}" for v in s) + f" | {np.mean(ranks[s]):.2f} |")
 
 
 if __name__ == "__main__":

@@ -7,23 +7,21 @@ is out of every reach, and the pairwise term rewards only vehicles within the ho
 flight.  The team layer (``assignment``: an assignment on reach times and ages, scipy's
 Hungarian method) gives every UAV a vehicle to watch, and the fast layer maximises
 
-    (7) + eta c sum_j a_j A_j - pull c / Delta1 sum_i sum_r w_r (e_ir + [e_ir > 0] Delta1 |phi_ir| / Delta2)
-        - climb c / Delta3 sum_i (Zmax - z_i)
+    (7) + eta c sum_j a_j A_j - pull c sum_i sum_r w_r t_ir - climb c / Delta3 sum_i (Zmax - z_i)
 
 - the age-of-information term (``model.objective``; eta = the key team.age): a_j the vehicle's
   age (``planners.ages``), A_j the time over the horizon some UAV sees it.  Among the
   vehicles within reach it tells the plan which one has waited;
-- the pull: e_ir the horizontal distance from UAV i at the end of the horizon to the end
-  point of hypothesis r of its assigned vehicle, beyond the camera footprint there [m] (the
-  terminal term's e, with the owner given by the assignment instead of the nearest UAV,
-  and not averaged over the vehicles), w_r the hypothesis weights normalised per vehicle.
-  While e_ir > 0, phi_ir [rad] is the angle between the UAV's end heading and the bearing
-  to that end point (``tree.builder.turn_cost``): (e + Delta1 |phi| / Delta2) / Delta1 is
-  the time [s] of turning on the spot toward the vehicle and flying straight until it can
-  be seen; with pull = 1 each such second costs c, a second of the coverage term at -c.
-  Without the turn the term does not see a UAV facing away from its vehicle, and such a
-  UAV hovers (every move within a few seconds takes it farther).  A UAV over its vehicle
-  pays nothing, and the rest decides how it watches it;
+- the pull: t_ir [s] the time UAV i needs from its state at the end of the horizon to bring
+  the end point of hypothesis r of its assigned vehicle into its camera footprint
+  (``tree.builder.turn_cost``: e_ir / Delta1, e_ir the horizontal distance beyond the
+  footprint, the terminal term's e with the owner given by the assignment and not averaged
+  over the vehicles, plus the turn: the quicker of turning on the spot and on the tightest
+  circle), w_r the hypothesis weights normalised per vehicle; with pull = 1 each such second
+  costs c, a second of the coverage term at -c.  Without the turn the term does not see a
+  UAV facing away from its vehicle, and such a UAV hovers (every move within a few seconds
+  takes it farther).  A UAV over its vehicle pays nothing, and the rest decides how it
+  watches it;
 - the climb: z_i UAV i's altitude at the end of the horizon [m]; (Zmax - z_i) / Delta3 is
   the least time [s] before it flies at Zmax, where its footprint (the team layer's reach
   times are judged with it) is widest.  A horizon of a few seconds climbs Delta3 h per
@@ -32,7 +30,7 @@ Hungarian method) gives every UAV a vehicle to watch, and the fast layer maximis
 
 The pull replaces the terminal term (``objective.terminal`` is not read) and the key team.age
 replaces ``objective.age``.  The exact stage of the bounded mode is not run (its terminal
-owners would be the nearest UAVs, and its bounds have neither term); best response, its
+owners would be the nearest UAVs, and its bounds have none of these terms); best response, its
 bound and its gap are those of the extended objective.
 """
 
