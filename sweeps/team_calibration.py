@@ -2,10 +2,11 @@
 
     python sweeps/team_calibration.py DIR [--axes pull,climb,team_age]
 
-Prints, per group and setting (the values of ``--axes``; default pull, climb, team_age), the means over the seeds of (7), mean
-seen and longest unseen, each setting's rank on each (1: best; (7) and mean seen higher is
-better, longest unseen lower), and the settings by their mean rank over the groups and the
-three metrics: the first one is the one sweeps/team.toml uses (the rule the sweep file states).
+Prints, per group and setting (the values of ``--axes``; default pull, climb, team_age), the
+means over the seeds of (7), mean seen and longest unseen, each setting's rank on each (1:
+best; (7) and mean seen higher is better, longest unseen lower), and the settings by their
+mean rank over the groups and the three metrics: the first one is the one sweeps/team.toml
+uses (the rule the sweep files state; ties are listed in the axes' order).
 """
 
 from __future__ import annotations
@@ -52,7 +53,8 @@ def main() -> None:
                 ranks[s].append(rank)
                 cells[s].append(f"{means[s][m]:.4g} ({rank})")
         for s in settings:
-            print(f"| {g} | " + " | ".join(f"{v:.4g}" for v in s) + f" | {len(runs[g, s])} | " + " | ".join(cells[s]) + " |")
+            values = " | ".join(f"{v:.4g}" for v in s)
+            print(f"| {g} | {values} | {len(runs[g, s])} | " + " | ".join(cells[s]) + " |")
     print()
     print("| " + " | ".join(axes) + " | mean rank |")
     print("|" + "---|" * (len(axes) + 1))
