@@ -233,3 +233,45 @@ def test_the_age_term_keys_are_validated(tmp_path):
                    (r"^\[planner\]", "[team]\nclimb = 1.0\nage = 0.02\n\n[planner]"))
     scenario, _ = prepare(path)
     assert scenario.objective.age == 0.05 and scenario.problem.team.climb == 1.0 and scenario.problem.team.age == 0.02
+
+
+@pytest.mark.parametrize("behind", [math.pi, 2.0])
+def test_a_uav_facing_away_from_its_vehicle_turns_toward_it(behind):
+    """The pull counts the turn (``tree.builder.turn_cost``): a UAV whose assigned vehicle
+    stands far behind it (out of reach within the horizon) does not hover, it turns toward it
+    (without the turn every move took it farther first, and hovering was cheapest); and with
+    the turn left out (``turning`` off) and the vehicle straight behind it does hover, so the
+    test sees the difference."""
+    from cosim.model.uav import UavState, state_violations
+    from cosim.planners import Observation
+    from cosim.planners.team import TeamPlanner
+    from cosim.traffic.predict import VehiclePrediction
+
+    scenario, terrain = prepare(NETWORKS / "hills" / "scenario.toml", planner="team")
+    scenario = scenario.with_uav_count(1)
+    c = scenario.constraints
+    z0 = 0.5 * (c.z_min + c.z_max)
+    x0, y0 = next((x, y) for x in np.arange(30.0, 90.0, 5.0) for y in np.arange(30.0, 90.0, 5.0)
+                  if not state_violations(UavState.of([x], [y], [z0], [0.0]), terrain, c))
+    car = np.array([x0 + 120.0 * math.cos(behind), y0 + 120.0 * math.sin(behind)])
+    car = np.clip(car, 1.0, 119.0)
+    times, weights = scenario.planner.sample_times()
+    pos = np.tile(np.append(car, terrain.height(car[:1], car[1:])[0]), (1, len(times) + 1, 1))
+    obs = Observation(0.0, UavState.of([x0], [y0], [z0], [0.0]), (VehiclePrediction("v", pos, np.ones(1), (("l",),),
+                                                                                      0.0),), times, weights)
+    start = abs(math.atan2(car[1] - y0, car[0] - x0))
+
+    def first_turn(turning):
+        planner = TeamPlanner(scenario.problem, terrain)
+        if not turning:
+            planner.targets_of = (lambda f: lambda o: dataclasses.replace(f(o), turning=False))(planner.targets_of)
+        plan = planner.plan(obs)
+        heading = float(plan.predicted.heading[0, -1])
+        return plan, abs((math.atan2(car[1] - plan.predicted.y[0, -1], car[0] - plan.predicted.x[0, -1]) - heading
+                          + math.pi) % (2 * math.pi) - math.pi)
+
+    plan, end = first_turn(True)
+    assert plan.sequence.omega[0, 0] != 0.0 and end < start - 0.5
+    if behind == math.pi:  # straight behind: by distance alone every plan is worse than hovering
+        plan, end = first_turn(False)
+        assert plan.sequence.v[0, 0] == 0.0 and plan.sequence.omega[0, 0] == 0.0
