@@ -30,7 +30,7 @@ from cosim.model.uav import (
 )
 from cosim.model.visibility import sight
 from cosim.planners import Observation
-from cosim.planners.mpc.tree.builder import reach_time
+from cosim.planners.mpc.bounds.terminal import reach_time
 from cosim.traffic.predict import VehiclePrediction
 
 from . import tiny_networks as nets

@@ -13,8 +13,8 @@ from hypothesis import strategies as st
 
 from cosim.model.uav import control_set
 from cosim.planners.mpc import BoundedPlanner, MpcPlanner, MpcTuning
+from cosim.planners.mpc.bounds.terminal import climb_cost, reach_time
 from cosim.planners.mpc.hypotheses import Targets
-from cosim.planners.mpc.tree.builder import climb_cost, reach_time
 
 from .helpers import brute_force, hilly, random_instance, scenario
 

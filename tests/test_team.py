@@ -237,7 +237,7 @@ def test_the_age_term_keys_are_validated(tmp_path):
 
 @pytest.mark.parametrize("behind", [math.pi, 2.0])
 def test_a_uav_facing_away_from_its_vehicle_turns_toward_it(behind):
-    """The pull counts the turn (``tree.builder.turn_cost``): a UAV whose assigned vehicle
+    """The pull counts the turn (``bounds.terminal.turn_cost``): a UAV whose assigned vehicle
     stands far behind it (out of reach within the horizon) does not hover, it turns toward it
     (without the turn every move took it farther first, and hovering was cheapest); and with
     the turn left out (``turning`` off) and the vehicle straight behind it does hover, so the

@@ -50,11 +50,10 @@ from ..ages import AgeTracker
 from ..base import Observation, PlannerError, PlanningProblem, PlanResult, SearchCounters
 from .best_response import BestResponse, Work, add_counters
 from .bounds.reachable import reachable_qos_bound
-from .bounds.terminal import terminal_cost
+from .bounds.terminal import climb_cost, terminal_cost
 from .exact import MpcPlanner
 from .hypotheses import Targets
 from .search.joint import tie_tolerance
-from .tree.builder import climb_cost
 from .tuning import DEFAULT_TUNING, MpcTuning
 
 
@@ -144,12 +143,13 @@ class BoundedPlanner(BestResponse):
                                 lim.omega_max, lim.u_max, c.z_min, c.z_max, self.problem.cone_angle, obj.c,
                                 targets.closest)
         w = observation.sample_weights
-        V = np.einsum("sh,s->h", q.max(axis=0), w)
+        best = q.max(axis=0)
+        V = np.einsum("sh,s->h", best, w)
         B = np.einsum("ksh,s->h", q, w)
         Vj, Bj = aggregate_flat(V, B, targets.starts, targets.weights, obj.aggregation)
         aged = 0.0
         if targets.age_value is not None:  # seen wherever the bound's QoS is: an upper bound too
-            A = seen_time(q.max(axis=0) > 0.0, w)
+            A = seen_time(best > 0.0, w)
             aged = float(aggregate_flat(A, A, targets.starts, targets.weights, obj.aggregation)[0] @ targets.age_value)
         terminal = 0.0
         if targets.owned is not None:  # its lower bound from anywhere the UAVs can reach by the end

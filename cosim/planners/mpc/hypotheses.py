@@ -27,7 +27,7 @@ class Targets:
     terminal term); ``terminal`` (H,): the row of the UAV a tree is grown for
     (``for_uav``); ``climb`` [objective units per m]: the team planner's cost of each metre a
     UAV ends the horizon below Zmax (0: none; ``team.planner``), and ``turning``: whether
-    its pull also counts the turn toward the vehicle (``tree.builder.turn_cost``); ``age_value`` (L,)
+    its pull also counts the turn toward the vehicle (``bounds.terminal.turn_cost``); ``age_value`` (L,)
     [objective units per s seen]: eta c a_j, the age-of-information term's value of each
     second vehicle j is seen (``model.objective``; None: no such term).
     """

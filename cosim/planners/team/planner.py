@@ -14,7 +14,7 @@ Hungarian method) gives every UAV a vehicle to watch, and the fast layer maximis
   vehicles within reach it tells the plan which one has waited;
 - the pull: t_ir [s] the time UAV i needs from its state at the end of the horizon to bring
   the end point of hypothesis r of its assigned vehicle into its camera footprint
-  (``tree.builder.turn_cost``: e_ir / Delta1, e_ir the horizontal distance beyond the
+  (``bounds.terminal.turn_cost``: e_ir / Delta1, e_ir the horizontal distance beyond the
   footprint, the terminal term's e with the owner given by the assignment and not averaged
   over the vehicles, plus the turn: the quicker of turning on the spot and on the tightest
   circle), w_r the hypothesis weights normalised per vehicle; with pull = 1 each such second

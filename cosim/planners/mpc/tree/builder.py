@@ -19,7 +19,7 @@ from ....model.terrain import LOS_TOLERANCE, Terrain
 from ....model.uav import Control, UavState
 from ...base import PlannerError, PlanningProblem, SearchTooLarge
 from ..bounds.reachable import later_qos
-from ..bounds.terminal import terminal_cost
+from ..bounds.terminal import climb_cost, terminal_cost, turn_cost
 from ..bundles import Flight, Free, Frontier, Inputs, LevelBound, Sight, Weights, grid_of, plain
 from ..constraints import pieces_clear_of_terrain
 from ..hypotheses import Targets
@@ -435,62 +435,6 @@ class TreeBuilder:
             below = climb_cost(ends.z, tau, climb, sc.limits.u_max, sc.constraints.z_max)
             out = below if out is None else out + below
         return out
-
-
-def turn_cost(ends: UavState, points: np.ndarray, w: np.ndarray, v_max: float, omega_max: float,
-              tan_half: float) -> np.ndarray:
-    """The team planner's pull counts the turn too (``Targets.turning``): for nodes at the end
-    of the horizon ``ends`` (n,), sum_h w[h] (v_max t_h - e_h) over the hypotheses whose end
-    point ``points[h]`` (H, 3) [m] lies beyond the node's camera footprint, e_h > 0 [m] the
-    distance beyond it and t_h [s] the time of the quicker of two ways to bring it into the
-    footprint (``reach_time``): turning on the spot toward it, then flying straight; or
-    turning at full speed on the tightest circle (radius v_max / omega_max) until heading for
-    it, then straight.  v_max t_h >= e_h, so the pull's e_h + this is at least e_h: the
-    terminal term's lower bounds stay lower bounds.  Without it the pull does not see that a
-    UAV faces away from its vehicle, and such a UAV hovers (every move within a few seconds
-    takes it farther).  (n,)."""
-    out = np.zeros(len(ends.x))
-    for h in np.flatnonzero(w):
-        ex, ey, ez = points[h]
-        radius = np.maximum(ends.z - ez, 0.0) * tan_half
-        e = np.hypot(ends.x - ex, ends.y - ey) - radius
-        t = reach_time(ends.x, ends.y, ends.heading, ex, ey, radius, v_max, omega_max)
-        out += np.where(e > 0.0, w[h] * (v_max * t - e), 0.0)
-    return out
-
-
-def reach_time(x, y, heading, px, py, radius, v_max: float, omega_max: float) -> np.ndarray:
-    """The time [s] in which a UAV at (x, y) [m] with ``heading`` [rad] (arrays) brings the
-    point (px, py) within ``radius`` [m] (horizontally) the quicker of two ways (``turn_cost``):
-    on the spot, |phi| / omega_max + (d - radius) / v_max, phi the bearing's angle off the
-    heading, d the distance; or on the circle of radius R = v_max / omega_max on the side of
-    the point, psi / omega_max + (L - radius) / v_max, psi the angle swept until the point is
-    straight ahead, L the tangent's length from there (only when the point is outside the
-    circle).  Both are times of flyable paths; 0 within ``radius``."""
-    dx, dy = px - x, py - y
-    d = np.hypot(dx, dy)
-    phi = np.arctan2(dy, dx) - heading
-    phi = np.abs((phi + np.pi) % (2 * np.pi) - np.pi)
-    spot = phi / omega_max + np.maximum(d - radius, 0.0) / v_max
-    R = v_max / omega_max
-    side = np.where(np.cos(heading) * dy - np.sin(heading) * dx >= 0.0, 1.0, -1.0)  # 1: the point on the left
-    cx, cy = x - side * R * np.sin(heading), y + side * R * np.cos(heading)
-    D = np.hypot(px - cx, py - cy)
-    outside = D > R
-    L = np.sqrt(np.maximum(D * D - R * R, 0.0))
-    start = np.arctan2(y - cy, x - cx)
-    tangent = np.arctan2(py - cy, px - cx) - side * np.arccos(np.minimum(R / np.maximum(D, 1e-12), 1.0))
-    psi = (side * (tangent - start)) % (2 * np.pi)
-    arc = np.where(outside, psi / omega_max + np.maximum(L - radius, 0.0) / v_max, np.inf)
-    return np.where(d <= radius, 0.0, np.minimum(spot, arc))
-
-
-def climb_cost(z: np.ndarray, tau: float, climb: float, u_max: float, z_max: float) -> np.ndarray:
-    """The team planner's climb term of nodes at altitudes ``z`` (n,) [m] with ``tau`` [s] of
-    the horizon left: ``climb`` [objective units per m] times how far below ``z_max`` [m]
-    they end the horizon, at least (no completion climbs faster than ``u_max`` [m/s]):
-    exact when tau = 0, a lower bound over their completions otherwise."""
-    return climb * np.maximum(0.0, z_max - np.minimum(z_max, np.asarray(z, dtype=float) + u_max * tau))
 
 
 #: rows moved at once by ``_compact``
