@@ -15,7 +15,7 @@ import pytest
 
 from cosim.app.run import execute, prepare
 from cosim.errors import InputError
-from cosim.planners.team.assignment import assign, reach_times
+from cosim.planners.team.assignment import Assigner, assign, expected_reach_times, reach_times
 
 from .conftest import NETWORKS, read_csv
 from .helpers import variant
@@ -67,6 +67,98 @@ def test_reach_times_against_a_plain_loop():
                 missing = math.hypot(x[i] - paths[j, -1, 0], y[i] - paths[j, -1, 1]) - radius[j] - 5.0 * times[-1]
                 want = times[-1] + missing / 5.0
             assert got[i, j] == pytest.approx(want, abs=1e-12)
+
+
+def _prediction(vid, positions, weights):
+    from cosim.traffic.predict import VehiclePrediction
+    return VehiclePrediction(vid, positions, np.asarray(weights, dtype=float),
+                             tuple(("l",) for _ in weights), 0.0)
+
+
+def test_expected_reach_times_against_a_plain_loop():
+    """Each vehicle's reach time is the weighted mean of ``reach_times`` to its hypotheses, one
+    by one, with the footprint's radius at the cruise altitude above each hypothesis' start."""
+    rng = np.random.default_rng(zlib.crc32(b"expected reach"))
+    x, y = rng.uniform(0, 300, 3), rng.uniform(0, 300, 3)
+    times = np.arange(0.0, 11.0)
+    counts = [1, 3, 2]
+    preds = [_prediction(str(j), np.concatenate([rng.uniform(0, 300, (n, len(times), 2)),
+                                                  rng.uniform(0, 5, (n, len(times), 1))], axis=2),
+                         rng.uniform(0.1, 1.0, n)) for j, n in enumerate(counts)]
+    cruise, tan_half = 25.0, math.tan(math.pi / 4)
+    got = expected_reach_times(x, y, preds, times, 7.0, cruise, tan_half)
+    for j, p in enumerate(preds):
+        want = 0.0
+        for n in range(p.count):
+            r = (cruise - p.positions[n, 0, 2]) * tan_half
+            want += p.weights[n] / p.weights.sum() * reach_times(x, y, p.positions[n:n + 1], times, 7.0,
+                                                                   np.array([r]))[:, 0]
+        assert got[:, j] == pytest.approx(want, abs=1e-12)
+    assert expected_reach_times(x, y, [], times, 7.0, cruise, tan_half).shape == (3, 0)
+
+
+def test_with_a_lookahead_the_layer_takes_the_vehicle_driving_toward_the_uav():
+    """Two vehicles 300 m from one UAV (Delta1 = 20 m/s), one driving toward it at 14 m/s, one
+    away: over the horizon's 3 s their mean paths are as far, so without the lookahead the
+    vehicle driving away is as cheap as the other (its reach time is judged where it is after
+    3 s), with a 30 s lookahead the one driving toward the UAV is reached sooner, is assigned,
+    and the other's reach time grows by the chase (300 m at 6 m/s closing speed)."""
+    from cosim.model.uav import UavState
+    from cosim.planners import Observation
+    from cosim.planners.base import TeamSettings
+
+    def drive(sign, times):  # starts 300 m east of the UAV, at x = 300 - sign 14 t
+        return np.stack([300.0 - sign * 14.0 * times, np.zeros_like(times), np.zeros_like(times)], axis=1)[None]
+
+    short, long = np.arange(0.0, 4.0), np.arange(0.0, 31.0)
+    uavs = UavState.of([0.0], [0.0], [20.0], [0.0])
+    preds = tuple(_prediction(v, drive(s, short), [1.0]) for v, s in (("away", -1), ("toward", 1)))
+    ahead = tuple(_prediction(v, drive(s, long), [1.0]) for v, s in (("away", -1), ("toward", 1)))
+    settings = TeamSettings(age_weight=0.0, keep_bonus=0.0, lookahead=30.0)
+    layer = Assigner(settings, math.pi / 2, 20.0, 20.0)
+    none = layer.cost(Observation(0.0, uavs, preds, short[1:], np.ones(3)))
+    cost = layer.cost(Observation(0.0, uavs, preds, short[1:], np.ones(3), ahead, long[1:]))
+    assert none[0, 1] < none[0, 0]          # 3 s of approach already count without the lookahead
+    assert cost[0, 1] < none[0, 1] and cost[0, 0] > none[0, 0] + 10.0
+    assert cost[0, 1] == pytest.approx(math.ceil((300 - 20) / 34.0), abs=1e-9)   # met at the first sample
+    assert layer.decide(Observation(0.0, uavs, preds, short[1:], np.ones(3), ahead, long[1:])) == ("toward",)
+    np.testing.assert_array_equal(settings.lookahead_times(1.0), long[1:])
+    np.testing.assert_array_equal(TeamSettings(lookahead=2.5).lookahead_times(1.0), [1.0, 2.0, 3.0])
+    assert len(TeamSettings().lookahead_times(1.0)) == 0
+
+
+def test_the_lookahead_reaches_the_team_planner_only(tmp_path):
+    """The loop predicts the known vehicles at ``team.lookahead_times`` for the team planner
+    (the same vehicles, in the same order, as the horizon's predictions) and for no other."""
+    from cosim.planners import make_planner
+
+    path = variant(tmp_path, (r"^\[planner\]", "[team]\nlookahead = 10.0\n\n[planner]"))
+    for name in ("team", "assign"):
+        scenario, terrain = prepare(path, planner=name)
+        scenario = dataclasses.replace(scenario, duration=4.0)
+        planner = make_planner(scenario.problem, terrain)
+        got = []
+        plan = planner.plan
+
+        def spy(observation, plan=plan):
+            got.append(observation)
+            return plan(observation)
+
+        planner.plan = spy
+        execute(scenario, terrain, None, planner=planner)
+        assert got and any(o.predictions for o in got)
+        for o in got:
+            if name == "team":
+                np.testing.assert_array_equal(o.lookahead_times, np.arange(1.0, 11.0))
+                assert [p.id for p in o.lookahead] == [p.id for p in o.predictions]
+                assert all(p.positions.shape[1] == 11 for p in o.lookahead)
+                for a, b in zip(o.lookahead, o.predictions):  # both start from the same estimate
+                    np.testing.assert_allclose(a.weights @ a.positions[:, 0], b.weights @ b.positions[:, 0])
+            else:
+                assert o.lookahead == () and len(o.lookahead_times) == 0
+    path = variant(tmp_path, (r"^\[planner\]", "[team]\nlookahead = -1.0\n\n[planner]"))
+    with pytest.raises(InputError, match=r"team\.lookahead: must be >= 0"):
+        prepare(path)
 
 
 def recount(run_dir, dt):
@@ -173,9 +265,13 @@ def test_team_keys_are_validated(tmp_path):
     path = variant(tmp_path, (r"^\[planner\]", "[team]\nspeed = 1.0\n\n[planner]"))
     with pytest.raises(InputError, match=r"team\.speed"):
         prepare(path)
-    path = variant(tmp_path, (r"^\[planner\]", "[team]\nage_weight = 0.5\nevery = 3\n\n[planner]"))
+    path = variant(tmp_path, (r"^\[planner\]", "[team]\nterminal = -0.5\n\n[planner]"))
+    with pytest.raises(InputError, match=r"team\.terminal: must be >= 0"):
+        prepare(path)
+    path = variant(tmp_path, (r"^\[planner\]", "[team]\nage_weight = 0.5\nevery = 3\nterminal = 2.0\n\n[planner]"))
     scenario, _ = prepare(path)
     assert scenario.problem.team.age_weight == 0.5 and scenario.problem.team.every == 3
+    assert scenario.problem.team.terminal == 2.0
 
 
 def test_ages_against_a_plain_recount():
@@ -275,3 +371,37 @@ def test_a_uav_facing_away_from_its_vehicle_turns_toward_it(behind):
     if behind == math.pi:  # straight behind: by distance alone every plan is worse than hovering
         plan, end = first_turn(False)
         assert plan.sequence.v[0, 0] == 0.0 and plan.sequence.omega[0, 0] == 0.0
+
+
+def test_the_team_terminal_term_adds_the_nearest_owners_pull():
+    """``team.terminal`` = kappa > 0: each UAV's pull weights are those toward its assigned
+    vehicle plus the MPC terminal term's toward the vehicles it is the nearest UAV to (kappa c /
+    (Delta1 L) each); 0 leaves the assigned vehicle's alone."""
+    from cosim.model.uav import UavState
+    from cosim.planners import Observation
+    from cosim.planners.mpc.hypotheses import terminal_weights
+    from cosim.planners.team import TeamPlanner
+    from cosim.planners.team.planner import pull_weights
+
+    scenario, terrain = prepare(NETWORKS / "hills" / "scenario.toml", planner="team")
+    scenario = scenario.with_uav_count(2)
+    times, weights = scenario.planner.sample_times()
+    cars = [(20.0, 20.0), (30.0, 25.0), (100.0, 100.0)]
+    preds = tuple(_prediction(str(j), np.tile([x, y, float(terrain.height(np.array([x]), np.array([y]))[0])],
+                                              (2, len(times) + 1, 1)), [0.3, 0.7]) for j, (x, y) in enumerate(cars))
+    obs = Observation(0.0, UavState.of([25.0, 90.0], [25.0, 95.0], [20.0, 20.0], [0.0, 0.0]), preds, times, weights)
+    got = {}
+    for kappa in (0.0, 1.0):
+        problem = dataclasses.replace(scenario.problem, team=dataclasses.replace(scenario.problem.team, terminal=kappa))
+        planner = TeamPlanner(problem, terrain)
+        targets = planner.targets_of(obs)
+        scale = problem.team.pull * problem.objective.c / problem.limits.v_max
+        want = pull_weights(planner.assigner.pairing, obs, targets, scale)
+        if kappa:
+            voronoi = dataclasses.replace(problem, objective=dataclasses.replace(problem.objective, terminal=kappa))
+            near = terminal_weights(obs, targets.weights, targets.starts, voronoi)
+            assert (near[0, :4] > 0).all() and (near[1, 4:] > 0).all() and near[0, 4:].sum() == near[1, :4].sum() == 0
+            want = want + near
+        np.testing.assert_allclose(targets.owned, want, rtol=0, atol=1e-15)
+        got[kappa] = targets.owned
+    assert (got[1.0] > got[0.0]).sum() == 6   # every hypothesis gained its owner's pull

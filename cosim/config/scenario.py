@@ -225,7 +225,9 @@ def load_scenario(path: str | Path) -> Scenario:
                         every=tm.get("every", int, TeamSettings.every, *at_least_one),
                         pull=tm.get("pull", float, TeamSettings.pull, *non_negative),
                         climb=tm.get("climb", float, TeamSettings.climb, *non_negative),
-                        age=tm.get("age", float, TeamSettings.age, *non_negative))
+                        age=tm.get("age", float, TeamSettings.age, *non_negative),
+                        lookahead=tm.get("lookahead", float, TeamSettings.lookahead, *non_negative),
+                        terminal=tm.get("terminal", float, TeamSettings.terminal, *non_negative))
     tm.done()
     top.seen.add("env")  # the learning environments' settings: read and checked by cosim.envs
     if not isinstance(data.get("env", {}), dict):

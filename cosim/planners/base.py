@@ -10,6 +10,7 @@ SUMO or Rerun.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, replace
 from typing import Protocol
 
@@ -84,7 +85,10 @@ class TeamSettings:
     defaults were chosen on held-out scenarios (``sweeps/team_calibration.toml``,
     docs/studies.md): pull 1 (each second before the assigned vehicle can be seen costs c),
     climb 1 (each second of climb missing costs c), age 1/20 [1/s] (a second of view of a
-    vehicle unseen for 20 s is worth c).
+    vehicle unseen for 20 s is worth c).  ``lookahead`` [s]: how far ahead the team layer
+    follows each vehicle's route hypotheses for its reach times (sampled every h; 0: only
+    over the horizon's samples, after which a vehicle is taken to stay where its mean path
+    ends).
     """
 
     age_weight: float = 1.0
@@ -93,6 +97,12 @@ class TeamSettings:
     pull: float = 1.0
     climb: float = 1.0
     age: float = 0.05
+    lookahead: float = 0.0
+    terminal: float = 0.0
+
+    def lookahead_times(self, h: float) -> np.ndarray:
+        """(M,) [s]: the team layer's lookahead samples, every ``h`` [s] up to ``lookahead``."""
+        return h * np.arange(1, math.ceil(round(self.lookahead / h, 9)) + 1)
 
 
 @dataclass(frozen=True)
@@ -127,7 +137,9 @@ class Observation:
 
     ``sample_times`` (S,) [s after ``time``] and ``sample_weights`` (S,) [s] are the
     objective's samples; each prediction's ``positions`` has S + 1 samples, index 0
-    being the estimated position now.
+    being the estimated position now.  ``lookahead`` (empty unless the planner asks for it:
+    the team planner with ``TeamSettings.lookahead`` > 0) has the same vehicles' hypotheses, in the
+    same order, at ``lookahead_times`` (M,) [s after ``time``], beyond the horizon.
     """
 
     time: float
@@ -135,6 +147,8 @@ class Observation:
     predictions: tuple[VehiclePrediction, ...]
     sample_times: np.ndarray
     sample_weights: np.ndarray
+    lookahead: tuple[VehiclePrediction, ...] = ()
+    lookahead_times: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     def vehicle_positions(self) -> np.ndarray:
         """(L, 3) estimated current positions [m] (weighted mean over hypotheses)."""

@@ -59,6 +59,8 @@ class _Loop:
         self.information = InformationModel(scenario.information)
         self.predictor = RoutePredictor(scene.network, scenario.prediction)
         self.times, self.weights = scenario.planner.sample_times()
+        self.lookahead_times = (scenario.team.lookahead_times(scenario.planner.h) if scenario.planner.name == "team"
+                                else np.zeros(0))
         self.snapshot: TrafficSnapshot = traffic.snapshot()
 
     def look(self, t: float, uavs: UavState) -> tuple[Sight, np.ndarray, np.ndarray]:
@@ -80,7 +82,13 @@ class _Loop:
             return predict_known(self.predictor, self.information, t, np.concatenate([[0.0], self.times]))
 
     def observation(self, t: float, uavs: UavState, predictions: tuple[VehiclePrediction, ...]) -> Observation:
-        return Observation(t, uavs, predictions, self.times, self.weights)
+        """What a planner plans from; with the team layer's lookahead (``TeamSettings.lookahead`` > 0
+        and the team planner) the known vehicles' hypotheses also at its samples."""
+        if not len(self.lookahead_times):
+            return Observation(t, uavs, predictions, self.times, self.weights)
+        with self.shares.timing("prediction"):
+            ahead = predict_known(self.predictor, self.information, t, np.concatenate([[0.0], self.lookahead_times]))
+        return Observation(t, uavs, predictions, self.times, self.weights, ahead, self.lookahead_times)
 
     def record(self, index: int, t: float, uavs: UavState, control: Control, looked, plan: PlanResult | None,
                predictions: tuple[VehiclePrediction, ...]) -> None:

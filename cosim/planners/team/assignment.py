@@ -8,7 +8,10 @@ Every ``TeamSettings.every`` planner periods the layer solves an assignment prob
 reach_ij [s]: the least time in which UAV i, flying straight at Delta1, can bring
 vehicle j under its camera footprint (its radius at the cruise altitude),
 the vehicle moving along its predicted mean path (the route hypotheses' weighted mean at
-the objective's samples; after the horizon it is taken to stay where the path ends).
+the objective's samples; after the horizon it is taken to stay where the path ends).  With
+``TeamSettings.lookahead`` > 0 the vehicle's hypotheses are followed that far instead
+(``Observation.lookahead``), and reach_ij is the time to each hypothesis averaged with
+their weights: a vehicle driving toward the UAV is reached sooner than one driving away.
 age_j [s]: the time since vehicle j was last under some UAV's footprint (since the
 layer first knew it, before then), judged at the plan times from the known positions, so
 that in the observed-information mode a vehicle lost from view grows older and is
@@ -53,6 +56,21 @@ def reach_times(x: np.ndarray, y: np.ndarray, paths: np.ndarray, times: np.ndarr
     first = np.argmax(reached, axis=2)
     out = np.where(reached.any(axis=2), times[first], times[-1] + np.maximum(missing[:, :, -1], 0.0) / v_max)
     return out
+
+
+def expected_reach_times(x: np.ndarray, y: np.ndarray, predictions, times: np.ndarray, v_max: float,
+                         cruise: float, tan_half: float) -> np.ndarray:
+    """(K, L) [s]: ``reach_times`` to each route hypothesis of each vehicle (``predictions``,
+    positions at ``times`` (M + 1,) [s]), averaged with the hypotheses' weights: the expected
+    time to bring vehicle j under UAV i's footprint at altitude ``cruise`` [m] (``tan_half``:
+    tan(alpha / 2)) if it drives one of its hypotheses, each as likely as its weight."""
+    if not predictions:
+        return np.zeros((len(x), 0))
+    hyps = np.concatenate([p.positions for p in predictions])                  # (H, M + 1, 3)
+    weights = np.concatenate([p.weights / p.weights.sum() for p in predictions])
+    starts = np.cumsum([0] + [p.count for p in predictions])[:-1]
+    radius = np.maximum(cruise - hyps[:, 0, 2], 0.0) * tan_half
+    return np.add.reduceat(reach_times(x, y, hyps, times, v_max, radius) * weights[None, :], starts, axis=1)
 
 
 def assign(cost: np.ndarray) -> np.ndarray:
@@ -101,7 +119,12 @@ class Assigner:
         radius = (np.maximum(self.cruise - paths[:, 0, 2], 0.0) * self.tan_half if self.predicted
                   else np.zeros(len(paths)))
         s = observation.uavs
-        cost = reach_times(s.x, s.y, paths, times, self.v_max, radius)
+        if self.predicted and observation.lookahead:
+            cost = expected_reach_times(s.x, s.y, observation.lookahead,
+                                        np.concatenate([[0.0], observation.lookahead_times]), self.v_max,
+                                        self.cruise, self.tan_half)
+        else:
+            cost = reach_times(s.x, s.y, paths, times, self.v_max, radius)
         cost -= self.settings.age_weight * self.ages(observation, paths[:, 0])[None, :]
         ids = [p.id for p in observation.predictions]
         for i, vid in enumerate(self.pairing):

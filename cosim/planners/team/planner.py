@@ -43,7 +43,7 @@ import numpy as np
 from ...model.terrain import Terrain
 from ..base import Observation, PlanningProblem, PlanResult
 from ..mpc.bounded import BoundedPlanner
-from ..mpc.hypotheses import Targets
+from ..mpc.hypotheses import Targets, terminal_weights
 from ..mpc.tuning import DEFAULT_TUNING, MpcTuning
 from .assignment import Assigner
 
@@ -77,6 +77,8 @@ class TeamPlanner(BoundedPlanner):
                                                                              age=problem.team.age))
         super().__init__(problem, terrain, tuning)
         self.exact_possible = False
+        self._voronoi = dataclasses.replace(problem, objective=dataclasses.replace(problem.objective,
+                                                                                  terminal=problem.team.terminal))
         self.assigner = Assigner(problem.team, problem.cone_angle, problem.limits.v_max, problem.constraints.z_max)
         self._pairing: tuple = ()
 
@@ -85,6 +87,8 @@ class TeamPlanner(BoundedPlanner):
         targets = Targets.from_observation(observation)
         scale = self.problem.team.pull * self.problem.objective.c / self.problem.limits.v_max
         owned = pull_weights(self._pairing, observation, targets, scale)
+        if self.problem.team.terminal > 0:  # and the terminal term toward every vehicle, by nearest owner
+            owned = owned + terminal_weights(observation, targets.weights, targets.starts, self._voronoi)
         climb = self.problem.team.climb * self.problem.objective.c / self.problem.limits.u_max
         targets = dataclasses.replace(targets, owned=owned, climb=climb, turning=True)
         targets = self.with_ages(targets, self.assigner.last_ages)
