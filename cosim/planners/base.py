@@ -88,7 +88,9 @@ class TeamSettings:
     vehicle unseen for 20 s is worth c).  ``lookahead`` [s]: how far ahead the team layer
     follows each vehicle's route hypotheses for its reach times (sampled every h; 0: only
     over the horizon's samples, after which a vehicle is taken to stay where its mean path
-    ends).
+    ends); ``terminal`` kappa [dimensionless]: the team planner's terminal term beside its
+    pull, toward the vehicles each UAV is the nearest UAV to (0: none).  Both were checked on
+    the held-out scenarios and are off by default.
     """
 
     age_weight: float = 1.0

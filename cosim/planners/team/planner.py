@@ -28,6 +28,10 @@ Hungarian method) gives every UAV a vehicle to watch, and the fast layer maximis
   step, too little for (7) to see what a wider footprint is worth over the next minute,
   while its 1/d rewards flying low: without this term the UAVs sink to Zmin.
 
+With the key team.terminal = kappa > 0 the pull's weights also hold the MPC terminal term's,
+kappa c / (Delta1 L) toward each vehicle from the UAV nearest to it
+(``mpc.hypotheses.terminal_weights``), timed with the turn like the pull; off by default.
+
 The pull replaces the terminal term (``objective.terminal`` is not read) and the key team.age
 replaces ``objective.age``.  The exact stage of the bounded mode is not run (its terminal
 owners would be the nearest UAVs, and its bounds have none of these terms); best response, its
