@@ -268,10 +268,15 @@ def test_team_keys_are_validated(tmp_path):
     path = variant(tmp_path, (r"^\[planner\]", "[team]\nterminal = -0.5\n\n[planner]"))
     with pytest.raises(InputError, match=r"team\.terminal: must be >= 0"):
         prepare(path)
-    path = variant(tmp_path, (r"^\[planner\]", "[team]\nage_weight = 0.5\nevery = 3\nterminal = 2.0\n\n[planner]"))
+    path = variant(tmp_path, (r"^\[planner\]", "[team]\ndeadline = -60.0\n\n[planner]"))
+    with pytest.raises(InputError, match=r"team\.deadline: must be >= 0"):
+        prepare(path)
+    path = variant(tmp_path, (r"^\[planner\]", "[team]\nage_weight = 0.5\nevery = 3\nterminal = 2.0\n"
+                                                 "deadline = 45.0\noverdue_weight = 4.0\n\n[planner]"))
     scenario, _ = prepare(path)
     assert scenario.problem.team.age_weight == 0.5 and scenario.problem.team.every == 3
     assert scenario.problem.team.terminal == 2.0
+    assert scenario.problem.team.deadline == 45.0 and scenario.problem.team.overdue_weight == 4.0
 
 
 def test_ages_against_a_plain_recount():
@@ -405,3 +410,33 @@ def test_the_team_terminal_term_adds_the_nearest_owners_pull():
         np.testing.assert_allclose(targets.owned, want, rtol=0, atol=1e-15)
         got[kappa] = targets.owned
     assert (got[1.0] > got[0.0]).sum() == 6   # every hypothesis gained its owner's pull
+
+
+def test_a_revisit_deadline_serves_the_vehicle_about_to_break_it():
+    """``team.deadline`` D: a vehicle whose age will be past D when the quickest UAV can reach
+    it is served before a nearer one (age weight 0, so only the deadline can do it); the term
+    (``overdue``: age + least reach over the UAVs - D, at least 0) is one number per vehicle,
+    the same in every UAV's row, so it never changes which UAV is quicker to a vehicle."""
+    from cosim.model.uav import UavState
+    from cosim.planners import Observation
+    from cosim.planners.base import TeamSettings
+    from cosim.planners.team.assignment import overdue
+
+    reach = np.array([[3.0, 10.0, 1.0], [5.0, 2.0, 7.0]])
+    np.testing.assert_array_equal(overdue(np.array([58.0, 10.0, 59.5]), reach, 60.0), [1.0, 0.0, 0.5])
+
+    times = np.arange(1.0, 4.0)
+    still = lambda x: np.tile([x, 0.0, 0.0], (1, 4, 1))  # noqa: E731
+    preds = (_prediction("near", still(50.0), [1.0]), _prediction("far", still(400.0), [1.0]))
+    uavs = UavState.of([0.0], [0.0], [20.0], [0.0])  # one UAV, two vehicles: it serves one
+    picks, costs = {}, {}
+    for D in (0.0, 30.0):
+        layer = Assigner(TeamSettings(age_weight=0.0, keep_bonus=0.0, deadline=D), math.pi / 2, 20.0, 20.0)
+        layer.tracker.update(Observation(0.0, uavs, preds, times, np.ones(3)), np.array([[50.0, 0, 0], [400.0, 0, 0]]))
+        later = Observation(28.0, uavs, preds, times, np.ones(3))  # both unseen for 28 s
+        costs[D] = layer.cost(later)
+        picks[D] = layer.decide(later)
+    assert picks[0.0] == ("near",) and picks[30.0] == ("far",)
+    gap = costs[0.0] - costs[30.0]                       # what the deadline took off
+    assert gap[0, 0] == 0.0 and gap[0, 1] > 0.0
+    assert gap[0, 1] == pytest.approx(10.0 * (layer.last_ages[1] + costs[0.0][0, 1] - 30.0))

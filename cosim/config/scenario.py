@@ -227,7 +227,10 @@ def load_scenario(path: str | Path) -> Scenario:
                         climb=tm.get("climb", float, TeamSettings.climb, *non_negative),
                         age=tm.get("age", float, TeamSettings.age, *non_negative),
                         lookahead=tm.get("lookahead", float, TeamSettings.lookahead, *non_negative),
-                        terminal=tm.get("terminal", float, TeamSettings.terminal, *non_negative))
+                        terminal=tm.get("terminal", float, TeamSettings.terminal, *non_negative),
+                        deadline=tm.get("deadline", float, TeamSettings.deadline, *non_negative),
+                        overdue_weight=tm.get("overdue_weight", float, TeamSettings.overdue_weight,
+                                              *non_negative))
     tm.done()
     top.seen.add("env")  # the learning environments' settings: read and checked by cosim.envs
     if not isinstance(data.get("env", {}), dict):

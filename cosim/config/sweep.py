@@ -105,6 +105,7 @@ AXES = {a.name: a for a in (
     Axis("climb", float, *_NON_NEG, _team("climb"), "team.climb (the team planner's pull up to Zmax)"),
     Axis("team_age", float, *_NON_NEG, _team("age"), "team.age (the team planner's age-of-information weight [1/s])"),
     Axis("lookahead", float, *_NON_NEG, _team("lookahead"), "team.lookahead (the team layer's lookahead [s])"),
+    Axis("deadline", float, *_NON_NEG, _team("deadline"), "team.deadline (the team layer's revisit deadline [s])"),
     Axis("team_terminal", float, *_NON_NEG, _team("terminal"),
          "team.terminal (the team planner's terminal term toward every vehicle, kappa)"),
     Axis("uavs", int, *_ONE, lambda s, v: s.with_uav_count(v), "K: the first K states of uav.initial"),

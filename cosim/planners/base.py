@@ -90,7 +90,9 @@ class TeamSettings:
     over the horizon's samples, after which a vehicle is taken to stay where its mean path
     ends); ``terminal`` kappa [dimensionless]: the team planner's terminal term beside its
     pull, toward the vehicles each UAV is the nearest UAV to (0: none).  Both were checked on
-    the held-out scenarios and are off by default.
+    the held-out scenarios and are off by default.  ``deadline`` D [s]: a revisit interval the
+    layer should keep (0: none); ``overdue_weight`` [s of flight per s]: what each second a
+    vehicle's age will be past D when it can first be reached counts, beyond the age weight.
     """
 
     age_weight: float = 1.0
@@ -101,6 +103,8 @@ class TeamSettings:
     age: float = 0.05
     lookahead: float = 0.0
     terminal: float = 0.0
+    deadline: float = 0.0
+    overdue_weight: float = 10.0
 
     def lookahead_times(self, h: float) -> np.ndarray:
         """(M,) [s]: the team layer's lookahead samples, every ``h`` [s] up to ``lookahead``."""

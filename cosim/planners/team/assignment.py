@@ -15,7 +15,11 @@ their weights: a vehicle driving toward the UAV is reached sooner than one drivi
 age_j [s]: the time since vehicle j was last under some UAV's footprint (since the
 layer first knew it, before then), judged at the plan times from the known positions, so
 that in the observed-information mode a vehicle lost from view grows older and is
-revisited.  The keep bonus is a hysteresis: without it UAVs swap vehicles whenever two
+revisited.  With a revisit deadline D (``TeamSettings.deadline`` > 0) the cost also takes
+off ``overdue_weight`` times how far past D the vehicle's age will be when the quickest UAV
+can reach it (``overdue``), so that vehicles about to break a required revisit interval are
+served first; the term is the same for every UAV, so it never prefers a farther UAV.  The
+keep bonus is a hysteresis: without it UAVs swap vehicles whenever two
 costs cross.  With more UAVs than vehicles the vehicles are repeated, so every UAV has
 one and none idles; with more vehicles than UAVs each UAV gets one, the rest wait and
 age until they outweigh the ones being watched.
@@ -73,6 +77,13 @@ def expected_reach_times(x: np.ndarray, y: np.ndarray, predictions, times: np.nd
     return np.add.reduceat(reach_times(x, y, hyps, times, v_max, radius) * weights[None, :], starts, axis=1)
 
 
+def overdue(ages: np.ndarray, reach: np.ndarray, deadline: float) -> np.ndarray:
+    """(L,) [s]: how far past ``deadline`` [s] each vehicle's age (``ages`` (L,) [s]) will be
+    when the quickest UAV can reach it (``reach`` (K, L) [s]), 0 if not past it.  The same for
+    every UAV, so that it ranks the vehicles and leaves which UAV goes to the reach times."""
+    return np.maximum(0.0, ages + reach.min(axis=0) - deadline)
+
+
 def assign(cost: np.ndarray) -> np.ndarray:
     """(K,): the vehicle index each UAV is given, minimising the summed cost (K, L); with
     more UAVs than vehicles the vehicles are repeated (each at most ceil(K / L) times), so
@@ -125,7 +136,10 @@ class Assigner:
                                         self.cruise, self.tan_half)
         else:
             cost = reach_times(s.x, s.y, paths, times, self.v_max, radius)
-        cost -= self.settings.age_weight * self.ages(observation, paths[:, 0])[None, :]
+        ages = self.ages(observation, paths[:, 0])
+        if self.settings.deadline > 0 and cost.size:
+            cost -= self.settings.overdue_weight * overdue(ages, cost, self.settings.deadline)[None, :]
+        cost -= self.settings.age_weight * ages[None, :]
         ids = [p.id for p in observation.predictions]
         for i, vid in enumerate(self.pairing):
             if vid in ids and i < len(s.x):
