@@ -28,6 +28,18 @@ METRICS = (("objective", "(7)", True), ("mean_seen_fraction", "mean seen", True)
            ("longest_unseen", "longest unseen [s]", False))
 
 
+def value(text: str) -> float | str:
+    """An axis value as a number where it is one (a name, such as a layer, otherwise)."""
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def show(v: float | str) -> str:
+    return f"{v:.4g}" if isinstance(v, float) else v
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("sweep_dir", type=Path)
@@ -38,7 +50,7 @@ def main() -> None:
     groups = sorted({r["group"] for r in rows})
     runs = defaultdict(list)
     for r in rows:
-        runs[r["group"], tuple(float(r[a]) for a in axes)].append(r)
+        runs[r["group"], tuple(value(r[a]) for a in axes)].append(r)
     settings = sorted({k[1] for k in runs})
     ranks = defaultdict(list)
     print("| group | " + " | ".join(axes) + " | seeds | " + " | ".join(f"{m} (rank)" for _, m, _ in METRICS) + " |")
@@ -53,13 +65,13 @@ def main() -> None:
                 ranks[s].append(rank)
                 cells[s].append(f"{means[s][m]:.4g} ({rank})")
         for s in settings:
-            values = " | ".join(f"{v:.4g}" for v in s)
+            values = " | ".join(show(v) for v in s)
             print(f"| {g} | {values} | {len(runs[g, s])} | " + " | ".join(cells[s]) + " |")
     print()
     print("| " + " | ".join(axes) + " | mean rank |")
     print("|" + "---|" * (len(axes) + 1))
     for s in sorted(settings, key=lambda s: (np.mean(ranks[s]), s)):
-        print("| " + " | ".join(f"{v:.4g}" for v in s) + f" | {np.mean(ranks[s]):.2f} |")
+        print("| " + " | ".join(show(v) for v in s) + f" | {np.mean(ranks[s]):.2f} |")
 
 
 if __name__ == "__main__":

@@ -34,6 +34,7 @@ from scipy.optimize import linear_sum_assignment
 
 from ..ages import AgeTracker
 from ..base import Observation, TeamSettings
+from .routes import plan_routes
 
 
 def mean_paths(observation: Observation) -> np.ndarray:
@@ -109,6 +110,8 @@ class Assigner:
         (False: the vehicles' positions now only, radius 0, the reference ``assign`` rule)."""
         self.settings, self.tan_half, self.v_max, self.cruise = settings, math.tan(cone_angle / 2), v_max, cruise
         self.predicted = predicted
+        if settings.layer == "routes" and settings.deadline <= 0:
+            raise ValueError("the team layer's routes need a revisit deadline (TeamSettings.deadline > 0)")
         self.tracker = AgeTracker(cone_angle)
         self.last_ages = np.zeros(0)
         self.pairing: tuple[str | None, ...] = ()
@@ -121,8 +124,9 @@ class Assigner:
         self.last_ages = self.tracker.update(observation, now)
         return self.last_ages
 
-    def cost(self, observation: Observation) -> np.ndarray:
-        """(K, L) [s]: the assignment's cost (module docstring)."""
+    def reach(self, observation: Observation) -> tuple[np.ndarray, np.ndarray]:
+        """(K, L) [s] the reach times (module docstring) and the mean paths (L, S + 1, 3) [m]
+        they were judged on (their first sample only for the reference rule)."""
         paths = mean_paths(observation)
         times = np.concatenate([[0.0], observation.sample_times])
         if not self.predicted:
@@ -131,27 +135,52 @@ class Assigner:
                   else np.zeros(len(paths)))
         s = observation.uavs
         if self.predicted and observation.lookahead:
-            cost = expected_reach_times(s.x, s.y, observation.lookahead,
-                                        np.concatenate([[0.0], observation.lookahead_times]), self.v_max,
-                                        self.cruise, self.tan_half)
+            reach = expected_reach_times(s.x, s.y, observation.lookahead,
+                                         np.concatenate([[0.0], observation.lookahead_times]), self.v_max,
+                                         self.cruise, self.tan_half)
         else:
-            cost = reach_times(s.x, s.y, paths, times, self.v_max, radius)
+            reach = reach_times(s.x, s.y, paths, times, self.v_max, radius)
+        return reach, paths
+
+    def cost(self, observation: Observation) -> np.ndarray:
+        """(K, L) [s]: the assignment's cost (module docstring)."""
+        cost, paths = self.reach(observation)
         ages = self.ages(observation, paths[:, 0])
         if self.settings.deadline > 0 and cost.size:
             cost -= self.settings.overdue_weight * overdue(ages, cost, self.settings.deadline)[None, :]
         cost -= self.settings.age_weight * ages[None, :]
         ids = [p.id for p in observation.predictions]
         for i, vid in enumerate(self.pairing):
-            if vid in ids and i < len(s.x):
+            if vid in ids and i < len(observation.uavs.x):
                 cost[i, ids.index(vid)] -= self.settings.keep_bonus
         return cost
+
+    def heads(self, observation: Observation) -> np.ndarray:
+        """(K,): the vehicle index that heads each UAV's route (``routes``; a UAV with an empty
+        route, when there are more UAVs than vehicles, takes the vehicle it reaches soonest;
+        -1 for all when there is no vehicle)."""
+        reach, paths = self.reach(observation)
+        ages = self.ages(observation, paths[:, 0])
+        K, L = reach.shape
+        if L == 0:
+            return np.full(K, -1)
+        ends = paths[:, -1]
+        radius = np.maximum(self.cruise - ends[:, 2], 0.0) * self.tan_half
+        gap = np.hypot(ends[:, None, 0] - ends[None, :, 0], ends[:, None, 1] - ends[None, :, 1])
+        between = np.maximum(gap - radius[None, :], 0.0) / self.v_max
+        st = self.settings
+        routes = plan_routes(reach, between, st.deadline - ages, st.dwell, st.overdue_weight)
+        return np.array([int(np.argmin(reach[i])) if h is None else h for i, h in enumerate(routes.heads())])
 
     def decide(self, observation: Observation) -> tuple[str | None, ...]:
         """The vehicle id each UAV watches this period (None: no vehicle known)."""
         ids = [p.id for p in observation.predictions]
-        cost = self.cost(observation)  # updates the ages every period
-        stale = any(vid is not None and vid not in ids for vid in self.pairing) or len(self.pairing) != len(cost)
+        routes = self.settings.layer == "routes"
+        index = self.heads(observation) if routes else None  # either updates the ages every period
+        cost = None if routes else self.cost(observation)
+        stale = (any(vid is not None and vid not in ids for vid in self.pairing)
+                 or len(self.pairing) != len(observation.uavs.x))
         if self._periods % self.settings.every == 0 or stale:
-            self.pairing = tuple(ids[j] if j >= 0 else None for j in assign(cost))
+            self.pairing = tuple(ids[j] if j >= 0 else None for j in (index if routes else assign(cost)))
         self._periods += 1
         return self.pairing
