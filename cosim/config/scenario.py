@@ -19,8 +19,7 @@ from ..model.objective import AGGREGATIONS, ObjectiveWeights
 from ..model.terrain import Terrain
 from ..model.uav import FlightConstraints, QuantisationLevels, UavLimits, UavState, state_violations
 from ..planners import MPC_MODES, PlannerNotFound, PlannerSettings, PlanningProblem, resolve
-from ..planners.base import TEAM_LAYERS, TeamSettings
-from ..planners.team.routes import routing_available
+from ..planners.base import TeamSettings
 from ..traffic.predict import SPEED_MODELS, WEIGHTINGS, PredictionSettings
 from ..traffic.scene import Scene
 from ..traffic.sumo_files import SumoFiles, read_sumocfg
@@ -231,15 +230,7 @@ def load_scenario(path: str | Path) -> Scenario:
                         terminal=tm.get("terminal", float, TeamSettings.terminal, *non_negative),
                         deadline=tm.get("deadline", float, TeamSettings.deadline, *non_negative),
                         overdue_weight=tm.get("overdue_weight", float, TeamSettings.overdue_weight,
-                                              *non_negative),
-                        layer=tm.get("layer", str, TeamSettings.layer, lambda v: v in TEAM_LAYERS,
-                                     f"must be one of {', '.join(TEAM_LAYERS)}"),
-                        dwell=tm.get("dwell", float, TeamSettings.dwell, *non_negative))
-    if team.layer == "routes" and team.deadline <= 0:
-        raise InputError(path, "team.deadline", "must be > 0 with team.layer = \"routes\" (the revisit "
-                         "deadline the routes keep)")
-    if team.layer == "routes" and planner.name == "team" and not routing_available():
-        raise InputError(path, "team.layer", "\"routes\" needs OR-Tools' routing solver: pip install cosim[routing]")
+                                              *non_negative))
     tm.done()
     top.seen.add("env")  # the learning environments' settings: read and checked by cosim.envs
     if not isinstance(data.get("env", {}), dict):

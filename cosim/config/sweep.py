@@ -31,7 +31,6 @@ from ..errors import InputError
 from ..model.objective import AGGREGATIONS
 from ..planners import MPC_MODES, PlannerNotFound
 from ..planners import resolve as resolve_planner
-from ..planners.base import TEAM_LAYERS
 from .scenario import INFORMATION, Scenario, load_scenario
 from .toml import Table, at_least_one, non_negative, positive, read_toml, whole_multiple
 
@@ -106,9 +105,6 @@ AXES = {a.name: a for a in (
     Axis("climb", float, *_NON_NEG, _team("climb"), "team.climb (the team planner's pull up to Zmax)"),
     Axis("team_age", float, *_NON_NEG, _team("age"), "team.age (the team planner's age-of-information weight [1/s])"),
     Axis("lookahead", float, *_NON_NEG, _team("lookahead"), "team.lookahead (the team layer's lookahead [s])"),
-    Axis("team_layer", str, lambda v: v in TEAM_LAYERS, f"must be one of {', '.join(TEAM_LAYERS)}", _team("layer"),
-         "team.layer (the team layer: assignment or routes)"),
-    Axis("dwell", float, *_NON_NEG, _team("dwell"), "team.dwell (the routes' time with each vehicle [s])"),
     Axis("deadline", float, *_NON_NEG, _team("deadline"), "team.deadline (the team layer's revisit deadline [s])"),
     Axis("team_terminal", float, *_NON_NEG, _team("terminal"),
          "team.terminal (the team planner's terminal term toward every vehicle, kappa)"),

@@ -68,10 +68,6 @@ class PlannerSettings:
         return k * step, np.full(len(k), step)
 
 
-#: the team layer's kinds (``TeamSettings.layer``)
-TEAM_LAYERS = ("assignment", "routes")
-
-
 @dataclass(frozen=True)
 class TeamSettings:
     """The team layer's settings (``[team]`` in a scenario; ``team.assignment`` has the cost).
@@ -97,10 +93,6 @@ class TeamSettings:
     the held-out scenarios and are off by default.  ``deadline`` D [s]: a revisit interval the
     layer should keep (0: none); ``overdue_weight`` [s of flight per s]: what each second a
     vehicle's age will be past D when it can first be reached counts, beyond the age weight.
-    ``layer``: "assignment" (one vehicle per UAV, ``team.assignment``) or "routes" (each
-    UAV's visits in order, ``team.routes``: vehicles revisited within ``deadline``, each second
-    late worth ``overdue_weight`` seconds of flight, ``dwell`` [s] spent with each visited
-    vehicle; the age weight and keep bonus are not used there).
     """
 
     age_weight: float = 1.0
@@ -113,8 +105,6 @@ class TeamSettings:
     terminal: float = 0.0
     deadline: float = 0.0
     overdue_weight: float = 10.0
-    layer: str = "assignment"
-    dwell: float = 5.0
 
     def lookahead_times(self, h: float) -> np.ndarray:
         """(M,) [s]: the team layer's lookahead samples, every ``h`` [s] up to ``lookahead``."""

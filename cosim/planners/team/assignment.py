@@ -34,7 +34,6 @@ from scipy.optimize import linear_sum_assignment
 
 from ..ages import AgeTracker
 from ..base import Observation, TeamSettings
-from .routes import plan_routes
 
 
 def mean_paths(observation: Observation) -> np.ndarray:
@@ -110,8 +109,6 @@ class Assigner:
         (False: the vehicles' positions now only, radius 0, the reference ``assign`` rule)."""
         self.settings, self.tan_half, self.v_max, self.cruise = settings, math.tan(cone_angle / 2), v_max, cruise
         self.predicted = predicted
-        if settings.layer == "routes" and settings.deadline <= 0:
-            raise ValueError("the team layer's routes need a revisit deadline (TeamSettings.deadline > 0)")
         self.tracker = AgeTracker(cone_angle)
         self.last_ages = np.zeros(0)
         self.pairing: tuple[str | None, ...] = ()
@@ -155,32 +152,12 @@ class Assigner:
                 cost[i, ids.index(vid)] -= self.settings.keep_bonus
         return cost
 
-    def heads(self, observation: Observation) -> np.ndarray:
-        """(K,): the vehicle index that heads each UAV's route (``routes``; a UAV with an empty
-        route, when there are more UAVs than vehicles, takes the vehicle it reaches soonest;
-        -1 for all when there is no vehicle)."""
-        reach, paths = self.reach(observation)
-        ages = self.ages(observation, paths[:, 0])
-        K, L = reach.shape
-        if L == 0:
-            return np.full(K, -1)
-        ends = paths[:, -1]
-        radius = np.maximum(self.cruise - ends[:, 2], 0.0) * self.tan_half
-        gap = np.hypot(ends[:, None, 0] - ends[None, :, 0], ends[:, None, 1] - ends[None, :, 1])
-        between = np.maximum(gap - radius[None, :], 0.0) / self.v_max
-        st = self.settings
-        routes = plan_routes(reach, between, st.deadline - ages, st.dwell, st.overdue_weight)
-        return np.array([int(np.argmin(reach[i])) if h is None else h for i, h in enumerate(routes.heads())])
-
     def decide(self, observation: Observation) -> tuple[str | None, ...]:
         """The vehicle id each UAV watches this period (None: no vehicle known)."""
         ids = [p.id for p in observation.predictions]
-        routes = self.settings.layer == "routes"
-        index = self.heads(observation) if routes else None  # either updates the ages every period
-        cost = None if routes else self.cost(observation)
-        stale = (any(vid is not None and vid not in ids for vid in self.pairing)
-                 or len(self.pairing) != len(observation.uavs.x))
+        cost = self.cost(observation)  # updates the ages every period
+        stale = any(vid is not None and vid not in ids for vid in self.pairing) or len(self.pairing) != len(cost)
         if self._periods % self.settings.every == 0 or stale:
-            self.pairing = tuple(ids[j] if j >= 0 else None for j in (index if routes else assign(cost)))
+            self.pairing = tuple(ids[j] if j >= 0 else None for j in assign(cost))
         self._periods += 1
         return self.pairing
