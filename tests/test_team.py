@@ -128,7 +128,7 @@ def test_with_a_lookahead_the_layer_takes_the_vehicle_driving_toward_the_uav():
 
 
 def test_the_lookahead_reaches_the_team_planner_only(tmp_path):
-    """The loop predicts the known vehicles at ``team.lookahead_times`` for the team planner
+    """The loop predicts the known vehicles at ``TeamSettings.lookahead_times`` for the team planner
     (the same vehicles, in the same order, as the horizon's predictions) and for no other."""
     from cosim.planners import make_planner
 
@@ -156,9 +156,6 @@ def test_the_lookahead_reaches_the_team_planner_only(tmp_path):
                     np.testing.assert_allclose(a.weights @ a.positions[:, 0], b.weights @ b.positions[:, 0])
             else:
                 assert o.lookahead == () and len(o.lookahead_times) == 0
-    path = variant(tmp_path, (r"^\[planner\]", "[team]\nlookahead = -1.0\n\n[planner]"))
-    with pytest.raises(InputError, match=r"team\.lookahead: must be >= 0"):
-        prepare(path)
 
 
 def recount(run_dir, dt):
@@ -255,25 +252,24 @@ def test_the_team_planner_gives_every_uav_a_vehicle_and_draws_it_there():
     assert make_planner(scenario.problem, terrain).name == "team"
 
 
-def test_team_keys_are_validated(tmp_path):
-    path = variant(tmp_path, (r"^\[planner\]", "[team]\nage_weight = -1.0\n\n[planner]"))
-    with pytest.raises(InputError, match=r"team\.age_weight: must be >= 0"):
+@pytest.mark.parametrize("line, message", [("age_weight = -1.0", r"team\.age_weight: must be >= 0"),
+                                           ("every = 0", r"team\.every: must be >= 1"),
+                                           ("speed = 1.0", r"team\.speed"),
+                                           ("terminal = -0.5", r"team\.terminal: must be >= 0"),
+                                           ("deadline = -60.0", r"team\.deadline: must be >= 0"),
+                                           ("lookahead = -1.0", r"team\.lookahead: must be >= 0")])
+def test_a_bad_team_key_is_one_clear_error(tmp_path, line, message):
+    path = variant(tmp_path, (r"^\[planner\]", f"[team]\n{line}\n\n[planner]"))
+    with pytest.raises(InputError, match=message):
         prepare(path)
-    path = variant(tmp_path, (r"^\[planner\]", "[team]\nevery = 0\n\n[planner]"))
-    with pytest.raises(InputError, match=r"team\.every: must be >= 1"):
-        prepare(path)
-    path = variant(tmp_path, (r"^\[planner\]", "[team]\nspeed = 1.0\n\n[planner]"))
-    with pytest.raises(InputError, match=r"team\.speed"):
-        prepare(path)
-    path = variant(tmp_path, (r"^\[planner\]", "[team]\nterminal = -0.5\n\n[planner]"))
-    with pytest.raises(InputError, match=r"team\.terminal: must be >= 0"):
-        prepare(path)
-    path = variant(tmp_path, (r"^\[planner\]", "[team]\ndeadline = -60.0\n\n[planner]"))
-    with pytest.raises(InputError, match=r"team\.deadline: must be >= 0"):
-        prepare(path)
+
+
+def test_team_keys_are_read(tmp_path):
     path = variant(tmp_path, (r"^\[planner\]", "[team]\nage_weight = 0.5\nevery = 3\nterminal = 2.0\n"
-                                                 "deadline = 45.0\noverdue_weight = 4.0\n\n[planner]"))
+                                                 "deadline = 45.0\noverdue_weight = 4.0\nlookahead = 12.0\n"
+                                                 "\n[planner]"))
     scenario, _ = prepare(path)
+    assert scenario.problem.team.lookahead == 12.0
     assert scenario.problem.team.age_weight == 0.5 and scenario.problem.team.every == 3
     assert scenario.problem.team.terminal == 2.0
     assert scenario.problem.team.deadline == 45.0 and scenario.problem.team.overdue_weight == 4.0
