@@ -396,7 +396,8 @@ def test_the_team_terminal_term_adds_the_nearest_owners_pull():
         problem = dataclasses.replace(scenario.problem, team=dataclasses.replace(scenario.problem.team, terminal=kappa))
         planner = TeamPlanner(problem, terrain)
         targets = planner.targets_of(obs)
-        scale = problem.team.pull * problem.objective.c / problem.limits.v_max
+        scale = problem.team.pull * (problem.objective.c + problem.objective.gamma * problem.limits.v_max) \
+            / problem.limits.v_max
         want = pull_weights(planner.assigner.pairing, obs, targets, scale)
         if kappa:
             voronoi = dataclasses.replace(problem, objective=dataclasses.replace(problem.objective, terminal=kappa))
@@ -436,3 +437,36 @@ def test_a_revisit_deadline_serves_the_vehicle_about_to_break_it():
     gap = costs[0.0] - costs[30.0]                       # what the deadline took off
     assert gap[0, 0] == 0.0 and gap[0, 1] > 0.0
     assert gap[0, 1] == pytest.approx(10.0 * (layer.last_ages[1] + costs[0.0][0, 1] - 30.0))
+
+
+def test_the_pull_outweighs_the_flight_it_asks_for():
+    """Where a second of flight at Delta1 costs more effort than c (gamma Delta1 > c, as on
+    jacksboro), a UAV whose vehicle is ahead out of the horizon's reach still flies toward it:
+    each second of the pull costs c + gamma Delta1.  At the scale c alone (pull = c / (c +
+    gamma Delta1) gives it) it hovers, the defect this scale mends."""
+    from cosim.model.uav import UavState, state_violations
+    from cosim.planners import Observation
+    from cosim.planners.team import TeamPlanner
+    from cosim.traffic.predict import VehiclePrediction
+
+    scenario, terrain = prepare(NETWORKS / "hills" / "scenario.toml", planner="team")
+    scenario = scenario.with_uav_count(1)
+    c = scenario.constraints
+    problem = scenario.problem
+    gamma = 1.25 * problem.objective.c / problem.limits.v_max
+    problem = dataclasses.replace(problem, objective=dataclasses.replace(problem.objective, gamma=gamma))
+    z0 = c.z_max
+    x0, y0 = next((x, y) for x in np.arange(10.0, 40.0, 5.0) for y in np.arange(30.0, 90.0, 5.0)
+                  if not state_violations(UavState.of([x], [y], [z0], [0.0]), terrain, c))
+    car = np.array([min(x0 + 75.0, 119.0), y0])
+    times, weights = scenario.planner.sample_times()
+    pos = np.tile(np.append(car, terrain.height(car[:1], car[1:])[0]), (1, len(times) + 1, 1))
+    obs = Observation(0.0, UavState.of([x0], [y0], [z0], [0.0]), (VehiclePrediction("v", pos, np.ones(1), (("l",),),
+                                                                                      0.0),), times, weights)
+    scale = problem.objective.c / (problem.objective.c + gamma * problem.limits.v_max)
+    moved = {}
+    for pull in (1.0, scale):
+        p = dataclasses.replace(problem, team=dataclasses.replace(problem.team, pull=pull, age=0.0))
+        plan = TeamPlanner(p, terrain).plan(obs)
+        moved[pull] = float(np.hypot(plan.predicted.x[0, -1] - x0, plan.predicted.y[0, -1] - y0))
+    assert moved[1.0] > 0.0 and moved[scale] == 0.0

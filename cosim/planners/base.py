@@ -77,14 +77,16 @@ class TeamSettings:
     current pairing; ``every``: the layer decides every this many planner periods.
     The team planner's fast layer (``team.planner.TeamPlanner``, whose docstring has the
     objective): ``pull`` [dimensionless], the weight of its pull toward the assigned
-    vehicle, c / Delta1 per metre beyond the footprint, times ``pull``; ``climb``
-    [dimensionless], the weight of its pull up to Zmax, where the footprint is widest,
-    c / Delta3 per metre below Zmax at the end of the horizon, times ``climb``; ``age``
+    vehicle, (c + gamma Delta1) / Delta1 per metre beyond the footprint, times ``pull``;
+    ``climb`` [dimensionless], the weight of its pull up to Zmax, where the footprint is
+    widest, (c + gamma Delta3) / Delta3 per metre below Zmax at the end of the horizon, times
+    ``climb``; ``age``
     eta [1/s], its age-of-information weight (``objective.age``'s term, ``model.objective``;
     the team planner reads this one, as its pull replaces the terminal term).  The three
     defaults were chosen on held-out scenarios (``sweeps/team_calibration.toml``,
-    docs/studies.md): pull 1 (each second before the assigned vehicle can be seen costs c),
-    climb 1 (each second of climb missing costs c), age 1/20 [1/s] (a second of view of a
+    docs/studies.md): pull 1 (each second before the assigned vehicle can be seen costs c
+    and the effort of the second of flight that saves it), climb 1 (each second of climb
+    missing likewise), age 1/20 [1/s] (a second of view of a
     vehicle unseen for 20 s is worth c).  ``lookahead`` [s]: how far ahead the team layer
     follows each vehicle's route hypotheses for its reach times (sampled every h; 0: only
     over the horizon's samples, after which a vehicle is taken to stay where its mean path

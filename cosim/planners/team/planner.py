@@ -7,7 +7,8 @@ is out of every reach, and the pairwise term rewards only vehicles within the ho
 flight.  The team layer (``assignment``: an assignment on reach times and ages, scipy's
 Hungarian method) gives every UAV a vehicle to watch, and the fast layer maximises
 
-    (7) + eta c sum_j a_j A_j - pull c sum_i sum_r w_r t_ir - climb c / Delta3 sum_i (Zmax - z_i)
+    (7) + eta c sum_j a_j A_j - pull (c + gamma Delta1) sum_i sum_r w_r t_ir
+        - climb (c + gamma Delta3) / Delta3 sum_i (Zmax - z_i)
 
 - the age-of-information term (``model.objective``; eta = the key team.age): a_j the vehicle's
   age (``planners.ages``), A_j the time over the horizon some UAV sees it.  Among the
@@ -18,7 +19,10 @@ Hungarian method) gives every UAV a vehicle to watch, and the fast layer maximis
   footprint, the terminal term's e with the owner given by the assignment and not averaged
   over the vehicles, plus the turn: the quicker of turning on the spot and on the tightest
   circle), w_r the hypothesis weights normalised per vehicle; with pull = 1 each such second
-  costs c, a second of the coverage term at -c.  Without the turn the term does not see a
+  costs c, a second of the coverage term at -c, plus gamma Delta1, the effort of the second
+  of flight at Delta1 that saves it: with c alone, where gamma Delta1 > c (jacksboro: 0.025
+  against 0.02), flying toward the vehicle cost more than it saved and the UAV hovered.
+  Without the turn the term does not see a
   UAV facing away from its vehicle, and such a UAV hovers (every move within a few seconds
   takes it farther).  A UAV over its vehicle pays nothing, and the rest decides how it
   watches it;
@@ -26,7 +30,8 @@ Hungarian method) gives every UAV a vehicle to watch, and the fast layer maximis
   the least time [s] before it flies at Zmax, where its footprint (the team layer's reach
   times are judged with it) is widest.  A horizon of a few seconds climbs Delta3 h per
   step, too little for (7) to see what a wider footprint is worth over the next minute,
-  while its 1/d rewards flying low: without this term the UAVs sink to Zmin.
+  while its 1/d rewards flying low: without this term the UAVs sink to Zmin.  Each such
+  second costs c + gamma Delta3 with climb = 1, for the same reason as the pull's.
 
 With the key team.terminal = kappa > 0 the pull's weights also hold the MPC terminal term's,
 kappa c / (Delta1 L) toward each vehicle from the UAV nearest to it
@@ -89,11 +94,12 @@ class TeamPlanner(BoundedPlanner):
     def targets_of(self, observation: Observation) -> Targets:
         self._pairing = self.assigner.decide(observation)
         targets = Targets.from_observation(observation)
-        scale = self.problem.team.pull * self.problem.objective.c / self.problem.limits.v_max
+        obj, lim = self.problem.objective, self.problem.limits
+        scale = self.problem.team.pull * (obj.c + obj.gamma * lim.v_max) / lim.v_max
         owned = pull_weights(self._pairing, observation, targets, scale)
         if self.problem.team.terminal > 0:  # and the terminal term toward every vehicle, by nearest owner
             owned = owned + terminal_weights(observation, targets.weights, targets.starts, self._voronoi)
-        climb = self.problem.team.climb * self.problem.objective.c / self.problem.limits.u_max
+        climb = self.problem.team.climb * (obj.c + obj.gamma * lim.u_max) / lim.u_max
         targets = dataclasses.replace(targets, owned=owned, climb=climb, turning=True)
         targets = self.with_ages(targets, self.assigner.last_ages)
         return targets.with_closest(self.terrain, self.problem.constraints)
