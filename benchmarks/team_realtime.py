@@ -41,7 +41,8 @@ CELL = dict(vehicles=1040, period=0.05, targets=40, uavs=8, seed=0, duration=60.
 def row(name: str, vehicles: int, scenario, outcome, summary, record: bool) -> str:
     t = outcome.times
     return (f"| {name} | {len(scenario.initial)} | {scenario.targets.count} | {vehicles:,} "
-            f"| {'yes' if record else 'no'} | {t.total:.1f} | {scenario.duration / t.total:.1f} | {summary.planner_time_mean:.3f} "
+            f"| {'yes' if record else 'no'} | {t.total:.1f} | {scenario.duration / t.total:.1f} "
+            f"| {summary.planner_time_mean:.3f} "
             f"| {summary.planner_time_max:.3f} | {t.sumo / t.total:.0%} |")
 
 

@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
 from cosim.model.uav import control_set
@@ -231,9 +231,14 @@ def simulated_reach(x, y, heading, px, py, radius, v, omega, dt=2e-4):
 
 
 @settings(max_examples=40, deadline=None)
+@example(px=0.0, py=80.0, heading=0.0, radius=0.0)
 @given(px=st.floats(-150, 150), py=st.floats(-150, 150), heading=st.floats(-math.pi, math.pi),
        radius=st.floats(0.0, 30.0))
 def test_reach_time_is_the_quicker_way_flown_step_by_step(px, py, heading, radius):
+    """A point on the tightest circle itself (found: (0, 80) m, heading 0) is reached along it.
+    A point closer than a micrometre to the UAV is left out: on its own circle at psi = 0,
+    ``reach_time`` says 0 s, while a flight step by step cannot hit a point exactly."""
+    assume(math.hypot(px, py) > radius + 1e-6)
     v, omega = 20.0, 0.5  # the tightest circle's radius: 40 m
     got = float(reach_time(np.array([0.0]), np.array([0.0]), np.array([heading]), px, py, np.array([radius]), v,
                            omega)[0])

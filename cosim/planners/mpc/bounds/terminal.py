@@ -72,7 +72,7 @@ def reach_time(x, y, heading, px, py, radius, v_max: float, omega_max: float) ->
     on the spot, |phi| / omega_max + (d - radius) / v_max, phi the bearing's angle off the
     heading, d the distance; or on the circle of radius R = v_max / omega_max on the side of
     the point, psi / omega_max + (L - radius) / v_max, psi the angle swept until the point is
-    straight ahead, L the tangent's length from there (only when the point is outside the
+    straight ahead, L the tangent's length from there (only when the point is not inside the
     circle).  Both are times of flyable paths; 0 within ``radius``."""
     dx, dy = px - x, py - y
     d = np.hypot(dx, dy)
@@ -83,7 +83,7 @@ def reach_time(x, y, heading, px, py, radius, v_max: float, omega_max: float) ->
     side = np.where(np.cos(heading) * dy - np.sin(heading) * dx >= 0.0, 1.0, -1.0)  # 1: the point on the left
     cx, cy = x - side * R * np.sin(heading), y + side * R * np.cos(heading)
     D = np.hypot(px - cx, py - cy)
-    outside = D > R
+    outside = D >= R  # on the circle itself: reached along it, L = 0
     L = np.sqrt(np.maximum(D * D - R * R, 0.0))
     start = np.arctan2(y - cy, x - cx)
     tangent = np.arctan2(py - cy, px - cx) - side * np.arccos(np.minimum(R / np.maximum(D, 1e-12), 1.0))
