@@ -86,15 +86,16 @@ class TeamSettings:
     defaults were chosen on held-out scenarios (``sweeps/team_calibration.toml``,
     docs/studies.md): pull 1 (each second before the assigned vehicle can be seen costs c
     and the effort of the second of flight that saves it), climb 1 (each second of climb
-    missing likewise), age 1/20 [1/s] (a second of view of a
-    vehicle unseen for 20 s is worth c).  ``lookahead`` [s]: how far ahead the team layer
+    missing likewise), age 1/20 [1/s] (a second of view of a vehicle unseen for 20 s is worth
+    c).  ``lookahead`` [s]: how far ahead the team layer
     follows each vehicle's route hypotheses for its reach times (sampled every h; 0: only
     over the horizon's samples, after which a vehicle is taken to stay where its mean path
     ends); ``terminal`` kappa [dimensionless]: the team planner's terminal term beside its
-    pull, toward the vehicles each UAV is the nearest UAV to (0: none).  Both were checked on
-    the held-out scenarios and are off by default.  ``deadline`` D [s]: a revisit interval the
-    layer should keep (0: none); ``overdue_weight`` [s of flight per s]: what each second a
-    vehicle's age will be past D when it can first be reached counts, beyond the age weight.
+    pull, toward the vehicles each UAV is the nearest UAV to (0: none); ``deadline`` D [s]: a
+    revisit interval the layer should keep (0: none); ``overdue_weight`` [s of flight per s]:
+    what each second a vehicle's age will be past D when it can first be reached counts,
+    beyond the age weight.  The lookahead, the terminal term and the deadline were checked on
+    the held-out scenarios and are off by default (docs/studies.md).
     """
 
     age_weight: float = 1.0

@@ -34,7 +34,7 @@ Hungarian method) gives every UAV a vehicle to watch, and the fast layer maximis
   second costs c + gamma Delta3 with climb = 1, for the same reason as the pull's.
 
 With the key team.terminal = kappa > 0 the pull's weights also hold the MPC terminal term's,
-kappa c / (Delta1 L) toward each vehicle from the UAV nearest to it
+kappa c / (Delta1 L) per metre toward each vehicle from the UAV nearest to it
 (``mpc.hypotheses.terminal_weights``), timed with the turn like the pull; off by default.
 
 The pull replaces the terminal term (``objective.terminal`` is not read) and the key team.age
