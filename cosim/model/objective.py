@@ -125,7 +125,11 @@ def combine(Vj: np.ndarray, Bj: np.ndarray, effort, beta: float, gamma: float) -
     return ObjectiveTerms(coverage, beta * Bj.sum(axis=-1), gamma * np.asarray(effort, dtype=float))
 
 
-def seen_time(seen: np.ndarray, w: np.ndarray) -> np.ndarray:
-    """A = sum_s w_s seen[..., s, h] (..., H) [s]: the time a hypothesis is seen, from the
-    seen flags (..., S, H) (some UAV's Lc > 0) and the sample weights (S,) [s]."""
-    return np.einsum("...sh,s->...h", seen.astype(float), w)
+def age_term(qos: np.ndarray, w: np.ndarray, starts: np.ndarray, weights: np.ndarray, aggregation: str,
+             age_value: np.ndarray) -> np.ndarray:
+    """The age-of-information term (module docstring), sum_j A_j age_value_j (...,): A_j the
+    time vehicle j is seen, from each hypothesis' best QoS over the UAVs ``qos`` (..., S, H)
+    (seen where > 0) and the sample weights ``w`` (S,) [s], its hypotheses combined as V_j is
+    (``aggregate_flat``); ``age_value`` (L,) [objective units per s seen]: eta c a_j."""
+    A = np.einsum("...sh,s->...h", (qos > 0.0).astype(float), w)
+    return aggregate_flat(A, A, starts, weights, aggregation)[0] @ age_value

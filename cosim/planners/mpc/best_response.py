@@ -20,7 +20,7 @@ import time
 
 import numpy as np
 
-from ...model.objective import aggregate_flat, combine, seen_time
+from ...model.objective import age_term, aggregate_flat, combine
 from ...model.terrain import Terrain
 from ...model.uav import UavState, control_set, hover_index, pair_substeps, substeps
 from ..base import Observation, PlanningProblem, SearchCounters
@@ -161,9 +161,7 @@ class BestResponse:
         Vj, Bj = aggregate_flat(V, B, targets.starts, targets.weights, obj.aggregation)
         total = combine(Vj, Bj, cost + e_fix, obj.beta, 1.0).total
         if targets.age_value is not None:  # the age-of-information term (model.objective)
-            A = seen_time(best > 0.0, w)
-            Aj = aggregate_flat(A, A, targets.starts, targets.weights, obj.aggregation)[0]
-            total = total + Aj @ targets.age_value
+            total = total + age_term(best, w, targets.starts, targets.weights, obj.aggregation, targets.age_value)
         return total
 
     def _value(self, trees: list[UavTree], targets: Targets, w) -> float:

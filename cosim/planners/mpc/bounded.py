@@ -43,7 +43,7 @@ import time
 
 import numpy as np
 
-from ...model.objective import aggregate_flat, combine, seen_time
+from ...model.objective import age_term, aggregate_flat, combine
 from ...model.terrain import Terrain
 from ...model.uav import UavState, control_indices, state_violations, step
 from ..ages import AgeTracker
@@ -149,8 +149,7 @@ class BoundedPlanner(BestResponse):
         Vj, Bj = aggregate_flat(V, B, targets.starts, targets.weights, obj.aggregation)
         aged = 0.0
         if targets.age_value is not None:  # seen wherever the bound's QoS is: an upper bound too
-            A = seen_time(best > 0.0, w)
-            aged = float(aggregate_flat(A, A, targets.starts, targets.weights, obj.aggregation)[0] @ targets.age_value)
+            aged = float(age_term(best, w, targets.starts, targets.weights, obj.aggregation, targets.age_value))
         terminal = 0.0
         if targets.owned is not None:  # its lower bound from anywhere the UAVs can reach by the end
             s, ends = observation.uavs, np.ascontiguousarray(targets.positions[-1])
