@@ -332,6 +332,29 @@ def test_the_age_term_keys_are_validated(tmp_path):
     assert scenario.objective.age == 0.05 and scenario.problem.team.climb == 1.0 and scenario.problem.team.age == 0.02
 
 
+def lone_uav_and_car(altitude, xs, offset):
+    """The hills scenario with one UAV at altitude ``altitude(constraints)`` [m], placed at the first (x, y) with x
+    in ``xs`` and y in 30..85 m that keeps (2)-(4), heading east, and one vehicle standing at
+    (x, y) + ``offset`` [m] (kept on the map): the scenario, its terrain, the observation, the
+    UAV's position and the vehicle's."""
+    from cosim.model.uav import UavState, state_violations
+    from cosim.planners import Observation
+    from cosim.traffic.predict import VehiclePrediction
+
+    scenario, terrain = prepare(NETWORKS / "hills" / "scenario.toml", planner="team")
+    scenario = scenario.with_uav_count(1)
+    c = scenario.constraints
+    z0 = altitude(c)
+    x0, y0 = next((x, y) for x in xs for y in np.arange(30.0, 90.0, 5.0)
+                  if not state_violations(UavState.of([x], [y], [z0], [0.0]), terrain, c))
+    car = np.clip(np.array([x0, y0]) + offset, 1.0, 119.0)
+    times, weights = scenario.planner.sample_times()
+    pos = np.tile(np.append(car, terrain.height(car[:1], car[1:])[0]), (1, len(times) + 1, 1))
+    obs = Observation(0.0, UavState.of([x0], [y0], [z0], [0.0]),
+                      (VehiclePrediction("v", pos, np.ones(1), (("l",),), 0.0),), times, weights)
+    return scenario, terrain, obs, (x0, y0), car
+
+
 @pytest.mark.parametrize("behind", [math.pi, 2.0])
 def test_a_uav_facing_away_from_its_vehicle_turns_toward_it(behind):
     """The pull counts the turn (``bounds.terminal.turn_cost``): a UAV whose assigned vehicle
@@ -339,23 +362,11 @@ def test_a_uav_facing_away_from_its_vehicle_turns_toward_it(behind):
     (without the turn every move took it farther first, and hovering was cheapest); and with
     the turn left out (``turning`` off) and the vehicle straight behind it does hover, so the
     test sees the difference."""
-    from cosim.model.uav import UavState, state_violations
-    from cosim.planners import Observation
     from cosim.planners.team import TeamPlanner
-    from cosim.traffic.predict import VehiclePrediction
 
-    scenario, terrain = prepare(NETWORKS / "hills" / "scenario.toml", planner="team")
-    scenario = scenario.with_uav_count(1)
-    c = scenario.constraints
-    z0 = 0.5 * (c.z_min + c.z_max)
-    x0, y0 = next((x, y) for x in np.arange(30.0, 90.0, 5.0) for y in np.arange(30.0, 90.0, 5.0)
-                  if not state_violations(UavState.of([x], [y], [z0], [0.0]), terrain, c))
-    car = np.array([x0 + 120.0 * math.cos(behind), y0 + 120.0 * math.sin(behind)])
-    car = np.clip(car, 1.0, 119.0)
-    times, weights = scenario.planner.sample_times()
-    pos = np.tile(np.append(car, terrain.height(car[:1], car[1:])[0]), (1, len(times) + 1, 1))
-    obs = Observation(0.0, UavState.of([x0], [y0], [z0], [0.0]), (VehiclePrediction("v", pos, np.ones(1), (("l",),),
-                                                                                      0.0),), times, weights)
+    scenario, terrain, obs, (x0, y0), car = lone_uav_and_car(
+        lambda c: 0.5 * (c.z_min + c.z_max), np.arange(30.0, 90.0, 5.0),
+        120.0 * np.array([math.cos(behind), math.sin(behind)]))
     start = abs(math.atan2(car[1] - y0, car[0] - x0))
 
     def first_turn(turning):
@@ -444,25 +455,13 @@ def test_the_pull_outweighs_the_flight_it_asks_for():
     jacksboro), a UAV whose vehicle is ahead out of the horizon's reach still flies toward it:
     each second of the pull costs c + gamma Delta1.  At the scale c alone (pull = c / (c +
     gamma Delta1) gives it) it hovers, the defect this scale mends."""
-    from cosim.model.uav import UavState, state_violations
-    from cosim.planners import Observation
     from cosim.planners.team import TeamPlanner
-    from cosim.traffic.predict import VehiclePrediction
 
-    scenario, terrain = prepare(NETWORKS / "hills" / "scenario.toml", planner="team")
-    scenario = scenario.with_uav_count(1)
-    c = scenario.constraints
+    scenario, terrain, obs, (x0, y0), _ = lone_uav_and_car(lambda c: c.z_max, np.arange(10.0, 40.0, 5.0),
+                                                           np.array([75.0, 0.0]))
     problem = scenario.problem
     gamma = 1.25 * problem.objective.c / problem.limits.v_max
     problem = dataclasses.replace(problem, objective=dataclasses.replace(problem.objective, gamma=gamma))
-    z0 = c.z_max
-    x0, y0 = next((x, y) for x in np.arange(10.0, 40.0, 5.0) for y in np.arange(30.0, 90.0, 5.0)
-                  if not state_violations(UavState.of([x], [y], [z0], [0.0]), terrain, c))
-    car = np.array([min(x0 + 75.0, 119.0), y0])
-    times, weights = scenario.planner.sample_times()
-    pos = np.tile(np.append(car, terrain.height(car[:1], car[1:])[0]), (1, len(times) + 1, 1))
-    obs = Observation(0.0, UavState.of([x0], [y0], [z0], [0.0]), (VehiclePrediction("v", pos, np.ones(1), (("l",),),
-                                                                                      0.0),), times, weights)
     scale = problem.objective.c / (problem.objective.c + gamma * problem.limits.v_max)
     moved = {}
     for pull in (1.0, scale):
