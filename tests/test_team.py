@@ -257,7 +257,8 @@ def test_the_team_planner_gives_every_uav_a_vehicle_and_draws_it_there():
                                            ("speed = 1.0", r"team\.speed"),
                                            ("terminal = -0.5", r"team\.terminal: must be >= 0"),
                                            ("deadline = -60.0", r"team\.deadline: must be >= 0"),
-                                           ("lookahead = -1.0", r"team\.lookahead: must be >= 0")])
+                                           ("lookahead = -1.0", r"team\.lookahead: must be >= 0"),
+                                           ('pull_path = "over"', r"team\.pull_path: must be one of around, straight")])
 def test_a_bad_team_key_is_one_clear_error(tmp_path, line, message):
     path = variant(tmp_path, (r"^\[planner\]", f"[team]\n{line}\n\n[planner]"))
     with pytest.raises(InputError, match=message):
@@ -267,12 +268,13 @@ def test_a_bad_team_key_is_one_clear_error(tmp_path, line, message):
 def test_team_keys_are_read(tmp_path):
     path = variant(tmp_path, (r"^\[planner\]", "[team]\nage_weight = 0.5\nevery = 3\nterminal = 2.0\n"
                                                  "deadline = 45.0\noverdue_weight = 4.0\nlookahead = 12.0\n"
-                                                 "\n[planner]"))
+                                                 "pull_path = \"straight\"\n\n[planner]"))
     scenario, _ = prepare(path)
     assert scenario.problem.team.lookahead == 12.0
     assert scenario.problem.team.age_weight == 0.5 and scenario.problem.team.every == 3
     assert scenario.problem.team.terminal == 2.0
     assert scenario.problem.team.deadline == 45.0 and scenario.problem.team.overdue_weight == 4.0
+    assert scenario.problem.team.pull_path == "straight"
 
 
 def test_ages_against_a_plain_recount():
@@ -310,6 +312,34 @@ def test_ages_against_a_plain_recount():
             ages.append((got[j], t > first[vid]))
     # both cases occurred: vehicles seen again after they were first known, and vehicles waiting
     assert any(a == 0 and later for a, later in ages) and max(a for a, _ in ages) > 5
+
+
+def test_a_vehicle_in_the_cone_but_hidden_by_the_terrain_ages():
+    """``AgeTracker`` with the terrain: a vehicle inside a UAV's cone behind a building (the
+    sight line blocked) is not seen, and ages; with the cone only (no terrain: the reference
+    rule, the planners without a line of sight) it counts as seen at every plan time."""
+    from cosim.model.terrain import Terrain
+    from cosim.model.uav import UavState
+    from cosim.model.visibility import sight
+    from cosim.planners import Observation
+    from cosim.planners.ages import AgeTracker
+    from cosim.traffic.predict import VehiclePrediction
+
+    h = np.zeros((41, 41))
+    h[:, 20:23] = 25.0  # x = 40..44 m
+    terrain = Terrain(h, 0.0, 0.0, 2.0, 2.0)
+    uav, car = np.array([30.0, 40.0, 30.0]), np.array([50.0, 40.0, 0.0])
+    seen = sight(uav[None], car[None], terrain, math.pi / 2)
+    assert seen.in_cone[0, 0] and not seen.clear[0, 0]
+    ages = {}
+    for name, t in (("sight", terrain), ("cone", None)):
+        tracker = AgeTracker(math.pi / 2, t)
+        for k in range(4):
+            obs = Observation(float(k), UavState.of([uav[0]], [uav[1]], [uav[2]], [0.0]),
+                              (VehiclePrediction("v", car[None, None, :].repeat(2, axis=1), np.ones(1), (("l",),),
+                                                 float(k)),), np.array([1.0]), np.array([1.0]))
+            ages[name] = tracker.update(obs, obs.vehicle_positions())[0]
+    assert ages == {"sight": 3.0, "cone": 0.0}
 
 
 def test_the_age_term_keys_are_validated(tmp_path):

@@ -31,6 +31,7 @@ from ..errors import InputError
 from ..model.objective import AGGREGATIONS
 from ..planners import MPC_MODES, PlannerNotFound
 from ..planners import resolve as resolve_planner
+from ..planners.base import PULL_PATHS
 from .scenario import INFORMATION, Scenario, load_scenario
 from .toml import Table, at_least_one, non_negative, positive, read_toml, whole_multiple
 
@@ -106,6 +107,8 @@ AXES = {a.name: a for a in (
     Axis("team_age", float, *_NON_NEG, _team("age"), "team.age (the team planner's age-of-information weight [1/s])"),
     Axis("lookahead", float, *_NON_NEG, _team("lookahead"), "team.lookahead (the team layer's lookahead [s])"),
     Axis("deadline", float, *_NON_NEG, _team("deadline"), "team.deadline (the team layer's revisit deadline [s])"),
+    Axis("pull_path", str, lambda v: v in PULL_PATHS, f"must be one of {', '.join(PULL_PATHS)}", _team("pull_path"),
+         "team.pull_path (the team planner's pull around what the UAVs cannot overfly, or straight)"),
     Axis("team_terminal", float, *_NON_NEG, _team("terminal"),
          "team.terminal (the team planner's terminal term toward every vehicle, kappa)"),
     Axis("uavs", int, *_ONE, lambda s, v: s.with_uav_count(v), "K: the first K states of uav.initial"),

@@ -1,12 +1,15 @@
 """How long each known vehicle has gone unseen, as the planners judge it (``AgeTracker``).
 
-A vehicle's age [s] at a plan time is the time since it was last under some UAV's camera
-footprint (cone (5) at the UAVs' positions then, without the terrain's line of sight),
-judged at the plan times from the vehicles' estimated positions; before that, since the
-planner first knew it.  In the observed-information mode a vehicle lost from view thus
-grows older.  Read by the team layer's assignment (``team.assignment``) and by the
-age-of-information term of the MPC's bounded mode (``objective.age``,
-``model.objective``).
+A vehicle's age [s] at a plan time is the time since some UAV last saw it: cone (5) at the
+UAVs' positions then and, given the terrain, the terrain's line of sight (without it, the
+cone only: the planners that model no line of sight, and the reference rule ``assign``,
+whose age is the time since the vehicle was under some footprint), judged at the plan
+times from the vehicles' estimated positions; before that, since the planner first knew it.
+Where the terrain hides vehicles (the city, the canyon) the cone alone counted a vehicle
+behind a building below a UAV as just seen, and no one went to look.  In the
+observed-information mode a vehicle lost from view thus grows older.  Read by the team
+layer's assignment (``team.assignment``) and by the age-of-information term of the MPC's
+bounded mode (``objective.age``, ``model.objective``).
 """
 
 from __future__ import annotations
@@ -15,23 +18,30 @@ import math
 
 import numpy as np
 
+from ..model.terrain import Terrain
+from ..model.visibility import sight
 from .base import Observation
 
 
 class AgeTracker:
     """When each vehicle was last under a footprint, over a run (module docstring)."""
 
-    def __init__(self, cone_angle: float) -> None:
-        """``cone_angle`` alpha [rad]."""
+    def __init__(self, cone_angle: float, terrain: Terrain | None = None) -> None:
+        """``cone_angle`` alpha [rad]; ``terrain``: judge the line of sight on it too (None:
+        the cone only)."""
+        self.cone_angle, self.terrain = cone_angle, terrain
         self.tan_half = math.tan(cone_angle / 2)
         self.last_seen: dict[str, float] = {}
 
     def update(self, observation: Observation, now: np.ndarray) -> np.ndarray:
-        """(L,) [s]: each known vehicle's age, after updating who is under a footprint now
-        (``now`` (L, 3) [m], the vehicles' estimated positions)."""
+        """(L,) [s]: each known vehicle's age, after updating who is seen now (``now`` (L, 3)
+        [m], the vehicles' estimated positions)."""
         s, t = observation.uavs, observation.time
-        horizontal = np.hypot(s.x[:, None] - now[None, :, 0], s.y[:, None] - now[None, :, 1])
-        under = (horizontal <= (s.z[:, None] - now[None, :, 2]) * self.tan_half).any(axis=0)
+        if self.terrain is not None and len(now):
+            under = sight(np.column_stack([s.x, s.y, s.z]), now, self.terrain, self.cone_angle).seen.any(axis=0)
+        else:
+            horizontal = np.hypot(s.x[:, None] - now[None, :, 0], s.y[:, None] - now[None, :, 1])
+            under = (horizontal <= (s.z[:, None] - now[None, :, 2]) * self.tan_half).any(axis=0)
         out = np.zeros(len(now))
         for j, p in enumerate(observation.predictions):
             if under[j] or p.id not in self.last_seen:

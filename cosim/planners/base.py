@@ -68,6 +68,10 @@ class PlannerSettings:
         return k * step, np.full(len(k), step)
 
 
+#: ``TeamSettings.pull_path``'s values
+PULL_PATHS = ("around", "straight")
+
+
 @dataclass(frozen=True)
 class TeamSettings:
     """The team layer's settings (``[team]`` in a scenario; ``team.assignment`` has the cost).
@@ -95,7 +99,9 @@ class TeamSettings:
     revisit interval the layer should keep (0: none); ``overdue_weight`` [s of flight per s]:
     what each second a vehicle's age will be past D when it can first be reached counts,
     beyond the age weight.  The lookahead, the terminal term and the deadline were checked on
-    the held-out scenarios and are off by default (docs/studies.md).
+    the held-out scenarios and are off by default (docs/studies.md).  ``pull_path``: how the
+    pull measures the way to the vehicle, ``"around"`` what the UAVs cannot overfly (the
+    terrain above Zmax - s_m; ``team.detours``) or ``"straight"`` through it.
     """
 
     age_weight: float = 1.0
@@ -108,6 +114,7 @@ class TeamSettings:
     terminal: float = 0.0
     deadline: float = 0.0
     overdue_weight: float = 10.0
+    pull_path: str = "around"
 
     def lookahead_times(self, h: float) -> np.ndarray:
         """(M,) [s]: the team layer's lookahead samples, every ``h`` [s] up to ``lookahead``."""

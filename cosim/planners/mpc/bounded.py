@@ -69,7 +69,8 @@ class BoundedPlanner(BestResponse):
         # the exact stage's bounds do not have the age-of-information term (model.objective)
         self.exact_possible = self.b ** problem.planner.N <= tuning.exact_leaves and problem.objective.age == 0
         self._exact: dict[int, MpcPlanner] = {}  # the capped exact planner, by its share of the budget
-        self.ages = AgeTracker(problem.cone_angle)  # read only with the age-of-information term
+        # read only with the age-of-information term; the line of sight as the planner models it
+        self.ages = AgeTracker(problem.cone_angle, terrain if problem.line_of_sight else None)
 
     # ------------------------------------------------------------------ the period
     def plan(self, observation: Observation) -> PlanResult:
@@ -152,9 +153,10 @@ class BoundedPlanner(BestResponse):
             aged = float(age_term(best, w, targets.starts, targets.weights, obj.aggregation, targets.age_value))
         terminal = 0.0
         if targets.owned is not None:  # its lower bound from anywhere the UAVs can reach by the end
-            s, ends = observation.uavs, np.ascontiguousarray(targets.positions[-1])
+            s = observation.uavs
             tau, tan_half = self.problem.planner.horizon, float(np.tan(self.problem.cone_angle / 2))
-            terminal = sum(float(terminal_cost(s.x[i:i + 1], s.y[i:i + 1], s.z[i:i + 1], tau, ends, targets.owned[i],
+            terminal = sum(float(terminal_cost(s.x[i:i + 1], s.y[i:i + 1], s.z[i:i + 1], tau,
+                                               targets.for_uav(i).pull_points(), targets.owned[i],
                                                lim.v_max, lim.u_max, c.z_max, tan_half)[0]) for i in range(len(s.x)))
         if targets.climb != 0.0:  # its lower bound likewise: each UAV climbing all the way
             terminal += float(climb_cost(observation.uavs.z, self.problem.planner.horizon, targets.climb, lim.u_max,

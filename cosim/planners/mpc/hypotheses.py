@@ -29,7 +29,11 @@ class Targets:
     UAV ends the horizon below Zmax (0: none; ``team.planner``), and ``turning``: whether
     its pull also counts the turn toward the vehicle (``bounds.terminal.turn_cost``); ``age_value`` (L,)
     [objective units per s seen]: eta c a_j, the age-of-information term's value of each
-    second vehicle j is seen (``model.objective``; None: no such term).
+    second vehicle j is seen (``model.objective``; None: no such term).  ``detours`` (K, H, 3)
+    [m]: the team planner's points its pull is measured to instead of the hypotheses' end
+    points (``team.detours``: a waypoint around what the UAV cannot overfly, at Zmax so that
+    the footprint counts nothing), NaN where the end point stands (None: nowhere);
+    ``terminal_ends`` (H, 3): the row of the UAV a tree is grown for (``pull_points``).
     """
 
     positions: np.ndarray
@@ -42,6 +46,8 @@ class Targets:
     climb: float = 0.0
     age_value: np.ndarray | None = None
     turning: bool = False
+    detours: np.ndarray | None = None
+    terminal_ends: np.ndarray | None = None
 
     def with_closest(self, terrain: Terrain, constraints) -> "Targets":
         """The same targets with ``closest`` [m]: the least distance from any point that keeps
@@ -72,7 +78,7 @@ class Targets:
         the same as ``from_observation`` of the observation cut to S samples followed by
         ``with_closest``, without computing the DEM heights again."""
         cut = Targets(self.positions[:S], self.weights, self.starts, owned=self.owned, climb=self.climb,
-                      age_value=self.age_value, turning=self.turning)
+                      age_value=self.age_value, turning=self.turning, detours=self.detours)
         cut._samples["lifted"] = self.lifted(terrain)[:S]
         if "above" not in self._samples:
             return cut.with_closest(terrain, constraints)
@@ -81,8 +87,20 @@ class Targets:
         return cut._closest_from(above.reshape(-1), terrain, constraints)
 
     def for_uav(self, i: int) -> "Targets":
-        """The same targets (sharing the sample cache) with UAV i's terminal weights."""
-        return self if self.owned is None else replace(self, terminal=self.owned[i])
+        """The same targets (sharing the sample cache) with UAV i's terminal weights and the
+        points they are measured to."""
+        if self.owned is None:
+            return self
+        ends = None
+        if self.detours is not None and not np.isnan(self.detours[i]).all():
+            ends = np.where(np.isnan(self.detours[i]), self.positions[-1], self.detours[i])
+        return replace(self, terminal=self.owned[i], terminal_ends=ends)
+
+    def pull_points(self) -> np.ndarray:
+        """(H, 3) [m]: the points the terminal weights of the tree's UAV are measured to: the
+        hypotheses' end points, or ``terminal_ends``."""
+        ends = self.positions[-1] if self.terminal_ends is None else self.terminal_ends
+        return np.ascontiguousarray(ends, dtype=float)
 
     @property
     def count(self) -> int:

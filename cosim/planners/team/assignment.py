@@ -5,14 +5,15 @@ Every ``TeamSettings.every`` planner periods the layer solves an assignment prob
 
     cost_ij = reach_ij - age_weight * age_j - keep_bonus * [UAV i watched vehicle j before]   [s]
 
-reach_ij [s]: the least time in which UAV i, flying straight at Delta1, can bring
+reach_ij [s]: the least time in which UAV i, flying straight at Delta1 (around what the
+UAVs cannot overfly, with ``team.pull_path = "around"``: ``detours``), can bring
 vehicle j under its camera footprint (its radius at the cruise altitude),
 the vehicle moving along its predicted mean path (the route hypotheses' weighted mean at
 the objective's samples; after the horizon it is taken to stay where the path ends).  With
 ``TeamSettings.lookahead`` > 0 the vehicle's hypotheses are followed that far instead
 (``Observation.lookahead``), and reach_ij is the time to each hypothesis averaged with
 their weights: a vehicle driving toward the UAV is reached sooner than one driving away.
-age_j [s]: the time since vehicle j was last under some UAV's footprint (since the
+age_j [s]: the time since some UAV last saw vehicle j (``planners.ages``; since the
 layer first knew it, before then), judged at the plan times from the known positions, so
 that in the observed-information mode a vehicle lost from view grows older and is
 revisited.  With a revisit deadline D (``TeamSettings.deadline`` > 0) the cost also takes
@@ -32,6 +33,7 @@ import math
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
+from ...model.terrain import Terrain
 from ..ages import AgeTracker
 from ..base import Observation, TeamSettings
 
@@ -46,15 +48,17 @@ def mean_paths(observation: Observation) -> np.ndarray:
 
 
 def reach_times(x: np.ndarray, y: np.ndarray, paths: np.ndarray, times: np.ndarray, v_max: float,
-                radius: np.ndarray) -> np.ndarray:
+                radius: np.ndarray, lengths: np.ndarray | None = None) -> np.ndarray:
     """(K, L) [s]: the first time t among ``times`` (S + 1,) [s] at which UAV i at (x_i, y_i)
     [m], flying straight at ``v_max`` [m/s], can be within ``radius`` (L,) [m] of vehicle j's
     path ``paths`` (L, S + 1, 3) [m]; beyond the last time, that time plus the distance
-    still missing at ``v_max``."""
+    still missing at ``v_max``.  ``lengths`` (K, L, S + 1) [m]: the ways' lengths to fly
+    instead of the straight distances (``detours.FreeSpace.way_lengths``)."""
     K, L = len(x), len(paths)
     if L == 0:
         return np.zeros((K, 0))
-    d = np.hypot(x[:, None, None] - paths[None, :, :, 0], y[:, None, None] - paths[None, :, :, 1])
+    d = np.hypot(x[:, None, None] - paths[None, :, :, 0], y[:, None, None] - paths[None, :, :, 1]) \
+        if lengths is None else lengths
     missing = d - radius[None, :, None] - v_max * times[None, None, :]  # (K, L, S + 1)
     reached = missing <= 0.0
     first = np.argmax(reached, axis=2)
@@ -103,13 +107,17 @@ class Assigner:
     the current pairing, and the periods since the last decision."""
 
     def __init__(self, settings: TeamSettings, cone_angle: float, v_max: float, cruise: float,
-                 predicted: bool = True) -> None:
+                 predicted: bool = True, terrain: Terrain | None = None, free_space=None) -> None:
         """``cone_angle`` alpha [rad], ``v_max`` Delta1 [m/s], ``cruise`` [m]: the altitude
         footprints are judged at for reach times; ``predicted``: reach the predicted paths
-        (False: the vehicles' positions now only, radius 0, the reference ``assign`` rule)."""
+        (False: the vehicles' positions now only, radius 0, the reference ``assign`` rule);
+        ``terrain``: the ages count the line of sight on it (``planners.ages``; None: the cone
+        only); ``free_space``: a ``detours.FreeSpace`` whose ways around what the UAVs cannot
+        overfly the reach times are flown along (None: straight)."""
         self.settings, self.tan_half, self.v_max, self.cruise = settings, math.tan(cone_angle / 2), v_max, cruise
         self.predicted = predicted
-        self.tracker = AgeTracker(cone_angle)
+        self.tracker = AgeTracker(cone_angle, terrain)
+        self.free_space = free_space
         self.last_ages = np.zeros(0)
         self.pairing: tuple[str | None, ...] = ()
         self._periods = 0
@@ -136,7 +144,12 @@ class Assigner:
                                          np.concatenate([[0.0], observation.lookahead_times]), self.v_max,
                                          self.cruise, self.tan_half)
         else:
-            reach = reach_times(s.x, s.y, paths, times, self.v_max, radius)
+            lengths = None
+            if self.free_space is not None and self.predicted and paths.size:
+                K, L, S1 = len(s.x), paths.shape[0], paths.shape[1]
+                lengths = self.free_space.way_lengths(s.x, s.y, paths[:, :, 0].ravel(),
+                                                      paths[:, :, 1].ravel()).reshape(K, L, S1)
+            reach = reach_times(s.x, s.y, paths, times, self.v_max, radius, lengths)
         return reach, paths
 
     def cost(self, observation: Observation) -> np.ndarray:

@@ -25,7 +25,10 @@ Hungarian method) gives every UAV a vehicle to watch, and the fast layer maximis
   Without the turn the term does not see a
   UAV facing away from its vehicle, and such a UAV hovers (every move within a few seconds
   takes it farther).  A UAV over its vehicle pays nothing, and the rest decides how it
-  watches it;
+  watches it.  Where the straight line to the vehicle crosses what no UAV can overfly
+  (``team.pull_path = "around"``, the default), t_ir is measured to a waypoint on the way
+  around it instead (``detours``, ``TeamPlanner.detours``): straight, a UAV behind a building
+  taller than Zmax - s_m hovered, every move around it lengthening the straight distance;
 - the climb: z_i UAV i's altitude at the end of the horizon [m]; (Zmax - z_i) / Delta3 is
   the least time [s] before it flies at Zmax, where its footprint (the team layer's reach
   times are judged with it) is widest.  A horizon of a few seconds climbs Delta3 h per
@@ -55,6 +58,7 @@ from ..mpc.bounded import BoundedPlanner
 from ..mpc.hypotheses import Targets, terminal_weights
 from ..mpc.tuning import DEFAULT_TUNING, MpcTuning
 from .assignment import Assigner
+from .detours import FreeSpace
 
 
 def pull_weights(pairing: tuple, observation: Observation, targets: Targets, scale: float) -> np.ndarray:
@@ -88,7 +92,11 @@ class TeamPlanner(BoundedPlanner):
         self.exact_possible = False
         self._voronoi = dataclasses.replace(problem, objective=dataclasses.replace(problem.objective,
                                                                                   terminal=problem.team.terminal))
-        self.assigner = Assigner(problem.team, problem.cone_angle, problem.limits.v_max, problem.constraints.z_max)
+        c = problem.constraints
+        self.free_space = FreeSpace(terrain, c.z_max, c.terrain_margin, problem.limits.v_max * problem.planner.h) \
+            if problem.team.pull_path == "around" else None
+        self.assigner = Assigner(problem.team, problem.cone_angle, problem.limits.v_max, problem.constraints.z_max,
+                                 terrain=terrain if problem.line_of_sight else None, free_space=self.free_space)
         self._pairing: tuple = ()
 
     def targets_of(self, observation: Observation) -> Targets:
@@ -100,9 +108,38 @@ class TeamPlanner(BoundedPlanner):
         if self.problem.team.terminal > 0:  # and the terminal term toward every vehicle, by nearest owner
             owned = owned + terminal_weights(observation, targets.weights, targets.starts, self._voronoi)
         climb = self.problem.team.climb * (obj.c + obj.gamma * lim.u_max) / lim.u_max
-        targets = dataclasses.replace(targets, owned=owned, climb=climb, turning=True)
+        targets = dataclasses.replace(targets, owned=owned, climb=climb, turning=True,
+                                      detours=self.detours(observation, targets))
         targets = self.with_ages(targets, self.assigner.last_ages)
         return targets.with_closest(self.terrain, self.problem.constraints)
+
+    def detours(self, observation: Observation, targets: Targets) -> np.ndarray | None:
+        """(K, H, 3) [m]: for each UAV whose straight way to its vehicle (the weighted mean of
+        its hypotheses' end points) is blocked, the waypoint around (``detours.FreeSpace``) in
+        that vehicle's hypotheses' rows, at Zmax, so that the pull measures the distance to the
+        point itself; NaN elsewhere.  None when no UAV's way is blocked."""
+        if self.free_space is None or self.free_space.graph is None:
+            return None
+        out = None
+        ids = {p.id: j for j, p in enumerate(observation.predictions)}
+        bounds = np.append(targets.starts, targets.count)
+        s = observation.uavs
+        for i, vid in enumerate(self._pairing):
+            if vid is None:
+                continue
+            block = slice(bounds[ids[vid]], bounds[ids[vid] + 1])
+            w = targets.weights[block]
+            if w.sum() <= 0:
+                continue
+            end = (w[:, None] * targets.positions[-1, block]).sum(axis=0) / w.sum()
+            point = self.free_space.waypoint(float(s.x[i]), float(s.y[i]), float(end[0]), float(end[1]),
+                                             ahead=self.problem.limits.v_max * self.problem.planner.horizon)
+            if point is None:
+                continue
+            if out is None:
+                out = np.full((len(s.x), targets.count, 3), np.nan)
+            out[i, block] = (point[0], point[1], self.problem.constraints.z_max)
+        return out
 
     def plan(self, observation: Observation) -> PlanResult:
         return dataclasses.replace(super().plan(observation), assignment=self._pairing)

@@ -319,8 +319,9 @@ class TreeBuilder:
         S, H = len(targets.positions), targets.count
         terms = getattr(node_filter, "bound_terms", None)
         if terms is not None:
-            if targets.climb != 0.0 or targets.turning or targets.age_value is not None:
-                raise ValueError("the compiled node bound has no climb, turn or age-of-information term: "
+            if targets.climb != 0.0 or targets.turning or targets.age_value is not None \
+                    or targets.terminal_ends is not None:
+                raise ValueError("the compiled node bound has no climb, turn, detour or age-of-information term: "
                                  "planners with them search by best response only")
             q_free, b_free, e_free, alone, own_free, floor, times, w = terms()
             mode = 1
@@ -425,11 +426,11 @@ class TreeBuilder:
         tau = 0.0 if hovering else (sc.planner.N - level) * sc.planner.h
         out = None
         if t is not None:
-            out = terminal_cost(ends.x, ends.y, ends.z, tau, np.ascontiguousarray(self.targets.positions[-1]), t,
+            out = terminal_cost(ends.x, ends.y, ends.z, tau, self.targets.pull_points(), t,
                                 sc.limits.v_max, sc.limits.u_max, sc.constraints.z_max,
                                 float(np.tan(sc.cone_angle / 2)))
         if t is not None and self.targets.turning and tau == 0.0:
-            out = out + turn_cost(ends, np.ascontiguousarray(self.targets.positions[-1]), t, sc.limits.v_max,
+            out = out + turn_cost(ends, self.targets.pull_points(), t, sc.limits.v_max,
                                   sc.limits.omega_max, float(np.tan(sc.cone_angle / 2)))
         if climb != 0.0:
             below = climb_cost(ends.z, tau, climb, sc.limits.u_max, sc.constraints.z_max)
