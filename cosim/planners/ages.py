@@ -24,7 +24,7 @@ from .base import Observation
 
 
 class AgeTracker:
-    """When each vehicle was last under a footprint, over a run (module docstring)."""
+    """When each vehicle was last seen, over a run (module docstring)."""
 
     def __init__(self, cone_angle: float, terrain: Terrain | None = None) -> None:
         """``cone_angle`` alpha [rad]; ``terrain``: judge the line of sight on it too (None:

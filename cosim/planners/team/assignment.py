@@ -36,6 +36,7 @@ from scipy.optimize import linear_sum_assignment
 from ...model.terrain import Terrain
 from ..ages import AgeTracker
 from ..base import Observation, TeamSettings
+from .detours import FreeSpace
 
 
 def mean_paths(observation: Observation) -> np.ndarray:
@@ -107,13 +108,14 @@ class Assigner:
     the current pairing, and the periods since the last decision."""
 
     def __init__(self, settings: TeamSettings, cone_angle: float, v_max: float, cruise: float,
-                 predicted: bool = True, terrain: Terrain | None = None, free_space=None) -> None:
+                 predicted: bool = True, terrain: Terrain | None = None,
+                 free_space: FreeSpace | None = None) -> None:
         """``cone_angle`` alpha [rad], ``v_max`` Delta1 [m/s], ``cruise`` [m]: the altitude
         footprints are judged at for reach times; ``predicted``: reach the predicted paths
         (False: the vehicles' positions now only, radius 0, the reference ``assign`` rule);
         ``terrain``: the ages count the line of sight on it (``planners.ages``; None: the cone
-        only); ``free_space``: a ``detours.FreeSpace`` whose ways around what the UAVs cannot
-        overfly the reach times are flown along (None: straight)."""
+        only); ``free_space``: the reach times fly its ways around what the UAVs cannot
+        overfly (None: straight)."""
         self.settings, self.tan_half, self.v_max, self.cruise = settings, math.tan(cone_angle / 2), v_max, cruise
         self.predicted = predicted
         self.tracker = AgeTracker(cone_angle, terrain)

@@ -9,15 +9,16 @@ behind a 32 m building with Zmax 30 m, its vehicle 130 m beyond it).
 
 ``FreeSpace`` is the DEM's grid of nodes over which a UAV at Zmax keeps (4) with a
 clearance (the highest node within ``clearance`` metres; the team planner takes one step of
-flight, Delta1 h: a UAV led along the wall's foot has no full step left that keeps (4), and
+flight, Delta1 h: a UAV led along a wall's foot has no full step left that keeps (4), and
 with the inputs' few speeds it hovers there), an 8-neighbour graph of them, and scipy's
-Dijkstra on it.  When the
-straight segment from a UAV to its vehicle crosses a node that is not free (``blocked``),
-the pull is measured to a waypoint instead (``waypoint``): the farthest node of the
-shortest free path that the UAV reaches in a straight free line.  Each period the waypoint
-is found again from where the UAV is, so it moves ahead around the obstacle.  On a DEM
-that nowhere reaches Zmax - s_m there is no graph and nothing is ever blocked.  It is a
-model of the way, not a safety check: constraint (4) is the MPC's, along every piece.
+Dijkstra on it.  When the straight segment from a UAV to its vehicle crosses a node that is
+not free (``blocked``), the pull is measured to a waypoint instead (``waypoint``): the
+farthest node of the shortest free way that the UAV reaches in a straight free line, or
+the node the horizon's flight along the way when that is nearer; each period it is found
+again from where the UAV is, so it moves ahead around the obstacle.  The team layer's reach
+times fly the way's length (``way_lengths``).  On a DEM that nowhere reaches Zmax - s_m
+there is no graph and nothing is ever blocked.  It is a model of the way, not a safety
+check: constraint (4) is the MPC's, along every piece.
 """
 
 from __future__ import annotations
@@ -40,8 +41,8 @@ class FreeSpace:
     (module docstring)."""
 
     def __init__(self, terrain: Terrain, z_max: float, terrain_margin: float, clearance: float) -> None:
-        """``z_max`` Zmax [m], ``terrain_margin`` s_m [m], ``clearance`` [m]: how far from a
-        node that is not free the way keeps."""
+        """``z_max`` Zmax [m], ``terrain_margin`` s_m [m], ``clearance`` [m]: how far the way
+        keeps from any node a UAV at Zmax cannot overfly (``free``: the nodes it may)."""
         self.terrain = terrain
         h = terrain.heights
         ry, rx = math.ceil(clearance / terrain.dy), math.ceil(clearance / terrain.dx)
