@@ -144,6 +144,8 @@ def fly_behind_the_wall(pull_path: str, periods: int) -> tuple[float, float]:
         obs = Observation(k * scenario.planner.h, state,
                           (VehiclePrediction("v", car, np.ones(1), (("l",),), 0.0),), times, weights)
         plan = planner.plan(obs)
+        if k == 0:  # the way is blocked from the start: a waypoint with the pull around, none straight
+            assert (plan.waypoints[0] is not None) == (pull_path == "around")
         state = step(state, plan.sequence[:, 0], scenario.planner.h)
         d = math.hypot(state.x[0] - 95.0, state.y[0] - 40.0) - state.z[0] * math.tan(scenario.cone_angle / 2)
         least, moved = min(least, d), max(moved, math.hypot(state.x[0] - 30.0, state.y[0] - 40.0))

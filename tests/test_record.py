@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 from collections import defaultdict
 
+import numpy as np
 import pytest
 import rerun as rr
 from rerun.chunk import RrdReader
@@ -139,6 +140,28 @@ def test_vehicles_hidden_by_terrain_are_marked(tmp_path):
             assert label.endswith("(hidden by terrain)") == (cone[key] and not seen[key])
             hidden += cone[key] and not seen[key]
     assert hidden > 0
+
+
+def test_the_assignment_line_bends_at_the_waypoint_round_a_building(tmp_path):
+    """The city (urban) with the team planner: where a UAV's way to its vehicle goes round a
+    building (``PlanResult.waypoints``), its assignment line has three points, the middle one
+    a free node of the way (``detours.FreeSpace``) at the UAV's altitude; elsewhere two."""
+    from cosim.planners.team.detours import FreeSpace
+
+    rr.set_strict_mode(True)
+    scenario, terrain = prepare(NETWORKS / "urban" / "scenario.toml", planner="team")
+    scenario = dataclasses.replace(scenario, duration=25.0)
+    out = tmp_path / "team"
+    execute(scenario, terrain, out, record=True)
+    n, data = rows(out / "recording.rrd", "/world/assignment")
+    strips = [np.asarray(s) for sample in data["LineStrips3D:strips"] for s in sample]
+    bent = [s for s in strips if len(s) == 3]
+    assert bent and all(len(s) in (2, 3) for s in strips)
+    c = scenario.constraints
+    space = FreeSpace(terrain, c.z_max, c.terrain_margin, scenario.limits.v_max * scenario.planner.h)
+    for s in bent:
+        i, j = round((s[1, 1] - terrain.y0) / terrain.dy), round((s[1, 0] - terrain.x0) / terrain.dx)
+        assert space.free[i, j] and s[1, 2] == pytest.approx(s[0, 2])
 
 
 def test_team_runs_draw_the_assignment_and_every_target_s_age(tmp_path):

@@ -21,7 +21,8 @@ Entities (one per kind, many instances each; few entity paths keep the viewer fa
     world/predictions         route hypotheses over the horizon (per planner period)
     world/plans               planned UAV trajectories over the horizon (per planner period)
     world/assignment          (team planners: ``team``, ``assign``) a line from each UAV to the
-                              vehicle the team layer sent it to, in the UAV's colour
+                              vehicle the team layer sent it to, in the UAV's colour, by the
+                              waypoint where the team planner's way goes round a building
     metrics/objective/*       planned objective (7), its terms (and the terminal term's, when on) and its
                               certified bound (per planner period)
     planner                   text log per planner period: why the search stopped (optimal, budget,
@@ -113,7 +114,8 @@ LEGEND = """### Colour code
 - **targets**: green = seen, red = in a camera cone but hidden by the terrain (labelled), grey = unseen
 - **background traffic** (not targets): small dark grey points
 - **sight lines**: green = clear, red = blocked by the terrain
-- **assignment** (team planners): a line from each UAV to the vehicle it is sent to, in its colour
+- **assignment** (team planners): a line from each UAV to the vehicle it is sent to, in its colour,
+  bent at the waypoint where the way goes round what the UAVs cannot overfly
 - **route predictions**: pink lines over the horizon; pink points: predicted positions of known,
   unseen vehicles (observed information mode)
 - time series: `sim_time` (seconds) and `step` (sample index) timelines
@@ -228,6 +230,7 @@ class Recorder:
         self.had_background = False
         self.last_seen: dict[str, float] = {}   # per target: when some UAV last saw it [s]
         self.assignment: tuple = ()             # the latest plan's vehicle per UAV
+        self.waypoints: tuple = ()              # and the waypoint of its way, where it has one
 
     # --------------------------------------------------------------- per sample
     def sample(self, r: SampleRecord) -> None:
@@ -278,9 +281,14 @@ class Recorder:
     def _assignment(self, r: SampleRecord, uavs: np.ndarray, cars: np.ndarray, colours: list) -> None:
         where = {v.id: j for j, v in enumerate(r.vehicles)}
         pairs = [(i, where[vid]) for i, vid in enumerate(self.assignment) if vid in where and i < len(uavs)]
+        strips = []
+        for i, j in pairs:
+            w = self.waypoints[i] if i < len(self.waypoints) else None
+            strips.append(np.array([uavs[i], cars[j]] if w is None else [uavs[i], (w[0], w[1], uavs[i][2]), cars[j]],
+                                   dtype=float))
         self.rec.log("world/assignment", rr.LineStrips3D(
-            np.array([[uavs[i], cars[j]] for i, j in pairs]).reshape(-1, 2, 3),
-            colors=np.array([colours[i] for i, _ in pairs], dtype=np.uint8).reshape(-1, 3), radii=0.12 * self.scale))
+            strips, colors=np.array([colours[i] for i, _ in pairs], dtype=np.uint8).reshape(-1, 3),
+            radii=0.12 * self.scale))
 
     def _predicted(self, r: SampleRecord) -> None:
         unseen = {v.id for v, seen in zip(r.vehicles, r.observed) if not seen}
@@ -303,7 +311,7 @@ class Recorder:
         plans = [np.column_stack([pred.x[i], pred.y[i], pred.z[i]]) for i in range(len(pred.x))]
         light = [tuple(int(c + 0.6 * (255 - c)) for c in UAV_COLOURS[i % 6]) for i in range(len(plans))]
         rec.log("world/plans", rr.LineStrips3D(plans, colors=light, radii=0.08 * self.scale))
-        self.assignment = r.plan.assignment
+        self.assignment, self.waypoints = r.plan.assignment, r.plan.waypoints
         coverage, pairwise, energy = r.plan.terms
         terminal = -r.plan.terminal if self.scenario.objective.terminal > 0 else float("nan")
         for name, value in (("coverage", coverage), ("pairwise", pairwise), ("energy", -energy),

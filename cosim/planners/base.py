@@ -201,7 +201,9 @@ class PlanResult:
     plan), which is returned.  ``terminal``: the terminal term's cost (beyond the paper;
     0 without it), which ``objective`` includes: objective = coverage + pairwise - energy
     - terminal where the terms are evaluated.  ``assignment``: the vehicle id each UAV is
-    sent to by a planner with a team layer (None: none), () for the others.
+    sent to by a planner with a team layer (None: none), () for the others; ``waypoints``:
+    per UAV the point (x, y) [m] its way to that vehicle goes by, where the straight way is
+    blocked (the team planner's ``team.detours``; None: straight), () for the others.
     """
 
     sequence: Control
@@ -214,6 +216,7 @@ class PlanResult:
     fallback: bool = False
     terminal: float = 0.0
     assignment: tuple = ()
+    waypoints: tuple = ()
 
     @property
     def bound(self) -> float:

@@ -98,6 +98,7 @@ class TeamPlanner(BoundedPlanner):
         self.assigner = Assigner(problem.team, problem.cone_angle, problem.limits.v_max, problem.constraints.z_max,
                                  terrain=terrain if problem.line_of_sight else None, free_space=self.free_space)
         self._pairing: tuple = ()
+        self._waypoints: tuple = ()
 
     def targets_of(self, observation: Observation) -> Targets:
         self._pairing = self.assigner.decide(observation)
@@ -117,10 +118,12 @@ class TeamPlanner(BoundedPlanner):
         """(K, H, 3) [m]: for each UAV whose straight way to its vehicle (the weighted mean of
         its hypotheses' end points) is blocked, the waypoint around (``detours.FreeSpace``) in
         that vehicle's hypotheses' rows, at Zmax, so that the pull measures the distance to the
-        point itself; NaN elsewhere.  None when no UAV's way is blocked."""
+        point itself; NaN elsewhere.  None when no UAV's way is blocked.  The waypoints are
+        kept for the plan (``PlanResult.waypoints``)."""
+        self._waypoints = (None,) * len(observation.uavs.x)
         if self.free_space is None or self.free_space.graph is None:
             return None
-        out = None
+        out, waypoints = None, list(self._waypoints)
         ids = {p.id: j for j, p in enumerate(observation.predictions)}
         bounds = np.append(targets.starts, targets.count)
         s = observation.uavs
@@ -139,7 +142,9 @@ class TeamPlanner(BoundedPlanner):
             if out is None:
                 out = np.full((len(s.x), targets.count, 3), np.nan)
             out[i, block] = (point[0], point[1], self.problem.constraints.z_max)
+            waypoints[i] = point
+        self._waypoints = tuple(waypoints)
         return out
 
     def plan(self, observation: Observation) -> PlanResult:
-        return dataclasses.replace(super().plan(observation), assignment=self._pairing)
+        return dataclasses.replace(super().plan(observation), assignment=self._pairing, waypoints=self._waypoints)
