@@ -113,6 +113,27 @@ def test_way_lengths_go_round_the_wall_and_are_straight_elsewhere():
         assert got[i, 1] == math.dist(start, (30.0, 100.0)) and got[i, 2] == math.dist(start, (40.0, 60.0))
 
 
+def test_a_large_dem_is_searched_on_blocks_free_where_all_their_nodes_are():
+    """Above ``MAX_NODES`` nodes the search runs on k x k blocks: a block is free only where
+    every node in it is (tested against the fine mask), its node at the block's centre; the way
+    round a wall is found on the blocks as on the fine grid."""
+    from cosim.planners.team.detours import MAX_NODES
+
+    h = np.zeros((401, 401))
+    xs = np.arange(401) * 0.5
+    h[np.ix_(xs <= WALL_END, (xs >= 50.0) & (xs <= 54.0))] = 40.0  # the wall of ``walled`` at 0.5 m
+    terrain = Terrain(h, 0.0, 0.0, 0.5, 0.5)
+    space = FreeSpace(terrain, 30.0, 2.0, 0.0)
+    k = math.ceil(math.sqrt(h.size / MAX_NODES))
+    assert k > 1 and space.free.shape == (401 // k, 401 // k) and space.dx == 0.5 * k
+    fine = h + 2.0 < 30.0
+    for J, I in zip(*np.nonzero(space.free)):
+        assert fine[J * k:(J + 1) * k, I * k:(I + 1) * k].all()
+    assert space.x0 == 0.25 * (k - 1) and space.blocked(30.0, 40.0, 80.0, 40.0)
+    wx, wy = space.waypoint(30.0, 40.0, 80.0, 40.0)
+    assert WALL_END < wy <= WALL_END + 2.0 * k and not space.blocked(30.0, 40.0, wx, wy)
+
+
 def test_no_free_way_gives_no_waypoint():
     h = np.zeros((61, 61))
     h[:, 25:28] = 40.0  # a wall across the whole map

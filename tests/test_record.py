@@ -160,7 +160,7 @@ def test_the_assignment_line_bends_at_the_waypoint_round_a_building(tmp_path):
     c = scenario.constraints
     space = FreeSpace(terrain, c.z_max, c.terrain_margin, scenario.limits.v_max * scenario.planner.h)
     for s in bent:
-        i, j = round((s[1, 1] - terrain.y0) / terrain.dy), round((s[1, 0] - terrain.x0) / terrain.dx)
+        i, j = round((s[1, 1] - space.y0) / space.dy), round((s[1, 0] - space.x0) / space.dx)
         assert space.free[i, j] and s[1, 2] == pytest.approx(s[0, 2])
 
 

@@ -34,6 +34,10 @@ from ...model.terrain import Terrain
 
 #: the most an 8-neighbour grid way exceeds the straight line it follows: sqrt(4 - 2 sqrt(2)) - 1
 GRID_EXCESS = math.sqrt(4.0 - 2.0 * math.sqrt(2.0)) - 1.0
+#: the most nodes searched: one Dijkstra search over 40,000 nodes takes about 6 ms here, and
+#: the team planner runs one per UAV per period (the committed DEMs have at most 138,000 nodes:
+#: jacksboro, searched on blocks of 2 x 2)
+MAX_NODES = 1 << 16
 
 
 class FreeSpace:
@@ -43,15 +47,23 @@ class FreeSpace:
     def __init__(self, terrain: Terrain, z_max: float, terrain_margin: float, clearance: float) -> None:
         """``z_max`` Zmax [m], ``terrain_margin`` s_m [m], ``clearance`` [m]: how far the way
         keeps from any node a UAV at Zmax cannot overfly (``free``: the nodes it may)."""
-        self.terrain = terrain
         h = terrain.heights
         ry, rx = math.ceil(clearance / terrain.dy), math.ceil(clearance / terrain.dx)
         yy, xx = np.mgrid[-ry:ry + 1, -rx:rx + 1]
         disk = (yy * terrain.dy) ** 2 + (xx * terrain.dx) ** 2 <= clearance ** 2
-        self.free = ndimage.maximum_filter(h, footprint=disk, mode="nearest") + terrain_margin < z_max  # (ny, nx)
+        free = ndimage.maximum_filter(h, footprint=disk, mode="nearest") + terrain_margin < z_max  # (ny, nx)
+        # a DEM of more than MAX_NODES nodes is searched on blocks of k x k of its nodes, a block
+        # free where all its nodes are, its node at the block's centre
+        k = max(1, math.ceil(math.sqrt(free.size / MAX_NODES)))
+        if k > 1:
+            ny, nx = (free.shape[0] // k) * k, (free.shape[1] // k) * k
+            free = free[:ny, :nx].reshape(ny // k, k, nx // k, k).all(axis=(1, 3))
+        self.free = free
+        self.dx, self.dy = k * terrain.dx, k * terrain.dy
+        self.x0, self.y0 = terrain.x0 + 0.5 * (k - 1) * terrain.dx, terrain.y0 + 0.5 * (k - 1) * terrain.dy
         self.graph = None if self.free.all() else self._graph()
         if self.graph is not None:  # the nearest free node of every node
-            _, self._nearest = ndimage.distance_transform_edt(~self.free, sampling=(terrain.dy, terrain.dx),
+            _, self._nearest = ndimage.distance_transform_edt(~self.free, sampling=(self.dy, self.dx),
                                                               return_indices=True)
 
     def _graph(self):
@@ -70,13 +82,13 @@ class FreeSpace:
                 ok &= self.free[J2, I] & self.free[J, I2]
             rows.append((J * nx + I)[ok])
             cols.append((J2 * nx + I2)[ok])
-            lengths.append(np.full(int(ok.sum()), math.hypot(dj * self.terrain.dy, di * self.terrain.dx)))
+            lengths.append(np.full(int(ok.sum()), math.hypot(dj * self.dy, di * self.dx)))
         r, c, w = np.concatenate(rows), np.concatenate(cols), np.concatenate(lengths)
         return coo_matrix((w, (r, c)), shape=(ny * nx, ny * nx)).tocsr()
 
     def _node(self, x: float, y: float) -> tuple[int, int]:
         """(row, col) of the free node nearest to the grid node nearest to (x, y) [m]."""
-        f = self.terrain
+        f = self
         ny, nx = self.free.shape
         j = int(np.clip(round((y - f.y0) / f.dy), 0, ny - 1))
         i = int(np.clip(round((x - f.x0) / f.dx), 0, nx - 1))
@@ -89,9 +101,9 @@ class FreeSpace:
         has a node of the wall nearest to it, yet flies away from it."""
         if self.graph is None:
             return False
-        f = self.terrain
+        f = self
         length = math.hypot(x1 - x0, y1 - y0)
-        n = int(length / (f.cell_size / 3)) + 2
+        n = int(length / (min(f.dx, f.dy) / 3)) + 2
         s = np.linspace(0.0, 1.0, n)
         end = math.hypot(f.dx, f.dy) / max(length, 1e-9)
         s = s[(s > end) & (s < 1.0 - end)]
@@ -110,7 +122,7 @@ class FreeSpace:
         straight = np.hypot(x[:, None] - px[None, :], y[:, None] - py[None, :])
         if self.graph is None or straight.size == 0:
             return straight
-        f, nx = self.terrain, self.free.shape[1]
+        f, nx = self, self.free.shape[1]
 
         def nodes(u, v):
             rc = [self._node(float(a), float(b)) for a, b in zip(u, v)]
@@ -142,7 +154,7 @@ class FreeSpace:
         while way[-1] != source:
             way.append(int(pred[way[-1]]))
         way.reverse()  # from the UAV's node to the vehicle's
-        f = self.terrain
+        f = self
         points = [(f.x0 + (k % nx) * f.dx, f.y0 + (k // nx) * f.dy) for k in way]
         best = points[min(1, len(points) - 1)]
         for p in points[1:]:
