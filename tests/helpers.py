@@ -96,7 +96,8 @@ def random_instance(rng, sc, terrain, kind):
     return Observation(0.0, state, tuple(preds), times, weights)
 
 
-def brute_force(sc, terrain, obs, dense: int = 0, age_values=None, climb: float = 0.0, turning: bool = False):
+def brute_force(sc, terrain, obs, dense: int = 0, age_values=None, climb: float = 0.0, turning: bool = False,
+                detours=None):
     """Every joint sequence of the quantised problem, evaluated plainly. Returns (values, sequences).
     ``dense`` > 0: (3) and (4) judged at that many points per piece with no margin at all
     (independent of ``model.exact_checks``; exact for pieces whose clearance and separation
@@ -105,7 +106,9 @@ def brute_force(sc, terrain, obs, dense: int = 0, age_values=None, climb: float 
     some UAV (per hypothesis, combined as V_j is); ``climb``: subtracts climb times each UAV's
     distance below Zmax at the end (the team planner's climb term); ``turning``: the terminal
     term also counts, per hypothesis beyond the footprint, the turn on the spot toward its end
-    point (the team planner's pull)."""
+    point (the team planner's pull); ``detours`` (K, H, 3): the points UAV i's terminal term
+    measures hypothesis h to instead of its end point (the team planner's waypoints), NaN
+    where the end point stands."""
     controls = control_set(sc.limits, sc.planner.levels)
     b, N, K = len(controls.v), sc.planner.N, sc.uav_count
     h, sps, c = sc.planner.h, sc.planner.samples_per_step, sc.constraints
@@ -183,25 +186,30 @@ def brute_force(sc, terrain, obs, dense: int = 0, age_values=None, climb: float 
                                     for i in range(K))
     if sc.objective.terminal > 0 and obs.predictions:
         ends = [per_uav[i][5] for i in range(K)]
-        value = value - sum(terminal_reference(sc, obs, i, ends[i], turning)[combos[:, i]] for i in range(K))
+        value = value - sum(terminal_reference(sc, obs, i, ends[i], turning, detours)[combos[:, i]]
+                            for i in range(K))
     return np.where(ok, value, -np.inf), combos, seqs
 
 
-def terminal_reference(sc, obs, i, end, turning=False):
+def terminal_reference(sc, obs, i, end, turning=False, detours=None):
     """The terminal term's cost of UAV i ending at ``end`` (one state per sequence), from its
     definition (``cosim.model.objective``): kappa c / (Delta1 L) times, over the vehicles whose
     estimated position now is horizontally nearest to UAV i, the weight-normalised sum over
-    hypotheses of the horizontal distance beyond the camera footprint at the end."""
+    hypotheses of the horizontal distance beyond the camera footprint at the end (to the
+    point ``detours[i, h]`` instead of hypothesis h's end point where it is given)."""
     cars = np.array([(p.weights[:, None] * p.positions[:, 0]).sum(axis=0) / p.weights.sum() for p in obs.predictions])
     d = np.hypot(obs.uavs.x[:, None] - cars[None, :, 0], obs.uavs.y[:, None] - cars[None, :, 1])
     owner = np.argmin(d, axis=0)
     scale = sc.objective.terminal * sc.objective.c / (sc.limits.v_max * len(obs.predictions))
     total = np.zeros(len(end.x))
+    flat = np.cumsum([0] + [p.count for p in obs.predictions])
     for j, p in enumerate(obs.predictions):
         if owner[j] != i:
             continue
         for r in range(p.count):
             P = p.positions[r, -1]
+            if detours is not None and not np.isnan(detours[i, flat[j] + r]).any():
+                P = detours[i, flat[j] + r]
             radius = np.maximum(end.z - P[2], 0.0) * np.tan(sc.cone_angle / 2)
             beyond = np.maximum(np.hypot(end.x - P[0], end.y - P[1]) - radius, 0.0)
             if turning:  # the time to bring it into view, turning first (tested against a simulation)

@@ -132,13 +132,13 @@ class _Aged(BoundedPlanner):
     """The bounded mode with given vehicle ages (the test's, not the tracker's) and, for the
     team planner's climb term, a climb weight."""
 
-    def __init__(self, problem, terrain, ages, climb, turning, tuning):
+    def __init__(self, problem, terrain, ages, climb, turning, tuning, detours=None):
         super().__init__(problem, terrain, tuning)
-        self.given, self.climb, self.turning = ages, climb, turning
+        self.given, self.climb, self.turning, self.detours = ages, climb, turning, detours
 
     def targets_of(self, observation):
         targets = self.with_ages(Targets.from_observation(observation, self.problem), self.given)
-        targets = dataclasses.replace(targets, climb=self.climb, turning=self.turning)
+        targets = dataclasses.replace(targets, climb=self.climb, turning=self.turning, detours=self.detours)
         return targets.with_closest(self.terrain, self.problem.constraints)
 
 
@@ -146,14 +146,15 @@ class _Aged(BoundedPlanner):
 @given(seed=st.integers(0, 10**6), shape=st.sampled_from(SHAPES),
        kind=st.sampled_from(["free", "ceiling", "close", "far"]), agg=st.sampled_from(["worst", "mean"]),
        eta=st.sampled_from([0.0, 0.05, 1.0]), climb=st.sampled_from([0.0, 0.01]),
-       turning=st.sampled_from([False, True]), budget=st.sampled_from([50, 10**7]))
+       turning=st.sampled_from([False, True]), budget=st.sampled_from([50, 10**7]),
+       detour=st.sampled_from([False, True]))
 def test_the_team_terms_are_the_plain_ones_and_the_bound_stays_above_the_optimum(seed, shape, kind, agg, eta, climb,
-                                                                                 turning, budget):
-    """With the age-of-information term (model.objective), the climb term and the pull's
-    turn (the team planner's; here on the terminal term's owners): the plan's value is the
-    plain value of its sequences with these terms (brute force), at most the optimum, and
-    the bound at least the optimum; with eta = 0 the plan and its value are those of (7)
-    alone, exactly."""
+                                                                                 turning, budget, detour):
+    """With the age-of-information term (model.objective), the climb term, the pull's
+    turn and its waypoints (the team planner's; here on the terminal term's owners, a
+    waypoint at Zmax for some UAVs' hypotheses): the plan's value is the plain value of its
+    sequences with these terms (brute force), at most the optimum, and the bound at least
+    the optimum; with eta = 0 the plan and its value are those of (7) alone, exactly."""
     rng = np.random.default_rng(seed)
     terrain = hilly(rng)
     K, N = shape
@@ -161,8 +162,16 @@ def test_the_team_terms_are_the_plain_ones_and_the_bound_stays_above_the_optimum
     sc = dataclasses.replace(sc, objective=dataclasses.replace(sc.objective, age=eta))
     obs = random_instance(rng, sc, terrain, kind)
     ages = rng.uniform(0.0, 60.0, len(obs.predictions))
-    values, _, _ = brute_force(sc, terrain, obs, age_values=eta * sc.objective.c * ages, climb=climb, turning=turning)
-    planner = _Aged(sc.problem, terrain, ages, climb, turning, MpcTuning(exact_leaves=0))
+    detours = None
+    if detour and turning:  # waypoints within reach and beyond it, for about half the hypotheses of each UAV
+        H = sum(p.count for p in obs.predictions)
+        detours = np.full((K, H, 3), np.nan)
+        pick = rng.random((K, H)) < 0.5
+        detours[pick] = np.column_stack([rng.uniform(0.0, 100.0, (pick.sum(), 2)),
+                                         np.full(pick.sum(), sc.constraints.z_max)])
+    values, _, _ = brute_force(sc, terrain, obs, age_values=eta * sc.objective.c * ages, climb=climb, turning=turning,
+                               detours=detours)
+    planner = _Aged(sc.problem, terrain, ages, climb, turning, MpcTuning(exact_leaves=0), detours)
     plan = planner.plan(obs)
     assert planner.root_bound(obs, planner.targets_of(obs)) >= values.max() - 1e-9
     mine = values[joint_index(sc, plan)]
