@@ -62,6 +62,7 @@ class FreeSpace:
         self.dx, self.dy = k * terrain.dx, k * terrain.dy
         self.x0, self.y0 = terrain.x0 + 0.5 * (k - 1) * terrain.dx, terrain.y0 + 0.5 * (k - 1) * terrain.dy
         self.graph = None if self.free.all() else self._graph()
+        self._trees: dict = {}  # the last way_lengths' searches (distances, predecessors) by source node
         if self.graph is not None:  # the nearest free node of every node
             _, self._nearest = ndimage.distance_transform_edt(~self.free, sampling=(self.dy, self.dx),
                                                               return_indices=True)
@@ -130,7 +131,8 @@ class FreeSpace:
             return [r * nx + c for r, c in rc], np.hypot(at[:, 0] - u, at[:, 1] - v)
 
         (src, to_src), (dst, to_dst) = nodes(x, y), nodes(px, py)
-        way = dijkstra(self.graph, directed=False, indices=src)[:, dst] + to_src[:, None] + to_dst[None, :]
+        self._trees = dict(zip(src, zip(*dijkstra(self.graph, directed=False, indices=src, return_predecessors=True))))
+        way = np.array([self._trees[k][0] for k in src])[:, dst] + to_src[:, None] + to_dst[None, :]
         around = np.isfinite(way) & (way > (1.0 + GRID_EXCESS) * straight + 2.0 * math.hypot(f.dx, f.dy))
         return np.where(around, way, straight)
 
@@ -147,7 +149,9 @@ class FreeSpace:
         nx = self.free.shape[1]
         (sj, si), (tj, ti) = self._node(x, y), self._node(tx, ty)
         source, target = sj * nx + si, tj * nx + ti
-        dist, pred = dijkstra(self.graph, directed=False, indices=source, return_predecessors=True)
+        # the reach times (``way_lengths``) of this period searched from the UAVs' nodes already
+        dist, pred = self._trees[source] if source in self._trees else \
+            dijkstra(self.graph, directed=False, indices=source, return_predecessors=True)
         if not np.isfinite(dist[target]):
             return None
         way = [target]
