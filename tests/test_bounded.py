@@ -218,7 +218,8 @@ def test_the_climb_term_is_a_lower_bound_over_the_completions_and_exact_at_the_e
 def simulated_reach(x, y, heading, px, py, radius, v, omega, dt=2e-4):
     """``reach_time``'s two ways flown step by step: on the spot (turn toward the point, then
     straight) and on the tightest circle toward its side until it is straight ahead, then
-    straight; the quicker, until the point is within ``radius``."""
+    straight (a point on the circle itself: until the flight passes it); the quicker, until
+    the point is within ``radius``."""
     def straight(x, y, t):
         return t + max(0.0, math.hypot(px - x, py - y) - radius) / v
 
@@ -227,8 +228,13 @@ def simulated_reach(x, y, heading, px, py, radius, v, omega, dt=2e-4):
     phi = abs((math.atan2(py - y, px - x) - heading + math.pi) % (2 * math.pi) - math.pi)
     best = straight(x, y, phi / omega)
     side = 1.0 if math.cos(heading) * (py - y) - math.sin(heading) * (px - x) >= 0 else -1.0
+    R = v / omega
+    on_circle = abs(math.hypot(px - (x - side * R * math.sin(heading)), py - (y + side * R * math.cos(heading))) - R) \
+        <= 1e-9 * R  # then it is never straight ahead before it is reached: along the circle itself
     t, last = 0.0, None
     while t < 2 * math.pi / omega + dt:
+        if on_circle and math.hypot(px - x, py - y) <= v * dt:
+            return min(best, t)
         off = (math.atan2(py - y, px - x) - heading + math.pi) % (2 * math.pi) - math.pi
         if last is not None and side * off <= 0 < side * last:  # straight ahead now
             return min(best, straight(x, y, t))
@@ -241,10 +247,12 @@ def simulated_reach(x, y, heading, px, py, radius, v, omega, dt=2e-4):
 
 @settings(max_examples=40, deadline=None)
 @example(px=0.0, py=80.0, heading=0.0, radius=0.0)
+@example(px=40.0, py=40.0, heading=0.0, radius=0.0)
 @given(px=st.floats(-150, 150), py=st.floats(-150, 150), heading=st.floats(-math.pi, math.pi),
        radius=st.floats(0.0, 30.0))
 def test_reach_time_is_the_quicker_way_flown_step_by_step(px, py, heading, radius):
-    """A point on the tightest circle itself (found: (0, 80) m, heading 0) is reached along it.
+    """A point on the tightest circle itself (found: (0, 80) m and (40, 40) m, heading 0) is
+    reached along it (the flight step by step passes through it).
     A point closer than a micrometre to the UAV is left out: on its own circle at psi = 0,
     ``reach_time`` says 0 s, while a flight step by step cannot hit a point exactly."""
     assume(math.hypot(px, py) > radius + 1e-6)

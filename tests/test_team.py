@@ -69,6 +69,36 @@ def test_reach_times_against_a_plain_loop():
             assert got[i, j] == pytest.approx(want, abs=1e-12)
 
 
+def test_reach_times_counting_the_turn_against_a_plain_loop():
+    """``reach_model = "turn"``: the first sample time at which the pull's time to reach the
+    path point (``reach_time``: turning on the spot or on the tightest circle, then straight;
+    plus a detour's excess length) is within it, else the time to the last point; a vehicle
+    straight behind costs the half turn, pi / omega_max, more than one ahead."""
+    from cosim.planners.mpc.bounds.terminal import reach_time
+
+    rng = np.random.default_rng(zlib.crc32(b"reach turn"))
+    x, y, heading = rng.uniform(0, 200, 4), rng.uniform(0, 200, 4), rng.uniform(-math.pi, math.pi, 4)
+    paths = rng.uniform(0, 200, (5, 4, 3))
+    times = np.array([0.0, 1.0, 2.0, 3.0])
+    radius = rng.uniform(0, 20, 5)
+    extra = rng.uniform(0, 30, (4, 5, 4)) * (rng.random((4, 5, 4)) < 0.3)
+    straight = np.hypot(x[:, None, None] - paths[None, :, :, 0], y[:, None, None] - paths[None, :, :, 1])
+    for lengths in (None, straight + extra):
+        got = reach_times(x, y, paths, times, 5.0, radius, lengths, heading, 0.5)
+        for i in range(4):
+            for j in range(5):
+                def t_to(s):
+                    t = float(reach_time(np.array(x[i]), np.array(y[i]), np.array(heading[i]), paths[j, s, 0],
+                                         paths[j, s, 1], np.array(radius[j]), 5.0, 0.5))
+                    return t if lengths is None else t + extra[i, j, s] / 5.0
+                want = next((t for s, t in enumerate(times) if t_to(s) <= t), t_to(len(times) - 1))
+                assert got[i, j] == pytest.approx(want, abs=1e-12)
+    ahead = np.array([[[100.0, 0.0, 0.0]] * 4, [[-100.0, 0.0, 0.0]] * 4])
+    both = reach_times(np.zeros(1), np.zeros(1), ahead, times, 5.0, np.full(2, 10.0), None, np.zeros(1), 0.5)
+    assert both[0, 1] - both[0, 0] == pytest.approx(math.pi / 0.5)
+    assert reach_times(np.zeros(1), np.zeros(1), ahead, times, 5.0, np.full(2, 10.0))[0, 1] == both[0, 0]
+
+
 def _prediction(vid, positions, weights):
     from cosim.traffic.predict import VehiclePrediction
     return VehiclePrediction(vid, positions, np.asarray(weights, dtype=float),
@@ -258,7 +288,8 @@ def test_the_team_planner_gives_every_uav_a_vehicle_and_draws_it_there():
                                            ("terminal = -0.5", r"team\.terminal: must be >= 0"),
                                            ("deadline = -60.0", r"team\.deadline: must be >= 0"),
                                            ("lookahead = -1.0", r"team\.lookahead: must be >= 0"),
-                                           ('pull_path = "over"', r"team\.pull_path: must be one of around, straight")])
+                                           ('pull_path = "over"', r"team\.pull_path: must be one of around, straight"),
+                                           ('reach_model = "time"', r"team\.reach_model: must be one of distance")])
 def test_a_bad_team_key_is_one_clear_error(tmp_path, line, message):
     path = variant(tmp_path, (r"^\[planner\]", f"[team]\n{line}\n\n[planner]"))
     with pytest.raises(InputError, match=message):

@@ -19,7 +19,7 @@ from ..model.objective import AGGREGATIONS, ObjectiveWeights
 from ..model.terrain import Terrain
 from ..model.uav import FlightConstraints, QuantisationLevels, UavLimits, UavState, state_violations
 from ..planners import MPC_MODES, PlannerNotFound, PlannerSettings, PlanningProblem, resolve
-from ..planners.base import PULL_PATHS, TeamSettings
+from ..planners.base import PULL_PATHS, REACH_MODELS, TeamSettings
 from ..traffic.predict import SPEED_MODELS, WEIGHTINGS, PredictionSettings
 from ..traffic.scene import Scene
 from ..traffic.sumo_files import SumoFiles, read_sumocfg
@@ -232,7 +232,9 @@ def load_scenario(path: str | Path) -> Scenario:
                         overdue_weight=tm.get("overdue_weight", float, TeamSettings.overdue_weight,
                                               *non_negative),
                         pull_path=tm.get("pull_path", str, TeamSettings.pull_path, lambda v: v in PULL_PATHS,
-                                         f"must be one of {', '.join(PULL_PATHS)}"))
+                                         f"must be one of {', '.join(PULL_PATHS)}"),
+                        reach_model=tm.get("reach_model", str, TeamSettings.reach_model,
+                                           lambda v: v in REACH_MODELS, f"must be one of {', '.join(REACH_MODELS)}"))
     tm.done()
     top.seen.add("env")  # the learning environments' settings: read and checked by cosim.envs
     if not isinstance(data.get("env", {}), dict):

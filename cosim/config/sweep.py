@@ -31,7 +31,7 @@ from ..errors import InputError
 from ..model.objective import AGGREGATIONS
 from ..planners import MPC_MODES, PlannerNotFound
 from ..planners import resolve as resolve_planner
-from ..planners.base import PULL_PATHS
+from ..planners.base import PULL_PATHS, REACH_MODELS
 from .scenario import INFORMATION, Scenario, load_scenario
 from .toml import Table, at_least_one, non_negative, positive, read_toml, whole_multiple
 
@@ -109,6 +109,8 @@ AXES = {a.name: a for a in (
     Axis("deadline", float, *_NON_NEG, _team("deadline"), "team.deadline (the team layer's revisit deadline [s])"),
     Axis("pull_path", str, lambda v: v in PULL_PATHS, f"must be one of {', '.join(PULL_PATHS)}", _team("pull_path"),
          "team.pull_path (the team planner's pull around what the UAVs cannot overfly, or straight)"),
+    Axis("reach_model", str, lambda v: v in REACH_MODELS, f"must be one of {', '.join(REACH_MODELS)}",
+         _team("reach_model"), "team.reach_model (the team layer's reach times: distance, or counting the turn)"),
     Axis("team_terminal", float, *_NON_NEG, _team("terminal"),
          "team.terminal (the team planner's terminal term toward every vehicle, kappa)"),
     Axis("uavs", int, *_ONE, lambda s, v: s.with_uav_count(v), "K: the first K states of uav.initial"),

@@ -70,6 +70,8 @@ class PlannerSettings:
 
 #: ``TeamSettings.pull_path``'s values
 PULL_PATHS = ("around", "straight")
+#: ``TeamSettings.reach_model``'s values
+REACH_MODELS = ("distance", "turn")
 
 
 @dataclass(frozen=True)
@@ -102,6 +104,9 @@ class TeamSettings:
     the held-out scenarios and are off by default (docs/studies.md).  ``pull_path``: how the
     pull measures the way to the vehicle, ``"around"`` what the UAVs cannot overfly (the
     terrain above Zmax - s_m; ``team.detours``) or ``"straight"`` through it.
+    ``reach_model``: the team layer's reach times from the distance alone (``"distance"``, the
+    heading ignored) or counting the turn toward the vehicle as the pull does (``"turn"``:
+    worse on the held-out scenarios, docs/studies.md, so not the default).
     """
 
     age_weight: float = 1.0
@@ -115,6 +120,7 @@ class TeamSettings:
     deadline: float = 0.0
     overdue_weight: float = 10.0
     pull_path: str = "around"
+    reach_model: str = "distance"
 
     def lookahead_times(self, h: float) -> np.ndarray:
         """(M,) [s]: the team layer's lookahead samples, every ``h`` [s] up to ``lookahead``."""

@@ -36,6 +36,7 @@ from scipy.optimize import linear_sum_assignment
 from ...model.terrain import Terrain
 from ..ages import AgeTracker
 from ..base import Observation, TeamSettings
+from ..mpc.bounds.terminal import reach_time
 from .detours import FreeSpace
 
 
@@ -49,17 +50,29 @@ def mean_paths(observation: Observation) -> np.ndarray:
 
 
 def reach_times(x: np.ndarray, y: np.ndarray, paths: np.ndarray, times: np.ndarray, v_max: float,
-                radius: np.ndarray, lengths: np.ndarray | None = None) -> np.ndarray:
+                radius: np.ndarray, lengths: np.ndarray | None = None, heading: np.ndarray | None = None,
+                omega_max: float = 0.0) -> np.ndarray:
     """(K, L) [s]: the first time t among ``times`` (S + 1,) [s] at which UAV i at (x_i, y_i)
     [m], flying straight at ``v_max`` [m/s], can be within ``radius`` (L,) [m] of vehicle j's
     path ``paths`` (L, S + 1, 3) [m]; beyond the last time, that time plus the distance
     still missing at ``v_max``.  ``lengths`` (K, L, S + 1) [m]: the ways' lengths to fly
-    instead of the straight distances (``detours.FreeSpace.way_lengths``)."""
+    instead of the straight distances (``detours.FreeSpace.way_lengths``).  With the UAVs'
+    ``heading`` (K,) [rad] the turn counts too (``team.reach_model = "turn"``): the time to
+    each path point is the pull's, the quicker of turning on the spot and on the tightest
+    circle at ``omega_max`` [rad/s] before flying straight (``bounds.terminal.reach_time``),
+    plus the detour's excess length at ``v_max``."""
     K, L = len(x), len(paths)
     if L == 0:
         return np.zeros((K, 0))
-    d = np.hypot(x[:, None, None] - paths[None, :, :, 0], y[:, None, None] - paths[None, :, :, 1]) \
-        if lengths is None else lengths
+    straight = np.hypot(x[:, None, None] - paths[None, :, :, 0], y[:, None, None] - paths[None, :, :, 1])
+    if heading is not None:
+        t = reach_time(x[:, None, None], y[:, None, None], heading[:, None, None], paths[None, :, :, 0],
+                       paths[None, :, :, 1], radius[None, :, None], v_max, omega_max)
+        if lengths is not None:
+            t = t + np.maximum(lengths - straight, 0.0) / v_max
+        reached = t <= times[None, None, :]
+        return np.where(reached.any(axis=2), times[np.argmax(reached, axis=2)], t[:, :, -1])
+    d = straight if lengths is None else lengths
     missing = d - radius[None, :, None] - v_max * times[None, None, :]  # (K, L, S + 1)
     reached = missing <= 0.0
     first = np.argmax(reached, axis=2)
@@ -109,17 +122,17 @@ class Assigner:
 
     def __init__(self, settings: TeamSettings, cone_angle: float, v_max: float, cruise: float,
                  predicted: bool = True, terrain: Terrain | None = None,
-                 free_space: FreeSpace | None = None) -> None:
+                 free_space: FreeSpace | None = None, omega_max: float = 0.0) -> None:
         """``cone_angle`` alpha [rad], ``v_max`` Delta1 [m/s], ``cruise`` [m]: the altitude
         footprints are judged at for reach times; ``predicted``: reach the predicted paths
         (False: the vehicles' positions now only, radius 0, the reference ``assign`` rule);
         ``terrain``: the ages count the line of sight on it (``planners.ages``; None: the cone
         only); ``free_space``: the reach times fly its ways around what the UAVs cannot
-        overfly (None: straight)."""
+        overfly (None: straight); ``omega_max`` Delta2 [rad/s], for ``reach_model = "turn"``."""
         self.settings, self.tan_half, self.v_max, self.cruise = settings, math.tan(cone_angle / 2), v_max, cruise
         self.predicted = predicted
         self.tracker = AgeTracker(cone_angle, terrain)
-        self.free_space = free_space
+        self.free_space, self.omega_max = free_space, omega_max
         self.last_ages = np.zeros(0)
         self.pairing: tuple[str | None, ...] = ()
         self._periods = 0
@@ -151,7 +164,9 @@ class Assigner:
                 K, L, S1 = len(s.x), paths.shape[0], paths.shape[1]
                 lengths = self.free_space.way_lengths(s.x, s.y, paths[:, :, 0].ravel(),
                                                       paths[:, :, 1].ravel()).reshape(K, L, S1)
-            reach = reach_times(s.x, s.y, paths, times, self.v_max, radius, lengths)
+            turn = self.predicted and self.settings.reach_model == "turn"
+            reach = reach_times(s.x, s.y, paths, times, self.v_max, radius, lengths,
+                                s.heading if turn else None, self.omega_max)
         return reach, paths
 
     def cost(self, observation: Observation) -> np.ndarray:
