@@ -87,12 +87,15 @@ class FreeSpace:
         r, c, w = np.concatenate(rows), np.concatenate(cols), np.concatenate(lengths)
         return coo_matrix((w, (r, c)), shape=(ny * nx, ny * nx)).tocsr()
 
+    def _at(self, row: int, col: int) -> tuple[float, float]:
+        """(x, y) [m] of the node at (``row``, ``col``)."""
+        return self.x0 + col * self.dx, self.y0 + row * self.dy
+
     def _node(self, x: float, y: float) -> tuple[int, int]:
         """(row, col) of the free node nearest to the grid node nearest to (x, y) [m]."""
-        f = self
         ny, nx = self.free.shape
-        j = int(np.clip(round((y - f.y0) / f.dy), 0, ny - 1))
-        i = int(np.clip(round((x - f.x0) / f.dx), 0, nx - 1))
+        j = int(np.clip(round((y - self.y0) / self.dy), 0, ny - 1))
+        i = int(np.clip(round((x - self.x0) / self.dx), 0, nx - 1))
         return int(self._nearest[0][j, i]), int(self._nearest[1][j, i])
 
     def blocked(self, x0: float, y0: float, x1: float, y1: float) -> bool:
@@ -102,15 +105,14 @@ class FreeSpace:
         has a node of the wall nearest to it, yet flies away from it."""
         if self.graph is None:
             return False
-        f = self
         length = math.hypot(x1 - x0, y1 - y0)
-        n = int(length / (min(f.dx, f.dy) / 3)) + 2
+        n = int(length / (min(self.dx, self.dy) / 3)) + 2
         s = np.linspace(0.0, 1.0, n)
-        end = math.hypot(f.dx, f.dy) / max(length, 1e-9)
+        end = math.hypot(self.dx, self.dy) / max(length, 1e-9)
         s = s[(s > end) & (s < 1.0 - end)]
         ny, nx = self.free.shape
-        j = np.clip(np.rint((y0 + s * (y1 - y0) - f.y0) / f.dy).astype(int), 0, ny - 1)
-        i = np.clip(np.rint((x0 + s * (x1 - x0) - f.x0) / f.dx).astype(int), 0, nx - 1)
+        j = np.clip(np.rint((y0 + s * (y1 - y0) - self.y0) / self.dy).astype(int), 0, ny - 1)
+        i = np.clip(np.rint((x0 + s * (x1 - x0) - self.x0) / self.dx).astype(int), 0, nx - 1)
         return not bool(self.free[j, i].all())
 
     def way_lengths(self, x: np.ndarray, y: np.ndarray, px: np.ndarray, py: np.ndarray) -> np.ndarray:
@@ -123,17 +125,17 @@ class FreeSpace:
         straight = np.hypot(x[:, None] - px[None, :], y[:, None] - py[None, :])
         if self.graph is None or straight.size == 0:
             return straight
-        f, nx = self, self.free.shape[1]
+        nx = self.free.shape[1]
 
         def nodes(u, v):
             rc = [self._node(float(a), float(b)) for a, b in zip(u, v)]
-            at = np.array([(f.x0 + c * f.dx, f.y0 + r * f.dy) for r, c in rc]).reshape(-1, 2)
+            at = np.array([self._at(r, c) for r, c in rc]).reshape(-1, 2)
             return [r * nx + c for r, c in rc], np.hypot(at[:, 0] - u, at[:, 1] - v)
 
         (src, to_src), (dst, to_dst) = nodes(x, y), nodes(px, py)
         self._trees = dict(zip(src, zip(*dijkstra(self.graph, directed=False, indices=src, return_predecessors=True))))
         way = np.array([self._trees[k][0] for k in src])[:, dst] + to_src[:, None] + to_dst[None, :]
-        around = np.isfinite(way) & (way > (1.0 + GRID_EXCESS) * straight + 2.0 * math.hypot(f.dx, f.dy))
+        around = np.isfinite(way) & (way > (1.0 + GRID_EXCESS) * straight + 2.0 * math.hypot(self.dx, self.dy))
         return np.where(around, way, straight)
 
     def waypoint(self, x: float, y: float, tx: float, ty: float, ahead: float = 0.0) -> tuple[float, float] | None:
@@ -158,8 +160,7 @@ class FreeSpace:
         while way[-1] != source:
             way.append(int(pred[way[-1]]))
         way.reverse()  # from the UAV's node to the vehicle's
-        f = self
-        points = [(f.x0 + (k % nx) * f.dx, f.y0 + (k // nx) * f.dy) for k in way]
+        points = [self._at(k // nx, k % nx) for k in way]
         best = points[min(1, len(points) - 1)]
         for p in points[1:]:
             if self.blocked(x, y, *p):

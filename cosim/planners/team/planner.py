@@ -95,7 +95,7 @@ class TeamPlanner(BoundedPlanner):
         c = problem.constraints
         self.free_space = FreeSpace(terrain, c.z_max, c.terrain_margin, problem.limits.v_max * problem.planner.h) \
             if problem.team.pull_path == "around" else None
-        self.assigner = Assigner(problem.team, problem.cone_angle, problem.limits.v_max, problem.constraints.z_max,
+        self.assigner = Assigner(problem.team, problem.cone_angle, problem.limits.v_max, c.z_max,
                                  terrain=terrain if problem.line_of_sight else None, free_space=self.free_space,
                                  omega_max=problem.limits.omega_max)
         self._pairing: tuple = ()
