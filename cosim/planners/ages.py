@@ -14,12 +14,10 @@ bounded mode (``objective.age``, ``model.objective``).
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from ..model.terrain import Terrain
-from ..model.visibility import sight
+from ..model.visibility import in_cone, sight
 from .base import Observation
 
 
@@ -30,18 +28,17 @@ class AgeTracker:
         """``cone_angle`` alpha [rad]; ``terrain``: judge the line of sight on it too (None:
         the cone only)."""
         self.cone_angle, self.terrain = cone_angle, terrain
-        self.tan_half = math.tan(cone_angle / 2)
         self.last_seen: dict[str, float] = {}
 
     def update(self, observation: Observation, now: np.ndarray) -> np.ndarray:
         """(L,) [s]: each known vehicle's age, after updating who is seen now (``now`` (L, 3)
         [m], the vehicles' estimated positions)."""
         s, t = observation.uavs, observation.time
+        uavs = np.column_stack([s.x, s.y, s.z])
         if self.terrain is not None and len(now):
-            under = sight(np.column_stack([s.x, s.y, s.z]), now, self.terrain, self.cone_angle).seen.any(axis=0)
+            under = sight(uavs, now, self.terrain, self.cone_angle).seen.any(axis=0)
         else:
-            horizontal = np.hypot(s.x[:, None] - now[None, :, 0], s.y[:, None] - now[None, :, 1])
-            under = (horizontal <= (s.z[:, None] - now[None, :, 2]) * self.tan_half).any(axis=0)
+            under = in_cone(uavs, now, self.cone_angle).any(axis=0)
         out = np.zeros(len(now))
         for j, p in enumerate(observation.predictions):
             if under[j] or p.id not in self.last_seen:
