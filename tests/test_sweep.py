@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -18,10 +19,10 @@ from scipy import stats
 
 from cosim.app.sweep import read_results, run_sweep, run_task
 from cosim.app.sweep_report import Estimate, write_summary
-from cosim.config.sweep import load_sweep
+from cosim.config.sweep import AXES, load_sweep
 from cosim.errors import InputError
 
-from .conftest import NETWORKS, read_csv, run_cli
+from .conftest import NETWORKS, ROOT, read_csv, run_cli
 
 CASE2 = NETWORKS / "case2" / "scenario.toml"
 TIMING = {"wall_time", "worker", "planner_time_mean", "planner_time_max", "planner_time_first"}
@@ -321,3 +322,12 @@ def test_paired_comparison_by_seed():
     assert cells[0].startswith("+0.5 [") and cells[0].endswith("ahead on 2/3")   # objective: higher is better
     assert cells[-1].endswith("ahead on 1/3")                                   # longest unseen: lower is better
     assert paired([mpc, Cell("g", (("planner", "voronoi"), ("N", "4")), rows([0.0]), 0)]) == []
+
+
+def test_every_sweep_axis_is_named_in_the_user_guide():
+    """The user guide's list of sweep axes names every axis a sweep file may use (an axis
+    added to ``config.sweep.AXES`` without it is one a user cannot find)."""
+    guide = (ROOT / "docs" / "user-guide.md").read_text()
+    listed = guide[guide.index("Axes: `seed`"):guide.index("A seed\nsets `run.seed`")]
+    named = set(re.findall(r"`(\w+)`", listed))
+    assert sorted(set(AXES) - named) == []

@@ -530,3 +530,27 @@ def test_the_pull_outweighs_the_flight_it_asks_for():
         plan = TeamPlanner(p, terrain).plan(obs)
         moved[pull] = float(np.hypot(plan.predicted.x[0, -1] - x0, plan.predicted.y[0, -1] - y0))
     assert moved[1.0] > 0.0 and moved[scale] == 0.0
+
+
+@pytest.mark.parametrize("every", [1, 3])
+def test_the_layer_decides_every_so_many_periods_and_at_once_when_a_vehicle_goes(every):
+    """With team.every = k the pairing is decided at periods 0, k, 2k, ... and held between,
+    even where the cost has come to prefer another vehicle; a vehicle that is no longer
+    known is replaced at once."""
+    from cosim.model.uav import UavState
+    from cosim.planners import Observation
+    from cosim.planners.base import TeamSettings
+
+    times = np.arange(1.0, 4.0)
+    still = lambda x: np.tile([x, 0.0, 0.0], (1, 4, 1))  # noqa: E731
+    uavs = UavState.of([0.0], [0.0], [20.0], [0.0])
+    layer = Assigner(TeamSettings(age_weight=0.0, keep_bonus=0.0, every=every), math.pi / 2, 20.0, 20.0)
+    first = (_prediction("a", still(50.0), [1.0]), _prediction("b", still(400.0), [1.0]))
+    assert layer.decide(Observation(0.0, uavs, first, times, np.ones(3))) == ("a",)
+    moved = (_prediction("a", still(900.0), [1.0]), _prediction("b", still(400.0), [1.0]))  # now b is nearer
+    picks = [layer.decide(Observation(float(t), uavs, moved, times, np.ones(3)))[0] for t in range(1, 5)]
+    assert picks == (["b"] * 4 if every == 1 else ["a", "a", "b", "b"])
+    gone = (_prediction("b", still(400.0), [1.0]), _prediction("c", still(30.0), [1.0]))
+    held = Assigner(TeamSettings(age_weight=0.0, keep_bonus=0.0, every=every), math.pi / 2, 20.0, 20.0)
+    held.decide(Observation(0.0, uavs, first, times, np.ones(3)))
+    assert held.decide(Observation(1.0, uavs, gone, times, np.ones(3))) == ("c",)

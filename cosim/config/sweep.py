@@ -102,6 +102,7 @@ AXES = {a.name: a for a in (
     Axis("beam", int, *_NON_NEG, _planner("beam"), "planner.beam (0: automatic)"),
     Axis("age_weight", float, *_NON_NEG, _team("age_weight"), "team.age_weight [s of flight per s of age]"),
     Axis("keep_bonus", float, *_NON_NEG, _team("keep_bonus"), "team.keep_bonus [s]"),
+    Axis("team_every", int, *_ONE, _team("every"), "team.every (the team layer decides every this many periods)"),
     Axis("pull", float, *_NON_NEG, _team("pull"), "team.pull (the team planner's pull toward its vehicle)"),
     Axis("climb", float, *_NON_NEG, _team("climb"), "team.climb (the team planner's pull up to Zmax)"),
     Axis("team_age", float, *_NON_NEG, _team("age"), "team.age (the team planner's age-of-information weight [1/s])"),
