@@ -262,3 +262,36 @@ def test_reach_time_is_the_quicker_way_flown_step_by_step(px, py, heading, radiu
     want = simulated_reach(0.0, 0.0, heading, px, py, radius, v, omega)
     assert got == pytest.approx(want, abs=0.02)
     assert v * got >= math.hypot(px, py) - radius - 1e-9  # never less than flying straight there
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), level=st.integers(0, 2))
+def test_the_beams_separation_filter_is_the_plain_check_of_each_newest_piece(seed, level):
+    """``BestResponse._apart`` (``MpcTuning.beam_separation``): a node is kept iff its piece
+    at ``level``, flown from the UAV's start along its inputs, keeps (3) against the other
+    UAV's piece at that step, as ``uav.separation_ok`` decides it on the sampled pieces; so
+    the filter drops only nodes that the leaves' check would reject."""
+    from cosim.model.uav import UavState, sample_piece, separation_ok, step
+
+    sc = bounded(scenario(N=3, K=2))
+    rng = np.random.default_rng(seed)
+    planner = BoundedPlanner(sc.problem, hilly(np.random.default_rng(1)), MpcTuning(beam_separation=True))
+    c, h, b = sc.constraints, sc.planner.h, planner.b
+    start = UavState.of([60.0], [60.0], [20.0], [rng.uniform(-np.pi, np.pi)])[0]
+    other = UavState.of([60.0 + rng.uniform(-15, 15)], [60.0 + rng.uniform(-15, 15)], [20.0 + rng.uniform(-3, 3)],
+                        [rng.uniform(-np.pi, np.pi)])[0]
+    other_path = rng.integers(0, b, sc.planner.N)
+    paths = rng.integers(0, b, (40, level + 1))
+    got = planner._apart(start, paths, level, [planner._pieces(other, other_path)])
+    o = other
+    for k in range(level):
+        o = step(o, planner.controls[other_path[k]], h)
+    oc = planner.controls[other_path[level]]
+    for node, path in enumerate(paths):
+        s = start
+        for k in range(level):
+            s = step(s, planner.controls[path[k]], h)
+        sc_ = planner.controls[path[level]]
+        want = bool(separation_ok(sample_piece(s, sc_, h, planner.n_pair), sc_, sample_piece(o, oc, h, planner.n_pair),
+                                  oc, h, c))
+        assert bool(got[node]) == want

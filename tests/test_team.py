@@ -554,3 +554,46 @@ def test_the_layer_decides_every_so_many_periods_and_at_once_when_a_vehicle_goes
     held = Assigner(TeamSettings(age_weight=0.0, keep_bonus=0.0, every=every), math.pi / 2, 20.0, 20.0)
     held.decide(Observation(0.0, uavs, first, times, np.ones(3)))
     assert held.decide(Observation(1.0, uavs, gone, times, np.ones(3))) == ("c",)
+
+
+def test_a_uav_beside_another_goes_round_it_to_its_vehicle():
+    """Two UAVs 10.8 m apart (delta_s = 10 m), the second left ahead of the first, watching
+    its vehicle below it; the first's vehicle stands 155 m off to its right.  Every forward
+    move of the first passes within 10 m of the second, so the best-ranked nodes of a narrow
+    beam (16, berlin's automatic width) all break (3): with the check at the leaves only
+    (``MpcTuning.beam_separation`` off) hovering is the only feasible plan and the UAV hovers
+    (as two UAVs did for 45 s on berlin); with the team planner's setting it turns away from
+    its neighbour and flies toward its vehicle."""
+    from cosim.model.uav import UavState, state_violations
+    from cosim.planners import Observation
+    from cosim.planners.mpc.tuning import DEFAULT_TUNING
+    from cosim.planners.team.planner import TEAM_TUNING, TeamPlanner
+    from cosim.traffic.predict import VehiclePrediction
+
+    scenario, terrain = prepare(NETWORKS / "berlin" / "scenario.toml", planner="team")
+    scenario = scenario.with_uav_count(2)
+    problem = dataclasses.replace(scenario.problem, planner=dataclasses.replace(scenario.problem.planner, beam=16))
+    x0, y0 = 1000.0, 1000.0
+    xb, yb = x0 + 10.8 * math.cos(math.radians(43.4)), y0 + 10.8 * math.sin(math.radians(43.4))
+    car = (x0 + 155.0 * math.cos(math.radians(-42.0)), y0 + 155.0 * math.sin(math.radians(-42.0)))
+    times, weights = scenario.planner.sample_times()
+
+    def still(vid, x, y):
+        z = float(terrain.height(np.array([x]), np.array([y]))[0])
+        return VehiclePrediction(vid, np.tile([x, y, z], (1, len(times) + 1, 1)), np.ones(1), (("l",),), 0.0)
+
+    uavs = UavState.of([x0, xb], [y0, yb], [40.0, 38.5], [0.0, 1.0])
+    assert not state_violations(uavs, terrain, scenario.constraints)
+    obs = Observation(0.0, uavs, (still("a", *car), still("b", xb, yb)), times, weights)
+    left = {}
+    for name, tuning in (("leaves", DEFAULT_TUNING), ("beam", TEAM_TUNING)):
+        planner = TeamPlanner(problem, terrain, tuning)
+        planner.assigner.pairing = ("a", "b")  # as it was: the keep bonus holds it
+        plan = planner.plan(obs)
+        assert plan.assignment == ("a", "b")
+        left[name] = math.hypot(plan.predicted.x[0, -1] - car[0], plan.predicted.y[0, -1] - car[1])
+        p = plan.predicted
+        sep = np.sqrt((p.x[0] - p.x[1]) ** 2 + (p.y[0] - p.y[1]) ** 2 + (p.z[0] - p.z[1]) ** 2)
+        assert sep.min() >= scenario.constraints.safe_distance
+    assert left["leaves"] == pytest.approx(155.0)  # hovered
+    assert left["beam"] < 155.0 - 2 * scenario.limits.v_max  # flew toward it

@@ -22,10 +22,10 @@ import numpy as np
 
 from ...model.objective import age_term, aggregate_flat, combine
 from ...model.terrain import Terrain
-from ...model.uav import UavState, control_set, hover_index, pair_substeps, substeps
+from ...model.uav import UavState, control_set, hover_index, pair_substeps, step, substeps
 from ..base import Observation, PlanningProblem, SearchCounters
 from .bounds.reachable import optimistic_qos
-from .constraints import leaves_separated
+from .constraints import leaves_separated, pieces_separated
 from .hypotheses import Targets
 from .qos_table import QosTable
 from .search.joint import tie_tolerance
@@ -86,8 +86,10 @@ class BestResponse:
                     if work.spent():
                         raise _OutOfWork
                     others = [current[i] for i in range(K) if i != m]
+                    apart = [self._pieces(state[i], current[i].leaf_controls[0]) for i in range(K) if i != m] \
+                        if self.tuning.beam_separation else None
                     tree, values = self._beam_tree(state[m], targets.for_uav(m), others, observation.sample_times, w,
-                                                   forced[m], work)
+                                                   forced[m], work, apart)
                     counters = add_counters(counters, SearchCounters(tree.expanded, tree.pruned_altitude, 0,
                                                              tree.pruned_terrain, tree.pruned_bound))
                     for leaf in np.lexsort((np.arange(len(values)), -values)):  # best first, ties: first leaf
@@ -119,12 +121,15 @@ class BestResponse:
             builder.expand(lambda level, qos, effort, ends, p: (p == path[:level + 1]).all(axis=1))
         return builder.tree()
 
-    def _beam_tree(self, start, targets, others, times, w, forced, work):
+    def _beam_tree(self, start, targets, others, times, w, forced, work, apart=None):
         """UAV's tree grown level by level keeping the ``width`` nodes with the best upper
         bound of (7) over their completions, ``others`` fixed (exact QoS so far, at later
         samples the reachable-set bound, cost so far: gamma effort and the terminal term's
         lower bound), plus the prefixes of the ``forced``
-        sequences; returns the tree and each leaf's value of (7)."""
+        sequences; returns the tree and each leaf's value of (7).  ``apart``: the other
+        UAVs' pieces (``_pieces``); when given, only nodes whose newest piece keeps (3)
+        against each of them at the same step count toward the width
+        (``MpcTuning.beam_separation``)."""
         builder = TreeBuilder(start, self.controls, self.problem, self.terrain, targets, self.n_sub, self.tuning)
         width = self.width(len(others) + 1, targets.count)
 
@@ -132,8 +137,11 @@ class BestResponse:
             work.charge(len(cost))
             optimistic = optimistic_qos(QosTable.whole(qos), ends, times, targets, self.problem).full()
             value = self._partial_value(optimistic, cost, others, targets, w)
+            order = np.lexsort((np.arange(len(value)), -value))
+            if apart is not None:
+                order = order[self._apart(start, path, level, apart)[order]]
             chosen = np.zeros(len(value), dtype=bool)
-            chosen[np.lexsort((np.arange(len(value)), -value))[:width]] = True
+            chosen[order[:width]] = True
             for f in forced:
                 chosen |= (path == f[:level + 1]).all(axis=1)
             return chosen
@@ -143,6 +151,35 @@ class BestResponse:
         tree = builder.tree()
         cost = tree.cost(self.problem.objective.gamma)
         return tree, self._partial_value(tree.leaf_qos.full(), cost, others, targets, w)
+
+    def _pieces(self, start: UavState, path: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The pieces of one UAV's sequence of input indices ``path`` (N,) from ``start``:
+        their start states (N, 4: x, y, z, heading) and inputs (N, 3: v, omega, u)."""
+        c = self.controls[np.asarray(path, dtype=np.intp)]
+        s, starts = start, []
+        for k in range(len(path)):
+            starts.append([float(s.x), float(s.y), float(s.z), float(s.heading)])
+            s = step(s, c[k], self.problem.planner.h)
+        return np.array(starts).reshape(-1, 4), np.column_stack([c.v, c.omega, c.u]).reshape(-1, 3)
+
+    def _apart(self, start: UavState, path: np.ndarray, level: int, apart) -> np.ndarray:
+        """(n,): whether each node's piece at ``level`` (inputs ``path`` (n, level + 1) from
+        ``start``) keeps (3) against each other UAV's piece at that step (``apart``)."""
+        c = self.controls
+        n = len(path)
+        s = UavState.of(np.full(n, float(start.x)), np.full(n, float(start.y)), np.full(n, float(start.z)),
+                        np.full(n, float(start.heading)))
+        for k in range(level):
+            s = step(s, c[path[:, k]], self.problem.planner.h)
+        starts = np.ascontiguousarray(np.column_stack([s.x, s.y, s.z, s.heading]))
+        last = c[path[:, level]]
+        inputs = np.ascontiguousarray(np.column_stack([last.v, last.omega, last.u]))
+        ok = np.ones(n, dtype=bool)
+        cs = self.problem.constraints
+        for o_starts, o_inputs in apart:
+            ok &= pieces_separated(starts, inputs, o_starts[level], o_inputs[level], self.problem.planner.h,
+                                   self.n_pair, cs.safe_distance)
+        return ok
 
     def _partial_value(self, qos, cost, others, targets, w) -> np.ndarray:
         """(7) over the first len(w) samples for nodes (n, s, H) of cost (n,) (gamma effort

@@ -68,6 +68,10 @@ class MpcTuning:
     - ``rounds``: best-response rounds at most (each: every UAV once).
     - ``beam_pairs``, ``beam_range``: the automatic beam (``planner.beam = 0``) keeps about
       ``beam_pairs`` / (K N b H) sequences per level, within ``beam_range``.
+    - ``beam_separation``: each level of a UAV's beam keeps only nodes whose newest piece
+      keeps (3) against the other UAVs' current sequences (False: (3) is checked at the
+      leaves only, the paper's MPC's setting; the team planner's is True,
+      ``team.planner.TEAM_TUNING``).
     """
 
     deepen_from: int = 3
@@ -94,6 +98,7 @@ class MpcTuning:
     rounds: int = 4
     beam_pairs: int = 400_000
     beam_range: tuple[int, int] = (16, 256)
+    beam_separation: bool = False
 
     def __post_init__(self) -> None:
         for name in ("extend_up_to", "beam_from", "seed_beam_pairs", "raise_levels", "raise_one_up_to",

@@ -40,6 +40,12 @@ With the key team.terminal = kappa > 0 the pull's weights also hold the MPC term
 kappa c / (Delta1 L) per metre toward each vehicle from the UAV nearest to it
 (``mpc.hypotheses.terminal_weights``), timed with the turn like the pull; off by default.
 
+The search is the bounded mode's best response with ``MpcTuning.beam_separation`` on
+(``TEAM_TUNING``): each level of a UAV's beam keeps only nodes that keep (3) against the
+others.  Without it, a UAV beside another with its vehicle beyond lost every way around its
+neighbour from the narrow beam (the best-ranked nodes all fly through it), hovering was its
+only feasible plan, and it hovered as long as the neighbour did.
+
 The pull replaces the terminal term (``objective.terminal`` is not read) and the key team.age
 replaces ``objective.age``.  The exact stage of the bounded mode is not run (its terminal
 owners would be the nearest UAVs, and its bounds have none of these terms); best response, its
@@ -59,6 +65,10 @@ from ..mpc.hypotheses import Targets, terminal_weights
 from ..mpc.tuning import DEFAULT_TUNING, MpcTuning
 from .assignment import Assigner
 from .detours import FreeSpace
+
+#: the team planner's search settings: the defaults with the beam kept apart from the other
+#: UAVs (module docstring)
+TEAM_TUNING = dataclasses.replace(DEFAULT_TUNING, beam_separation=True)
 
 
 def pull_weights(pairing: tuple, observation: Observation, targets: Targets, scale: float) -> np.ndarray:
@@ -85,7 +95,7 @@ class TeamPlanner(BoundedPlanner):
 
     name = "team"
 
-    def __init__(self, problem: PlanningProblem, terrain: Terrain, tuning: MpcTuning = DEFAULT_TUNING) -> None:
+    def __init__(self, problem: PlanningProblem, terrain: Terrain, tuning: MpcTuning = TEAM_TUNING) -> None:
         problem = dataclasses.replace(problem, objective=dataclasses.replace(problem.objective, terminal=0.0,
                                                                              age=problem.team.age))
         super().__init__(problem, terrain, tuning)
