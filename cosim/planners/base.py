@@ -80,7 +80,8 @@ class TeamSettings:
 
     ``age_weight`` [s of flight per s of age]: 1 counts a second a vehicle has waited as
     much as a second of flight toward it; ``keep_bonus`` [s]: the cost taken off the
-    current pairing; ``every``: the layer decides every this many planner periods, holding
+    current pairing (2, chosen on the held-out scenarios over 5 and 15,
+    ``sweeps/team_calibration_keep.toml``); ``every``: the layer decides every this many planner periods, holding
     the pairing between (a vehicle no longer known is replaced at once; 1, checked on the
     held-out scenarios against 3 and 5, ``sweeps/team_calibration_every.toml``).
     The team planner's fast layer (``team.planner.TeamPlanner``, whose docstring has the
@@ -112,7 +113,7 @@ class TeamSettings:
     """
 
     age_weight: float = 1.0
-    keep_bonus: float = 5.0
+    keep_bonus: float = 2.0
     every: int = 1
     pull: float = 1.0
     climb: float = 1.0
