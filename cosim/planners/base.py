@@ -81,9 +81,10 @@ class TeamSettings:
     ``age_weight`` [s of flight per s of age]: 1 counts a second a vehicle has waited as
     much as a second of flight toward it; ``keep_bonus`` [s]: the cost taken off the
     current pairing (2, chosen on the held-out scenarios over 5 and 15,
-    ``sweeps/team_calibration_keep.toml``); ``every``: the layer decides every this many planner periods, holding
-    the pairing between (a vehicle no longer known is replaced at once; 1, checked on the
-    held-out scenarios against 3 and 5, ``sweeps/team_calibration_every.toml``).
+    ``sweeps/team_calibration_keep.toml``); ``every``: the layer decides every this many
+    planner periods, holding the pairing between (a vehicle no longer known is replaced at
+    once; 5, chosen on the held-out scenarios over 1 and 3 with the keep bonus at 2,
+    ``sweeps/team_calibration_every.toml``).
     The team planner's fast layer (``team.planner.TeamPlanner``, whose docstring has the
     objective): ``pull`` [dimensionless], the weight of its pull toward the assigned
     vehicle, (c + gamma Delta1) / Delta1 per metre beyond the footprint, times ``pull``;
@@ -114,7 +115,7 @@ class TeamSettings:
 
     age_weight: float = 1.0
     keep_bonus: float = 2.0
-    every: int = 1
+    every: int = 5
     pull: float = 1.0
     climb: float = 1.0
     age: float = 0.05
