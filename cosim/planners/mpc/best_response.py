@@ -86,8 +86,7 @@ class BestResponse:
                     if work.spent():
                         raise _OutOfWork
                     others = [current[i] for i in range(K) if i != m]
-                    apart = [self._pieces(state[i], current[i].leaf_controls[0]) for i in range(K) if i != m] \
-                        if self.tuning.beam_separation else None
+                    apart = self._near(state, m, current) if self.tuning.beam_separation else None
                     tree, values = self._beam_tree(state[m], targets.for_uav(m), others, observation.sample_times, w,
                                                    forced[m], work, apart)
                     counters = add_counters(counters, SearchCounters(tree.expanded, tree.pruned_altitude, 0,
@@ -151,6 +150,22 @@ class BestResponse:
         tree = builder.tree()
         cost = tree.cost(self.problem.objective.gamma)
         return tree, self._partial_value(tree.leaf_qos.full(), cost, others, targets, w)
+
+    def _near(self, state: UavState, m: int, current: list[UavTree]):
+        """The pieces (``_pieces``) of the other UAVs' current sequences that UAV m could come
+        within delta_s of over the horizon (3D distance now at most delta_s plus twice the
+        fastest closing over N h and one step more); None when there is none, for then no
+        node of m's beam can break (3)."""
+        lim, c, ps = self.problem.limits, self.problem.constraints, self.problem.planner
+        rate = float(np.hypot(2.0 * lim.v_max, 2.0 * lim.u_max))
+        reach = c.safe_distance + rate * (ps.N + 1) * ps.h
+        out = []
+        for i in range(len(state.x)):
+            d = float(np.sqrt((state.x[i] - state.x[m]) ** 2 + (state.y[i] - state.y[m]) ** 2
+                              + (state.z[i] - state.z[m]) ** 2))
+            if i != m and d < reach:
+                out.append(self._pieces(state[i], current[i].leaf_controls[0]))
+        return out or None
 
     def _pieces(self, start: UavState, path: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The pieces of one UAV's sequence of input indices ``path`` (N,) from ``start``:
