@@ -20,8 +20,12 @@ import sys
 import time
 from pathlib import Path
 
-from cosim.app.run import execute, prepare
-from cosim.planners import PLANNERS
+# this checkout's package first: with an editable install of another checkout, a bare import
+# would trace that one's code, and two checkouts' digests would compare a package with itself
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from cosim.app.run import execute, prepare  # noqa: E402
+from cosim.planners import PLANNERS  # noqa: E402
 
 TRACES = ("uavs.csv", "vehicles.csv", "visibility.csv")
 CASES = ("case1", "case2", "case3")
