@@ -295,3 +295,34 @@ def test_the_beams_separation_filter_is_the_plain_check_of_each_newest_piece(see
         want = bool(separation_ok(sample_piece(s, sc_, h, planner.n_pair), sc_, sample_piece(o, oc, h, planner.n_pair),
                                   oc, h, c))
         assert bool(got[node]) == want
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), spread=st.sampled_from([15.0, 60.0, 200.0]))
+def test_the_beams_separation_filter_skips_only_uavs_that_cannot_come_near(seed, spread):
+    """``BestResponse._near`` leaves out of the beam's (3) filter only the UAVs that are too far
+    to come within delta_s over the horizon: against each one it leaves out, ``_apart`` keeps
+    every node at every level."""
+    from cosim.model.uav import UavState
+
+    sc = bounded(scenario(N=3, K=3))
+    rng = np.random.default_rng(seed)
+    planner = BoundedPlanner(sc.problem, hilly(np.random.default_rng(1)), MpcTuning(beam_separation=True))
+    N, b = sc.planner.N, planner.b
+    state = UavState.of(60.0 + rng.uniform(-spread, spread, 3), 60.0 + rng.uniform(-spread, spread, 3),
+                        rng.uniform(12.0, 28.0, 3), rng.uniform(-np.pi, np.pi, 3))
+    paths = [rng.integers(0, b, N) for _ in range(3)]
+
+    class Leaf:  # what _near reads of a UAV's current one-leaf tree
+        def __init__(self, path):
+            self.leaf_controls = path[None, :]
+
+    near = planner._near(state, 0, [Leaf(p) for p in paths]) or []
+    kept = {planner._pieces(state[i], paths[i])[0][0].tobytes() for i in (1, 2)} - {p[0][0].tobytes() for p in near}
+    for i in (1, 2):
+        pieces = planner._pieces(state[i], paths[i])
+        if pieces[0][0].tobytes() not in kept:
+            continue
+        for level in range(N):
+            nodes = rng.integers(0, b, (60, level + 1))
+            assert planner._apart(state[0], nodes, level, [pieces]).all()

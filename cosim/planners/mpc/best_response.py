@@ -153,9 +153,9 @@ class BestResponse:
 
     def _near(self, state: UavState, m: int, current: list[UavTree]):
         """The pieces (``_pieces``) of the other UAVs' current sequences that UAV m could come
-        within delta_s of over the horizon (3D distance now at most delta_s plus twice the
-        fastest closing over N h and one step more); None when there is none, for then no
-        node of m's beam can break (3)."""
+        within delta_s of over the horizon: those now nearer than delta_s + (N + 1) h times the
+        fastest closing speed of two UAVs, hypot(2 Delta1, 2 Delta3) [m]; None when there is
+        none, for then every node of m's beam keeps (3) (``_apart`` would keep them all)."""
         lim, c, ps = self.problem.limits, self.problem.constraints, self.problem.planner
         rate = float(np.hypot(2.0 * lim.v_max, 2.0 * lim.u_max))
         reach = c.safe_distance + rate * (ps.N + 1) * ps.h
