@@ -264,6 +264,19 @@ def test_reach_time_is_the_quicker_way_flown_step_by_step(px, py, heading, radiu
     assert v * got >= math.hypot(px, py) - radius - 1e-9  # never less than flying straight there
 
 
+def plain_pieces(planner, start, path):
+    """One UAV's pieces along input indices ``path`` from ``start``, flown with ``uav.step``:
+    start states (N, 4) and inputs (N, 3), what its one-leaf tree holds."""
+    from cosim.model.uav import step
+
+    c = planner.controls[np.asarray(path, dtype=np.intp)]
+    s, starts = start, []
+    for k in range(len(path)):
+        starts.append([float(s.x), float(s.y), float(s.z), float(s.heading)])
+        s = step(s, c[k], planner.problem.planner.h)
+    return np.array(starts).reshape(-1, 4), np.column_stack([c.v, c.omega, c.u]).reshape(-1, 3)
+
+
 @settings(max_examples=30, deadline=None)
 @given(seed=st.integers(0, 2**32 - 1), level=st.integers(0, 2))
 def test_the_beams_separation_filter_is_the_plain_check_of_each_newest_piece(seed, level):
@@ -282,7 +295,7 @@ def test_the_beams_separation_filter_is_the_plain_check_of_each_newest_piece(see
                         [rng.uniform(-np.pi, np.pi)])[0]
     other_path = rng.integers(0, b, sc.planner.N)
     paths = rng.integers(0, b, (40, level + 1))
-    got = planner._apart(start, paths, level, [planner._pieces(other, other_path)])
+    got = planner._apart(start, paths, level, [plain_pieces(planner, other, other_path)])
     o = other
     for k in range(level):
         o = step(o, planner.controls[other_path[k]], h)
@@ -314,14 +327,14 @@ def test_the_beams_separation_filter_skips_only_uavs_that_cannot_come_near(seed,
     paths = [rng.integers(0, b, N) for _ in range(3)]
 
     class Leaf:  # what _near reads of a UAV's current one-leaf tree
-        def __init__(self, path):
-            self.leaf_controls = path[None, :]
+        def __init__(self, i):
+            starts, inputs = plain_pieces(planner, state[i], paths[i])
+            self.leaf_starts, self.leaf_inputs = starts[None], inputs[None]
 
-    near = planner._near(state, 0, [Leaf(p) for p in paths]) or []
-    kept = {planner._pieces(state[i], paths[i])[0][0].tobytes() for i in (1, 2)} - {p[0][0].tobytes() for p in near}
+    near = {p[0][0].tobytes() for p in planner._near(state, 0, [Leaf(i) for i in range(3)]) or []}
     for i in (1, 2):
-        pieces = planner._pieces(state[i], paths[i])
-        if pieces[0][0].tobytes() not in kept:
+        pieces = plain_pieces(planner, state[i], paths[i])
+        if pieces[0][0].tobytes() in near:  # checked by the filter: nothing to show here
             continue
         for level in range(N):
             nodes = rng.integers(0, b, (60, level + 1))

@@ -126,7 +126,7 @@ class BestResponse:
         samples the reachable-set bound, cost so far: gamma effort and the terminal term's
         lower bound), plus the prefixes of the ``forced``
         sequences; returns the tree and each leaf's value of (7).  ``apart``: the other
-        UAVs' pieces (``_pieces``); when given, only nodes whose newest piece keeps (3)
+        UAVs' pieces (``_near``); when given, only nodes whose newest piece keeps (3)
         against each of them at the same step count toward the width
         (``MpcTuning.beam_separation``)."""
         builder = TreeBuilder(start, self.controls, self.problem, self.terrain, targets, self.n_sub, self.tuning)
@@ -152,7 +152,8 @@ class BestResponse:
         return tree, self._partial_value(tree.leaf_qos.full(), cost, others, targets, w)
 
     def _near(self, state: UavState, m: int, current: list[UavTree]):
-        """The pieces (``_pieces``) of the other UAVs' current sequences that UAV m could come
+        """The pieces (start states (N, 4), inputs (N, 3)) of the other UAVs' current
+        sequences, as their one-leaf trees hold them, that UAV m could come
         within delta_s of over the horizon: those now nearer than delta_s + (N + 1) h times the
         fastest closing speed of two UAVs, hypot(2 Delta1, 2 Delta3) [m]; None when there is
         none, for then every node of m's beam keeps (3) (``_apart`` would keep them all)."""
@@ -164,18 +165,8 @@ class BestResponse:
             d = float(np.sqrt((state.x[i] - state.x[m]) ** 2 + (state.y[i] - state.y[m]) ** 2
                               + (state.z[i] - state.z[m]) ** 2))
             if i != m and d < reach:
-                out.append(self._pieces(state[i], current[i].leaf_controls[0]))
+                out.append((current[i].leaf_starts[0], current[i].leaf_inputs[0]))
         return out or None
-
-    def _pieces(self, start: UavState, path: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The pieces of one UAV's sequence of input indices ``path`` (N,) from ``start``:
-        their start states (N, 4: x, y, z, heading) and inputs (N, 3: v, omega, u)."""
-        c = self.controls[np.asarray(path, dtype=np.intp)]
-        s, starts = start, []
-        for k in range(len(path)):
-            starts.append([float(s.x), float(s.y), float(s.z), float(s.heading)])
-            s = step(s, c[k], self.problem.planner.h)
-        return np.array(starts).reshape(-1, 4), np.column_stack([c.v, c.omega, c.u]).reshape(-1, 3)
 
     def _apart(self, start: UavState, path: np.ndarray, level: int, apart) -> np.ndarray:
         """(n,): whether each node's piece at ``level`` (inputs ``path`` (n, level + 1) from
